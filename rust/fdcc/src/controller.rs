@@ -1,0 +1,523 @@
+//! The FDCC controller (Section II, Fig. 4): impedance, admittance and force
+//! control summed into one net wrench, a PD controller on it, and the
+//! virtual model's forward dynamics integrated into joint commands.
+
+use crate::error::{Error, Result, check_finite, check_input};
+use crate::kinematics::{fk_unchecked, frame_pose, jacobian};
+use crate::model::{Data, FrameId, Model};
+use crate::params::Params;
+use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
+use crate::virtual_model::VirtualModel;
+
+/// Joints beyond this count make a chain redundant for a 6D task.
+const TASK_DIMENSION: usize = 6;
+
+/// What the controller exposes after each update, all of the compliance
+/// frame, in the base frame, 6-vectors linear first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerState {
+    /// Virtual pose of the compliance frame.
+    pub pose: Transform,
+    /// Twist of the compliance frame (m/s, rad/s; linear velocity of its origin).
+    pub twist: Vec6,
+    /// Classical acceleration of the compliance frame from the last step.
+    pub acceleration: Vec6,
+    /// Net wrench `F_net` of eq. 8 at the compliance point (N, N m).
+    pub net_wrench: Vec6,
+    /// Spring wrench `F_sp` (eq. 2; reduced by eq. 9 with exact force control).
+    pub spring_wrench: Vec6,
+    /// Damper wrench `F_da` (eq. 3).
+    pub damper_wrench: Vec6,
+    /// Inertia wrench `F_in` (eq. 4).
+    pub inertia_wrench: Vec6,
+    /// Sensor wrench `F_s` at the compliance point, bias and tool weight removed.
+    pub sensor_wrench: Vec6,
+    /// Target wrench `F_d` in base coordinates.
+    pub target_wrench: Vec6,
+    /// Wrench applied to the virtual model, the PD output `F_c` of eq. 13.
+    pub control_wrench: Vec6,
+}
+
+impl Default for ControllerState {
+    fn default() -> Self {
+        Self {
+            pose: Transform::identity(),
+            twist: Vec6::zeros(),
+            acceleration: Vec6::zeros(),
+            net_wrench: Vec6::zeros(),
+            spring_wrench: Vec6::zeros(),
+            damper_wrench: Vec6::zeros(),
+            inertia_wrench: Vec6::zeros(),
+            sensor_wrench: Vec6::zeros(),
+            target_wrench: Vec6::zeros(),
+            control_wrench: Vec6::zeros(),
+        }
+    }
+}
+
+/// A Forward Dynamics Compliance Controller for one chain.
+///
+/// Real-time use: [`Controller::update`], the setters and [`Controller::tare`]
+/// never allocate, lock, block or panic; a rejected input returns an error
+/// and leaves the command unchanged.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    model: Model,
+    data: Data,
+    vm: VirtualModel,
+    params: Params,
+    compliance: FrameId,
+    sensor: FrameId,
+    /// Virtual joint state; `q` is the position command, `qd` the velocity command.
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    q_backup: Vec<f64>,
+    qd_backup: Vec<f64>,
+    tau: Vec<f64>,
+    target: Transform,
+    target_wrench: Vec6,
+    /// Last sensor reading in the sensor frame, sign already applied.
+    sensor_raw: Vec6,
+    /// Sensor bias stored by the last tare (sensor frame).
+    bias: Vec6,
+    /// Orientation of the sensor frame after the last update.
+    sensor_rot: Mat3,
+    net_prev: Option<Vec6>,
+    net_rate: Vec6,
+    time_carry: f64,
+    initialized: bool,
+    state: ControllerState,
+}
+
+impl Controller {
+    /// A controller on `model` with its compliance point at the origin of
+    /// `compliance_link` and its force-torque sensor at `sensor_link` (both
+    /// on the chain). The virtual state is set by [`Controller::reset`], or by
+    /// the first [`Controller::update`] from the measured joints.
+    pub fn new(
+        model: &Model,
+        compliance_link: &str,
+        sensor_link: &str,
+        params: &Params,
+    ) -> Result<Self> {
+        params.validate()?;
+        let on_chain = |name: &str, role| {
+            model.frame_id(name).ok_or_else(|| Error::LinkNotOnChain {
+                name: name.to_owned(),
+                role,
+            })
+        };
+        let compliance = on_chain(compliance_link, "compliance link")?;
+        let sensor = on_chain(sensor_link, "sensor link")?;
+        let vm = VirtualModel::new(model, compliance, params)?;
+        let n = model.dof();
+        let mut c = Self {
+            model: model.clone(),
+            data: Data::new(model),
+            vm,
+            params: *params,
+            compliance,
+            sensor,
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            q_backup: vec![0.0; n],
+            qd_backup: vec![0.0; n],
+            tau: vec![0.0; n],
+            target: Transform::identity(),
+            target_wrench: Vec6::zeros(),
+            sensor_raw: Vec6::zeros(),
+            bias: Vec6::zeros(),
+            sensor_rot: Mat3::identity(),
+            net_prev: None,
+            net_rate: Vec6::zeros(),
+            time_carry: 0.0,
+            initialized: false,
+            state: ControllerState::default(),
+        };
+        c.refresh_state();
+        Ok(c)
+    }
+
+    /// The chain this controller runs on.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The current parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The virtual model (for inspection and oracle tests).
+    pub fn virtual_model(&self) -> &VirtualModel {
+        &self.vm
+    }
+
+    /// Sets the virtual state to `q` at rest, the target pose to the pose
+    /// there and the target wrench to zero, so the arm holds still. Keeps the
+    /// sensor bias. Real-time safe.
+    pub fn reset(&mut self, q: &[f64]) -> Result<()> {
+        check_input("q", q, self.model.dof())?;
+        self.sync_to(q);
+        self.target = self.state.pose;
+        self.target_wrench = Vec6::zeros();
+        self.initialized = true;
+        Ok(())
+    }
+
+    /// Sets the virtual joint positions and velocities directly (e.g. to warm
+    /// start), keeping the targets. Real-time safe.
+    pub fn set_virtual_state(&mut self, q: &[f64], qd: &[f64]) -> Result<()> {
+        let n = self.model.dof();
+        check_input("q", q, n)?;
+        check_input("qd", qd, n)?;
+        self.sync_to(q);
+        self.qd.copy_from_slice(qd);
+        self.initialized = true;
+        self.refresh_state();
+        Ok(())
+    }
+
+    /// Replaces the parameters. Only dynamics change; the virtual state is
+    /// kept, so the command does not jump. Invalid parameters are rejected and
+    /// the old ones kept. Real-time safe.
+    pub fn set_params(&mut self, params: &Params) -> Result<()> {
+        params.validate()?;
+        self.params = *params;
+        self.vm.set_params(params);
+        Ok(())
+    }
+
+    /// Sets the target pose `x_d` of the compliance frame in the base frame.
+    /// Real-time safe.
+    pub fn set_target_pose(&mut self, pose: &Transform) -> Result<()> {
+        check_finite("target position", pose.pos.as_slice())?;
+        check_finite("target orientation", pose.rot.as_slice())?;
+        let r = &pose.rot;
+        let orthonormal =
+            (r.transpose() * r - Mat3::identity()).norm() < 1e-6 && r.determinant() > 0.0;
+        if !orthonormal {
+            return Err(Error::NonFinite {
+                what: "target orientation (not a rotation)",
+            });
+        }
+        self.target = *pose;
+        Ok(())
+    }
+
+    /// The current target pose.
+    pub fn target_pose(&self) -> &Transform {
+        &self.target
+    }
+
+    /// Sets the target wrench `F_d` `[f; m]` (N, N m), in the compliance frame
+    /// with `hand_frame_control` (default) or else in the base frame. It is the
+    /// wrench the controller makes the end effector exert on the environment.
+    /// Real-time safe.
+    pub fn set_target_wrench(&mut self, wrench: &[f64; 6]) -> Result<()> {
+        check_finite("target wrench", wrench)?;
+        self.target_wrench = Vec6::from(*wrench);
+        Ok(())
+    }
+
+    /// Stores the current sensor reading (tool weight removed) as the bias
+    /// to subtract from now on. Real-time safe.
+    pub fn tare(&mut self) {
+        self.bias = self.sensor_raw - self.tool_weight(&self.sensor_rot);
+    }
+
+    /// Joint position command (the virtual `q`), rad or m.
+    pub fn q_command(&self) -> &[f64] {
+        &self.q
+    }
+
+    /// Joint velocity command (the virtual `qd`), rad/s or m/s.
+    pub fn qd_command(&self) -> &[f64] {
+        &self.qd
+    }
+
+    /// The state after the last update.
+    pub fn state(&self) -> &ControllerState {
+        &self.state
+    }
+
+    /// One control cycle: takes the measured joint positions (length n), the
+    /// sensor wrench `[f; m]` in the sensor frame (N, N m; the wrench the
+    /// environment exerts on the end effector) and the time since the last
+    /// update, and advances the virtual model by as many internal steps as
+    /// fit (DESIGN 4.3). On error nothing changes and the last command holds.
+    pub fn update(
+        &mut self,
+        q_measured: &[f64],
+        sensor_wrench: &[f64; 6],
+        period: f64,
+    ) -> Result<()> {
+        let n = self.model.dof();
+        check_input("measured joint positions", q_measured, n)?;
+        check_finite("sensor wrench", sensor_wrench)?;
+        if !period.is_finite() || period <= 0.0 {
+            return Err(Error::InvalidPeriod {
+                period,
+                reason: "must be finite and > 0",
+            });
+        }
+        if period > self.params.max_period {
+            return Err(Error::InvalidPeriod {
+                period,
+                reason: "longer than max_period",
+            });
+        }
+        if !self.initialized {
+            self.reset(q_measured)?;
+        }
+        self.sensor_raw = Vec6::from(*sensor_wrench);
+        if self.params.invert_sensor_wrench {
+            self.sensor_raw = -self.sensor_raw;
+        }
+        let (steps, dt) = self.steps_for(period);
+
+        self.q_backup.copy_from_slice(&self.q);
+        self.qd_backup.copy_from_slice(&self.qd);
+        let carry_backup = self.time_carry;
+        let drifted = self
+            .q
+            .iter()
+            .zip(q_measured)
+            .any(|(v, m)| (v - m).abs() > self.params.resync_tolerance);
+        if self.params.sync_to_measured {
+            self.q.copy_from_slice(q_measured);
+        } else if drifted {
+            self.sync_to(q_measured);
+        }
+        for _ in 0..steps {
+            self.step(dt);
+        }
+        let finite = self.q.iter().chain(&self.qd).all(|v| v.is_finite());
+        if !finite {
+            self.q.copy_from_slice(&self.q_backup);
+            self.qd.copy_from_slice(&self.qd_backup);
+            self.time_carry = carry_backup;
+            self.net_prev = None;
+            self.net_rate = Vec6::zeros();
+            self.refresh_state();
+            return Err(Error::Numerical("the virtual model's forward dynamics"));
+        }
+        self.refresh_state();
+        Ok(())
+    }
+
+    /// Number and length of the internal steps for one period.
+    fn steps_for(&mut self, period: f64) -> (u32, f64) {
+        if self.params.solver_iterations > 0 {
+            let k = self.params.solver_iterations;
+            return (k, period / f64::from(k));
+        }
+        let rate = self.params.internal_rate;
+        let total = self.time_carry + period;
+        // The small epsilon keeps 1/rate-multiples from losing a step to rounding.
+        let steps = (total * rate + 1e-9).floor();
+        self.time_carry = (total - steps / rate).max(0.0);
+        (steps as u32, 1.0 / rate)
+    }
+
+    /// Virtual state to `q` at rest, filters cleared.
+    fn sync_to(&mut self, q: &[f64]) {
+        self.q.copy_from_slice(q);
+        self.qd.fill(0.0);
+        self.net_prev = None;
+        self.net_rate = Vec6::zeros();
+        self.time_carry = 0.0;
+        self.refresh_state();
+    }
+
+    /// The weight of the tool as the sensor sees it, for a sensor orientation.
+    fn tool_weight(&self, sensor_rot: &Mat3) -> Vec6 {
+        let p = &self.params;
+        let g = sensor_rot.transpose() * Vec3::from(p.gravity) * p.tool_mass;
+        join(&g, &Vec3::from(p.tool_com).cross(&g))
+    }
+
+    /// Pose, twist and sensor orientation from the virtual state.
+    fn refresh_state(&mut self) {
+        fk_unchecked(&self.model, &mut self.data, &self.q);
+        self.state.pose = frame_pose(&self.model, &self.data, self.compliance);
+        self.sensor_rot = frame_pose(&self.model, &self.data, self.sensor).rot;
+        let j = jacobian(&self.model, &mut self.data, self.compliance);
+        self.state.twist = twist_of(j, &self.qd);
+    }
+
+    /// One internal step of length `dt` (DESIGN 4.3, steps 1-8).
+    fn step(&mut self, dt: f64) {
+        let p = self.params;
+        // 1. Pose and twist of the compliance frame from the virtual state.
+        fk_unchecked(&self.model, &mut self.data, &self.q);
+        let pose = frame_pose(&self.model, &self.data, self.compliance);
+        let sensor_pose = frame_pose(&self.model, &self.data, self.sensor);
+        let twist = twist_of(
+            jacobian(&self.model, &mut self.data, self.compliance),
+            &self.qd,
+        );
+        let r = pose.rot;
+        // Diagonal gains act along the compliance frame's axes.
+        let in_frame = |gains: &[f64; 6], w: &Vec6| -> Vec6 {
+            let l = r * Vec3::new(gains[0], gains[1], gains[2])
+                .component_mul(&(r.transpose() * lin(w)));
+            let a = r * Vec3::new(gains[3], gains[4], gains[5])
+                .component_mul(&(r.transpose() * ang(w)));
+            join(&l, &a)
+        };
+
+        // 2. Impedance: spring (eq. 2) and the explicit part of the damper (eq. 3).
+        let error = join(
+            &(self.target.pos - pose.pos),
+            &log_rotation(&(self.target.rot * r.transpose())),
+        );
+        let mut spring = in_frame(&p.stiffness, &error);
+        let damper_explicit = -in_frame(&p.damping, &twist);
+
+        // 3. Admittance: sensor wrench without bias and tool weight, moved to
+        // the compliance point (force rotated, moment shifted), base axes.
+        let s = self.sensor_raw - self.bias - self.tool_weight(&sensor_pose.rot);
+        let f_s = sensor_pose.rot * lin(&s);
+        let m_s = sensor_pose.rot * ang(&s) + (sensor_pose.pos - pose.pos).cross(&f_s);
+        let sensor = join(&f_s, &m_s);
+
+        // 4. Force control: the target wrench in base axes.
+        let target_wrench = if p.hand_frame_control {
+            rotate6(&r, &self.target_wrench)
+        } else {
+            self.target_wrench
+        };
+
+        // 5. Exact force control (eqs. 9-12): drop the spring's part along F_d.
+        if p.exact_force_control {
+            let f = remove_parallel(&lin(&spring), &lin(&target_wrench));
+            let m = remove_parallel(&ang(&spring), &ang(&target_wrench));
+            spring = join(&f, &m);
+        }
+        let explicit = sensor + target_wrench + spring + damper_explicit;
+
+        // 6. PD on the net wrench (eq. 13), per axis of the compliance frame:
+        // F_c = k_p F_net + k_d dF_net/dt, with F_net = explicit - (I + dt K) xdd.
+        // The acceleration-dependent part (F_in of eq. 4 and the implicit part
+        // of the damper) is solved together with the dynamics: it is the
+        // inertia k_p (I + dt K) added to the end-effector body (DESIGN 4.3).
+        let kp = p.pd_p.map(|g| g * p.error_scale);
+        let kd = p.pd_d.map(|g| g * p.error_scale);
+        let control_explicit = in_frame(&kp, &explicit) + in_frame(&kd, &self.net_rate);
+        let offset = *self.vm.offset();
+        let ee_c = self.ee_inertia_in_frame(dt);
+        let implicit_c = Mat6::from_diagonal(&Vec6::from(kp)) * ee_c;
+        // Classical acceleration = spatial acceleration + [w x v; 0]: that
+        // velocity term of F_in is known now and goes in as a wrench.
+        let rt = r.transpose();
+        let twist_c = rotate6(&rt, &twist);
+        let coriolis_c = join(&ang(&twist_c).cross(&lin(&twist_c)), &Vec3::zeros());
+        let control_c = rotate6(&rt, &control_explicit) - implicit_c * coriolis_c;
+        let x = offset.motion_matrix_to_child();
+        let extra_body = x.transpose() * implicit_c * x;
+        let wrench_body = offset.force_to_parent(&control_c);
+
+        // 7. Forward dynamics of the virtual model (eq. 16).
+        let redundant = self.model.dof() > TASK_DIMENSION;
+        for (t, v) in self.tau.iter_mut().zip(&self.qd) {
+            *t = if redundant {
+                -p.nullspace_damping * v
+            } else {
+                0.0
+            };
+        }
+        self.vm.solve(
+            &self.model,
+            &mut self.data,
+            &self.qd,
+            &self.tau,
+            Some(extra_body),
+            wrench_body,
+        );
+
+        // The classical acceleration of the compliance frame this step produced.
+        let body = self.vm.body();
+        let a_c = offset.motion_to_child(&self.data.a[body]);
+        let v_c = offset.motion_to_child(&self.data.v[body]);
+        let acc_c = join(&(lin(&a_c) + ang(&v_c).cross(&lin(&v_c))), &ang(&a_c));
+        let acc = rotate6(&r, &acc_c);
+        let implicit = rotate6(&r, &(ee_c * acc_c));
+        let inertia = -mass_times(&p, &r, &acc);
+        let damper = -implicit - inertia + damper_explicit;
+        let net = explicit - implicit;
+
+        // Filtered derivative of F_net for the D term of the next step.
+        if let Some(prev) = self.net_prev {
+            let alpha = dt / (p.pd_d_filter_time + dt);
+            self.net_rate += alpha * ((net - prev) / dt - self.net_rate);
+        }
+        self.net_prev = Some(net);
+
+        // 8. Semi-implicit Euler with the joint limits on the virtual state.
+        for (i, joint) in self.model.joints().iter().enumerate() {
+            let amax = joint.max_acceleration.min(p.max_joint_acceleration);
+            let vmax = joint.max_velocity.min(p.max_joint_velocity);
+            let qdd = self.data.qdd[i].clamp(-amax, amax);
+            let mut qd = (self.qd[i] + qdd * dt).clamp(-vmax, vmax);
+            let mut q = self.q[i] + qd * dt;
+            if q > joint.upper {
+                q = joint.upper;
+                qd = qd.min(0.0);
+            } else if q < joint.lower {
+                q = joint.lower;
+                qd = qd.max(0.0);
+            }
+            self.q[i] = q;
+            self.qd[i] = qd;
+        }
+
+        let st = &mut self.state;
+        st.acceleration = acc;
+        st.net_wrench = net;
+        st.spring_wrench = spring;
+        st.damper_wrench = damper;
+        st.inertia_wrench = inertia;
+        st.sensor_wrench = sensor;
+        st.target_wrench = target_wrench;
+        st.control_wrench = rotate6(&r, &(control_c - implicit_c * a_c));
+    }
+
+    /// `I + dt K` in the compliance frame: the 6x6 end-effector inertia of
+    /// eq. 7 plus the damper's implicit share.
+    fn ee_inertia_in_frame(&self, dt: f64) -> Mat6 {
+        let p = &self.params;
+        let mut m = Mat6::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Mat3::identity() * p.end_effector_mass));
+        m.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&p.inertia_matrix());
+        m + Mat6::from_diagonal(&Vec6::from(p.damping)) * dt
+    }
+}
+
+/// `J qd` for a 6 x n Jacobian.
+fn twist_of(j: &nalgebra::Matrix6xX<f64>, qd: &[f64]) -> Vec6 {
+    let mut t = Vec6::zeros();
+    for (col, v) in j.column_iter().zip(qd) {
+        t += col * *v;
+    }
+    t
+}
+
+/// The 6D inertia of eq. 7 (compliance-frame axes) times a base-frame acceleration.
+fn mass_times(p: &Params, r: &Mat3, acc: &Vec6) -> Vec6 {
+    let f = lin(acc) * p.end_effector_mass;
+    let m = r * (p.inertia_matrix() * (r.transpose() * ang(acc)));
+    join(&f, &m)
+}
+
+/// `v` minus its component along `d` (eqs. 11-12); `v` unchanged where `d` is zero.
+fn remove_parallel(v: &Vec3, d: &Vec3) -> Vec3 {
+    let n2 = d.norm_squared();
+    if n2 > 0.0 {
+        v - d * (v.dot(d) / n2)
+    } else {
+        *v
+    }
+}

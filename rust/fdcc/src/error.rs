@@ -1,0 +1,133 @@
+//! Errors of the engine. Every variant carries only `'static` strings and
+//! numbers, so creating one on the real-time path never allocates; text is
+//! produced only when the error is displayed.
+
+/// Everything that can go wrong in the engine.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// The URDF text is not well-formed XML or not a valid URDF document.
+    #[error("malformed URDF: {0}")]
+    MalformedUrdf(String),
+    /// A link named by the caller does not exist in the URDF.
+    #[error("unknown link `{name}` (given as the {role})")]
+    UnknownLink {
+        /// The name that was looked up.
+        name: String,
+        /// Which argument named it, e.g. "base link".
+        role: &'static str,
+    },
+    /// The tip link is not a descendant of the base link.
+    #[error("link `{tip}` is not below `{base}` in the URDF tree")]
+    TipNotBelowBase {
+        /// Base link name.
+        base: String,
+        /// Tip link name.
+        tip: String,
+    },
+    /// A joint on the chain has a type the engine cannot represent.
+    #[error(
+        "joint `{joint}` on the chain is of type {kind}, which is not supported (use revolute, continuous, prismatic or fixed)"
+    )]
+    UnsupportedJoint {
+        /// Joint name.
+        joint: String,
+        /// URDF joint type.
+        kind: &'static str,
+    },
+    /// A moving joint has a zero-length axis.
+    #[error("joint `{joint}` has a zero axis; an axis needs a non-zero length")]
+    ZeroAxis {
+        /// Joint name.
+        joint: String,
+    },
+    /// A number in the URDF is NaN or infinite where a finite value is needed.
+    #[error("{element} `{name}`: {what} is not a finite number")]
+    NonFiniteUrdf {
+        /// "joint" or "link".
+        element: &'static str,
+        /// Its name.
+        name: String,
+        /// Which attribute, e.g. "origin xyz".
+        what: &'static str,
+    },
+    /// A URDF value is finite but physically meaningless.
+    #[error("{element} `{name}`: {what}")]
+    InvalidUrdf {
+        /// "joint" or "link".
+        element: &'static str,
+        /// Its name.
+        name: String,
+        /// What is wrong.
+        what: &'static str,
+    },
+    /// A link given to the controller is not on the model's chain.
+    #[error("link `{name}` (the {role}) is not on the chain from the base to the tip")]
+    LinkNotOnChain {
+        /// Link name.
+        name: String,
+        /// Role, e.g. "compliance link".
+        role: &'static str,
+    },
+    /// An input array has the wrong length.
+    #[error("{what} has length {got}, expected {expected}")]
+    Dimension {
+        /// Which input.
+        what: &'static str,
+        /// Expected length.
+        expected: usize,
+        /// Given length.
+        got: usize,
+    },
+    /// An input contains NaN or infinity.
+    #[error("{what} contains NaN or infinity")]
+    NonFinite {
+        /// Which input.
+        what: &'static str,
+    },
+    /// A parameter is out of range.
+    #[error("invalid parameter `{field}{}`: {reason}", index.map(|i| format!("[{i}]")).unwrap_or_default())]
+    InvalidParameter {
+        /// Field name in [`crate::Params`].
+        field: &'static str,
+        /// Element index for array fields.
+        index: Option<usize>,
+        /// What is required.
+        reason: &'static str,
+    },
+    /// The control period is not usable.
+    #[error("period {period} s is invalid: {reason}")]
+    InvalidPeriod {
+        /// The period given.
+        period: f64,
+        /// What is required.
+        reason: &'static str,
+    },
+    /// The dynamics produced a non-finite result (e.g. a singular inertia);
+    /// the state was rolled back.
+    #[error("numerical failure in {0}; state kept")]
+    Numerical(&'static str),
+}
+
+/// Result with the engine's [`Error`].
+pub type Result<T> = core::result::Result<T, Error>;
+
+/// Checks that `values` has length `expected` and only finite entries.
+pub(crate) fn check_input(what: &'static str, values: &[f64], expected: usize) -> Result<()> {
+    if values.len() != expected {
+        return Err(Error::Dimension {
+            what,
+            expected,
+            got: values.len(),
+        });
+    }
+    check_finite(what, values)
+}
+
+/// Checks that every entry of `values` is finite.
+pub(crate) fn check_finite(what: &'static str, values: &[f64]) -> Result<()> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::NonFinite { what })
+    }
+}

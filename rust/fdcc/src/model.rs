@@ -1,0 +1,215 @@
+//! The constant description of a kinematic chain ([`Model`]) and the
+//! preallocated workspace of every algorithm ([`Data`]).
+//!
+//! Bodies are numbered in chain order from the base: body `i` is everything
+//! rigidly attached after moving joint `i` (fixed joints folded in). Its frame
+//! is the joint frame of joint `i`, which moves with the joint.
+
+use nalgebra::{DMatrix, Matrix6xX};
+
+use crate::spatial::{Mat6, Transform, Vec3, Vec6, axis_angle, join};
+
+/// The motion a joint allows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the axis (URDF `revolute` or `continuous`), q in rad.
+    Revolute,
+    /// Translation along the axis (URDF `prismatic`), q in m.
+    Prismatic,
+}
+
+/// One moving joint of the chain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// URDF joint name.
+    pub name: String,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// Unit axis in the joint frame (the URDF axis, normalised).
+    pub axis: Vec3,
+    /// Pose of the joint frame at q = 0 in the previous body's frame (or the
+    /// base frame), with every fixed joint since that body folded in.
+    pub placement: Transform,
+    /// Lower position limit (rad or m); `-inf` when the joint has none.
+    pub lower: f64,
+    /// Upper position limit (rad or m); `+inf` when the joint has none.
+    pub upper: f64,
+    /// Velocity limit (rad/s or m/s); `+inf` when none is given.
+    pub max_velocity: f64,
+    /// Acceleration limit (rad/s^2 or m/s^2, URDF 1.2); `+inf` when none.
+    pub max_acceleration: f64,
+}
+
+impl Joint {
+    /// Whether the joint has position limits to enforce.
+    pub fn has_position_limits(&self) -> bool {
+        self.lower.is_finite() || self.upper.is_finite()
+    }
+
+    /// Motion subspace `S` of the joint in its own frame.
+    #[inline]
+    pub fn motion_subspace(&self) -> Vec6 {
+        match self.kind {
+            JointKind::Revolute => join(&Vec3::zeros(), &self.axis),
+            JointKind::Prismatic => join(&self.axis, &Vec3::zeros()),
+        }
+    }
+
+    /// Pose of the joint (body) frame in the previous body's frame at position `q`.
+    #[inline]
+    pub fn transform(&self, q: f64) -> Transform {
+        match self.kind {
+            JointKind::Revolute => Transform::new(
+                self.placement.rot * axis_angle(&self.axis, q),
+                self.placement.pos,
+            ),
+            JointKind::Prismatic => Transform::new(
+                self.placement.rot,
+                self.placement.pos + self.placement.rot * (self.axis * q),
+            ),
+        }
+    }
+}
+
+/// Identifies a link frame on the chain of a [`Model`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FrameId(pub(crate) usize);
+
+/// A link frame on the chain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// URDF link name.
+    pub name: String,
+    /// The body it is attached to; `None` for links fixed to the base.
+    pub body: Option<usize>,
+    /// Pose of the link frame in that body's frame (or in the base frame).
+    pub offset: Transform,
+}
+
+/// A kinematic chain from a base link to a tip link, with the URDF's
+/// inertias. Built once (see [`Model::from_urdf`]); never changes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    pub(crate) joints: Vec<Joint>,
+    /// Spatial inertia of each body in its own frame (linear first).
+    pub(crate) inertias: Vec<Mat6>,
+    /// Every link on the chain, base first, tip last.
+    pub(crate) frames: Vec<Frame>,
+}
+
+impl Model {
+    /// Builds a model from its parts. `frames` must start with the base and
+    /// end with the tip; `inertias` has one entry per joint.
+    pub(crate) fn from_parts(joints: Vec<Joint>, inertias: Vec<Mat6>, frames: Vec<Frame>) -> Self {
+        debug_assert_eq!(joints.len(), inertias.len());
+        debug_assert!(frames.len() >= 2);
+        Self {
+            joints,
+            inertias,
+            frames,
+        }
+    }
+
+    /// Number of moving joints (degrees of freedom).
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The moving joints in chain order from the base.
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+
+    /// Spatial inertia (6x6, linear first) of body `i` in its frame, from the URDF.
+    pub fn body_inertia(&self, i: usize) -> &Mat6 {
+        &self.inertias[i]
+    }
+
+    /// Every link frame on the chain, base first, tip last.
+    pub fn frames(&self) -> &[Frame] {
+        &self.frames
+    }
+
+    /// The frame of a chain link by its URDF name.
+    pub fn frame_id(&self, link: &str) -> Option<FrameId> {
+        self.frames.iter().position(|f| f.name == link).map(FrameId)
+    }
+
+    /// The frame with the given id.
+    pub fn frame(&self, id: FrameId) -> &Frame {
+        &self.frames[id.0]
+    }
+
+    /// The base link frame.
+    pub fn base(&self) -> FrameId {
+        FrameId(0)
+    }
+
+    /// The tip link frame.
+    pub fn tip(&self) -> FrameId {
+        FrameId(self.frames.len() - 1)
+    }
+
+    /// Name of the base link.
+    pub fn base_name(&self) -> &str {
+        &self.frames[0].name
+    }
+
+    /// Name of the tip link.
+    pub fn tip_name(&self) -> &str {
+        &self.frames[self.frames.len() - 1].name
+    }
+}
+
+/// Workspace of the algorithms: every buffer they need, allocated once for a
+/// model. Algorithms take `(&Model, &mut Data, inputs)` and never allocate.
+#[derive(Clone, Debug)]
+pub struct Data {
+    /// Pose of body `i` in body `i - 1` (or the base), from the last FK.
+    pub(crate) x_parent: Vec<Transform>,
+    /// Pose of body `i` in the base frame, from the last FK.
+    pub(crate) o_m: Vec<Transform>,
+    pub(crate) v: Vec<Vec6>,
+    pub(crate) a: Vec<Vec6>,
+    pub(crate) f: Vec<Vec6>,
+    pub(crate) c: Vec<Vec6>,
+    pub(crate) ia: Vec<Mat6>,
+    pub(crate) pa: Vec<Vec6>,
+    pub(crate) u_col: Vec<Vec6>,
+    pub(crate) u_row: Vec<Vec6>,
+    pub(crate) d: Vec<f64>,
+    pub(crate) u: Vec<f64>,
+    /// Joint torques of the last [`crate::rnea`] (N m or N).
+    pub tau: Vec<f64>,
+    /// Joint accelerations of the last [`crate::aba`] (rad/s^2 or m/s^2).
+    pub qdd: Vec<f64>,
+    /// Joint-space inertia H(q) of the last [`crate::crba`] (n x n).
+    pub mass_matrix: DMatrix<f64>,
+    /// Jacobian of the last [`crate::jacobian`] (6 x n, rows `[v; w]`).
+    pub jacobian: Matrix6xX<f64>,
+}
+
+impl Data {
+    /// Allocates the workspace for `model`.
+    pub fn new(model: &Model) -> Self {
+        let n = model.dof();
+        Self {
+            x_parent: vec![Transform::identity(); n],
+            o_m: vec![Transform::identity(); n],
+            v: vec![Vec6::zeros(); n],
+            a: vec![Vec6::zeros(); n],
+            f: vec![Vec6::zeros(); n],
+            c: vec![Vec6::zeros(); n],
+            ia: vec![Mat6::zeros(); n],
+            pa: vec![Vec6::zeros(); n],
+            u_col: vec![Vec6::zeros(); n],
+            u_row: vec![Vec6::zeros(); n],
+            d: vec![0.0; n],
+            u: vec![0.0; n],
+            tau: vec![0.0; n],
+            qdd: vec![0.0; n],
+            mass_matrix: DMatrix::zeros(n, n),
+            jacobian: Matrix6xX::zeros(n),
+        }
+    }
+}

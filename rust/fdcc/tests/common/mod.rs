@@ -1,0 +1,152 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use fdcc::{Controller, Model, Params, Transform, spatial::Vec3};
+
+/// An embedded robot with the paper's control rate (Table I) and a
+/// comfortable, non-singular start configuration.
+pub struct Robot {
+    pub name: &'static str,
+    pub urdf: &'static str,
+    pub rate: f64,
+    pub q0: &'static [f64],
+}
+
+pub const UR10: Robot = Robot {
+    name: "ur10",
+    urdf: include_str!("../../../../robots/ur10.urdf"),
+    rate: 125.0,
+    q0: &[0.3, -1.2, 1.5, -1.9, -1.57, 0.2],
+};
+pub const LWA4P: Robot = Robot {
+    name: "lwa4p",
+    urdf: include_str!("../../../../robots/lwa4p.urdf"),
+    rate: 100.0,
+    q0: &[0.2, 0.6, 1.4, 0.1, 1.0, 0.1],
+};
+pub const KR16: Robot = Robot {
+    name: "kr16",
+    urdf: include_str!("../../../../robots/kr16.urdf"),
+    rate: 83.3,
+    q0: &[0.2, 0.3, -0.3, 0.1, 0.8, 0.1],
+};
+pub const ARM7: Robot = Robot {
+    name: "arm7",
+    urdf: include_str!("../../../../tests/urdf/arm7.urdf"),
+    rate: 125.0,
+    q0: &[0.3, 0.5, 0.2, -1.2, 0.3, 0.8, 0.1],
+};
+
+pub const ROBOTS: [&Robot; 3] = [&UR10, &LWA4P, &KR16];
+
+impl Robot {
+    pub fn model(&self) -> Model {
+        Model::from_urdf(self.urdf, "base_link", "tcp").expect("embedded URDF loads")
+    }
+
+    pub fn controller(&self, params: &Params) -> Controller {
+        let mut c =
+            Controller::new(&self.model(), "tcp", "sensor_link", params).expect("controller");
+        c.reset(self.q0).expect("reset");
+        c
+    }
+}
+
+/// Deterministic pseudo-random numbers in [0, 1) (SplitMix64).
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    pub fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+    /// A joint vector within the model's limits (+-pi where there are none).
+    pub fn joints(&mut self, model: &Model) -> Vec<f64> {
+        model
+            .joints()
+            .iter()
+            .map(|j| {
+                let lo = if j.lower.is_finite() {
+                    j.lower
+                } else {
+                    -std::f64::consts::PI
+                };
+                let hi = if j.upper.is_finite() {
+                    j.upper
+                } else {
+                    std::f64::consts::PI
+                };
+                self.uniform(lo, hi)
+            })
+            .collect()
+    }
+    pub fn vector(&mut self, n: usize, scale: f64) -> Vec<f64> {
+        (0..n).map(|_| self.uniform(-scale, scale)).collect()
+    }
+}
+
+/// One sample of a closed-loop run.
+pub struct Sample {
+    pub t: f64,
+    pub pos: Vec3,
+}
+
+/// Drives `ctrl` as an ideal position-controlled robot at `rate` (the
+/// measured joints are the last command) for `duration` seconds.
+/// `target(t)` gives the target pose, `sensor(t, pose)` the sensor wrench in
+/// the sensor frame.
+pub fn run_closed_loop(
+    ctrl: &mut Controller,
+    rate: f64,
+    duration: f64,
+    mut target: impl FnMut(f64) -> Option<Transform>,
+    mut sensor: impl FnMut(f64, &Controller) -> [f64; 6],
+) -> Vec<Sample> {
+    let period = 1.0 / rate;
+    let steps = (duration * rate).round() as usize;
+    let mut q = ctrl.q_command().to_vec();
+    let mut out = Vec::with_capacity(steps);
+    for k in 0..steps {
+        let t = k as f64 * period;
+        if let Some(pose) = target(t) {
+            ctrl.set_target_pose(&pose).expect("target");
+        }
+        let w = sensor(t, ctrl);
+        ctrl.update(&q, &w, period).expect("update");
+        q.copy_from_slice(ctrl.q_command());
+        out.push(Sample {
+            t: t + period,
+            pos: ctrl.state().pose.pos,
+        });
+    }
+    out
+}
+
+/// Step response of `m x'' + k x' + c x = c x_d` from rest to a unit target
+/// at t = 0 (closed form, any damping ratio).
+pub fn linear_step(m: f64, k: f64, c: f64, t: f64) -> f64 {
+    let disc = k * k - 4.0 * m * c;
+    if disc > 0.0 {
+        let s1 = (-k + disc.sqrt()) / (2.0 * m);
+        let s2 = (-k - disc.sqrt()) / (2.0 * m);
+        1.0 - (s2 * (s1 * t).exp() - s1 * (s2 * t).exp()) / (s2 - s1)
+    } else {
+        let wn = (c / m).sqrt();
+        let zeta = k / (2.0 * (m * c).sqrt());
+        if (zeta - 1.0).abs() < 1e-12 {
+            1.0 - (1.0 + wn * t) * (-wn * t).exp()
+        } else {
+            let wd = wn * (1.0 - zeta * zeta).sqrt();
+            1.0 - (-zeta * wn * t).exp() * ((wd * t).cos() + zeta * wn / wd * (wd * t).sin())
+        }
+    }
+}

@@ -287,7 +287,9 @@ impl Controller {
         if self.params.sync_to_measured {
             self.q.copy_from_slice(q_measured);
         } else if drifted {
-            self.sync_to(q_measured);
+            // The robot is not where the model is (a protective stop, a
+            // manual jog): restart from it, holding still, as `reset` does.
+            self.reset(q_measured)?;
         }
         for _ in 0..steps {
             self.step(dt);

@@ -40,6 +40,20 @@ pub fn rnea<'a>(
     check_finite("gravity", gravity)?;
     check_external(f_ext)?;
     fk_unchecked(model, data, q);
+    rnea_after_fk(model, data, qd, qdd, gravity, f_ext);
+    Ok(&data.tau)
+}
+
+#[allow(clippy::needless_range_loop)]
+fn rnea_after_fk(
+    model: &Model,
+    data: &mut Data,
+    qd: &[f64],
+    qdd: &[f64],
+    gravity: &[f64; 3],
+    f_ext: Option<&ExternalWrench>,
+) {
+    let n = model.dof();
     let ext = f_ext.map(|f| body_wrench(model, data, f));
     let mut v_parent = Vec6::zeros();
     let mut a_parent = join(&-Vec3::from(*gravity), &Vec3::zeros());
@@ -69,7 +83,6 @@ pub fn rnea<'a>(
             data.f[i - 1] += fp;
         }
     }
-    Ok(&data.tau)
 }
 
 /// Joint-space inertia matrix H(q) (n x n, symmetric positive definite for a
@@ -177,6 +190,8 @@ pub(crate) struct AbaInput<'a> {
 /// The articulated inertias may be non-symmetric (see
 /// [`AbaInput::extra_inertia`]): the algorithm then keeps `IA S` and
 /// `IA^T S` apart, which for symmetric inertias are the same vector.
+// The passes index several parallel per-body arrays; iterators would hide that.
+#[allow(clippy::needless_range_loop)]
 pub(crate) fn aba_after_fk(
     model: &Model,
     data: &mut Data,

@@ -58,9 +58,10 @@ pub struct Params {
     /// impedance. Default false.
     pub sync_to_measured: bool,
     /// If any measured joint differs from the virtual one by more than this
-    /// (rad or m), the virtual state is re-synced to the measured one with
-    /// zero velocity (e.g. after a protective stop). `inf` disables it.
-    /// Must be > 0. Default 0.1.
+    /// (rad or m), the controller restarts from the measured joints as
+    /// [`crate::Controller::reset`] does: at rest, target pose where the arm
+    /// is, target wrench zero (e.g. after a protective stop), so it never
+    /// yanks the arm back. `inf` disables it. Must be > 0. Default 0.1.
     pub resync_tolerance: f64,
     /// Longest period `update` accepts (s); a longer one is rejected and the
     /// command held, so a stalled caller never makes the arm jump. Must be in

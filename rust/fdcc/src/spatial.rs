@@ -113,9 +113,10 @@ pub fn log_rotation(r: &Mat3) -> Vec3 {
             Vec3::zeros()
         };
     }
-    // Near pi the axis comes from the symmetric part: (R + I) / 2 ~ a a^T
-    // (scaled by 1 - cos). Use its largest column, signed like the skew part.
-    let b = (r + Mat3::identity()) * 0.5;
+    // Near pi the axis comes from the symmetric part:
+    // (R + R^T) / 2 - cos I = (1 - cos) a a^T. Use its largest column, signed
+    // like the skew part.
+    let b = ((r + r.transpose()) * 0.5 - Mat3::identity() * c) / (1.0 - c);
     let k = (0..3)
         .max_by(|&i, &j| b[(i, i)].total_cmp(&b[(j, j)]))
         .unwrap_or(0);
@@ -285,7 +286,7 @@ mod tests {
             1.3,
             2.5,
             3.0,
-            3.14,
+            3.1,
             std::f64::consts::PI - 1e-9,
         ] {
             let r = axis_angle(&axis, angle);

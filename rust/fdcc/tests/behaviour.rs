@@ -1,6 +1,8 @@
 //! The behaviours of DESIGN 4.4 on the embedded robots, with the paper's
 //! parameters, driving an ideal position-controlled robot at its own rate.
 
+#![allow(clippy::unwrap_used)] // tests fail loudly on purpose
+
 mod common;
 
 use common::{ARM7, KR16, LWA4P, ROBOTS, UR10, linear_step, run_closed_loop};

@@ -1,5 +1,6 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
+#![allow(clippy::unwrap_used)] // tests fail loudly on purpose
 
 use fdcc::{Controller, Model, Params, Transform, spatial::Vec3};
 

@@ -1,0 +1,477 @@
+//! The controller's contract: bad inputs are rejected and the command holds,
+//! sensor handling (frames, taring, tool weight, sign), joint limits,
+//! internal stepping and re-syncing.
+
+#![allow(clippy::unwrap_used)] // tests fail loudly on purpose
+
+mod common;
+
+use common::{KR16, LWA4P, UR10, run_closed_loop};
+use fdcc::{Controller, Error, Model, Params, Transform, spatial::Vec3};
+
+fn snapshot(c: &Controller) -> (Vec<f64>, Vec<f64>, fdcc::ControllerState) {
+    (c.q_command().to_vec(), c.qd_command().to_vec(), *c.state())
+}
+
+/// A controller in motion (a target 5 cm away), so a held command is visible.
+fn moving() -> (Controller, Vec<f64>) {
+    let mut c = UR10.controller(&Params::default());
+    let start = c.state().pose;
+    c.set_target_pose(&Transform::new(
+        start.rot,
+        start.pos + Vec3::new(0.05, 0.0, 0.0),
+    ))
+    .unwrap();
+    let mut q = c.q_command().to_vec();
+    for _ in 0..20 {
+        c.update(&q, &[0.0; 6], 0.008).unwrap();
+        q.copy_from_slice(c.q_command());
+    }
+    (c, q)
+}
+
+#[test]
+fn every_bad_input_is_rejected_and_the_command_holds() {
+    let (mut c, q) = moving();
+    let good_wrench = [0.0; 6];
+    let mut nan_q = q.clone();
+    nan_q[2] = f64::NAN;
+    let mut inf_q = q.clone();
+    inf_q[0] = f64::INFINITY;
+    let bad_updates: Vec<(Vec<f64>, [f64; 6], f64)> = vec![
+        (nan_q, good_wrench, 0.008),
+        (inf_q, good_wrench, 0.008),
+        (q[..5].to_vec(), good_wrench, 0.008),
+        (q.clone(), [0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0], 0.008),
+        (
+            q.clone(),
+            [0.0, 0.0, 0.0, 0.0, 0.0, f64::NEG_INFINITY],
+            0.008,
+        ),
+        (q.clone(), good_wrench, f64::NAN),
+        (q.clone(), good_wrench, 0.0),
+        (q.clone(), good_wrench, -0.008),
+        (q.clone(), good_wrench, 10.0),
+        (q.clone(), good_wrench, f64::INFINITY),
+    ];
+    for (qm, w, period) in bad_updates {
+        let before = snapshot(&c);
+        let e = c.update(&qm, &w, period).expect_err("must be rejected");
+        assert_eq!(snapshot(&c), before, "{e} changed the controller");
+    }
+    let before = snapshot(&c);
+    let target = *c.target_pose();
+    let mut bad_pose = target;
+    bad_pose.pos.y = f64::NAN;
+    assert!(c.set_target_pose(&bad_pose).is_err());
+    let mut not_rotation = target;
+    not_rotation.rot *= 2.0;
+    assert!(c.set_target_pose(&not_rotation).is_err());
+    assert_eq!(c.target_pose(), &target);
+    assert!(
+        c.set_target_wrench(&[f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0])
+            .is_err()
+    );
+    let bad_params = Params {
+        stiffness: [f64::INFINITY, 500.0, 500.0, 30.0, 30.0, 30.0],
+        ..Params::default()
+    };
+    let e = c.set_params(&bad_params).unwrap_err();
+    assert!(e.to_string().contains("stiffness[0]"), "{e}");
+    assert_eq!(c.params(), &Params::default());
+    assert!(c.reset(&[0.0; 3]).is_err());
+    assert_eq!(snapshot(&c), before);
+    // The motion then carries on from where it was.
+    c.update(&q, &good_wrench, 0.008).unwrap();
+    let step = c
+        .q_command()
+        .iter()
+        .zip(&q)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(step > 0.0 && step < 1e-2);
+}
+
+#[test]
+fn links_must_be_on_the_chain_and_params_valid() {
+    let model = UR10.model();
+    let p = Params::default();
+    let e = Controller::new(&model, "nowhere", "sensor_link", &p).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "link `nowhere` (the compliance link) is not on the chain from the base to the tip"
+    );
+    assert!(matches!(
+        Controller::new(&model, "tcp", "forearm", &p),
+        Err(Error::LinkNotOnChain {
+            role: "sensor link",
+            ..
+        })
+    ));
+    assert!(matches!(
+        Controller::new(&model, "base_link", "sensor_link", &p),
+        Err(Error::LinkNotOnChain { .. })
+    ));
+    let e = Controller::new(
+        &model,
+        "tcp",
+        "sensor_link",
+        &Params {
+            link_mass: 0.0,
+            ..p
+        },
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("link_mass"));
+    // Any chain link works as the compliance point, e.g. the flange.
+    assert!(Controller::new(&model, "tool0", "sensor_link", &p).is_ok());
+}
+
+#[test]
+fn the_sensor_wrench_is_moved_to_the_compliance_point() {
+    let mut c = KR16.controller(&Params::default());
+    let f = [3.0, -2.0, 5.0];
+    let m = [0.1, 0.4, -0.2];
+    c.update(KR16.q0, &[f[0], f[1], f[2], m[0], m[1], m[2]], 0.001)
+        .unwrap();
+    // Poses of the sensor and the compliance point at the state the step used.
+    let model = c.model();
+    let mut data = fdcc::Data::new(model);
+    fdcc::forward_kinematics(model, &mut data, KR16.q0).unwrap();
+    let s = fdcc::frame_pose(model, &data, model.frame_id("sensor_link").unwrap());
+    let p = fdcc::frame_pose(model, &data, model.frame_id("tcp").unwrap());
+    let f_base = s.rot * Vec3::from(f);
+    let m_base = s.rot * Vec3::from(m) + (s.pos - p.pos).cross(&f_base);
+    let got = c.state().sensor_wrench;
+    for i in 0..3 {
+        assert!((got[i] - f_base[i]).abs() < 1e-12);
+        assert!((got[i + 3] - m_base[i]).abs() < 1e-12);
+    }
+}
+
+fn displacement_under(
+    params: &Params,
+    reading: impl Fn(&Controller) -> [f64; 6],
+    tare_first: bool,
+) -> Vec3 {
+    let mut c = LWA4P.controller(params);
+    let start = c.state().pose.pos;
+    if tare_first {
+        c.update(LWA4P.q0, &reading(&c), 0.01).unwrap();
+        c.tare();
+        c.reset(LWA4P.q0).unwrap();
+    }
+    let samples = run_closed_loop(&mut c, LWA4P.rate, 6.0, |_| None, |_, c| reading(c));
+    samples.last().unwrap().pos - start
+}
+
+#[test]
+fn taring_removes_a_constant_bias() {
+    let bias = |_: &Controller| [4.0, -3.0, 2.0, 0.1, 0.0, -0.1];
+    let p = Params::default();
+    let moved = displacement_under(&p, bias, false);
+    assert!(
+        (moved.norm() - (4.0_f64.powi(2) + 9.0 + 4.0).sqrt() / 500.0).abs() < 1e-3,
+        "untared bias moves the arm: {moved:?}"
+    );
+    let tared = displacement_under(&p, bias, true);
+    assert!(
+        tared.norm() < 1e-9,
+        "tared bias still moved the arm {tared:?}"
+    );
+}
+
+/// The tool's weight as a sensor at the controller's current orientation reads it.
+fn tool_weight(c: &Controller, mass: f64, com: [f64; 3]) -> [f64; 6] {
+    let model = c.model();
+    let mut data = fdcc::Data::new(model);
+    fdcc::forward_kinematics(model, &mut data, c.q_command()).unwrap();
+    let r = fdcc::frame_pose(model, &data, model.frame_id("sensor_link").unwrap()).rot;
+    let g = r.transpose() * Vec3::new(0.0, 0.0, -9.81 * mass);
+    let m = Vec3::from(com).cross(&g);
+    [g.x, g.y, g.z, m.x, m.y, m.z]
+}
+
+#[test]
+fn tool_gravity_compensation_cancels_the_tool_weight() {
+    let (mass, com) = (2.0, [0.01, -0.02, 0.08]);
+    let weight = |c: &Controller| tool_weight(c, mass, com);
+    let off = displacement_under(&Params::default(), weight, false);
+    assert!(
+        (off.z + 9.81 * mass / 500.0).abs() < 1e-3,
+        "uncompensated weight sags the arm: {off:?}"
+    );
+    let p = Params {
+        tool_mass: mass,
+        tool_com: com,
+        ..Params::default()
+    };
+    let on = displacement_under(&p, weight, false);
+    assert!(
+        on.norm() < 1e-9,
+        "compensated weight still moved the arm {on:?}"
+    );
+}
+
+#[test]
+fn inverted_sensors_are_handled_by_the_parameter() {
+    let push = |c: &Controller| {
+        // -10 N along base x, as a sensor with the opposite sign reports it.
+        let model = c.model();
+        let mut data = fdcc::Data::new(model);
+        fdcc::forward_kinematics(model, &mut data, c.q_command()).unwrap();
+        let r = fdcc::frame_pose(model, &data, model.frame_id("sensor_link").unwrap()).rot;
+        let f = r.transpose() * Vec3::new(-10.0, 0.0, 0.0);
+        [f.x, f.y, f.z, 0.0, 0.0, 0.0]
+    };
+    let plain = displacement_under(&Params::default(), push, false);
+    let inverted = displacement_under(
+        &Params {
+            invert_sensor_wrench: true,
+            ..Params::default()
+        },
+        push,
+        false,
+    );
+    assert!((plain.x + 0.02).abs() < 2e-4, "{plain:?}");
+    assert!((inverted.x - 0.02).abs() < 2e-4, "{inverted:?}");
+}
+
+fn planar_limited() -> Model {
+    let urdf = r#"<robot name="p">
+  <link name="base_link"/>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-0.1" upper="0.1" velocity="1" effort="1"/></joint>
+  <link name="l1"/>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <link name="l2"/>
+  <joint name="t" type="fixed"><parent link="l2"/><child link="tip"/><origin xyz="0.4 0 0"/></joint>
+  <link name="tip"/>
+</robot>"#;
+    Model::from_urdf(urdf, "base_link", "tip").unwrap()
+}
+
+#[test]
+fn position_limits_hold_the_virtual_state_and_stop_motion_into_them() {
+    let model = planar_limited();
+    let mut c = Controller::new(&model, "tip", "tip", &Params::default()).unwrap();
+    let q0 = [0.0, 1.0];
+    c.reset(&q0).unwrap();
+    // Pull the tip hard around the base: joint 1 runs into its +0.1 limit.
+    let mut q = q0.to_vec();
+    for _ in 0..500 {
+        c.update(&q, &[-40.0, 40.0, 0.0, 0.0, 0.0, 0.0], 0.008)
+            .unwrap();
+        q.copy_from_slice(c.q_command());
+        assert!(q[0] <= 0.1 && q[0] >= -0.1, "q1 = {}", q[0]);
+    }
+    assert_eq!(q[0].abs(), 0.1, "joint 1 rests on a limit");
+    assert!(
+        c.qd_command()[0] * q[0] <= 0.0,
+        "no velocity into the limit"
+    );
+}
+
+#[test]
+fn velocity_limits_bound_every_step() {
+    let vmax = 0.05;
+    let p = Params {
+        max_joint_velocity: vmax,
+        ..Params::default()
+    };
+    let mut c = UR10.controller(&p);
+    let start = c.state().pose;
+    c.set_target_pose(&Transform::new(
+        start.rot,
+        start.pos + Vec3::new(0.3, -0.3, 0.2),
+    ))
+    .unwrap();
+    let mut q = c.q_command().to_vec();
+    let period = 0.008;
+    let mut fastest = 0.0_f64;
+    for _ in 0..200 {
+        c.update(&q, &[0.0; 6], period).unwrap();
+        for (a, b) in c.q_command().iter().zip(&q) {
+            assert!((a - b).abs() <= vmax * period + 1e-12);
+        }
+        fastest = fastest.max(c.qd_command().iter().fold(0.0, |m, v| m.max(v.abs())));
+        q.copy_from_slice(c.q_command());
+    }
+    assert!(
+        fastest <= vmax && fastest > 0.9 * vmax,
+        "fastest joint {fastest}"
+    );
+}
+
+#[test]
+fn the_motion_does_not_depend_on_the_callers_period() {
+    let run = |period: f64| {
+        let mut c = UR10.controller(&Params::default());
+        let start = c.state().pose;
+        c.set_target_pose(&Transform::new(
+            start.rot,
+            start.pos + Vec3::new(0.0, 0.05, 0.02),
+        ))
+        .unwrap();
+        let mut q = c.q_command().to_vec();
+        for _ in 0..(1.0 / period).round() as usize {
+            c.update(&q, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0], period)
+                .unwrap();
+            q.copy_from_slice(c.q_command());
+        }
+        q
+    };
+    let fast = run(0.001);
+    for period in [0.002, 0.008, 0.01, 0.0125] {
+        let slow = run(period);
+        let diff = fast
+            .iter()
+            .zip(&slow)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(diff < 1e-9, "period {period}: commands differ by {diff}");
+    }
+    // Periods that are not multiples of the internal step carry the remainder.
+    let mut c = UR10.controller(&Params::default());
+    let start = c.state().pose;
+    c.set_target_pose(&Transform::new(
+        start.rot,
+        start.pos + Vec3::new(0.0, 0.05, 0.02),
+    ))
+    .unwrap();
+    let q0 = c.q_command().to_vec();
+    c.update(&q0, &[0.0; 6], 0.0004).unwrap();
+    assert_eq!(
+        c.q_command(),
+        &q0[..],
+        "less than one internal step: nothing to do yet"
+    );
+    c.update(&q0, &[0.0; 6], 0.0007).unwrap();
+    assert_ne!(
+        c.q_command(),
+        &q0[..],
+        "the carried remainder completes a step"
+    );
+}
+
+#[test]
+fn solver_iterations_run_a_fixed_number_of_steps_per_update() {
+    let p = Params {
+        solver_iterations: 8,
+        ..Params::default()
+    };
+    let mut by_iterations = UR10.controller(&p);
+    let mut by_rate = UR10.controller(&Params::default());
+    for c in [&mut by_iterations, &mut by_rate] {
+        let start = c.state().pose;
+        c.set_target_pose(&Transform::new(
+            start.rot,
+            start.pos + Vec3::new(0.05, 0.0, 0.0),
+        ))
+        .unwrap();
+        let mut q = c.q_command().to_vec();
+        for _ in 0..100 {
+            c.update(&q, &[0.0; 6], 0.008).unwrap();
+            q.copy_from_slice(c.q_command());
+        }
+    }
+    // 8 iterations of 1 ms per 8 ms period is exactly the 1 kHz internal rate.
+    let diff = by_iterations
+        .q_command()
+        .iter()
+        .zip(by_rate.q_command())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(diff < 1e-12, "{diff}");
+}
+
+#[test]
+fn a_robot_far_from_the_virtual_model_is_resynced() {
+    let (mut c, q) = moving();
+    // Protective stop: the robot went somewhere else and reports it.
+    let mut stopped = q.clone();
+    stopped[1] += 0.3;
+    c.update(&stopped, &[0.0; 6], 0.008).unwrap();
+    let diff = c
+        .q_command()
+        .iter()
+        .zip(&stopped)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        diff < 1e-12,
+        "command restarts from the measured joints (off by {diff})"
+    );
+    assert_eq!(c.target_pose(), &c.state().pose, "and holds still there");
+    // Small tracking errors do not re-sync.
+    let (mut c, q) = moving();
+    let mut lagging = q.clone();
+    lagging[0] -= 0.01;
+    let before = c.q_command().to_vec();
+    c.update(&lagging, &[0.0; 6], 0.008).unwrap();
+    let step = c
+        .q_command()
+        .iter()
+        .zip(&before)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        step < 5e-3,
+        "a lag below the tolerance must not move the command to the robot"
+    );
+}
+
+#[test]
+fn sync_to_measured_follows_the_joints() {
+    let p = Params {
+        sync_to_measured: true,
+        ..Params::default()
+    };
+    let mut c = UR10.controller(&p);
+    let mut measured = UR10.q0.to_vec();
+    measured[3] += 0.02;
+    c.update(&measured, &[0.0; 6], 0.008).unwrap();
+    let diff = c
+        .q_command()
+        .iter()
+        .zip(&measured)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(diff < 1e-3, "{diff}");
+}
+
+#[test]
+fn reset_holds_the_arm_still_where_it_is() {
+    let (mut c, q) = moving();
+    c.set_target_wrench(&[5.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+        .unwrap();
+    c.reset(&q).unwrap();
+    assert_eq!(c.q_command(), &q[..]);
+    assert!(c.qd_command().iter().all(|v| *v == 0.0));
+    assert_eq!(c.target_pose(), &c.state().pose);
+    for _ in 0..50 {
+        c.update(&q, &[0.0; 6], 0.008).unwrap();
+    }
+    let moved = c
+        .q_command()
+        .iter()
+        .zip(&q)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(moved < 1e-12, "{moved}");
+}
+
+#[test]
+fn the_first_update_starts_from_the_measured_joints() {
+    let model = UR10.model();
+    let mut c = Controller::new(&model, "tcp", "sensor_link", &Params::default()).unwrap();
+    c.update(UR10.q0, &[0.0; 6], 0.008).unwrap();
+    let diff = c
+        .q_command()
+        .iter()
+        .zip(UR10.q0)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(diff < 1e-12);
+}

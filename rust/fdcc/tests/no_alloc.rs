@@ -1,0 +1,131 @@
+//! The real-time path never touches the heap: a counting global allocator
+//! sees zero allocations across 10,000 updates with every setter, taring,
+//! parameter changes and rejected inputs mixed in.
+//!
+//! Only allocations on the counting thread are counted, so the test
+//! harness's own threads (e.g. its "running for over 60 seconds" notice) do
+//! not disturb the count.
+
+#![allow(clippy::unwrap_used)] // tests fail loudly on purpose
+
+mod common;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use common::{ARM7, UR10};
+use fdcc::{Params, Transform, spatial::Vec3};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // Const-initialised, so reading it from the allocator never allocates.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn counting() -> bool {
+    COUNTING.with(Cell::get)
+}
+
+fn set_counting(on: bool) {
+    COUNTING.with(|c| c.set(on));
+}
+
+// The std allocator does the work; this only counts calls while enabled.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if counting() {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if counting() {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn ten_thousand_updates_allocate_nothing() {
+    for robot in [&UR10, &ARM7] {
+        let base = Params::default();
+        let stiff = Params {
+            stiffness: [900.0, 900.0, 900.0, 50.0, 50.0, 50.0],
+            exact_force_control: true,
+            pd_d: [0.001; 6],
+            tool_mass: 1.0,
+            ..base
+        };
+        let mut c = robot.controller(&base);
+        let start = c.state().pose;
+        let mut q = c.q_command().to_vec();
+        let mut bad_q = q.clone();
+        bad_q[0] = f64::NAN;
+
+        // Check the counter works before trusting a zero.
+        set_counting(true);
+        let probe = vec![1u8; 16];
+        set_counting(false);
+        assert!(
+            ALLOCATIONS.swap(0, Ordering::SeqCst) >= 1,
+            "the counting allocator counts"
+        );
+        drop(probe);
+
+        set_counting(true);
+        for k in 0..10_000 {
+            let t = k as f64 * 0.008;
+            let offset = Vec3::new(0.05 * (t * 0.5).sin(), 0.03 * (t * 0.3).cos() - 0.03, 0.0);
+            let _ = c.set_target_pose(&Transform::new(start.rot, start.pos + offset));
+            let _ = c.set_target_wrench(&[
+                0.0,
+                0.0,
+                if k % 2000 < 1000 { 0.0 } else { 5.0 },
+                0.0,
+                0.0,
+                0.0,
+            ]);
+            if k % 500 == 0 {
+                let _ = c.set_params(if k % 1000 == 0 { &stiff } else { &base });
+            }
+            if k % 777 == 0 {
+                c.tare();
+            }
+            if k % 1234 == 0 {
+                // Rejected inputs build their errors without allocating too.
+                assert!(c.update(&bad_q, &[0.0; 6], 0.008).is_err());
+                assert!(c.update(&q, &[0.0; 6], -1.0).is_err());
+                assert!(
+                    c.set_params(&Params {
+                        link_mass: -1.0,
+                        ..base
+                    })
+                    .is_err()
+                );
+            }
+            let push = [2.0 * (t * 3.0).sin(), 1.0, 0.0, 0.0, 0.1, 0.0];
+            c.update(&q, &push, 0.008).expect("update");
+            q.copy_from_slice(c.q_command());
+            std::hint::black_box(c.state());
+        }
+        c.reset(&q).expect("reset");
+        set_counting(false);
+        let n = ALLOCATIONS.swap(0, Ordering::SeqCst);
+        assert_eq!(
+            n, 0,
+            "{}: {n} heap allocations on the real-time path",
+            robot.name
+        );
+    }
+}

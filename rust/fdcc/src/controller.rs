@@ -82,8 +82,12 @@ pub struct Controller {
     bias: Vec6,
     /// Orientation of the sensor frame after the last update.
     sensor_rot: Mat3,
-    net_prev: Option<Vec6>,
-    net_rate: Vec6,
+    /// The acceleration-independent part of F_net at the last step, its
+    /// filtered rate, and the acceleration of the last step (base frame),
+    /// for the D term of eq. 13.
+    explicit_prev: Option<Vec6>,
+    explicit_rate: Vec6,
+    acc_prev: Vec6,
     time_carry: f64,
     initialized: bool,
     state: ControllerState,
@@ -128,8 +132,9 @@ impl Controller {
             sensor_raw: Vec6::zeros(),
             bias: Vec6::zeros(),
             sensor_rot: Mat3::identity(),
-            net_prev: None,
-            net_rate: Vec6::zeros(),
+            explicit_prev: None,
+            explicit_rate: Vec6::zeros(),
+            acc_prev: Vec6::zeros(),
             time_carry: 0.0,
             initialized: false,
             state: ControllerState::default(),
@@ -299,8 +304,7 @@ impl Controller {
             self.q.copy_from_slice(&self.q_backup);
             self.qd.copy_from_slice(&self.qd_backup);
             self.time_carry = carry_backup;
-            self.net_prev = None;
-            self.net_rate = Vec6::zeros();
+            self.clear_filters();
             self.refresh_state();
             return Err(Error::Numerical("the virtual model's forward dynamics"));
         }
@@ -326,10 +330,15 @@ impl Controller {
     fn sync_to(&mut self, q: &[f64]) {
         self.q.copy_from_slice(q);
         self.qd.fill(0.0);
-        self.net_prev = None;
-        self.net_rate = Vec6::zeros();
+        self.clear_filters();
         self.time_carry = 0.0;
         self.refresh_state();
+    }
+
+    fn clear_filters(&mut self) {
+        self.explicit_prev = None;
+        self.explicit_rate = Vec6::zeros();
+        self.acc_prev = Vec6::zeros();
     }
 
     /// The weight of the tool as the sensor sees it, for a sensor orientation.
@@ -400,22 +409,28 @@ impl Controller {
         let explicit = sensor + target_wrench + spring + damper_explicit;
 
         // 6. PD on the net wrench (eq. 13), per axis of the compliance frame:
-        // F_c = k_p F_net + k_d dF_net/dt, with F_net = explicit - (I + dt K) xdd.
-        // The acceleration-dependent part (F_in of eq. 4 and the implicit part
-        // of the damper) is solved together with the dynamics: it is the
-        // inertia k_p (I + dt K) added to the end-effector body (DESIGN 4.3).
+        // F_c = k_p F_net + k_d dF_net/dt with F_net = E - M xdd, where E is
+        // everything above and M = I + dt K collects F_in (eq. 4) and the
+        // implicit share of the damper. The xdd-dependent part is solved
+        // together with the dynamics (DESIGN 4.3): with a backward difference
+        // for its derivative, it is the inertia (k_p + k_d / dt) M added to
+        // the end-effector body, plus (k_d / dt) M xdd_prev as a known wrench.
+        // The derivative of E is low-pass filtered (sensor noise lives there).
         let kp = p.pd_p.map(|g| g * p.error_scale);
         let kd = p.pd_d.map(|g| g * p.error_scale);
-        let control_explicit = in_frame(&kp, &explicit) + in_frame(&kd, &self.net_rate);
-        let offset = *self.vm.offset();
-        let ee_c = self.ee_inertia_in_frame(dt);
-        let implicit_c = Mat6::from_diagonal(&Vec6::from(kp)) * ee_c;
-        // Classical acceleration = spatial acceleration + [w x v; 0]: that
-        // velocity term of F_in is known now and goes in as a wrench.
+        let kd_dt = kd.map(|g| g / dt);
         let rt = r.transpose();
+        let ee_c = self.ee_inertia_in_frame(dt);
+        let implicit_c = Mat6::from_diagonal(&(Vec6::from(kp) + Vec6::from(kd_dt))) * ee_c;
+        let previous_c =
+            Mat6::from_diagonal(&Vec6::from(kd_dt)) * ee_c * rotate6(&rt, &self.acc_prev);
+        let control_explicit = in_frame(&kp, &explicit) + in_frame(&kd, &self.explicit_rate);
+        let offset = *self.vm.offset();
+        // Classical acceleration = spatial acceleration + [w x v; 0]: that
+        // velocity term is known now and goes in as a wrench.
         let twist_c = rotate6(&rt, &twist);
         let coriolis_c = join(&ang(&twist_c).cross(&lin(&twist_c)), &Vec3::zeros());
-        let control_c = rotate6(&rt, &control_explicit) - implicit_c * coriolis_c;
+        let control_c = rotate6(&rt, &control_explicit) + previous_c - implicit_c * coriolis_c;
         let x = offset.motion_matrix_to_child();
         let extra_body = x.transpose() * implicit_c * x;
         let wrench_body = offset.force_to_parent(&control_c);
@@ -449,12 +464,14 @@ impl Controller {
         let damper = -implicit - inertia + damper_explicit;
         let net = explicit - implicit;
 
-        // Filtered derivative of F_net for the D term of the next step.
-        if let Some(prev) = self.net_prev {
+        // Filtered derivative of E and this step's acceleration, for the D
+        // term of the next step.
+        if let Some(prev) = self.explicit_prev {
             let alpha = dt / (p.pd_d_filter_time + dt);
-            self.net_rate += alpha * ((net - prev) / dt - self.net_rate);
+            self.explicit_rate += alpha * ((explicit - prev) / dt - self.explicit_rate);
         }
-        self.net_prev = Some(net);
+        self.explicit_prev = Some(explicit);
+        self.acc_prev = acc;
 
         // 8. Semi-implicit Euler with the joint limits on the virtual state.
         for (i, joint) in self.model.joints().iter().enumerate() {

@@ -475,3 +475,73 @@ fn the_first_update_starts_from_the_measured_joints() {
         .fold(0.0, f64::max);
     assert!(diff < 1e-12);
 }
+
+#[test]
+fn the_derivative_gain_changes_the_transient_not_the_equilibrium() {
+    let push = |c: &Controller| {
+        let model = c.model();
+        let mut data = fdcc::Data::new(model);
+        fdcc::forward_kinematics(model, &mut data, c.q_command()).unwrap();
+        let r = fdcc::frame_pose(model, &data, model.frame_id("sensor_link").unwrap()).rot;
+        let f = r.transpose() * Vec3::new(0.0, 8.0, 0.0);
+        [f.x, f.y, f.z, 0.0, 0.0, 0.0]
+    };
+    let mut early = Vec::new();
+    for kd in [0.0, 0.02, 0.2] {
+        let p = Params {
+            pd_d: [kd; 6],
+            ..Params::default()
+        };
+        let mut c = UR10.controller(&p);
+        let start = c.state().pose.pos;
+        let samples = run_closed_loop(&mut c, UR10.rate, 6.0, |_| None, |_, c| push(c));
+        early.push(samples[10].pos.y - start.y);
+        let d = samples.last().unwrap().pos.y - start.y;
+        // No integral action anywhere: the equilibrium is the spring's F / c.
+        assert!(
+            (d - 8.0 / 500.0).abs() < 0.01 * 8.0 / 500.0,
+            "deflection {d}"
+        );
+    }
+    assert!(
+        (early[0] - early[1]).abs() > 1e-5 && (early[1] - early[2]).abs() > 1e-5,
+        "k_d must shape the transient: {early:?}"
+    );
+}
+
+#[test]
+fn taring_with_a_tool_keeps_compensating_in_new_orientations() {
+    let (mass, com) = (1.5, [0.0, 0.01, 0.06]);
+    let bias = [1.5, -0.5, 2.0, 0.05, -0.02, 0.01];
+    let p = Params {
+        tool_mass: mass,
+        tool_com: com,
+        ..Params::default()
+    };
+    let mut c = KR16.controller(&p);
+    let reading = |c: &Controller| {
+        let w = tool_weight(c, mass, com);
+        std::array::from_fn(|i| w[i] + bias[i])
+    };
+    c.update(KR16.q0, &reading(&c), 0.012).unwrap();
+    c.tare();
+    c.reset(KR16.q0).unwrap();
+    // Turn the tool 0.4 rad about base x: the weight moves around in the
+    // sensor frame while the bias does not.
+    let start = c.state().pose;
+    let turned = Transform::new(
+        fdcc::spatial::axis_angle(&Vec3::x(), 0.4) * start.rot,
+        start.pos,
+    );
+    // The rotational time constant is k_r / c_r = 2.5 s; wait ten of them.
+    let samples = run_closed_loop(&mut c, KR16.rate, 25.0, |_| Some(turned), |_, c| reading(c));
+    let end = samples.last().unwrap().pos;
+    assert!(
+        (end - turned.pos).norm() < 1e-4,
+        "off by {} m",
+        (end - turned.pos).norm()
+    );
+    let rot_err =
+        fdcc::spatial::log_rotation(&(turned.rot * c.state().pose.rot.transpose())).norm();
+    assert!(rot_err < 1e-4, "rotation off by {rot_err} rad");
+}

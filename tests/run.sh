@@ -1,8 +1,36 @@
 #!/usr/bin/env bash
-# Runs every check and test of the project on a fresh machine. This is the
-# README's test command; .ci/run calls it and nothing else.
+# Runs every check and test of the project on a fresh machine (Debian, root
+# or sudo for apt). This is the README's test command; .ci/run calls it.
+#
+# 1. installs what the C/C++ side needs (apt: cmake, ninja, gtest, valgrind,
+#    pkg-config; cargo: cbindgen 0.29) unless already present;
+# 2. Rust: fmt, clippy -D warnings, rustdoc -D warnings, cargo test;
+# 3. the committed header equals a fresh cbindgen run;
+# 4. CMake build, ctest (contract tests, C99 check, examples, install +
+#    find_package), the same under valgrind memcheck, and a second build
+#    under AddressSanitizer + UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config)
+CBINDGEN_VERSION=0.29
+
+missing=()
+for p in "${APT_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== apt-get install ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" > /dev/null
+fi
+if ! cbindgen --version 2>/dev/null | grep -q "cbindgen ${CBINDGEN_VERSION}\."; then
+  echo "== cargo install cbindgen ${CBINDGEN_VERSION}"
+  cargo install cbindgen --version "~${CBINDGEN_VERSION}" --locked --quiet
+fi
+export PATH="$HOME/.cargo/bin:$PATH"
 
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
@@ -12,3 +40,19 @@ echo "== rustdoc -D warnings"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 echo "== cargo test"
 cargo test --workspace --locked
+
+echo "== include/fdcc/fdcc.h is what cbindgen generates"
+fresh=$(mktemp)
+trap 'rm -f "$fresh"' EXIT
+cbindgen --config cbindgen.toml --output "$fresh" rust/fdcc-capi 2> /dev/null
+diff -u include/fdcc/fdcc.h "$fresh"
+
+echo "== CMake: C/C++ tests, examples, install, valgrind"
+cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON > /dev/null
+cmake --build build/ci
+ctest --test-dir build/ci --output-on-failure
+
+echo "== CMake: C/C++ tests under ASan + UBSan"
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFDCC_SANITIZE=ON > /dev/null
+cmake --build build/sanitize
+ctest --test-dir build/sanitize --output-on-failure

@@ -1,0 +1,86 @@
+# Builds libfdcc (static and shared) through cargo, installs it with a CMake
+# package (find_package(fdcc)) and a pkg-config file, and builds the C/C++
+# examples and tests.
+#
+#   cmake -S . -B build -G Ninja && cmake --build build && ctest --test-dir build
+#
+# Options: FDCC_BUILD_TESTS (ON), FDCC_SANITIZE (OFF: build the C/C++ tests
+# with AddressSanitizer + UndefinedBehaviorSanitizer), FDCC_VALGRIND (OFF: also
+# run the C/C++ tests under valgrind memcheck).
+cmake_minimum_required(VERSION 3.16)
+project(fdcc VERSION 0.1.0 LANGUAGES C CXX)
+
+option(FDCC_BUILD_TESTS "Build the C/C++ examples and tests" ON)
+option(FDCC_SANITIZE "Build the C/C++ tests with ASan + UBSan" OFF)
+option(FDCC_VALGRIND "Run the C/C++ tests under valgrind memcheck too" OFF)
+
+include(GNUInstallDirs)
+find_package(Threads REQUIRED)
+find_program(CARGO cargo REQUIRED)
+
+# One cargo target directory for every CMake build tree of this checkout.
+set(FDCC_CARGO_TARGET_DIR "${PROJECT_SOURCE_DIR}/target" CACHE PATH "cargo --target-dir")
+set(FDCC_RUST_OUT "${FDCC_CARGO_TARGET_DIR}/release")
+set(FDCC_STATIC_LIB "${FDCC_RUST_OUT}/libfdcc.a")
+set(FDCC_SHARED_LIB "${FDCC_RUST_OUT}/libfdcc.so")
+file(GLOB_RECURSE FDCC_RUST_SOURCES CONFIGURE_DEPENDS
+  "${PROJECT_SOURCE_DIR}/rust/*.rs" "${PROJECT_SOURCE_DIR}/rust/*/Cargo.toml")
+
+add_custom_command(
+  OUTPUT "${FDCC_STATIC_LIB}" "${FDCC_SHARED_LIB}"
+  COMMAND "${CARGO}" build --release --locked -p fdcc-capi --target-dir "${FDCC_CARGO_TARGET_DIR}"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+  DEPENDS ${FDCC_RUST_SOURCES} "${PROJECT_SOURCE_DIR}/Cargo.toml" "${PROJECT_SOURCE_DIR}/Cargo.lock"
+  COMMENT "cargo build -p fdcc-capi (libfdcc.a, libfdcc.so)"
+  VERBATIM)
+add_custom_target(fdcc_cargo ALL DEPENDS "${FDCC_STATIC_LIB}" "${FDCC_SHARED_LIB}")
+
+# Libraries the Rust standard library needs when linked statically.
+set(FDCC_STATIC_DEPS Threads::Threads ${CMAKE_DL_LIBS} m)
+
+add_library(fdcc_shared SHARED IMPORTED GLOBAL)
+set_target_properties(fdcc_shared PROPERTIES
+  IMPORTED_LOCATION "${FDCC_SHARED_LIB}"
+  IMPORTED_NO_SONAME ON
+  INTERFACE_INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/include")
+add_dependencies(fdcc_shared fdcc_cargo)
+add_library(fdcc_static STATIC IMPORTED GLOBAL)
+set_target_properties(fdcc_static PROPERTIES
+  IMPORTED_LOCATION "${FDCC_STATIC_LIB}"
+  INTERFACE_INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/include"
+  INTERFACE_LINK_LIBRARIES "${FDCC_STATIC_DEPS}")
+add_dependencies(fdcc_static fdcc_cargo)
+add_library(fdcc::fdcc ALIAS fdcc_shared)
+add_library(fdcc::fdcc_static ALIAS fdcc_static)
+
+# Installation: libraries, headers, CMake package and pkg-config file.
+install(FILES "${FDCC_STATIC_LIB}" "${FDCC_SHARED_LIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(FILES include/fdcc/fdcc.h include/fdcc/fdcc.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/fdcc")
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/fdccConfig.cmake.in "${PROJECT_BINARY_DIR}/fdccConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/fdcc"
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/fdccConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/fdccConfig.cmake" "${PROJECT_BINARY_DIR}/fdccConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/fdcc")
+file(RELATIVE_PATH FDCC_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+configure_file(cmake/fdcc.pc.in "${PROJECT_BINARY_DIR}/fdcc.pc" @ONLY)
+install(FILES "${PROJECT_BINARY_DIR}/fdcc.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+
+# FDCC_SANITIZE: instrument a C/C++ target with ASan + UBSan; tests then
+# fail on any report.
+set(FDCC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(FDCC_TEST_ENV "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+function(fdcc_sanitize target)
+  if(FDCC_SANITIZE)
+    target_compile_options(${target} PRIVATE ${FDCC_SANITIZER_FLAGS})
+    target_link_options(${target} PRIVATE ${FDCC_SANITIZER_FLAGS})
+  endif()
+endfunction()
+
+if(FDCC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(examples)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,241 @@
+// fdcc.hpp: header-only C++17 wrapper over the C ABI in fdcc.h.
+//
+// Handles are owned by std::unique_ptr with the C free functions as
+// deleters. Calls outside the real-time path (loading a model, creating a
+// controller, the model's dynamics queries) throw fdcc::Error; the
+// real-time calls (update, the setters, tare, reset, state) are noexcept and
+// return the fdcc_status, so a control loop can hold its last command on
+// any non-OK status without exceptions.
+//
+// The constructors check that the loaded library's ABI version equals the
+// header's (FDCC_ABI_VERSION) and throw if it does not.
+#ifndef FDCC_HPP
+#define FDCC_HPP
+
+#include <fdcc/fdcc.h>
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fdcc {
+
+/// A failed call: its status and the library's message.
+class Error : public std::runtime_error {
+ public:
+  Error(fdcc_status status, const std::string& message)
+      : std::runtime_error(message), status_(status) {}
+  /// The fdcc_status of the failed call.
+  fdcc_status status() const noexcept { return status_; }
+
+ private:
+  fdcc_status status_;
+};
+
+namespace detail {
+
+inline void check(fdcc_status status) {
+  if (status != FDCC_OK) throw Error(status, fdcc_last_error());
+}
+
+inline void check_abi() {
+  if (fdcc_abi_version() != FDCC_ABI_VERSION) {
+    throw Error(FDCC_ERR_INDEX,
+                "libfdcc ABI version " + std::to_string(fdcc_abi_version()) +
+                    " does not match the header's " + std::to_string(FDCC_ABI_VERSION));
+  }
+}
+
+struct ModelDeleter {
+  void operator()(fdcc_model* m) const noexcept { fdcc_model_free(m); }
+};
+struct ControllerDeleter {
+  void operator()(fdcc_controller* c) const noexcept { fdcc_controller_free(c); }
+};
+
+}  // namespace detail
+
+/// The controller parameters (plain C struct, engine names and units).
+using Params = fdcc_params;
+
+/// The paper's parameters (see fdcc_params_default).
+inline Params default_params() noexcept { return fdcc_params_default(); }
+
+/// The crate version of the loaded library, e.g. "0.1.0".
+inline std::string version() { return fdcc_version(); }
+
+/// A kinematic chain from URDF with the rigid-body algorithms. Immutable;
+/// its const methods may be called from several threads.
+class Model {
+ public:
+  /// The chain from base_link down to tip_link of the URDF text urdf_xml.
+  static Model from_urdf(const std::string& urdf_xml, const std::string& base_link,
+                         const std::string& tip_link) {
+    detail::check_abi();
+    fdcc_model* raw = nullptr;
+    detail::check(fdcc_model_from_urdf(urdf_xml.c_str(), base_link.c_str(), tip_link.c_str(), &raw));
+    return Model(raw);
+  }
+
+  /// Number of moving joints.
+  std::size_t dof() const {
+    std::size_t n = 0;
+    detail::check(fdcc_model_dof(get(), &n));
+    return n;
+  }
+
+  /// Joint names in chain order from the base.
+  std::vector<std::string> joint_names() const {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < dof(); ++i) {
+      const char* name = nullptr;
+      detail::check(fdcc_model_joint_name(get(), i, &name));
+      names.emplace_back(name);
+    }
+    return names;
+  }
+
+  /// Pose of the tip in the base frame.
+  fdcc_pose forward_kinematics(const std::vector<double>& q) const {
+    fdcc_pose pose{};
+    detail::check(fdcc_model_forward_kinematics(get(), q.data(), q.size(), &pose));
+    return pose;
+  }
+
+  /// Pose of any chain link in the base frame.
+  fdcc_pose link_pose(const std::string& link, const std::vector<double>& q) const {
+    fdcc_pose pose{};
+    detail::check(fdcc_model_link_pose(get(), link.c_str(), q.data(), q.size(), &pose));
+    return pose;
+  }
+
+  /// Tip Jacobian, 6 x n column-major, rows [v; w], base frame.
+  std::vector<double> jacobian(const std::vector<double>& q) const {
+    std::vector<double> j(6 * q.size());
+    detail::check(fdcc_model_jacobian(get(), q.data(), q.size(), j.data()));
+    return j;
+  }
+
+  /// Joint-space inertia H(q), n x n column-major.
+  std::vector<double> mass_matrix(const std::vector<double>& q) const {
+    std::vector<double> h(q.size() * q.size());
+    detail::check(fdcc_model_mass_matrix(get(), q.data(), q.size(), h.data()));
+    return h;
+  }
+
+  /// Joint torques for accelerations qdd at (q, qd) under gravity.
+  std::vector<double> inverse_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                       const std::vector<double>& qdd,
+                                       const std::array<double, 3>& gravity) const {
+    require_same(q, qd);
+    require_same(q, qdd);
+    std::vector<double> tau(q.size());
+    detail::check(fdcc_model_inverse_dynamics(get(), q.data(), qd.data(), qdd.data(), gravity.data(),
+                                              q.size(), tau.data()));
+    return tau;
+  }
+
+  /// Joint accelerations under torques tau at (q, qd) and gravity.
+  std::vector<double> forward_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                       const std::vector<double>& tau,
+                                       const std::array<double, 3>& gravity) const {
+    require_same(q, qd);
+    require_same(q, tau);
+    std::vector<double> qdd(q.size());
+    detail::check(fdcc_model_forward_dynamics(get(), q.data(), qd.data(), tau.data(), gravity.data(),
+                                              q.size(), qdd.data()));
+    return qdd;
+  }
+
+  /// The C handle, owned by this object.
+  const fdcc_model* get() const noexcept { return model_.get(); }
+
+ private:
+  explicit Model(fdcc_model* raw) : model_(raw) {}
+
+  static void require_same(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) throw Error(FDCC_ERR_SIZE, "input vectors differ in length");
+  }
+
+  std::unique_ptr<fdcc_model, detail::ModelDeleter> model_;
+};
+
+/// An FDCC controller. Construct and configure outside the real-time loop;
+/// the real-time methods are noexcept and return the fdcc_status.
+class Controller {
+ public:
+  /// A controller on a copy of model, compliance point at compliance_link,
+  /// force-torque sensor at sensor_link.
+  Controller(const Model& model, const std::string& compliance_link, const std::string& sensor_link,
+             const Params& params = default_params()) {
+    detail::check_abi();
+    fdcc_controller* raw = nullptr;
+    detail::check(
+        fdcc_controller_new(model.get(), compliance_link.c_str(), sensor_link.c_str(), &params, &raw));
+    ctrl_.reset(raw);
+    detail::check(fdcc_controller_dof(ctrl_.get(), &dof_));
+  }
+
+  /// Number of joints.
+  std::size_t dof() const noexcept { return dof_; }
+
+  /// One control cycle (see fdcc_controller_update). Real-time safe.
+  fdcc_status update(const double* q_measured, const fdcc_wrench& sensor_wrench, double period_s,
+                     double* q_cmd, double* qd_cmd = nullptr) noexcept {
+    return fdcc_controller_update(ctrl_.get(), q_measured, dof_, &sensor_wrench, period_s, q_cmd, qd_cmd);
+  }
+
+  /// Restart at rest from q (dof values), holding still. Real-time safe.
+  fdcc_status reset(const double* q) noexcept { return fdcc_controller_reset(ctrl_.get(), q, dof_); }
+
+  /// Target pose of the compliance frame (base frame). Real-time safe.
+  fdcc_status set_target_pose(const fdcc_pose& pose) noexcept {
+    return fdcc_controller_set_target_pose(ctrl_.get(), &pose);
+  }
+
+  /// Target wrench. Real-time safe.
+  fdcc_status set_target_wrench(const fdcc_wrench& wrench) noexcept {
+    return fdcc_controller_set_target_wrench(ctrl_.get(), &wrench);
+  }
+
+  /// New parameters without a jump. Real-time safe.
+  fdcc_status set_params(const Params& params) noexcept {
+    return fdcc_controller_set_params(ctrl_.get(), &params);
+  }
+
+  /// Store the current sensor reading as bias. Real-time safe.
+  fdcc_status tare() noexcept { return fdcc_controller_tare(ctrl_.get()); }
+
+  /// The last good command. Real-time safe.
+  fdcc_status command(double* q_cmd, double* qd_cmd = nullptr) const noexcept {
+    return fdcc_controller_command(ctrl_.get(), q_cmd, qd_cmd, dof_);
+  }
+
+  /// The state after the last update (zeroed if the call fails). Real-time safe.
+  fdcc_state state() const noexcept {
+    fdcc_state s{};
+    fdcc_controller_state(ctrl_.get(), &s);
+    return s;
+  }
+
+  /// The current parameters.
+  Params params() const {
+    Params p{};
+    detail::check(fdcc_controller_get_params(ctrl_.get(), &p));
+    return p;
+  }
+
+  /// The C handle, owned by this object.
+  fdcc_controller* get() const noexcept { return ctrl_.get(); }
+
+ private:
+  std::unique_ptr<fdcc_controller, detail::ControllerDeleter> ctrl_;
+  std::size_t dof_ = 0;
+};
+
+}  // namespace fdcc
+
+#endif  // FDCC_HPP

@@ -1,0 +1,395 @@
+//! `fdcc_controller`: the FDCC controller behind the C ABI, with panic
+//! poisoning.
+
+use std::ffi::c_char;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::model::{fdcc_model, text};
+use crate::status::{
+    FDCC_ERR_PANIC, FDCC_ERR_POISONED, FDCC_OK, Failure, fail, fail_engine, fdcc_status,
+};
+use crate::types::{fdcc_params, fdcc_pose, fdcc_state, fdcc_wrench};
+use crate::{expect_len, ffi_guard, input, non_null, output};
+
+/// A compliance controller for one chain (opaque). Use one controller from
+/// one thread at a time; different controllers are independent.
+pub struct fdcc_controller {
+    inner: engine::Controller,
+    /// Set by a panic inside a call on this controller; cleared by reset.
+    poisoned: bool,
+    /// Test hook: the next update panics inside the library.
+    panic_next_update: bool,
+}
+
+/// Runs `f` on a live, unpoisoned controller; a panic inside poisons it.
+///
+/// # Safety
+/// `ctrl` must be NULL or a live controller.
+unsafe fn with_controller(
+    ctrl: *mut fdcc_controller,
+    function: &'static str,
+    allow_poisoned: bool,
+    f: impl FnOnce(&mut fdcc_controller) -> fdcc_status,
+) -> fdcc_status {
+    if ctrl.is_null() {
+        return fail(crate::status::FDCC_ERR_NULL, Failure::Null("ctrl"));
+    }
+    // SAFETY: checked non-NULL; live by contract.
+    let c = unsafe { &mut *ctrl };
+    if c.poisoned && !allow_poisoned {
+        return fail(FDCC_ERR_POISONED, Failure::Poisoned);
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *c))) {
+        Ok(status) => status,
+        Err(_) => {
+            c.poisoned = true;
+            fail(FDCC_ERR_PANIC, Failure::Panic(function))
+        }
+    }
+}
+
+/// The default parameters: the configuration of the paper's experiments
+/// (m = 1 kg, I = 0.04 kg m^2, c = 500 N/m / 30 N m/rad, k = 310 N s/m /
+/// 75 N m s/rad, internal rate 1 kHz). Real-time safe.
+#[unsafe(no_mangle)]
+pub extern "C" fn fdcc_params_default() -> fdcc_params {
+    fdcc_params::from(&engine::Params::default())
+}
+
+/// Creates a controller on a copy of `model` with its compliance point at
+/// the origin of `compliance_link` and its force-torque sensor at
+/// `sensor_link` (both links on the model's chain). The virtual state is
+/// set by `fdcc_controller_reset`, or by the first update from the measured
+/// joints. Free it with `fdcc_controller_free`. Not real-time safe.
+///
+/// # Safety
+/// `model` live; strings NUL-terminated; `params` readable; `ctrl_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_new(
+    model: *const fdcc_model,
+    compliance_link: *const c_char,
+    sensor_link: *const c_char,
+    params: *const fdcc_params,
+    ctrl_out: *mut *mut fdcc_controller,
+) -> fdcc_status {
+    ffi_guard!("fdcc_controller_new", {
+        non_null!(model, compliance_link, sensor_link, params, ctrl_out);
+        // SAFETY: checked non-NULL; strings NUL-terminated by contract.
+        let (compliance, sensor) = unsafe {
+            (
+                text(compliance_link, "compliance_link"),
+                text(sensor_link, "sensor_link"),
+            )
+        };
+        let (compliance, sensor) = match (compliance, sensor) {
+            (Ok(c), Ok(s)) => (c, s),
+            (Err(s), _) | (_, Err(s)) => return s,
+        };
+        // SAFETY: checked non-NULL.
+        let p = match unsafe { (*params).to_engine() } {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        // SAFETY: checked non-NULL.
+        let model = unsafe { &(*model).model };
+        match engine::Controller::new(model, compliance, sensor, &p) {
+            Ok(inner) => {
+                let boxed = Box::new(fdcc_controller {
+                    inner,
+                    poisoned: false,
+                    panic_next_update: false,
+                });
+                // SAFETY: checked non-NULL.
+                unsafe { *ctrl_out = Box::into_raw(boxed) };
+                FDCC_OK
+            }
+            Err(e) => fail_engine(e),
+        }
+    })
+}
+
+/// Frees a controller; NULL is a no-op. Not real-time safe.
+///
+/// # Safety
+/// `ctrl` must be NULL or a live controller, not used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_free(ctrl: *mut fdcc_controller) {
+    if !ctrl.is_null() {
+        // SAFETY: made by Box::into_raw in fdcc_controller_new.
+        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(ctrl) }));
+    }
+}
+
+/// Number of joints the controller commands. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `dof_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_dof(
+    ctrl: *mut fdcc_controller,
+    dof_out: *mut usize,
+) -> fdcc_status {
+    non_null!(dof_out);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_dof", true, |c| {
+            *dof_out = c.inner.model().dof();
+            FDCC_OK
+        })
+    }
+}
+
+/// Sets the virtual state to the joint positions `q` (length n) at rest,
+/// the target pose to the pose there and the target wrench to zero, so the
+/// arm holds still; keeps the sensor bias. Clears a poisoned controller.
+/// Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `q` n readable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_reset(
+    ctrl: *mut fdcc_controller,
+    q: *const f64,
+    n: usize,
+) -> fdcc_status {
+    non_null!(q);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_reset", true, |c| {
+            expect_len!("n", n, c.inner.model().dof());
+            match c.inner.reset(input(q, n)) {
+                Ok(()) => {
+                    c.poisoned = false;
+                    FDCC_OK
+                }
+                Err(e) => fail_engine(e),
+            }
+        })
+    }
+}
+
+/// Replaces the parameters; only the dynamics change, the command does not
+/// jump. Invalid parameters are rejected (the message names the field) and
+/// the old ones kept. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `params` readable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_set_params(
+    ctrl: *mut fdcc_controller,
+    params: *const fdcc_params,
+) -> fdcc_status {
+    non_null!(params);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(
+            ctrl,
+            "fdcc_controller_set_params",
+            false,
+            |c| match (*params).to_engine() {
+                Ok(p) => c
+                    .inner
+                    .set_params(&p)
+                    .map_or_else(fail_engine, |()| FDCC_OK),
+                Err(s) => s,
+            },
+        )
+    }
+}
+
+/// The current parameters. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `params_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_get_params(
+    ctrl: *mut fdcc_controller,
+    params_out: *mut fdcc_params,
+) -> fdcc_status {
+    non_null!(params_out);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_get_params", true, |c| {
+            *params_out = fdcc_params::from(c.inner.params());
+            FDCC_OK
+        })
+    }
+}
+
+/// Sets the target pose of the compliance frame in the base frame. The
+/// quaternion (x, y, z, w) is normalised; one further than 1e-3 from unit
+/// length is rejected. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `pose` readable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_set_target_pose(
+    ctrl: *mut fdcc_controller,
+    pose: *const fdcc_pose,
+) -> fdcc_status {
+    non_null!(pose);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(
+            ctrl,
+            "fdcc_controller_set_target_pose",
+            false,
+            |c| match (*pose).to_transform() {
+                Ok(t) => c
+                    .inner
+                    .set_target_pose(&t)
+                    .map_or_else(fail_engine, |()| FDCC_OK),
+                Err(s) => s,
+            },
+        )
+    }
+}
+
+/// Sets the target wrench the end effector exerts on the environment, in the
+/// compliance frame (`hand_frame_control` = 1, default) or the base frame.
+/// Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `wrench` readable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_set_target_wrench(
+    ctrl: *mut fdcc_controller,
+    wrench: *const fdcc_wrench,
+) -> fdcc_status {
+    non_null!(wrench);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_set_target_wrench", false, |c| {
+            c.inner
+                .set_target_wrench(&(*wrench).to_array())
+                .map_or_else(fail_engine, |()| FDCC_OK)
+        })
+    }
+}
+
+/// Stores the last sensor reading (tool weight removed) as the bias to
+/// subtract from now on. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_tare(ctrl: *mut fdcc_controller) -> fdcc_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_tare", false, |c| {
+            c.inner.tare();
+            FDCC_OK
+        })
+    }
+}
+
+/// One control cycle. Inputs: the measured joint positions `q_measured`
+/// (length n), the sensor wrench in the sensor frame (the wrench the
+/// environment exerts on the end effector) and the time since the last
+/// update `period_s` (s, in (0, max_period]). Outputs: the joint position
+/// command `q_cmd_out` (n) and, unless NULL, the velocity command
+/// `qd_cmd_out` (n). The outputs may be the same array as `q_measured`.
+/// On any error nothing is written and the controller is unchanged: keep
+/// sending the last command. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; arrays of n doubles; `sensor_wrench` readable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_update(
+    ctrl: *mut fdcc_controller,
+    q_measured: *const f64,
+    n: usize,
+    sensor_wrench: *const fdcc_wrench,
+    period_s: f64,
+    q_cmd_out: *mut f64,
+    qd_cmd_out: *mut f64,
+) -> fdcc_status {
+    non_null!(q_measured, sensor_wrench, q_cmd_out);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_update", false, |c| {
+            expect_len!("n", n, c.inner.model().dof());
+            if c.panic_next_update {
+                c.panic_next_update = false;
+                panic!("fdcc_testing_panic_next_update");
+            }
+            let result =
+                c.inner
+                    .update(input(q_measured, n), &(*sensor_wrench).to_array(), period_s);
+            match result {
+                Ok(()) => {
+                    output(c.inner.q_command(), q_cmd_out);
+                    if !qd_cmd_out.is_null() {
+                        output(c.inner.qd_command(), qd_cmd_out);
+                    }
+                    FDCC_OK
+                }
+                Err(e) => fail_engine(e),
+            }
+        })
+    }
+}
+
+/// The last good command (joint positions and, unless NULL, velocities;
+/// n each). Works on a poisoned controller too: that is the command to keep
+/// sending. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; arrays of n doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_command(
+    ctrl: *mut fdcc_controller,
+    q_cmd_out: *mut f64,
+    qd_cmd_out: *mut f64,
+    n: usize,
+) -> fdcc_status {
+    non_null!(q_cmd_out);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_command", true, |c| {
+            expect_len!("n", n, c.inner.model().dof());
+            output(c.inner.q_command(), q_cmd_out);
+            if !qd_cmd_out.is_null() {
+                output(c.inner.qd_command(), qd_cmd_out);
+            }
+            FDCC_OK
+        })
+    }
+}
+
+/// The state after the last update: virtual pose, twist and net wrench of
+/// the compliance frame (base frame). Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `state_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_state(
+    ctrl: *mut fdcc_controller,
+    state_out: *mut fdcc_state,
+) -> fdcc_status {
+    non_null!(state_out);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_state", true, |c| {
+            *state_out = fdcc_state::from_engine(c.inner.state());
+            FDCC_OK
+        })
+    }
+}
+
+/// Test hook for the poisoning contract: makes the next
+/// `fdcc_controller_update` panic inside the library, which poisons the
+/// controller. Never call it on a robot. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_testing_panic_next_update(ctrl: *mut fdcc_controller) -> fdcc_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_testing_panic_next_update", true, |c| {
+            c.panic_next_update = true;
+            FDCC_OK
+        })
+    }
+}

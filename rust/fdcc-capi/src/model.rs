@@ -1,0 +1,434 @@
+//! `fdcc_model`: a kinematic chain from URDF, with the rigid-body algorithms
+//! on the URDF's inertias.
+
+use std::ffi::{CStr, CString, c_char};
+
+use crate::status::{
+    FDCC_ERR_INDEX, FDCC_ERR_UNKNOWN_LINK, FDCC_ERR_UTF8, FDCC_OK, Failure, fail, fail_engine,
+    fdcc_status,
+};
+use crate::types::{fdcc_params, fdcc_pose, fdcc_wrench};
+use crate::{expect_len, ffi_guard, input, non_null, output};
+
+/// An immutable chain built from a URDF (opaque). Safe to share between
+/// threads for the read-only calls below.
+pub struct fdcc_model {
+    pub(crate) model: engine::Model,
+    names: Vec<CString>,
+}
+
+/// A string argument as UTF-8.
+///
+/// # Safety
+/// `p` must be non-NULL and NUL-terminated.
+pub(crate) unsafe fn text<'a>(p: *const c_char, arg: &'static str) -> Result<&'a str, fdcc_status> {
+    // SAFETY: the caller's contract.
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map_err(|_| fail(FDCC_ERR_UTF8, Failure::NotUtf8(arg)))
+}
+
+/// Builds the chain from `base_link` down to `tip_link` of the URDF document
+/// `urdf_xml` (the XML text, not a file name). Fixed joints are folded in;
+/// revolute, continuous and prismatic joints are supported. On success
+/// `*model_out` owns a new model; free it with `fdcc_model_free`.
+///
+/// Not real-time safe.
+///
+/// # Safety
+/// Strings must be NUL-terminated; `model_out` must be writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_from_urdf(
+    urdf_xml: *const c_char,
+    base_link: *const c_char,
+    tip_link: *const c_char,
+    model_out: *mut *mut fdcc_model,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_from_urdf", {
+        non_null!(urdf_xml, base_link, tip_link, model_out);
+        // SAFETY: checked non-NULL; NUL-terminated by contract.
+        let strings = unsafe {
+            (
+                text(urdf_xml, "urdf_xml"),
+                text(base_link, "base_link"),
+                text(tip_link, "tip_link"),
+            )
+        };
+        let (xml, base, tip) = match strings {
+            (Ok(x), Ok(b), Ok(t)) => (x, b, t),
+            (Err(s), _, _) | (_, Err(s), _) | (_, _, Err(s)) => return s,
+        };
+        let model = match engine::Model::from_urdf(xml, base, tip) {
+            Ok(m) => m,
+            Err(e) => return fail_engine(e),
+        };
+        let names = model
+            .joints()
+            .iter()
+            .map(|j| CString::new(j.name.replace('\0', " ")).unwrap_or_default())
+            .collect();
+        let boxed = Box::new(fdcc_model { model, names });
+        // SAFETY: checked non-NULL.
+        unsafe { *model_out = Box::into_raw(boxed) };
+        FDCC_OK
+    })
+}
+
+/// Frees a model from `fdcc_model_from_urdf`; NULL is a no-op. Controllers
+/// made from it keep their own copy. Not real-time safe.
+///
+/// # Safety
+/// `model` must be NULL or a live model, not used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_free(model: *mut fdcc_model) {
+    if !model.is_null() {
+        // SAFETY: made by Box::into_raw in fdcc_model_from_urdf.
+        let _ = std::panic::catch_unwind(|| drop(unsafe { Box::from_raw(model) }));
+    }
+}
+
+/// Number of moving joints of the chain. Real-time safe.
+///
+/// # Safety
+/// `model` a live model; `dof_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_dof(
+    model: *const fdcc_model,
+    dof_out: *mut usize,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_dof", {
+        non_null!(model, dof_out);
+        // SAFETY: checked non-NULL.
+        unsafe { *dof_out = (*model).model.dof() };
+        FDCC_OK
+    })
+}
+
+/// Name of joint `index` (chain order from the base) as a NUL-terminated
+/// string owned by the model, valid while the model lives. Real-time safe.
+///
+/// # Safety
+/// `model` a live model; `name_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_joint_name(
+    model: *const fdcc_model,
+    index: usize,
+    name_out: *mut *const c_char,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_joint_name", {
+        non_null!(model, name_out);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        match m.names.get(index) {
+            Some(name) => {
+                // SAFETY: checked non-NULL.
+                unsafe { *name_out = name.as_ptr() };
+                FDCC_OK
+            }
+            None => fail(
+                FDCC_ERR_INDEX,
+                Failure::Static("joint index is not below the joint count"),
+            ),
+        }
+    })
+}
+
+/// Runs `f` on a fresh workspace of the model (these calls allocate one, so
+/// a const model can serve many threads).
+fn with_data(
+    m: &fdcc_model,
+    f: impl FnOnce(&engine::Model, &mut engine::Data) -> fdcc_status,
+) -> fdcc_status {
+    let mut data = engine::Data::new(&m.model);
+    f(&m.model, &mut data)
+}
+
+/// Pose of the tip link in the base frame at joint positions `q` (length
+/// `n` = dof). Not real-time safe (allocates a workspace).
+///
+/// # Safety
+/// `model` a live model; `q` n readable doubles; `pose_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_forward_kinematics(
+    model: *const fdcc_model,
+    q: *const f64,
+    n: usize,
+    pose_out: *mut fdcc_pose,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_forward_kinematics", {
+        non_null!(model, q, pose_out);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        expect_len!("n", n, m.model.dof());
+        // SAFETY: n readable doubles by contract.
+        let q = unsafe { input(q, n) };
+        with_data(m, |model, data| {
+            match engine::forward_kinematics(model, data, q) {
+                Ok(()) => {
+                    let pose =
+                        fdcc_pose::from_transform(&engine::frame_pose(model, data, model.tip()));
+                    // SAFETY: checked non-NULL.
+                    unsafe { *pose_out = pose };
+                    FDCC_OK
+                }
+                Err(e) => fail_engine(e),
+            }
+        })
+    })
+}
+
+/// Pose in the base frame of any link on the chain at joint positions `q`.
+/// Not real-time safe.
+///
+/// # Safety
+/// As `fdcc_model_forward_kinematics`; `link` NUL-terminated.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_link_pose(
+    model: *const fdcc_model,
+    link: *const c_char,
+    q: *const f64,
+    n: usize,
+    pose_out: *mut fdcc_pose,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_link_pose", {
+        non_null!(model, link, q, pose_out);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        expect_len!("n", n, m.model.dof());
+        // SAFETY: checked non-NULL, NUL-terminated by contract.
+        let name = match unsafe { text(link, "link") } {
+            Ok(s) => s,
+            Err(s) => return s,
+        };
+        let Some(frame) = m.model.frame_id(name) else {
+            return fail(
+                FDCC_ERR_UNKNOWN_LINK,
+                Failure::Static("link is not on the model's chain"),
+            );
+        };
+        // SAFETY: n readable doubles by contract.
+        let q = unsafe { input(q, n) };
+        with_data(m, |model, data| {
+            match engine::forward_kinematics(model, data, q) {
+                Ok(()) => {
+                    // SAFETY: checked non-NULL.
+                    unsafe {
+                        *pose_out =
+                            fdcc_pose::from_transform(&engine::frame_pose(model, data, frame))
+                    };
+                    FDCC_OK
+                }
+                Err(e) => fail_engine(e),
+            }
+        })
+    })
+}
+
+/// Jacobian of the tip at `q`: 6 x n, column-major (`out6n[6 * j + i]` is row
+/// i of column j), rows `[v; w]`, base frame, reference point at the tip
+/// frame origin (as KDL's ChainJntToJacSolver). `out6n` holds 6n doubles.
+/// Not real-time safe.
+///
+/// # Safety
+/// `q` n readable doubles; `out6n` 6n writable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_jacobian(
+    model: *const fdcc_model,
+    q: *const f64,
+    n: usize,
+    out6n: *mut f64,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_jacobian", {
+        non_null!(model, q, out6n);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        expect_len!("n", n, m.model.dof());
+        // SAFETY: n readable doubles by contract.
+        let q = unsafe { input(q, n) };
+        with_data(m, |model, data| {
+            match engine::forward_kinematics(model, data, q) {
+                Ok(()) => {
+                    let j = engine::jacobian(model, data, model.tip());
+                    // SAFETY: 6n writable doubles by contract; nalgebra is column-major.
+                    unsafe { output(j.as_slice(), out6n) };
+                    FDCC_OK
+                }
+                Err(e) => fail_engine(e),
+            }
+        })
+    })
+}
+
+/// Joint-space inertia H(q) from the URDF inertias (CRBA): n x n,
+/// column-major (symmetric). `out_nn` holds n*n doubles. Not real-time safe.
+///
+/// # Safety
+/// `q` n readable doubles; `out_nn` n*n writable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_mass_matrix(
+    model: *const fdcc_model,
+    q: *const f64,
+    n: usize,
+    out_nn: *mut f64,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_mass_matrix", {
+        non_null!(model, q, out_nn);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        expect_len!("n", n, m.model.dof());
+        // SAFETY: n readable doubles by contract.
+        let q = unsafe { input(q, n) };
+        with_data(m, |model, data| match engine::crba(model, data, q) {
+            // SAFETY: n*n writable doubles by contract.
+            Ok(h) => unsafe {
+                output(h.as_slice(), out_nn);
+                FDCC_OK
+            },
+            Err(e) => fail_engine(e),
+        })
+    })
+}
+
+/// Inverse dynamics (RNEA) on the URDF inertias: the joint torques (N m or N)
+/// for accelerations `qdd` at state `(q, qd)` under gravity `gravity3` (base
+/// frame, m/s^2, e.g. {0, 0, -9.81}). All arrays length n. Not real-time safe.
+///
+/// # Safety
+/// `q`, `qd`, `qdd` n readable doubles; `gravity3` 3; `tau_out` n writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_inverse_dynamics(
+    model: *const fdcc_model,
+    q: *const f64,
+    qd: *const f64,
+    qdd: *const f64,
+    gravity3: *const f64,
+    n: usize,
+    tau_out: *mut f64,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_inverse_dynamics", {
+        non_null!(model, q, qd, qdd, gravity3, tau_out);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        expect_len!("n", n, m.model.dof());
+        // SAFETY: lengths by contract.
+        let (q, qd, qdd, g) =
+            unsafe { (input(q, n), input(qd, n), input(qdd, n), input(gravity3, 3)) };
+        let g = [g[0], g[1], g[2]];
+        with_data(m, |model, data| {
+            match engine::rnea(model, data, q, qd, qdd, &g, None) {
+                // SAFETY: n writable doubles by contract.
+                Ok(tau) => unsafe {
+                    output(tau, tau_out);
+                    FDCC_OK
+                },
+                Err(e) => fail_engine(e),
+            }
+        })
+    })
+}
+
+/// Forward dynamics (ABA) on the URDF inertias: joint accelerations at state
+/// `(q, qd)` under joint torques `tau` and gravity `gravity3` (base frame).
+/// All arrays length n. Not real-time safe.
+///
+/// # Safety
+/// `q`, `qd`, `tau` n readable doubles; `gravity3` 3; `qdd_out` n writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_forward_dynamics(
+    model: *const fdcc_model,
+    q: *const f64,
+    qd: *const f64,
+    tau: *const f64,
+    gravity3: *const f64,
+    n: usize,
+    qdd_out: *mut f64,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_forward_dynamics", {
+        non_null!(model, q, qd, tau, gravity3, qdd_out);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        expect_len!("n", n, m.model.dof());
+        // SAFETY: lengths by contract.
+        let (q, qd, tau, g) =
+            unsafe { (input(q, n), input(qd, n), input(tau, n), input(gravity3, 3)) };
+        let g = [g[0], g[1], g[2]];
+        with_data(m, |model, data| {
+            match engine::aba(model, data, q, qd, tau, &g, None) {
+                // SAFETY: n writable doubles by contract.
+                Ok(qdd) => unsafe {
+                    output(qdd, qdd_out);
+                    FDCC_OK
+                },
+                Err(e) => fail_engine(e),
+            }
+        })
+    })
+}
+
+/// Forward dynamics of the controller's virtual model (Section III): the
+/// chain's kinematics with `link_mass` on every moving link and the
+/// end-effector inertia of `params` at the origin of `compliance_link`, no
+/// gravity, under joint torques `tau` and a wrench at the compliance point
+/// (base axes). All arrays length n. Not real-time safe.
+///
+/// # Safety
+/// Pointers as for `fdcc_model_forward_dynamics`; `compliance_link`
+/// NUL-terminated; `params` and `wrench` readable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_virtual_forward_dynamics(
+    model: *const fdcc_model,
+    compliance_link: *const c_char,
+    params: *const fdcc_params,
+    q: *const f64,
+    qd: *const f64,
+    tau: *const f64,
+    wrench: *const fdcc_wrench,
+    n: usize,
+    qdd_out: *mut f64,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_virtual_forward_dynamics", {
+        non_null!(model, compliance_link, params, q, qd, tau, wrench, qdd_out);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        expect_len!("n", n, m.model.dof());
+        // SAFETY: checked non-NULL.
+        let p = match unsafe { (*params).to_engine() } {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        // SAFETY: checked non-NULL, NUL-terminated by contract.
+        let name = match unsafe { text(compliance_link, "compliance_link") } {
+            Ok(s) => s,
+            Err(s) => return s,
+        };
+        let Some(frame) = m.model.frame_id(name) else {
+            return fail(
+                FDCC_ERR_UNKNOWN_LINK,
+                Failure::Static("compliance_link is not on the model's chain"),
+            );
+        };
+        let vm = match engine::VirtualModel::new(&m.model, frame, &p) {
+            Ok(vm) => vm,
+            Err(e) => return fail_engine(e),
+        };
+        // SAFETY: lengths by contract.
+        let (q, qd, tau, w) = unsafe {
+            (
+                input(q, n),
+                input(qd, n),
+                input(tau, n),
+                (*wrench).to_array(),
+            )
+        };
+        with_data(m, |model, data| {
+            match vm.forward_dynamics(model, data, q, qd, tau, &w) {
+                // SAFETY: n writable doubles by contract.
+                Ok(qdd) => unsafe {
+                    output(qdd, qdd_out);
+                    FDCC_OK
+                },
+                Err(e) => fail_engine(e),
+            }
+        })
+    })
+}

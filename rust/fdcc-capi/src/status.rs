@@ -1,0 +1,214 @@
+//! Status codes and the thread-local last error.
+//!
+//! Recording an error on the real-time path must not allocate: the record is
+//! a `Copy` value in a `Cell` (no destructor, so no per-thread registration
+//! either); only errors of non-real-time calls (URDF loading, controller
+//! creation) keep a formatted string, and the text of any error is built only
+//! when `fdcc_last_error` asks for it.
+
+use std::cell::{Cell, RefCell};
+use std::ffi::{CString, c_char};
+
+/// Result of every fallible call. `FDCC_OK` (0) is success; the codes are
+/// never renumbered.
+#[allow(non_camel_case_types)]
+pub type fdcc_status = i32;
+
+/// Success.
+pub const FDCC_OK: fdcc_status = 0;
+/// A required pointer argument was NULL.
+pub const FDCC_ERR_NULL: fdcc_status = 1;
+/// An array length does not match (e.g. `n` is not the chain's joint count).
+pub const FDCC_ERR_SIZE: fdcc_status = 2;
+/// An input contains NaN or infinity, or a pose is not a rotation.
+pub const FDCC_ERR_NON_FINITE: fdcc_status = 3;
+/// The URDF is malformed or physically invalid.
+pub const FDCC_ERR_URDF: fdcc_status = 4;
+/// A link name is not in the URDF.
+pub const FDCC_ERR_UNKNOWN_LINK: fdcc_status = 5;
+/// Links do not form the required chain (tip not below base, link not on the chain).
+pub const FDCC_ERR_CHAIN: fdcc_status = 6;
+/// A joint on the chain is of a type the engine does not support (floating, planar).
+pub const FDCC_ERR_UNSUPPORTED_JOINT: fdcc_status = 7;
+/// A parameter is out of range; the message names the field.
+pub const FDCC_ERR_INVALID_PARAM: fdcc_status = 8;
+/// The period is not finite and positive, or exceeds `max_period`.
+pub const FDCC_ERR_INVALID_PERIOD: fdcc_status = 9;
+/// The dynamics produced a non-finite result; the state was rolled back.
+pub const FDCC_ERR_NUMERICAL: fdcc_status = 10;
+/// A panic was caught inside the library; a controller is poisoned by it.
+pub const FDCC_ERR_PANIC: fdcc_status = 11;
+/// The controller is poisoned by an earlier panic until `fdcc_controller_reset`.
+pub const FDCC_ERR_POISONED: fdcc_status = 12;
+/// A string argument is not valid UTF-8.
+pub const FDCC_ERR_UTF8: fdcc_status = 13;
+/// An index is out of range.
+pub const FDCC_ERR_INDEX: fdcc_status = 14;
+
+/// The last error of this thread, without any heap data.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Failure {
+    Null(&'static str),
+    NotUtf8(&'static str),
+    Engine(RtEngine),
+    Panic(&'static str),
+    Poisoned,
+    Static(&'static str),
+    /// The text is in `TEXT` (errors of non-real-time calls only).
+    Text,
+}
+
+/// The engine errors that can occur on the real-time path (no strings).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum RtEngine {
+    Dimension {
+        what: &'static str,
+        expected: usize,
+        got: usize,
+    },
+    NonFinite(&'static str),
+    InvalidParameter {
+        field: &'static str,
+        index: Option<usize>,
+        reason: &'static str,
+    },
+    InvalidPeriod {
+        period: f64,
+        reason: &'static str,
+    },
+    Numerical(&'static str),
+}
+
+thread_local! {
+    static LAST: Cell<Option<(fdcc_status, Failure)>> = const { Cell::new(None) };
+    static TEXT: RefCell<Option<CString>> = const { RefCell::new(None) };
+}
+
+/// Records `failure` as this thread's last error and returns `status`.
+pub(crate) fn fail(status: fdcc_status, failure: Failure) -> fdcc_status {
+    LAST.with(|l| l.set(Some((status, failure))));
+    status
+}
+
+/// Maps an engine error to its status and records it.
+pub(crate) fn fail_engine(e: engine::Error) -> fdcc_status {
+    use engine::Error as E;
+    let rt = match e {
+        E::Dimension {
+            what,
+            expected,
+            got,
+        } => Some((
+            FDCC_ERR_SIZE,
+            RtEngine::Dimension {
+                what,
+                expected,
+                got,
+            },
+        )),
+        E::NonFinite { what } => Some((FDCC_ERR_NON_FINITE, RtEngine::NonFinite(what))),
+        E::InvalidParameter {
+            field,
+            index,
+            reason,
+        } => Some((
+            FDCC_ERR_INVALID_PARAM,
+            RtEngine::InvalidParameter {
+                field,
+                index,
+                reason,
+            },
+        )),
+        E::InvalidPeriod { period, reason } => Some((
+            FDCC_ERR_INVALID_PERIOD,
+            RtEngine::InvalidPeriod { period, reason },
+        )),
+        E::Numerical(what) => Some((FDCC_ERR_NUMERICAL, RtEngine::Numerical(what))),
+        _ => None,
+    };
+    if let Some((status, rt)) = rt {
+        return fail(status, Failure::Engine(rt));
+    }
+    // Only non-real-time calls (URDF import, controller creation) get here.
+    let status = match &e {
+        E::UnknownLink { .. } => FDCC_ERR_UNKNOWN_LINK,
+        E::TipNotBelowBase { .. } | E::LinkNotOnChain { .. } => FDCC_ERR_CHAIN,
+        E::UnsupportedJoint { .. } => FDCC_ERR_UNSUPPORTED_JOINT,
+        _ => FDCC_ERR_URDF,
+    };
+    set_text(&e.to_string());
+    fail(status, Failure::Text)
+}
+
+fn set_text(text: &str) {
+    let c = CString::new(text.replace('\0', " ")).unwrap_or_default();
+    TEXT.with(|t| *t.borrow_mut() = Some(c));
+}
+
+fn describe(failure: Failure) -> String {
+    match failure {
+        Failure::Null(arg) => format!("argument `{arg}` is NULL"),
+        Failure::NotUtf8(arg) => format!("argument `{arg}` is not valid UTF-8"),
+        Failure::Engine(RtEngine::Dimension {
+            what,
+            expected,
+            got,
+        }) => engine::Error::Dimension {
+            what,
+            expected,
+            got,
+        }
+        .to_string(),
+        Failure::Engine(RtEngine::NonFinite(what)) => engine::Error::NonFinite { what }.to_string(),
+        Failure::Engine(RtEngine::InvalidParameter {
+            field,
+            index,
+            reason,
+        }) => engine::Error::InvalidParameter {
+            field,
+            index,
+            reason,
+        }
+        .to_string(),
+        Failure::Engine(RtEngine::InvalidPeriod { period, reason }) => {
+            engine::Error::InvalidPeriod { period, reason }.to_string()
+        }
+        Failure::Engine(RtEngine::Numerical(what)) => engine::Error::Numerical(what).to_string(),
+        Failure::Panic(function) => format!(
+            "panic inside {function}; the controller is poisoned until fdcc_controller_reset"
+        ),
+        Failure::Poisoned => {
+            "the controller is poisoned by an earlier panic; call fdcc_controller_reset".to_owned()
+        }
+        Failure::Static(text) => text.to_owned(),
+        Failure::Text => String::new(),
+    }
+}
+
+/// The message of the last failed call on the calling thread, as a
+/// NUL-terminated UTF-8 string owned by the library, valid until the next
+/// call of `fdcc_last_error` on this thread. "no error" if nothing failed
+/// yet. Never NULL.
+///
+/// Not real-time safe (formats the message).
+#[unsafe(no_mangle)]
+pub extern "C" fn fdcc_last_error() -> *const c_char {
+    let last = LAST.with(Cell::get);
+    match last {
+        None => c"no error".as_ptr(),
+        Some((_, Failure::Text)) => {
+            TEXT.with(|t| t.borrow().as_ref().map_or(c"".as_ptr(), |c| c.as_ptr()))
+        }
+        Some((_, failure)) => {
+            set_text(&describe(failure));
+            TEXT.with(|t| t.borrow().as_ref().map_or(c"".as_ptr(), |c| c.as_ptr()))
+        }
+    }
+}
+
+/// The status of the last failed call on the calling thread (`FDCC_OK` if
+/// none failed yet). Real-time safe.
+#[unsafe(no_mangle)]
+pub extern "C" fn fdcc_last_status() -> fdcc_status {
+    LAST.with(Cell::get).map_or(FDCC_OK, |(s, _)| s)
+}

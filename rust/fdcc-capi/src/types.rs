@@ -1,0 +1,260 @@
+//! Plain C structs and their conversions to the engine's types.
+
+use engine::Params;
+use engine::spatial::{Mat3, Vec3};
+
+use crate::status::{FDCC_ERR_INVALID_PARAM, FDCC_ERR_NON_FINITE, Failure, fail, fdcc_status};
+
+/// A pose in the base frame: position (m) and unit quaternion, order x, y, z, w.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct fdcc_pose {
+    /// Position `[x, y, z]` (m).
+    pub position: [f64; 3],
+    /// Orientation as a unit quaternion `[x, y, z, w]`.
+    pub orientation: [f64; 4],
+}
+
+/// A wrench: force (N) and torque (N m).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct fdcc_wrench {
+    /// Force `[fx, fy, fz]` (N).
+    pub force: [f64; 3],
+    /// Torque `[tx, ty, tz]` (N m).
+    pub torque: [f64; 3],
+}
+
+/// What the controller exposes after an update, all of the compliance
+/// frame, in the base frame, 6-vectors linear first.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct fdcc_state {
+    /// Virtual pose of the compliance frame.
+    pub pose: fdcc_pose,
+    /// Twist `[vx vy vz wx wy wz]` (m/s, rad/s) of the compliance frame.
+    pub twist: [f64; 6],
+    /// Classical acceleration of the compliance frame from the last step.
+    pub acceleration: [f64; 6],
+    /// Net wrench F_net of eq. 8 at the compliance point (N, N m).
+    pub net_wrench: [f64; 6],
+    /// Sensor wrench at the compliance point, bias and tool weight removed.
+    pub sensor_wrench: [f64; 6],
+    /// Wrench applied to the virtual model (PD output of eq. 13).
+    pub control_wrench: [f64; 6],
+}
+
+/// Every controller parameter, by the engine's names; units, ranges and
+/// defaults as documented for `fdcc::Params` (get the defaults from
+/// `fdcc_params_default()`). 6-arrays are `[x, y, z, rx, ry, rz]` along the
+/// compliance frame's axes. Flags are `int32_t` 0 (false) or 1 (true).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct fdcc_params {
+    /// Mass of every moving link of the virtual model (kg), > 0. Default 0.01.
+    pub link_mass: f64,
+    /// End-effector mass m (kg, eq. 7), > 0. Default 1.
+    pub end_effector_mass: f64,
+    /// End-effector inertia `[xx, yy, zz, xy, xz, yz]` (kg m^2) about the
+    /// compliance point, compliance frame; positive definite. Default 0.04 I.
+    pub end_effector_inertia: [f64; 6],
+    /// Spring stiffness c (N/m, N m/rad), >= 0. Default `[500 x3, 30 x3]`.
+    pub stiffness: [f64; 6],
+    /// Damper k (N s/m, N m s/rad), >= 0. Default `[310 x3, 75 x3]`.
+    pub damping: [f64; 6],
+    /// PD proportional gains on the net wrench (eq. 13), >= 0. Default 1.
+    pub pd_p: [f64; 6],
+    /// PD derivative gains (s), >= 0. Default 0.
+    pub pd_d: [f64; 6],
+    /// Low-pass time constant of the derivative (s), >= 0. Default 0.005.
+    pub pd_d_filter_time: f64,
+    /// 1: remove the spring along the target wrench (eqs. 9-12). Default 0.
+    pub exact_force_control: i32,
+    /// 1: target wrench in the compliance frame, 0: base frame. Default 1.
+    pub hand_frame_control: i32,
+    /// Joint damping for chains with more than six joints (N m s/rad). Default 0.1.
+    pub nullspace_damping: f64,
+    /// Internal simulation rate (Hz), (0, 100000]. Default 1000.
+    pub internal_rate: f64,
+    /// FZI solver/iterations: fixed internal steps per update, 0 = off. At most 10000.
+    pub solver_iterations: u32,
+    /// FZI solver/error_scale, >= 0. Default 1.
+    pub error_scale: f64,
+    /// 1: copy the measured joints into the virtual model every update. Default 0.
+    pub sync_to_measured: i32,
+    /// Restart from the measured joints when this far off (rad or m), > 0, inf = off. Default 0.1.
+    pub resync_tolerance: f64,
+    /// Longest accepted period (s), (0, 1]. Default 0.1.
+    pub max_period: f64,
+    /// Joint velocity cap on top of the URDF's (rad/s or m/s), > 0, inf = none.
+    pub max_joint_velocity: f64,
+    /// Joint acceleration cap (rad/s^2 or m/s^2), > 0, inf = none.
+    pub max_joint_acceleration: f64,
+    /// Tool mass below the sensor for gravity compensation (kg), >= 0. Default 0.
+    pub tool_mass: f64,
+    /// Tool centre of mass in the sensor frame (m).
+    pub tool_com: [f64; 3],
+    /// Gravity in the base frame (m/s^2), for the tool compensation. Default `[0, 0, -9.81]`.
+    pub gravity: [f64; 3],
+    /// 1: negate the sensor wrench (sensors with the opposite sign). Default 0.
+    pub invert_sensor_wrench: i32,
+}
+
+impl From<&Params> for fdcc_params {
+    fn from(p: &Params) -> Self {
+        Self {
+            link_mass: p.link_mass,
+            end_effector_mass: p.end_effector_mass,
+            end_effector_inertia: p.end_effector_inertia,
+            stiffness: p.stiffness,
+            damping: p.damping,
+            pd_p: p.pd_p,
+            pd_d: p.pd_d,
+            pd_d_filter_time: p.pd_d_filter_time,
+            exact_force_control: i32::from(p.exact_force_control),
+            hand_frame_control: i32::from(p.hand_frame_control),
+            nullspace_damping: p.nullspace_damping,
+            internal_rate: p.internal_rate,
+            solver_iterations: p.solver_iterations,
+            error_scale: p.error_scale,
+            sync_to_measured: i32::from(p.sync_to_measured),
+            resync_tolerance: p.resync_tolerance,
+            max_period: p.max_period,
+            max_joint_velocity: p.max_joint_velocity,
+            max_joint_acceleration: p.max_joint_acceleration,
+            tool_mass: p.tool_mass,
+            tool_com: p.tool_com,
+            gravity: p.gravity,
+            invert_sensor_wrench: i32::from(p.invert_sensor_wrench),
+        }
+    }
+}
+
+fn flag(field: &'static str, v: i32) -> Result<bool, fdcc_status> {
+    match v {
+        0 => Ok(false),
+        1 => Ok(true),
+        _ => Err(fail(
+            FDCC_ERR_INVALID_PARAM,
+            Failure::Engine(crate::status::RtEngine::InvalidParameter {
+                field,
+                index: None,
+                reason: "a flag must be 0 or 1",
+            }),
+        )),
+    }
+}
+
+impl fdcc_params {
+    /// The engine's parameters, validated. Never allocates.
+    pub(crate) fn to_engine(self) -> Result<Params, fdcc_status> {
+        let p = Params {
+            link_mass: self.link_mass,
+            end_effector_mass: self.end_effector_mass,
+            end_effector_inertia: self.end_effector_inertia,
+            stiffness: self.stiffness,
+            damping: self.damping,
+            pd_p: self.pd_p,
+            pd_d: self.pd_d,
+            pd_d_filter_time: self.pd_d_filter_time,
+            exact_force_control: flag("exact_force_control", self.exact_force_control)?,
+            hand_frame_control: flag("hand_frame_control", self.hand_frame_control)?,
+            nullspace_damping: self.nullspace_damping,
+            internal_rate: self.internal_rate,
+            solver_iterations: self.solver_iterations,
+            error_scale: self.error_scale,
+            sync_to_measured: flag("sync_to_measured", self.sync_to_measured)?,
+            resync_tolerance: self.resync_tolerance,
+            max_period: self.max_period,
+            max_joint_velocity: self.max_joint_velocity,
+            max_joint_acceleration: self.max_joint_acceleration,
+            tool_mass: self.tool_mass,
+            tool_com: self.tool_com,
+            gravity: self.gravity,
+            invert_sensor_wrench: flag("invert_sensor_wrench", self.invert_sensor_wrench)?,
+        };
+        p.validate().map_err(crate::status::fail_engine)?;
+        Ok(p)
+    }
+}
+
+/// Quaternions this far from unit length are rejected rather than normalised.
+const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
+
+impl fdcc_pose {
+    pub(crate) fn from_transform(t: &engine::Transform) -> Self {
+        let q = t.quaternion();
+        Self {
+            position: [t.pos.x, t.pos.y, t.pos.z],
+            orientation: [q.i, q.j, q.k, q.w],
+        }
+    }
+
+    /// The transform, with the quaternion normalised; rejects non-finite
+    /// values and quaternions far from unit length.
+    pub(crate) fn to_transform(self) -> Result<engine::Transform, fdcc_status> {
+        let finite = self
+            .position
+            .iter()
+            .chain(&self.orientation)
+            .all(|v| v.is_finite());
+        let [x, y, z, w] = self.orientation;
+        let norm = (x * x + y * y + z * z + w * w).sqrt();
+        if !finite {
+            return Err(fail(
+                FDCC_ERR_NON_FINITE,
+                Failure::Static("pose contains NaN or infinity"),
+            ));
+        }
+        if (norm - 1.0).abs() > QUATERNION_NORM_TOLERANCE {
+            return Err(fail(
+                FDCC_ERR_NON_FINITE,
+                Failure::Static("pose orientation is not a unit quaternion (x, y, z, w)"),
+            ));
+        }
+        let (x, y, z, w) = (x / norm, y / norm, z / norm, w / norm);
+        let rot = Mat3::new(
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        );
+        Ok(engine::Transform::new(rot, Vec3::from(self.position)))
+    }
+}
+
+impl fdcc_wrench {
+    pub(crate) fn to_array(self) -> [f64; 6] {
+        [
+            self.force[0],
+            self.force[1],
+            self.force[2],
+            self.torque[0],
+            self.torque[1],
+            self.torque[2],
+        ]
+    }
+}
+
+impl fdcc_state {
+    pub(crate) fn from_engine(s: &engine::ControllerState) -> Self {
+        let a = |v: &engine::spatial::Vec6| -> [f64; 6] { std::array::from_fn(|i| v[i]) };
+        Self {
+            pose: fdcc_pose::from_transform(&s.pose),
+            twist: a(&s.twist),
+            acceleration: a(&s.acceleration),
+            net_wrench: a(&s.net_wrench),
+            sensor_wrench: a(&s.sensor_wrench),
+            control_wrench: a(&s.control_wrench),
+        }
+    }
+}

@@ -1,0 +1,55 @@
+# C/C++ tests of the C ABI: the gtest contract suite, a C99 header check,
+# the install + find_package consumer check, and (FDCC_SANITIZE) canaries
+# proving ASan/UBSan are linked, (FDCC_VALGRIND) memcheck runs.
+find_package(GTest REQUIRED)
+
+add_executable(capi_contract_test capi/contract_test.cpp)
+set_target_properties(capi_contract_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(capi_contract_test PRIVATE -Wall -Wextra -Werror)
+target_compile_definitions(capi_contract_test PRIVATE FDCC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+target_link_libraries(capi_contract_test PRIVATE fdcc::fdcc_static GTest::gtest_main Threads::Threads)
+fdcc_sanitize(capi_contract_test)
+add_test(NAME capi_contract COMMAND capi_contract_test)
+
+add_executable(capi_c99_header capi/c99_header.c)
+set_target_properties(capi_c99_header PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(capi_c99_header PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
+target_link_libraries(capi_c99_header PRIVATE fdcc::fdcc_static)
+fdcc_sanitize(capi_c99_header)
+add_test(NAME capi_c99_header COMMAND capi_c99_header)
+set_tests_properties(capi_c99_header PROPERTIES PASS_REGULAR_EXPRESSION "c99 ok")
+
+if(FDCC_SANITIZE)
+  add_executable(asan_canary capi/asan_canary.c)
+  fdcc_sanitize(asan_canary)
+  # UBSan's object-size check would stop the canary before ASan reports it.
+  target_compile_options(asan_canary PRIVATE -fno-sanitize=object-size)
+  add_test(NAME sanitizer_asan_is_linked COMMAND asan_canary)
+  set_tests_properties(sanitizer_asan_is_linked PROPERTIES PASS_REGULAR_EXPRESSION "AddressSanitizer: heap-buffer-overflow")
+  add_executable(ubsan_canary capi/ubsan_canary.c)
+  fdcc_sanitize(ubsan_canary)
+  add_test(NAME sanitizer_ubsan_is_linked COMMAND ubsan_canary)
+  set_tests_properties(sanitizer_ubsan_is_linked PROPERTIES PASS_REGULAR_EXPRESSION "runtime error: signed integer overflow")
+  # The real tests fail on any sanitizer report.
+  set_tests_properties(capi_contract capi_c99_header PROPERTIES ENVIRONMENT "${FDCC_TEST_ENV}")
+endif()
+
+if(FDCC_VALGRIND)
+  find_program(VALGRIND valgrind REQUIRED)
+  set(FDCC_MEMCHECK "${VALGRIND}" --tool=memcheck --error-exitcode=97 --leak-check=full
+      --show-leak-kinds=definite,indirect,possible --errors-for-leak-kinds=definite,indirect,possible)
+  add_test(NAME valgrind_capi_contract COMMAND ${FDCC_MEMCHECK} $<TARGET_FILE:capi_contract_test>)
+  add_test(NAME valgrind_capi_c99_header COMMAND ${FDCC_MEMCHECK} $<TARGET_FILE:capi_c99_header>)
+  add_test(NAME valgrind_example_c COMMAND ${FDCC_MEMCHECK} $<TARGET_FILE:compliance_demo_c> "${PROJECT_SOURCE_DIR}/robots/ur10.urdf")
+  add_test(NAME valgrind_example_cpp COMMAND ${FDCC_MEMCHECK} $<TARGET_FILE:compliance_demo_cpp> "${PROJECT_SOURCE_DIR}/robots/kr16.urdf")
+  set_tests_properties(valgrind_capi_contract valgrind_capi_c99_header valgrind_example_c valgrind_example_cpp
+    PROPERTIES PASS_REGULAR_EXPRESSION "ERROR SUMMARY: 0 errors" FAIL_REGULAR_EXPRESSION "definitely lost: [1-9]|indirectly lost: [1-9]|possibly lost: [1-9]")
+endif()
+
+if(NOT FDCC_SANITIZE)
+  # An outside project finds the installed library with find_package and pkg-config.
+  add_test(NAME install_and_find_package
+    COMMAND "${CMAKE_COMMAND}" -E env "CMAKE_GENERATOR=${CMAKE_GENERATOR}"
+            bash "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "consumer: cmake ok.*consumer: pkg-config ok")
+endif()

@@ -1,0 +1,486 @@
+// The C ABI contract (DESIGN 5): NULL pointers, wrong sizes, bad URDFs,
+// unknown links, NaN/Inf in every input, bad periods, free(NULL), the
+// last-error text, outputs untouched on error, panic poisoning, many
+// controllers on many threads, version macros, and the C++ wrapper.
+#include <fdcc/fdcc.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+const double kSentinel = -12345.678;
+
+std::string read(const std::string& name) {
+  std::ifstream f(std::string(FDCC_ROBOTS_DIR) + "/" + name);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+const std::string& ur10() {
+  static const std::string text = read("ur10.urdf");
+  return text;
+}
+
+std::string last_error() { return fdcc_last_error(); }
+
+struct Fixture : ::testing::Test {
+  void SetUp() override {
+    ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &model), FDCC_OK) << last_error();
+    params = fdcc_params_default();
+    ASSERT_EQ(fdcc_controller_new(model, "tcp", "sensor_link", &params, &ctrl), FDCC_OK) << last_error();
+    ASSERT_EQ(fdcc_controller_reset(ctrl, q, 6), FDCC_OK);
+    // Put the controller in motion so a held command is visible.
+    fdcc_state s;
+    ASSERT_EQ(fdcc_controller_state(ctrl, &s), FDCC_OK);
+    fdcc_pose target = s.pose;
+    target.position[0] += 0.05;
+    ASSERT_EQ(fdcc_controller_set_target_pose(ctrl, &target), FDCC_OK);
+    for (int i = 0; i < 10; ++i) ASSERT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, q, nullptr), FDCC_OK);
+  }
+  void TearDown() override {
+    fdcc_controller_free(ctrl);
+    fdcc_model_free(model);
+  }
+  std::vector<double> command() const {
+    std::vector<double> c(6);
+    EXPECT_EQ(fdcc_controller_command(ctrl, c.data(), nullptr, 6), FDCC_OK);
+    return c;
+  }
+
+  fdcc_model* model = nullptr;
+  fdcc_controller* ctrl = nullptr;
+  fdcc_params params{};
+  double q[6] = {0.3, -1.2, 1.5, -1.9, -1.57, 0.2};
+  fdcc_wrench zero{};
+};
+
+using Contract = Fixture;
+
+TEST(Version, MacrosMatchTheLibrary) {
+  EXPECT_EQ(fdcc_abi_version(), static_cast<uint32_t>(FDCC_ABI_VERSION));
+  unsigned major = 0, minor = 0, patch = 0;
+  ASSERT_EQ(std::sscanf(fdcc_version(), "%u.%u.%u", &major, &minor, &patch), 3);
+  EXPECT_EQ(major, static_cast<unsigned>(FDCC_VERSION_MAJOR));
+  EXPECT_EQ(minor, static_cast<unsigned>(FDCC_VERSION_MINOR));
+  EXPECT_EQ(patch, static_cast<unsigned>(FDCC_VERSION_PATCH));
+  EXPECT_EQ(static_cast<unsigned>(FDCC_VERSION_NUMBER), (major << 16) | (minor << 8) | patch);
+}
+
+TEST(Free, NullIsANoOp) {
+  fdcc_model_free(nullptr);
+  fdcc_controller_free(nullptr);
+}
+
+TEST(LastError, StartsAsNoError) {
+  std::thread([] { EXPECT_STREQ(fdcc_last_error(), "no error"); EXPECT_EQ(fdcc_last_status(), FDCC_OK); }).join();
+}
+
+TEST(Urdf, BadDocumentsAndLinksGetTheirOwnStatus) {
+  fdcc_model* m = reinterpret_cast<fdcc_model*>(0x1);  // must stay untouched
+  fdcc_model* const before = m;
+  EXPECT_EQ(fdcc_model_from_urdf("", "base_link", "tcp", &m), FDCC_ERR_URDF);
+  EXPECT_EQ(fdcc_model_from_urdf("<robot name='x'><link name='a'></robot>", "a", "a", &m), FDCC_ERR_URDF);
+  EXPECT_EQ(fdcc_model_from_urdf("not xml", "base_link", "tcp", &m), FDCC_ERR_URDF);
+  EXPECT_NE(last_error().find("malformed URDF"), std::string::npos) << last_error();
+  EXPECT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "no_such_link", &m), FDCC_ERR_UNKNOWN_LINK);
+  EXPECT_EQ(last_error(), "unknown link `no_such_link` (given as the tip link)");
+  EXPECT_EQ(fdcc_model_from_urdf(ur10().c_str(), "tcp", "base_link", &m), FDCC_ERR_CHAIN);
+  std::string floating = ur10();
+  floating.replace(floating.find("type=\"revolute\""), 15, "type=\"floating\"");
+  EXPECT_EQ(fdcc_model_from_urdf(floating.c_str(), "base_link", "tcp", &m), FDCC_ERR_UNSUPPORTED_JOINT);
+  EXPECT_NE(last_error().find("shoulder_pan_joint"), std::string::npos) << last_error();
+  std::string zero_axis = ur10();
+  zero_axis.replace(zero_axis.find("<axis xyz=\"0 0 1\"/>"), 19, "<axis xyz=\"0 0 0\"/>");
+  EXPECT_EQ(fdcc_model_from_urdf(zero_axis.c_str(), "base_link", "tcp", &m), FDCC_ERR_URDF);
+  EXPECT_NE(last_error().find("zero axis"), std::string::npos) << last_error();
+  const char bad_utf8[] = {'b', 'a', static_cast<char>(0xff), 0};
+  EXPECT_EQ(fdcc_model_from_urdf(ur10().c_str(), bad_utf8, "tcp", &m), FDCC_ERR_UTF8);
+  EXPECT_EQ(last_error(), "argument `base_link` is not valid UTF-8");
+  EXPECT_EQ(m, before);
+}
+
+TEST_F(Contract, EveryPointerNullInTurn) {
+  double out[36];
+  fdcc_pose pose{};
+  size_t n = 0;
+  const char* name = nullptr;
+  const double g[3] = {0, 0, -9.81};
+  fdcc_model* m = nullptr;
+  fdcc_controller* c = nullptr;
+  fdcc_state st{};
+  const std::string x = ur10();
+  struct Case {
+    const char* arg;
+    std::function<fdcc_status()> call;
+  };
+  const std::vector<Case> cases = {
+      {"urdf_xml", [&] { return fdcc_model_from_urdf(nullptr, "base_link", "tcp", &m); }},
+      {"base_link", [&] { return fdcc_model_from_urdf(x.c_str(), nullptr, "tcp", &m); }},
+      {"tip_link", [&] { return fdcc_model_from_urdf(x.c_str(), "base_link", nullptr, &m); }},
+      {"model_out", [&] { return fdcc_model_from_urdf(x.c_str(), "base_link", "tcp", nullptr); }},
+      {"model", [&] { return fdcc_model_dof(nullptr, &n); }},
+      {"dof_out", [&] { return fdcc_model_dof(model, nullptr); }},
+      {"model", [&] { return fdcc_model_joint_name(nullptr, 0, &name); }},
+      {"name_out", [&] { return fdcc_model_joint_name(model, 0, nullptr); }},
+      {"model", [&] { return fdcc_model_forward_kinematics(nullptr, q, 6, &pose); }},
+      {"q", [&] { return fdcc_model_forward_kinematics(model, nullptr, 6, &pose); }},
+      {"pose_out", [&] { return fdcc_model_forward_kinematics(model, q, 6, nullptr); }},
+      {"link", [&] { return fdcc_model_link_pose(model, nullptr, q, 6, &pose); }},
+      {"q", [&] { return fdcc_model_jacobian(model, nullptr, 6, out); }},
+      {"out6n", [&] { return fdcc_model_jacobian(model, q, 6, nullptr); }},
+      {"out_nn", [&] { return fdcc_model_mass_matrix(model, q, 6, nullptr); }},
+      {"qd", [&] { return fdcc_model_inverse_dynamics(model, q, nullptr, q, g, 6, out); }},
+      {"qdd", [&] { return fdcc_model_inverse_dynamics(model, q, q, nullptr, g, 6, out); }},
+      {"gravity3", [&] { return fdcc_model_inverse_dynamics(model, q, q, q, nullptr, 6, out); }},
+      {"tau_out", [&] { return fdcc_model_inverse_dynamics(model, q, q, q, g, 6, nullptr); }},
+      {"tau", [&] { return fdcc_model_forward_dynamics(model, q, q, nullptr, g, 6, out); }},
+      {"qdd_out", [&] { return fdcc_model_forward_dynamics(model, q, q, q, g, 6, nullptr); }},
+      {"params", [&] { return fdcc_model_virtual_forward_dynamics(model, "tcp", nullptr, q, q, q, &zero, 6, out); }},
+      {"wrench", [&] { return fdcc_model_virtual_forward_dynamics(model, "tcp", &params, q, q, q, nullptr, 6, out); }},
+      {"model", [&] { return fdcc_controller_new(nullptr, "tcp", "sensor_link", &params, &c); }},
+      {"compliance_link", [&] { return fdcc_controller_new(model, nullptr, "sensor_link", &params, &c); }},
+      {"sensor_link", [&] { return fdcc_controller_new(model, "tcp", nullptr, &params, &c); }},
+      {"params", [&] { return fdcc_controller_new(model, "tcp", "sensor_link", nullptr, &c); }},
+      {"ctrl_out", [&] { return fdcc_controller_new(model, "tcp", "sensor_link", &params, nullptr); }},
+      {"ctrl", [&] { return fdcc_controller_update(nullptr, q, 6, &zero, 0.008, out, nullptr); }},
+      {"q_measured", [&] { return fdcc_controller_update(ctrl, nullptr, 6, &zero, 0.008, out, nullptr); }},
+      {"sensor_wrench", [&] { return fdcc_controller_update(ctrl, q, 6, nullptr, 0.008, out, nullptr); }},
+      {"q_cmd_out", [&] { return fdcc_controller_update(ctrl, q, 6, &zero, 0.008, nullptr, nullptr); }},
+      {"ctrl", [&] { return fdcc_controller_reset(nullptr, q, 6); }},
+      {"q", [&] { return fdcc_controller_reset(ctrl, nullptr, 6); }},
+      {"params", [&] { return fdcc_controller_set_params(ctrl, nullptr); }},
+      {"params_out", [&] { return fdcc_controller_get_params(ctrl, nullptr); }},
+      {"pose", [&] { return fdcc_controller_set_target_pose(ctrl, nullptr); }},
+      {"wrench", [&] { return fdcc_controller_set_target_wrench(ctrl, nullptr); }},
+      {"ctrl", [&] { return fdcc_controller_tare(nullptr); }},
+      {"q_cmd_out", [&] { return fdcc_controller_command(ctrl, nullptr, nullptr, 6); }},
+      {"state_out", [&] { return fdcc_controller_state(ctrl, nullptr); }},
+      {"ctrl", [&] { return fdcc_controller_state(nullptr, &st); }},
+      {"dof_out", [&] { return fdcc_controller_dof(ctrl, nullptr); }},
+      {"ctrl", [&] { return fdcc_testing_panic_next_update(nullptr); }},
+  };
+  const std::vector<double> before = command();
+  for (const auto& c_ : cases) {
+    EXPECT_EQ(c_.call(), FDCC_ERR_NULL) << c_.arg;
+    EXPECT_EQ(last_error(), std::string("argument `") + c_.arg + "` is NULL");
+  }
+  EXPECT_EQ(m, nullptr);
+  EXPECT_EQ(c, nullptr);
+  EXPECT_EQ(command(), before);
+}
+
+TEST_F(Contract, WrongSizesAreRejectedAndOutputsUntouched) {
+  for (size_t n : {size_t{0}, size_t{5}, size_t{7}, size_t{1000000}}) {
+    std::vector<double> big(n > 100 ? 7 : n + 1, 0.0);
+    double out[64];
+    std::fill(std::begin(out), std::end(out), kSentinel);
+    fdcc_pose pose{};
+    const double g[3] = {0, 0, -9.81};
+    const double* v = big.data();
+    EXPECT_EQ(fdcc_model_forward_kinematics(model, v, n, &pose), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_model_jacobian(model, v, n, out), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_model_mass_matrix(model, v, n, out), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_model_inverse_dynamics(model, v, v, v, g, n, out), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_model_forward_dynamics(model, v, v, v, g, n, out), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_controller_update(ctrl, v, n, &zero, 0.008, out, out), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_controller_reset(ctrl, v, n), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_controller_command(ctrl, out, nullptr, n), FDCC_ERR_SIZE);
+    EXPECT_NE(last_error().find("expected 6"), std::string::npos) << last_error();
+    for (double o : out) EXPECT_EQ(o, kSentinel);
+    EXPECT_EQ(pose.position[0], 0.0);
+  }
+  const char* name = "untouched";
+  EXPECT_EQ(fdcc_model_joint_name(model, 6, &name), FDCC_ERR_INDEX);
+  EXPECT_STREQ(name, "untouched");
+}
+
+TEST_F(Contract, NonFiniteModelInputsAreRejected) {
+  const double g[3] = {0, 0, -9.81};
+  double out[36];
+  for (int which = 0; which < 4; ++which) {
+    for (double bad : {kNaN, kInf, -kInf}) {
+      double a[6], b[6], c[6], gg[3] = {0, 0, -9.81};
+      std::copy(q, q + 6, a);
+      std::copy(q, q + 6, b);
+      std::copy(q, q + 6, c);
+      if (which == 0) a[2] = bad;
+      if (which == 1) b[4] = bad;
+      if (which == 2) c[0] = bad;
+      if (which == 3) gg[1] = bad;
+      std::fill(std::begin(out), std::end(out), kSentinel);
+      EXPECT_EQ(fdcc_model_inverse_dynamics(model, a, b, c, gg, 6, out), FDCC_ERR_NON_FINITE) << which;
+      EXPECT_EQ(fdcc_model_forward_dynamics(model, a, b, c, gg, 6, out), FDCC_ERR_NON_FINITE) << which;
+      for (double o : out) EXPECT_EQ(o, kSentinel);
+      if (which == 0) {
+        fdcc_pose pose{};
+        EXPECT_EQ(fdcc_model_forward_kinematics(model, a, 6, &pose), FDCC_ERR_NON_FINITE);
+        EXPECT_EQ(fdcc_model_jacobian(model, a, 6, out), FDCC_ERR_NON_FINITE);
+        EXPECT_EQ(fdcc_model_mass_matrix(model, a, 6, out), FDCC_ERR_NON_FINITE);
+        EXPECT_EQ(last_error(), "q contains NaN or infinity");
+      }
+    }
+  }
+  (void)g;
+}
+
+TEST_F(Contract, NonFiniteControllerInputsHoldTheCommand) {
+  fdcc_state before_state;
+  ASSERT_EQ(fdcc_controller_state(ctrl, &before_state), FDCC_OK);
+  const std::vector<double> before = command();
+  double out[6];
+  for (double bad : {kNaN, kInf, -kInf}) {
+    for (int i = 0; i < 6; ++i) {
+      double qm[6];
+      std::copy(q, q + 6, qm);
+      qm[i] = bad;
+      std::fill(std::begin(out), std::end(out), kSentinel);
+      EXPECT_EQ(fdcc_controller_update(ctrl, qm, 6, &zero, 0.008, out, out), FDCC_ERR_NON_FINITE);
+      fdcc_wrench w{};
+      (i < 3 ? w.force[i] : w.torque[i - 3]) = bad;
+      EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &w, 0.008, out, out), FDCC_ERR_NON_FINITE);
+      EXPECT_EQ(fdcc_controller_set_target_wrench(ctrl, &w), FDCC_ERR_NON_FINITE);
+      for (double o : out) EXPECT_EQ(o, kSentinel);
+    }
+    for (int i = 0; i < 7; ++i) {
+      fdcc_pose p = before_state.pose;
+      (i < 3 ? p.position[i] : p.orientation[i - 3]) = bad;
+      EXPECT_EQ(fdcc_controller_set_target_pose(ctrl, &p), FDCC_ERR_NON_FINITE) << i;
+    }
+    EXPECT_EQ(fdcc_controller_reset(ctrl, std::vector<double>(6, bad).data(), 6), FDCC_ERR_NON_FINITE);
+  }
+  fdcc_pose not_unit = before_state.pose;
+  for (double& o : not_unit.orientation) o *= 1.5;
+  EXPECT_EQ(fdcc_controller_set_target_pose(ctrl, &not_unit), FDCC_ERR_NON_FINITE);
+  EXPECT_NE(last_error().find("unit quaternion"), std::string::npos);
+  fdcc_pose zero_q = before_state.pose;
+  for (double& o : zero_q.orientation) o = 0.0;
+  EXPECT_EQ(fdcc_controller_set_target_pose(ctrl, &zero_q), FDCC_ERR_NON_FINITE);
+  EXPECT_EQ(command(), before);
+  fdcc_state after;
+  ASSERT_EQ(fdcc_controller_state(ctrl, &after), FDCC_OK);
+  EXPECT_EQ(std::memcmp(&after, &before_state, sizeof after), 0);
+}
+
+struct Field {
+  const char* name;
+  double* value;
+};
+
+// Every double of an fdcc_params with the name its error message uses.
+std::vector<Field> fields_of(fdcc_params& p) {
+  std::vector<Field> fields = {{"link_mass", &p.link_mass},
+                               {"end_effector_mass", &p.end_effector_mass},
+                               {"pd_d_filter_time", &p.pd_d_filter_time},
+                               {"nullspace_damping", &p.nullspace_damping},
+                               {"internal_rate", &p.internal_rate},
+                               {"error_scale", &p.error_scale},
+                               {"resync_tolerance", &p.resync_tolerance},
+                               {"max_period", &p.max_period},
+                               {"max_joint_velocity", &p.max_joint_velocity},
+                               {"max_joint_acceleration", &p.max_joint_acceleration},
+                               {"tool_mass", &p.tool_mass}};
+  for (int i = 0; i < 6; ++i) {
+    fields.push_back({"end_effector_inertia", &p.end_effector_inertia[i]});
+    fields.push_back({"stiffness", &p.stiffness[i]});
+    fields.push_back({"damping", &p.damping[i]});
+    fields.push_back({"pd_p", &p.pd_p[i]});
+    fields.push_back({"pd_d", &p.pd_d[i]});
+  }
+  for (int i = 0; i < 3; ++i) {
+    fields.push_back({"tool_com", &p.tool_com[i]});
+    fields.push_back({"gravity", &p.gravity[i]});
+  }
+  return fields;
+}
+
+// Field-wise equality (memcmp would compare padding bytes too).
+bool same_params(fdcc_params a, fdcc_params b) {
+  const auto fa = fields_of(a), fb = fields_of(b);
+  for (size_t i = 0; i < fa.size(); ++i)
+    if (*fa[i].value != *fb[i].value) return false;
+  return a.exact_force_control == b.exact_force_control && a.hand_frame_control == b.hand_frame_control &&
+         a.sync_to_measured == b.sync_to_measured && a.invert_sensor_wrench == b.invert_sensor_wrench &&
+         a.solver_iterations == b.solver_iterations;
+}
+
+TEST_F(Contract, EveryParameterIsValidated) {
+  // Every double of fdcc_params set to NaN must be rejected with the field named.
+  const fdcc_params good = fdcc_params_default();
+  fdcc_params p = good;
+  const std::vector<Field> fields = fields_of(p);
+  ASSERT_EQ(fields.size(), 11u + 30u + 6u);
+  for (const Field& f : fields) {
+    p = good;
+    *f.value = kNaN;
+    EXPECT_EQ(fdcc_controller_set_params(ctrl, &p), FDCC_ERR_INVALID_PARAM) << f.name;
+    EXPECT_NE(last_error().find(f.name), std::string::npos) << last_error();
+    fdcc_controller* c = nullptr;
+    EXPECT_EQ(fdcc_controller_new(model, "tcp", "sensor_link", &p, &c), FDCC_ERR_INVALID_PARAM);
+    EXPECT_EQ(c, nullptr);
+  }
+  p = good;
+  p.exact_force_control = 2;
+  EXPECT_EQ(fdcc_controller_set_params(ctrl, &p), FDCC_ERR_INVALID_PARAM);
+  EXPECT_EQ(last_error(), "invalid parameter `exact_force_control`: a flag must be 0 or 1");
+  p = good;
+  p.link_mass = 0.0;
+  EXPECT_EQ(fdcc_controller_set_params(ctrl, &p), FDCC_ERR_INVALID_PARAM);
+  fdcc_params now{};
+  ASSERT_EQ(fdcc_controller_get_params(ctrl, &now), FDCC_OK);
+  EXPECT_TRUE(same_params(now, good)) << "rejected parameters must not be applied";
+  p = good;
+  p.stiffness[0] = 800.0;
+  p.exact_force_control = 1;
+  ASSERT_EQ(fdcc_controller_set_params(ctrl, &p), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_get_params(ctrl, &now), FDCC_OK);
+  EXPECT_EQ(now.stiffness[0], 800.0);
+  EXPECT_EQ(now.exact_force_control, 1);
+}
+
+TEST_F(Contract, BadPeriodsAreRejectedAndTheCommandHolds) {
+  const std::vector<double> before = command();
+  double out[6];
+  for (double period : {0.0, -0.008, 10.0, 0.2, kNaN, kInf, -kInf}) {
+    std::fill(std::begin(out), std::end(out), kSentinel);
+    EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, period, out, nullptr), FDCC_ERR_INVALID_PERIOD) << period;
+    EXPECT_NE(last_error().find("period"), std::string::npos);
+    for (double o : out) EXPECT_EQ(o, kSentinel);
+  }
+  EXPECT_EQ(command(), before);
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_OK);
+}
+
+TEST_F(Contract, UnknownLinksForTheController) {
+  fdcc_controller* c = nullptr;
+  EXPECT_EQ(fdcc_controller_new(model, "nowhere", "sensor_link", &params, &c), FDCC_ERR_CHAIN);
+  EXPECT_NE(last_error().find("`nowhere`"), std::string::npos);
+  EXPECT_EQ(fdcc_controller_new(model, "tcp", "no_sensor", &params, &c), FDCC_ERR_CHAIN);
+  EXPECT_EQ(c, nullptr);
+  fdcc_pose pose{};
+  EXPECT_EQ(fdcc_model_link_pose(model, "no_link", q, 6, &pose), FDCC_ERR_UNKNOWN_LINK);
+}
+
+TEST_F(Contract, APanicPoisonsTheControllerUntilReset) {
+  double cmd_before[6], qd_before[6];
+  ASSERT_EQ(fdcc_controller_command(ctrl, cmd_before, qd_before, 6), FDCC_OK);
+  double out[6];
+  std::fill(std::begin(out), std::end(out), kSentinel);
+  ASSERT_EQ(fdcc_testing_panic_next_update(ctrl), FDCC_OK);
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_ERR_PANIC);
+  EXPECT_NE(last_error().find("poisoned"), std::string::npos) << last_error();
+  for (double o : out) EXPECT_EQ(o, kSentinel);
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_ERR_POISONED);
+  fdcc_pose p{};
+  EXPECT_EQ(fdcc_controller_set_target_pose(ctrl, &p), FDCC_ERR_POISONED);
+  EXPECT_EQ(fdcc_controller_tare(ctrl), FDCC_ERR_POISONED);
+  // The last good command is still there to keep sending.
+  double cmd[6], qd[6];
+  ASSERT_EQ(fdcc_controller_command(ctrl, cmd, qd, 6), FDCC_OK);
+  EXPECT_EQ(std::memcmp(cmd, cmd_before, sizeof cmd), 0);
+  EXPECT_EQ(std::memcmp(qd, qd_before, sizeof qd), 0);
+  ASSERT_EQ(fdcc_controller_reset(ctrl, cmd, 6), FDCC_OK);
+  EXPECT_EQ(fdcc_controller_update(ctrl, cmd, 6, &zero, 0.008, out, nullptr), FDCC_OK);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(out[i], cmd[i], 1e-12) << "reset holds still";
+}
+
+TEST_F(Contract, JacobianIsColumnMajorRowsVThenW) {
+  // Column j of the 6 x n result is at out[6 j .. 6 j + 5]; its first three
+  // entries are the tip's linear velocity per unit joint-j velocity.
+  double j[36];
+  ASSERT_EQ(fdcc_model_jacobian(model, q, 6, j), FDCC_OK);
+  const double h = 1e-6;
+  for (int col = 0; col < 6; ++col) {
+    double qp[6], qm[6];
+    std::copy(q, q + 6, qp);
+    std::copy(q, q + 6, qm);
+    qp[col] += h;
+    qm[col] -= h;
+    fdcc_pose a{}, b{};
+    ASSERT_EQ(fdcc_model_forward_kinematics(model, qp, 6, &a), FDCC_OK);
+    ASSERT_EQ(fdcc_model_forward_kinematics(model, qm, 6, &b), FDCC_OK);
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(j[6 * col + r], (a.position[r] - b.position[r]) / (2 * h), 1e-7);
+  }
+  double hmat[36];
+  ASSERT_EQ(fdcc_model_mass_matrix(model, q, 6, hmat), FDCC_OK);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(hmat[6 * c + r], hmat[6 * r + c], 1e-12);
+  // Inverse and forward dynamics invert each other through the ABI.
+  const double g[3] = {0, 0, -9.81}, qd[6] = {0.1, -0.2, 0.3, 0.0, 0.5, -0.4}, tau[6] = {10, -20, 5, 1, 0.5, -0.2};
+  double qdd[6], back[6];
+  ASSERT_EQ(fdcc_model_forward_dynamics(model, q, qd, tau, g, 6, qdd), FDCC_OK);
+  ASSERT_EQ(fdcc_model_inverse_dynamics(model, q, qd, qdd, g, 6, back), FDCC_OK);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(back[i], tau[i], 1e-9);
+}
+
+TEST(Threads, ManyControllersOnManyThreadsAgreeWithOneThread) {
+  fdcc_model* model = nullptr;
+  ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &model), FDCC_OK);
+  auto run = [model](int k, std::vector<double>* result) {
+    fdcc_params p = fdcc_params_default();
+    p.stiffness[0] = 300.0 + 50.0 * k;
+    fdcc_controller* c = nullptr;
+    if (fdcc_controller_new(model, "tcp", "sensor_link", &p, &c) != FDCC_OK) return;
+    double q[6] = {0.3, -1.2, 1.5, -1.9, -1.57, 0.2};
+    fdcc_controller_reset(c, q, 6);
+    const fdcc_wrench push = {{5.0 + k, -2.0, 1.0}, {0.0, 0.0, 0.0}};
+    for (int i = 0; i < 400; ++i) {
+      if (fdcc_controller_update(c, q, 6, &push, 0.008, q, nullptr) != FDCC_OK) break;
+      // Rejected inputs on other threads must not disturb anyone's error state.
+      fdcc_controller_update(c, q, 6, &push, -1.0, q, nullptr);
+    }
+    fdcc_controller_free(c);
+    result->assign(q, q + 6);
+  };
+  const int kThreads = 8;
+  std::vector<std::vector<double>> reference(kThreads), parallel(kThreads);
+  for (int k = 0; k < kThreads; ++k) run(k, &reference[k]);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < kThreads; ++k) threads.emplace_back(run, k, &parallel[k]);
+  for (auto& t : threads) t.join();
+  for (int k = 0; k < kThreads; ++k) {
+    ASSERT_EQ(reference[k].size(), 6u);
+    EXPECT_EQ(parallel[k], reference[k]) << "thread " << k;
+  }
+  EXPECT_NE(reference[0], reference[1]) << "different parameters give different motion";
+  fdcc_model_free(model);
+}
+
+TEST(Cpp, WrapperThrowsOutsideAndReturnsStatusInside) {
+  try {
+    fdcc::Model::from_urdf("<robot", "a", "b");
+    FAIL() << "expected fdcc::Error";
+  } catch (const fdcc::Error& e) {
+    EXPECT_EQ(e.status(), FDCC_ERR_URDF);
+  }
+  const fdcc::Model model = fdcc::Model::from_urdf(ur10(), "base_link", "tcp");
+  EXPECT_EQ(model.dof(), 6u);
+  EXPECT_EQ(model.joint_names().front(), "shoulder_pan_joint");
+  EXPECT_THROW(model.forward_kinematics({0.0, 0.0}), fdcc::Error);
+  EXPECT_THROW(fdcc::Controller(model, "tcp", "nowhere"), fdcc::Error);
+  fdcc::Controller ctrl(model, "tcp", "sensor_link");
+  std::vector<double> q = {0.3, -1.2, 1.5, -1.9, -1.57, 0.2}, cmd(6, kSentinel);
+  static_assert(noexcept(ctrl.update(q.data(), fdcc_wrench{}, 0.008, cmd.data())), "update is noexcept");
+  EXPECT_EQ(ctrl.reset(q.data()), FDCC_OK);
+  EXPECT_EQ(ctrl.update(q.data(), fdcc_wrench{}, -1.0, cmd.data()), FDCC_ERR_INVALID_PERIOD);
+  EXPECT_EQ(cmd, std::vector<double>(6, kSentinel));
+  EXPECT_EQ(ctrl.update(q.data(), fdcc_wrench{}, 0.008, cmd.data()), FDCC_OK);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(cmd[i], q[i], 1e-12);
+  const auto qdd = model.forward_dynamics(q, std::vector<double>(6, 0.0), std::vector<double>(6, 0.0), {0, 0, -9.81});
+  const auto tau = model.inverse_dynamics(q, std::vector<double>(6, 0.0), qdd, {0, 0, -9.81});
+  for (double t : tau) EXPECT_NEAR(t, 0.0, 1e-9);
+}
+
+}  // namespace

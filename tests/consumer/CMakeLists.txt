@@ -1,0 +1,10 @@
+# An outside project using an installed fdcc through find_package.
+cmake_minimum_required(VERSION 3.16)
+project(fdcc_consumer LANGUAGES C CXX)
+find_package(fdcc 0.1 REQUIRED)
+add_executable(consumer_shared main.cpp)
+set_target_properties(consumer_shared PROPERTIES CXX_STANDARD 17)
+target_link_libraries(consumer_shared PRIVATE fdcc::fdcc)
+add_executable(consumer_static main.cpp)
+set_target_properties(consumer_static PROPERTIES CXX_STANDARD 17)
+target_link_libraries(consumer_static PRIVATE fdcc::fdcc_static)

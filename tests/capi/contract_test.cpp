@@ -425,6 +425,33 @@ TEST_F(Contract, JacobianIsColumnMajorRowsVThenW) {
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(back[i], tau[i], 1e-9);
 }
 
+TEST_F(Contract, VirtualForwardDynamicsChecksItsInputs) {
+  const double zeros[6] = {0, 0, 0, 0, 0, 0};
+  double qdd[6];
+  // A push along base x at the compliance point accelerates it along x.
+  const fdcc_wrench push = {{10.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  ASSERT_EQ(fdcc_model_virtual_forward_dynamics(model, "tcp", &params, q, zeros, zeros, &push, 6, qdd), FDCC_OK);
+  double j[36];
+  ASSERT_EQ(fdcc_model_jacobian(model, q, 6, j), FDCC_OK);
+  double a[6] = {0, 0, 0, 0, 0, 0};
+  for (int c = 0; c < 6; ++c)
+    for (int r = 0; r < 6; ++r) a[r] += j[6 * c + r] * qdd[c];
+  // Mostly the end-effector mass: a_x close to F / m (the links weigh grams).
+  EXPECT_NEAR(a[0], 10.0 / params.end_effector_mass, 0.5);
+  EXPECT_NEAR(a[1], 0.0, 0.5);
+  double out[6];
+  std::fill(std::begin(out), std::end(out), kSentinel);
+  fdcc_wrench bad = push;
+  bad.torque[1] = kNaN;
+  EXPECT_EQ(fdcc_model_virtual_forward_dynamics(model, "tcp", &params, q, zeros, zeros, &bad, 6, out), FDCC_ERR_NON_FINITE);
+  fdcc_params p = params;
+  p.link_mass = -1.0;
+  EXPECT_EQ(fdcc_model_virtual_forward_dynamics(model, "tcp", &p, q, zeros, zeros, &push, 6, out), FDCC_ERR_INVALID_PARAM);
+  EXPECT_EQ(fdcc_model_virtual_forward_dynamics(model, "nowhere", &params, q, zeros, zeros, &push, 6, out), FDCC_ERR_UNKNOWN_LINK);
+  EXPECT_EQ(fdcc_model_virtual_forward_dynamics(model, "tcp", &params, q, zeros, zeros, &push, 5, out), FDCC_ERR_SIZE);
+  for (double o : out) EXPECT_EQ(o, kSentinel);
+}
+
 TEST(Threads, ManyControllersOnManyThreadsAgreeWithOneThread) {
   fdcc_model* model = nullptr;
   ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &model), FDCC_OK);

@@ -53,3 +53,30 @@ if(NOT FDCC_SANITIZE)
             bash "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "consumer: cmake ok.*consumer: pkg-config ok")
 endif()
+
+# The KDL oracle (DESIGN 7.3): Debian's Orocos KDL and kdl_parser against the
+# engine, on our URDFs and on example-robot-data's, fetched into a cache
+# outside the repository by a fixture test.
+find_package(orocos_kdl REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_library(FDCC_KDL_PARSER_LIB kdl_parser REQUIRED)
+find_library(FDCC_URDFDOM_LIB urdfdom_model REQUIRED)
+find_library(FDCC_CONSOLE_BRIDGE_LIB console_bridge REQUIRED)
+set(FDCC_CACHE_DIR "$ENV{HOME}/.cache/fdcc" CACHE PATH "Cache for test data fetched from PyPI")
+set(FDCC_ROBOT_DATA "${FDCC_CACHE_DIR}/example-robot-data-6.0.0/cmeel.prefix/share/example-robot-data/robots")
+
+add_executable(kdl_oracle_test kdl/kdl_oracle_test.cpp)
+set_target_properties(kdl_oracle_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(kdl_oracle_test PRIVATE -Wall -Wextra -Werror)
+target_compile_definitions(kdl_oracle_test PRIVATE FDCC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(kdl_oracle_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(kdl_oracle_test PRIVATE fdcc::fdcc_static GTest::gtest_main Eigen3::Eigen
+  ${orocos_kdl_LIBRARIES} "${FDCC_KDL_PARSER_LIB}" "${FDCC_URDFDOM_LIB}" "${FDCC_CONSOLE_BRIDGE_LIB}")
+fdcc_sanitize(kdl_oracle_test)
+
+add_test(NAME fetch_robot_data COMMAND "${CMAKE_COMMAND}" -E env "FDCC_CACHE_DIR=${FDCC_CACHE_DIR}"
+  bash "${CMAKE_CURRENT_SOURCE_DIR}/kdl/fetch_robot_data.sh")
+set_tests_properties(fetch_robot_data PROPERTIES FIXTURES_SETUP robot_data)
+add_test(NAME kdl_oracle COMMAND kdl_oracle_test)
+set_tests_properties(kdl_oracle PROPERTIES FIXTURES_REQUIRED robot_data
+  ENVIRONMENT "FDCC_ROBOT_DATA=${FDCC_ROBOT_DATA};${FDCC_TEST_ENV}")

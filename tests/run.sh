@@ -3,16 +3,20 @@
 # or sudo for apt). This is the README's test command; .ci/run calls it.
 #
 # 1. installs what the C/C++ side needs (apt: cmake, ninja, gtest, valgrind,
-#    pkg-config; cargo: cbindgen 0.29) unless already present;
+#    pkg-config, Orocos KDL, kdl_parser, urdfdom, Eigen; cargo: cbindgen
+#    0.29) unless already present; the KDL oracle fetches the PyPI package
+#    example-robot-data into ~/.cache/fdcc (not the repository);
 # 2. Rust: fmt, clippy -D warnings, rustdoc -D warnings, cargo test;
 # 3. the committed header equals a fresh cbindgen run;
 # 4. CMake build, ctest (contract tests, C99 check, examples, install +
-#    find_package), the same under valgrind memcheck, and a second build
-#    under AddressSanitizer + UndefinedBehaviorSanitizer.
+#    find_package, KDL oracle), the C ABI tests under valgrind memcheck, and
+#    a second build of everything under AddressSanitizer +
+#    UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config)
+APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libeigen3-dev libconsole-bridge-dev)
 CBINDGEN_VERSION=0.29
 
 missing=()

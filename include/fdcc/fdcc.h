@@ -366,6 +366,19 @@ fdcc_status fdcc_controller_dof(fdcc_controller *ctrl, size_t *dof_out);
 fdcc_status fdcc_controller_reset(fdcc_controller *ctrl, const double *q, size_t n);
 
 /**
+ * Sets the virtual joint positions `q` and velocities `qd` (n each)
+ * directly, e.g. to warm start, keeping the targets; the wrench filters
+ * restart. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `q`, `qd` n readable doubles.
+ */
+fdcc_status fdcc_controller_set_state(fdcc_controller *ctrl,
+                                      const double *q,
+                                      const double *qd,
+                                      size_t n);
+
+/**
  * Replaces the parameters; only the dynamics change, the command does not
  * jump. Invalid parameters are rejected (the message names the field) and
  * the old ones kept. Real-time safe.

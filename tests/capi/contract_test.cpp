@@ -160,6 +160,8 @@ TEST_F(Contract, EveryPointerNullInTurn) {
       {"sensor_wrench", [&] { return fdcc_controller_update(ctrl, q, 6, nullptr, 0.008, out, nullptr); }},
       {"q_cmd_out", [&] { return fdcc_controller_update(ctrl, q, 6, &zero, 0.008, nullptr, nullptr); }},
       {"ctrl", [&] { return fdcc_controller_reset(nullptr, q, 6); }},
+      {"q", [&] { return fdcc_controller_set_state(ctrl, nullptr, q, 6); }},
+      {"qd", [&] { return fdcc_controller_set_state(ctrl, q, nullptr, 6); }},
       {"q", [&] { return fdcc_controller_reset(ctrl, nullptr, 6); }},
       {"params", [&] { return fdcc_controller_set_params(ctrl, nullptr); }},
       {"params_out", [&] { return fdcc_controller_get_params(ctrl, nullptr); }},
@@ -197,6 +199,7 @@ TEST_F(Contract, WrongSizesAreRejectedAndOutputsUntouched) {
     EXPECT_EQ(fdcc_model_forward_dynamics(model, v, v, v, g, n, out), FDCC_ERR_SIZE);
     EXPECT_EQ(fdcc_controller_update(ctrl, v, n, &zero, 0.008, out, out), FDCC_ERR_SIZE);
     EXPECT_EQ(fdcc_controller_reset(ctrl, v, n), FDCC_ERR_SIZE);
+    EXPECT_EQ(fdcc_controller_set_state(ctrl, v, v, n), FDCC_ERR_SIZE);
     EXPECT_EQ(fdcc_controller_command(ctrl, out, nullptr, n), FDCC_ERR_SIZE);
     EXPECT_NE(last_error().find("expected 6"), std::string::npos) << last_error();
     for (double o : out) EXPECT_EQ(o, kSentinel);

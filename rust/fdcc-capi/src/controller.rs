@@ -168,6 +168,31 @@ pub unsafe extern "C" fn fdcc_controller_reset(
     }
 }
 
+/// Sets the virtual joint positions `q` and velocities `qd` (n each)
+/// directly, e.g. to warm start, keeping the targets; the wrench filters
+/// restart. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `q`, `qd` n readable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_set_state(
+    ctrl: *mut fdcc_controller,
+    q: *const f64,
+    qd: *const f64,
+    n: usize,
+) -> fdcc_status {
+    non_null!(q, qd);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_set_state", false, |c| {
+            expect_len!("n", n, c.inner.model().dof());
+            c.inner
+                .set_virtual_state(input(q, n), input(qd, n))
+                .map_or_else(fail_engine, |()| FDCC_OK)
+        })
+    }
+}
+
 /// Replaces the parameters; only the dynamics change, the command does not
 /// jump. Invalid parameters are rejected (the message names the field) and
 /// the old ones kept. Real-time safe.

@@ -73,6 +73,10 @@ target_include_directories(kdl_oracle_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kdl_oracle_test PRIVATE fdcc::fdcc_static GTest::gtest_main Eigen3::Eigen
   ${orocos_kdl_LIBRARIES} "${FDCC_KDL_PARSER_LIB}" "${FDCC_URDFDOM_LIB}" "${FDCC_CONSOLE_BRIDGE_LIB}")
 fdcc_sanitize(kdl_oracle_test)
+# Eigen switches to its own aligned allocator under ASan; Debian's KDL was
+# built without it and frees what the test allocates (and back), so keep the
+# library's choice in the test.
+target_compile_definitions(kdl_oracle_test PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 add_test(NAME fetch_robot_data COMMAND "${CMAKE_COMMAND}" -E env "FDCC_CACHE_DIR=${FDCC_CACHE_DIR}"
   bash "${CMAKE_CURRENT_SOURCE_DIR}/kdl/fetch_robot_data.sh")
@@ -80,3 +84,9 @@ set_tests_properties(fetch_robot_data PROPERTIES FIXTURES_SETUP robot_data)
 add_test(NAME kdl_oracle COMMAND kdl_oracle_test)
 set_tests_properties(kdl_oracle PROPERTIES FIXTURES_REQUIRED robot_data
   ENVIRONMENT "FDCC_ROBOT_DATA=${FDCC_ROBOT_DATA};${FDCC_TEST_ENV}")
+if(FDCC_VALGRIND)
+  add_test(NAME valgrind_kdl_oracle COMMAND ${FDCC_MEMCHECK} $<TARGET_FILE:kdl_oracle_test>)
+  set_tests_properties(valgrind_kdl_oracle PROPERTIES FIXTURES_REQUIRED robot_data
+    ENVIRONMENT "FDCC_ROBOT_DATA=${FDCC_ROBOT_DATA}"
+    PASS_REGULAR_EXPRESSION "ERROR SUMMARY: 0 errors" FAIL_REGULAR_EXPRESSION "definitely lost: [1-9]|indirectly lost: [1-9]|possibly lost: [1-9]")
+endif()

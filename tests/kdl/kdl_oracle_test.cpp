@@ -485,9 +485,12 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
     kimp(i) = kp(i) + p.pd_d[i] * p.error_scale / dt;
   }
   const Mat6 K = R6 * kimp.asDiagonal() * M * R6.transpose();
-  const Eigen::MatrixXd A = H.data + J.transpose() * K * J;
-  Eigen::VectorXd b = J.transpose() * (R6 * kp.asDiagonal() * R6.transpose() * explicit_part - K * jdot_qd) - C.data;
-  if (n > 6) b -= p.nullspace_damping * qd;
+  // Joint damping tau = -d (qd + dt qdd) on every joint (Section III-B).
+  const Eigen::MatrixXd A =
+      H.data + J.transpose() * K * J + p.nullspace_damping * dt * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::VectorXd b =
+      J.transpose() * (R6 * kp.asDiagonal() * R6.transpose() * explicit_part - K * jdot_qd) - C.data -
+      p.nullspace_damping * qd;
   const Eigen::VectorXd qdd = A.partialPivLu().solve(b);
   // Step 8: semi-implicit Euler with the velocity limits (URDF and the
   // parameter cap); the states stay clear of position limits.

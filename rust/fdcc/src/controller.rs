@@ -9,9 +9,6 @@ use crate::params::Params;
 use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
 use crate::virtual_model::VirtualModel;
 
-/// Joints beyond this count make a chain redundant for a 6D task.
-const TASK_DIMENSION: usize = 6;
-
 /// What the controller exposes after each update, all of the compliance
 /// frame, in the base frame, 6-vectors linear first.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -435,21 +432,22 @@ impl Controller {
         let extra_body = x.transpose() * implicit_c * x;
         let wrench_body = offset.force_to_parent(&control_c);
 
-        // 7. Forward dynamics of the virtual model (eq. 16).
-        let redundant = self.model.dof() > TASK_DIMENSION;
+        // 7. Forward dynamics of the virtual model (eq. 16), with the joint
+        // damping of Section III-B: tau = -d (qd + dt qdd), implicit, so that
+        // internal motions of the nearly massless links (the null space of a
+        // redundant chain, or of any chain at a singularity) die out without
+        // the explicit form's step limit dt < 2 I / d.
         for (t, v) in self.tau.iter_mut().zip(&self.qd) {
-            *t = if redundant {
-                -p.nullspace_damping * v
-            } else {
-                0.0
-            };
+            *t = -p.nullspace_damping * v;
         }
+        let armature = p.nullspace_damping * dt;
         self.vm.solve(
             &self.model,
             &mut self.data,
             &self.qd,
             &self.tau,
             Some(extra_body),
+            armature,
             wrench_body,
         );
 

@@ -137,6 +137,7 @@ pub fn aba<'a>(
     let input = AbaInput {
         inertias: &model.inertias,
         extra_inertia: None,
+        armature: 0.0,
         gravity: Vec3::from(*gravity),
         body_wrench: ext,
     };
@@ -179,6 +180,9 @@ pub(crate) struct AbaInput<'a> {
     /// controller solves the acceleration-dependent part of its wrench
     /// implicitly (DESIGN 4.3).
     pub extra_inertia: Option<(usize, Mat6)>,
+    /// Armature added to every joint's own inertia (`H + armature I`); this
+    /// is how a joint damping `-d qd` is made implicit (`armature = d dt`).
+    pub armature: f64,
     /// Gravity in base coordinates.
     pub gravity: Vec3,
     /// An external wrench on one body, in body coordinates about its origin.
@@ -227,7 +231,7 @@ pub(crate) fn aba_after_fk(
         let ia = data.ia[i];
         let u_col = ia * s;
         let u_row = ia.transpose() * s;
-        let d = s.dot(&u_col);
+        let d = s.dot(&u_col) + input.armature;
         let u = tau[i] - s.dot(&data.pa[i]);
         data.u_col[i] = u_col;
         data.u_row[i] = u_row;

@@ -39,9 +39,12 @@ pub struct Params {
     /// The target wrench is given in the compliance frame (true, default) or
     /// in the base frame (false); the FZI `hand_frame_control` parameter.
     pub hand_frame_control: bool,
-    /// Joint damping of the virtual model for redundant chains (more than six
-    /// joints), N m s/rad, so the null space comes to rest (Section III-B).
-    /// Not applied to chains with six joints or fewer. Must be >= 0. Default 0.1.
+    /// Joint damping `d` of the virtual model (N m s/rad or N s/m), applied
+    /// implicitly on every joint (Section III-B): the null space of a
+    /// redundant chain, and the internal motions any chain gets at a
+    /// singularity where joint axes line up, come to rest. Away from those its
+    /// effect on the end effector is tiny next to `damping`. Must be >= 0.
+    /// Default 0.1.
     pub nullspace_damping: f64,
     /// Rate of the internal simulation steps (Hz), independent of the
     /// caller's period; the paper ran at 1 kHz. Must be in (0, 100000].

@@ -95,13 +95,16 @@ impl VirtualModel {
         // Base axes at the compliance point -> body coordinates.
         let at = Transform::new(Mat3::identity(), pose.pos);
         let w = data.o_m[self.body].force_to_child(&at.force_to_parent(&Vec6::from(*wrench)));
-        self.solve(model, data, qd, tau, None, w);
+        self.solve(model, data, qd, tau, None, 0.0, w);
         Ok(&data.qdd)
     }
 
     /// ABA on the virtual inertias after FK, with an optional extra inertia
-    /// (body coordinates) on the end-effector body and a wrench on it (body
-    /// coordinates about the body origin).
+    /// (body coordinates) on the end-effector body, an armature on every
+    /// joint and a wrench on the end-effector body (body coordinates about
+    /// the body origin).
+    // The kernel's inputs are all needed; grouping them would only rename them.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn solve(
         &self,
         model: &Model,
@@ -109,11 +112,13 @@ impl VirtualModel {
         qd: &[f64],
         tau: &[f64],
         extra: Option<Mat6>,
+        armature: f64,
         wrench: Vec6,
     ) {
         let input = AbaInput {
             inertias: &self.inertias,
             extra_inertia: extra.map(|m| (self.body, m)),
+            armature,
             gravity: Vec3::zeros(),
             body_wrench: Some((self.body, wrench)),
         };

@@ -307,23 +307,58 @@ pub unsafe extern "C" fn fdcc_model_inverse_dynamics(
 ) -> fdcc_status {
     ffi_guard!("fdcc_model_inverse_dynamics", {
         non_null!(model, q, qd, qdd, gravity3, tau_out);
-        // SAFETY: checked non-NULL.
-        let m = unsafe { &*model };
-        expect_len!("n", n, m.model.dof());
-        // SAFETY: lengths by contract.
-        let (q, qd, qdd, g) =
-            unsafe { (input(q, n), input(qd, n), input(qdd, n), input(gravity3, 3)) };
-        let g = [g[0], g[1], g[2]];
-        with_data(m, |model, data| {
-            match engine::rnea(model, data, q, qd, qdd, &g, None) {
-                // SAFETY: n writable doubles by contract.
-                Ok(tau) => unsafe {
-                    output(tau, tau_out);
-                    FDCC_OK
-                },
-                Err(e) => fail_engine(e),
-            }
-        })
+        // SAFETY: checked non-NULL; lengths by contract.
+        unsafe {
+            joint_dynamics(
+                &*model,
+                q,
+                qd,
+                qdd,
+                gravity3,
+                n,
+                tau_out,
+                |m, d, q, qd, qdd, g| engine::rnea(m, d, q, qd, qdd, g, None),
+            )
+        }
+    })
+}
+
+/// The algorithm of type `(q, qd, x, gravity) -> joint vector` the two
+/// dynamics calls share, after their NULL checks.
+///
+/// # Safety
+/// `q`, `qd`, `x` n readable doubles; `gravity3` 3; `out` n writable.
+#[allow(clippy::too_many_arguments)] // the C signature's arguments, one for one
+unsafe fn joint_dynamics(
+    m: &fdcc_model,
+    q: *const f64,
+    qd: *const f64,
+    x: *const f64,
+    gravity3: *const f64,
+    n: usize,
+    out: *mut f64,
+    algorithm: impl for<'d> FnOnce(
+        &engine::Model,
+        &'d mut engine::Data,
+        &[f64],
+        &[f64],
+        &[f64],
+        &[f64; 3],
+    ) -> engine::Result<&'d [f64]>,
+) -> fdcc_status {
+    expect_len!("n", n, m.model.dof());
+    // SAFETY: lengths by contract.
+    let (q, qd, x, g) = unsafe { (input(q, n), input(qd, n), input(x, n), input(gravity3, 3)) };
+    let g = [g[0], g[1], g[2]];
+    with_data(m, |model, data| {
+        match algorithm(model, data, q, qd, x, &g) {
+            // SAFETY: n writable doubles by contract.
+            Ok(result) => unsafe {
+                output(result, out);
+                FDCC_OK
+            },
+            Err(e) => fail_engine(e),
+        }
     })
 }
 
@@ -345,23 +380,19 @@ pub unsafe extern "C" fn fdcc_model_forward_dynamics(
 ) -> fdcc_status {
     ffi_guard!("fdcc_model_forward_dynamics", {
         non_null!(model, q, qd, tau, gravity3, qdd_out);
-        // SAFETY: checked non-NULL.
-        let m = unsafe { &*model };
-        expect_len!("n", n, m.model.dof());
-        // SAFETY: lengths by contract.
-        let (q, qd, tau, g) =
-            unsafe { (input(q, n), input(qd, n), input(tau, n), input(gravity3, 3)) };
-        let g = [g[0], g[1], g[2]];
-        with_data(m, |model, data| {
-            match engine::aba(model, data, q, qd, tau, &g, None) {
-                // SAFETY: n writable doubles by contract.
-                Ok(qdd) => unsafe {
-                    output(qdd, qdd_out);
-                    FDCC_OK
-                },
-                Err(e) => fail_engine(e),
-            }
-        })
+        // SAFETY: checked non-NULL; lengths by contract.
+        unsafe {
+            joint_dynamics(
+                &*model,
+                q,
+                qd,
+                tau,
+                gravity3,
+                n,
+                qdd_out,
+                |m, d, q, qd, tau, g| engine::aba(m, d, q, qd, tau, g, None),
+            )
+        }
     })
 }
 

@@ -33,12 +33,7 @@ pub fn rnea<'a>(
     gravity: &[f64; 3],
     f_ext: Option<&ExternalWrench>,
 ) -> Result<&'a [f64]> {
-    let n = model.dof();
-    check_input("q", q, n)?;
-    check_input("qd", qd, n)?;
-    check_input("qdd", qdd, n)?;
-    check_finite("gravity", gravity)?;
-    check_external(f_ext)?;
+    check_state(model, q, qd, ("qdd", qdd), gravity, f_ext)?;
     fk_unchecked(model, data, q);
     rnea_after_fk(model, data, qd, qdd, gravity, f_ext);
     Ok(&data.tau)
@@ -126,12 +121,7 @@ pub fn aba<'a>(
     gravity: &[f64; 3],
     f_ext: Option<&ExternalWrench>,
 ) -> Result<&'a [f64]> {
-    let n = model.dof();
-    check_input("q", q, n)?;
-    check_input("qd", qd, n)?;
-    check_input("tau", tau, n)?;
-    check_finite("gravity", gravity)?;
-    check_external(f_ext)?;
+    check_state(model, q, qd, ("tau", tau), gravity, f_ext)?;
     fk_unchecked(model, data, q);
     let ext = f_ext.map(|f| body_wrench(model, data, f));
     let input = AbaInput {
@@ -145,7 +135,21 @@ pub fn aba<'a>(
     Ok(&data.qdd)
 }
 
-fn check_external(f_ext: Option<&ExternalWrench>) -> Result<()> {
+/// The input checks RNEA and ABA share: sizes and finiteness of the state,
+/// of the third joint vector (`qdd` or `tau`), of gravity and of the wrench.
+fn check_state(
+    model: &Model,
+    q: &[f64],
+    qd: &[f64],
+    third: (&'static str, &[f64]),
+    gravity: &[f64; 3],
+    f_ext: Option<&ExternalWrench>,
+) -> Result<()> {
+    let n = model.dof();
+    check_input("q", q, n)?;
+    check_input("qd", qd, n)?;
+    check_input(third.0, third.1, n)?;
+    check_finite("gravity", gravity)?;
     match f_ext {
         Some(f) => check_finite("external wrench", f.wrench.as_slice()),
         None => Ok(()),

@@ -5,7 +5,9 @@
 
 mod common;
 
-use common::{ARM7, KR16, LWA4P, ROBOTS, UR10, linear_step, run_closed_loop};
+use common::{
+    ARM7, KR16, LWA4P, ROBOTS, UR10, in_sensor_frame, linear_step, max_diff, run_closed_loop,
+};
 use fdcc::{Params, Transform, spatial::Vec3};
 
 const STEP: f64 = 0.05;
@@ -118,11 +120,7 @@ fn step_responses_agree_across_robots() {
         curves.push((1..39).map(|k| at(k as f64 * 0.1)).collect::<Vec<_>>());
     }
     for c in &curves[1..] {
-        let worst = c
-            .iter()
-            .zip(&curves[0])
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let worst = max_diff(c, &curves[0]);
         assert!(worst < 1e-3, "step responses differ by {worst} m");
     }
 }
@@ -143,16 +141,8 @@ fn static_deflection_is_force_over_stiffness_on_all_robots() {
                 robot.rate,
                 8.0,
                 |_| None,
-                |_, c| {
-                    // A push fixed in the base frame, as the sensor sees it.
-                    let model = c.model();
-                    let mut data = fdcc::Data::new(model);
-                    fdcc::forward_kinematics(model, &mut data, c.q_command()).unwrap();
-                    let r =
-                        fdcc::frame_pose(model, &data, model.frame_id("sensor_link").unwrap()).rot;
-                    let f = r.transpose() * f_base;
-                    [f.x, f.y, f.z, 0.0, 0.0, 0.0]
-                },
+                // A push fixed in the base frame, as the sensor sees it.
+                |_, c| in_sensor_frame(c, f_base),
             );
             let d = samples.last().unwrap().pos - start.pos;
             let expected = force / p.stiffness[axis];

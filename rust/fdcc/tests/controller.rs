@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{KR16, LWA4P, UR10, run_closed_loop};
+use common::{KR16, LWA4P, UR10, in_sensor_frame, max_diff, run_closed_loop};
 use fdcc::{Controller, Error, Model, Params, Transform, spatial::Vec3};
 
 fn snapshot(c: &Controller) -> (Vec<f64>, Vec<f64>, fdcc::ControllerState) {
@@ -83,12 +83,7 @@ fn every_bad_input_is_rejected_and_the_command_holds() {
     assert_eq!(snapshot(&c), before);
     // The motion then carries on from where it was.
     c.update(&q, &good_wrench, 0.008).unwrap();
-    let step = c
-        .q_command()
-        .iter()
-        .zip(&q)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let step = max_diff(c.q_command(), &q);
     assert!(step > 0.0 && step < 1e-2);
 }
 
@@ -215,15 +210,8 @@ fn tool_gravity_compensation_cancels_the_tool_weight() {
 
 #[test]
 fn inverted_sensors_are_handled_by_the_parameter() {
-    let push = |c: &Controller| {
-        // -10 N along base x, as a sensor with the opposite sign reports it.
-        let model = c.model();
-        let mut data = fdcc::Data::new(model);
-        fdcc::forward_kinematics(model, &mut data, c.q_command()).unwrap();
-        let r = fdcc::frame_pose(model, &data, model.frame_id("sensor_link").unwrap()).rot;
-        let f = r.transpose() * Vec3::new(-10.0, 0.0, 0.0);
-        [f.x, f.y, f.z, 0.0, 0.0, 0.0]
-    };
+    // -10 N along base x, as a sensor with the opposite sign reports it.
+    let push = |c: &Controller| in_sensor_frame(c, Vec3::new(-10.0, 0.0, 0.0));
     let plain = displacement_under(&Params::default(), push, false);
     let inverted = displacement_under(
         &Params {
@@ -325,11 +313,7 @@ fn the_motion_does_not_depend_on_the_callers_period() {
     let fast = run(0.001);
     for period in [0.002, 0.008, 0.01, 0.0125] {
         let slow = run(period);
-        let diff = fast
-            .iter()
-            .zip(&slow)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let diff = max_diff(&fast, &slow);
         assert!(diff < 1e-9, "period {period}: commands differ by {diff}");
     }
     // Periods that are not multiples of the internal step carry the remainder.
@@ -377,12 +361,7 @@ fn solver_iterations_run_a_fixed_number_of_steps_per_update() {
         }
     }
     // 8 iterations of 1 ms per 8 ms period is exactly the 1 kHz internal rate.
-    let diff = by_iterations
-        .q_command()
-        .iter()
-        .zip(by_rate.q_command())
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let diff = max_diff(by_iterations.q_command(), by_rate.q_command());
     assert!(diff < 1e-12, "{diff}");
 }
 
@@ -393,12 +372,7 @@ fn a_robot_far_from_the_virtual_model_is_resynced() {
     let mut stopped = q.clone();
     stopped[1] += 0.3;
     c.update(&stopped, &[0.0; 6], 0.008).unwrap();
-    let diff = c
-        .q_command()
-        .iter()
-        .zip(&stopped)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let diff = max_diff(c.q_command(), &stopped);
     assert!(
         diff < 1e-12,
         "command restarts from the measured joints (off by {diff})"
@@ -410,12 +384,7 @@ fn a_robot_far_from_the_virtual_model_is_resynced() {
     lagging[0] -= 0.01;
     let before = c.q_command().to_vec();
     c.update(&lagging, &[0.0; 6], 0.008).unwrap();
-    let step = c
-        .q_command()
-        .iter()
-        .zip(&before)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let step = max_diff(c.q_command(), &before);
     assert!(
         step < 5e-3,
         "a lag below the tolerance must not move the command to the robot"
@@ -432,12 +401,7 @@ fn sync_to_measured_follows_the_joints() {
     let mut measured = UR10.q0.to_vec();
     measured[3] += 0.02;
     c.update(&measured, &[0.0; 6], 0.008).unwrap();
-    let diff = c
-        .q_command()
-        .iter()
-        .zip(&measured)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let diff = max_diff(c.q_command(), &measured);
     assert!(diff < 1e-3, "{diff}");
 }
 
@@ -453,12 +417,7 @@ fn reset_holds_the_arm_still_where_it_is() {
     for _ in 0..50 {
         c.update(&q, &[0.0; 6], 0.008).unwrap();
     }
-    let moved = c
-        .q_command()
-        .iter()
-        .zip(&q)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let moved = max_diff(c.q_command(), &q);
     assert!(moved < 1e-12, "{moved}");
 }
 
@@ -467,25 +426,13 @@ fn the_first_update_starts_from_the_measured_joints() {
     let model = UR10.model();
     let mut c = Controller::new(&model, "tcp", "sensor_link", &Params::default()).unwrap();
     c.update(UR10.q0, &[0.0; 6], 0.008).unwrap();
-    let diff = c
-        .q_command()
-        .iter()
-        .zip(UR10.q0)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let diff = max_diff(c.q_command(), UR10.q0);
     assert!(diff < 1e-12);
 }
 
 #[test]
 fn the_derivative_gain_changes_the_transient_not_the_equilibrium() {
-    let push = |c: &Controller| {
-        let model = c.model();
-        let mut data = fdcc::Data::new(model);
-        fdcc::forward_kinematics(model, &mut data, c.q_command()).unwrap();
-        let r = fdcc::frame_pose(model, &data, model.frame_id("sensor_link").unwrap()).rot;
-        let f = r.transpose() * Vec3::new(0.0, 8.0, 0.0);
-        [f.x, f.y, f.z, 0.0, 0.0, 0.0]
-    };
+    let push = |c: &Controller| in_sensor_frame(c, Vec3::new(0.0, 8.0, 0.0));
     let mut early = Vec::new();
     for kd in [0.0, 0.02, 0.2] {
         let p = Params {

@@ -151,3 +151,24 @@ pub fn linear_step(m: f64, k: f64, c: f64, t: f64) -> f64 {
         }
     }
 }
+
+/// Largest absolute element-wise difference of two joint vectors.
+pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// A force fixed in the base frame as the controller's sensor sees it at
+/// the current command (the robot follows the command ideally).
+pub fn in_sensor_frame(c: &Controller, f_base: Vec3) -> [f64; 6] {
+    let model = c.model();
+    let mut data = fdcc::Data::new(model);
+    fdcc::forward_kinematics(model, &mut data, c.q_command()).expect("fk");
+    let sensor = model
+        .frame_id("sensor_link")
+        .expect("sensor_link on the chain");
+    let f = fdcc::frame_pose(model, &data, sensor).rot.transpose() * f_base;
+    [f.x, f.y, f.z, 0.0, 0.0, 0.0]
+}

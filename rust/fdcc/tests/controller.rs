@@ -492,3 +492,38 @@ fn taring_with_a_tool_keeps_compensating_in_new_orientations() {
         fdcc::spatial::log_rotation(&(turned.rot * c.state().pose.rot.transpose())).norm();
     assert!(rot_err < 1e-4, "rotation off by {rot_err} rad");
 }
+
+#[test]
+fn acceleration_limits_bound_every_velocity_change() {
+    let amax = 0.5;
+    let p = Params {
+        max_joint_acceleration: amax,
+        ..Params::default()
+    };
+    let mut c = UR10.controller(&p);
+    let start = c.state().pose;
+    c.set_target_pose(&Transform::new(
+        start.rot,
+        start.pos + Vec3::new(0.1, 0.1, -0.1),
+    ))
+    .unwrap();
+    let mut q = c.q_command().to_vec();
+    let mut qd = c.qd_command().to_vec();
+    let period = 0.008;
+    let mut hardest = 0.0_f64;
+    for _ in 0..200 {
+        c.update(&q, &[0.0; 6], period).unwrap();
+        let change = max_diff(c.qd_command(), &qd);
+        assert!(
+            change <= amax * period + 1e-12,
+            "velocity changed by {change} in one cycle"
+        );
+        hardest = hardest.max(change / period);
+        q.copy_from_slice(c.q_command());
+        qd.copy_from_slice(c.qd_command());
+    }
+    assert!(
+        hardest > 0.9 * amax,
+        "the limit should be reached ({hardest})"
+    );
+}

@@ -11,12 +11,15 @@
 # 4. CMake build, ctest (contract tests, C99 check, examples, install +
 #    find_package, KDL oracle), the C ABI tests under valgrind memcheck, and
 #    a second build of everything under AddressSanitizer +
-#    UndefinedBehaviorSanitizer.
+#    UndefinedBehaviorSanitizer;
+# 5. a bounded libFuzzer run of the URDF loader and of ABI call sequences
+#    (tests/fuzz/run.sh; clang, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
-  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libeigen3-dev libconsole-bridge-dev)
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libeigen3-dev libconsole-bridge-dev
+  clang libclang-rt-14-dev)
 CBINDGEN_VERSION=0.29
 
 missing=()
@@ -55,6 +58,9 @@ echo "== CMake: C/C++ tests, examples, install, valgrind"
 cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON > /dev/null
 cmake --build build/ci
 ctest --test-dir build/ci --output-on-failure
+
+echo "== fuzzing the C ABI (bounded: ${FDCC_FUZZ_SECONDS:-20} s per target)"
+bash tests/fuzz/run.sh
 
 echo "== CMake: C/C++ tests under ASan + UBSan"
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFDCC_SANITIZE=ON > /dev/null

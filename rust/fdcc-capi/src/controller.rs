@@ -43,7 +43,7 @@ unsafe fn with_controller(
         Ok(status) => status,
         Err(_) => {
             c.poisoned = true;
-            fail(FDCC_ERR_PANIC, Failure::Panic(function))
+            fail(FDCC_ERR_PANIC, Failure::PanicPoisoned(function))
         }
     }
 }

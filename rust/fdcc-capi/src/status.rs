@@ -52,6 +52,8 @@ pub(crate) enum Failure {
     NotUtf8(&'static str),
     Engine(RtEngine),
     Panic(&'static str),
+    /// A panic inside a controller call, which poisoned it.
+    PanicPoisoned(&'static str),
     Poisoned,
     Static(&'static str),
     /// The text is in `TEXT` (errors of non-real-time calls only).
@@ -174,9 +176,14 @@ fn describe(failure: Failure) -> String {
             engine::Error::InvalidPeriod { period, reason }.to_string()
         }
         Failure::Engine(RtEngine::Numerical(what)) => engine::Error::Numerical(what).to_string(),
-        Failure::Panic(function) => format!(
-            "panic inside {function}; the controller is poisoned until fdcc_controller_reset"
-        ),
+        Failure::Panic(function) => {
+            format!("panic inside {function} (a bug in libfdcc; please report it)")
+        }
+        Failure::PanicPoisoned(function) => {
+            format!(
+                "panic inside {function}; the controller is poisoned until fdcc_controller_reset"
+            )
+        }
         Failure::Poisoned => {
             "the controller is poisoned by an earlier panic; call fdcc_controller_reset".to_owned()
         }

@@ -122,6 +122,20 @@ impl Cell {
         self.kin.pose(&q, self.sensor_frame)
     }
 
+    /// One control cycle in which the robot is in a protective stop: the
+    /// controller runs on the frozen measurement, the robot ignores it.
+    pub fn step_stopped(&mut self, truth: &[f64; 6]) -> Result<(), String> {
+        let period = self.period();
+        self.reading = self.sensor.read(truth, period, &mut self.rng);
+        let q = self.arm.q().to_vec();
+        self.ctrl
+            .update(&q, &self.reading, period)
+            .map_err(|e| e.to_string())?;
+        self.arm.stop();
+        self.t += period;
+        Ok(())
+    }
+
     /// One control cycle with `truth` the wrench the environment exerts on
     /// the tool, in the sensor frame. The sensor samples it; the controller
     /// updates from the measured joints; the robot moves.

@@ -70,6 +70,12 @@ impl PositionRobot {
             .collect()
     }
 
+    /// One control period in a protective stop: the robot ignores the
+    /// command and stands still.
+    pub fn stop(&mut self) {
+        self.q_prev.copy_from_slice(&self.q);
+    }
+
     /// Sends one command and advances one control period.
     pub fn command(&mut self, q_cmd: &[f64]) {
         self.delayed.push_back(q_cmd.to_vec());

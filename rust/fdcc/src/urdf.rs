@@ -36,11 +36,23 @@ impl Model {
                 });
             }
         }
-        let parent_joint: HashMap<&str, &urdf_rs::Joint> = robot
-            .joints
-            .iter()
-            .map(|j| (j.child.link.as_str(), j))
-            .collect();
+        let mut parent_joint: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
+        for j in &robot.joints {
+            for (link, role) in [(&j.parent.link, "parent"), (&j.child.link, "child")] {
+                if !links.contains_key(link.as_str()) {
+                    return Err(Error::MalformedUrdf(format!(
+                        "joint `{}` names {role} link `{link}`, which is not defined",
+                        j.name
+                    )));
+                }
+            }
+            if parent_joint.insert(j.child.link.as_str(), j).is_some() {
+                return Err(Error::MalformedUrdf(format!(
+                    "link `{}` is the child of more than one joint",
+                    j.child.link
+                )));
+            }
+        }
 
         // Walk up from the tip until the base; the joints come out tip first.
         let mut path = Vec::new();
@@ -88,7 +100,13 @@ impl Model {
                 urdf_rs::JointType::Planar => return Err(unsupported(j, "planar")),
                 urdf_rs::JointType::Spherical => return Err(unsupported(j, "spherical")),
             }
-            let child = links[j.child.link.as_str()];
+            // Every joint's child link was checked to exist above.
+            let Some(child) = links.get(j.child.link.as_str()).copied() else {
+                return Err(Error::MalformedUrdf(format!(
+                    "link `{}` is not defined",
+                    j.child.link
+                )));
+            };
             let body = joints.len().checked_sub(1);
             if let Some(b) = body {
                 inertias[b] += link_inertia(child, &acc)?;

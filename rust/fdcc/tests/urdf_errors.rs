@@ -173,3 +173,26 @@ fn inverted_limits_are_rejected() {
     let e = err(&xml, "base_link", "tip");
     assert!(e.to_string().contains("lower is above upper"), "{e}");
 }
+
+#[test]
+fn joints_naming_undefined_links_or_sharing_a_child_are_rejected() {
+    // Found by the fuzzer: a joint whose child link is not defined.
+    let missing_child = ok_chain().replace(r#"<child link="tip"/>"#, r#"<child link="tap"/>"#);
+    let e = err(&missing_child, "base_link", "tip");
+    assert_eq!(
+        e.to_string(),
+        "malformed URDF: joint `j2` names child link `tap`, which is not defined"
+    );
+    let missing_parent = ok_chain().replace(r#"<parent link="l1"/>"#, r#"<parent link="l9"/>"#);
+    assert!(
+        err(&missing_parent, "base_link", "tip")
+            .to_string()
+            .contains("parent link `l9`")
+    );
+    let shared = ok_chain().replace(r#"<child link="elsewhere"/>"#, r#"<child link="tip"/>"#);
+    assert!(
+        err(&shared, "base_link", "tip")
+            .to_string()
+            .contains("child of more than one joint")
+    );
+}

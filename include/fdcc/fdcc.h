@@ -624,8 +624,8 @@ fdcc_status fdcc_model_virtual_forward_dynamics(const fdcc_model *model,
 /**
  * The message of the last failed call on the calling thread, as a
  * NUL-terminated UTF-8 string owned by the library, valid until the next
- * call of `fdcc_last_error` on this thread. "no error" if nothing failed
- * yet. Never NULL.
+ * fdcc call on this thread (copy it to keep it). "no error" if nothing
+ * failed yet. Never NULL.
  *
  * Not real-time safe (formats the message).
  */

@@ -194,8 +194,8 @@ fn describe(failure: Failure) -> String {
 
 /// The message of the last failed call on the calling thread, as a
 /// NUL-terminated UTF-8 string owned by the library, valid until the next
-/// call of `fdcc_last_error` on this thread. "no error" if nothing failed
-/// yet. Never NULL.
+/// fdcc call on this thread (copy it to keep it). "no error" if nothing
+/// failed yet. Never NULL.
 ///
 /// Not real-time safe (formats the message).
 #[unsafe(no_mangle)]

@@ -428,8 +428,7 @@ impl Controller {
         let twist_c = rotate6(&rt, &twist);
         let coriolis_c = join(&ang(&twist_c).cross(&lin(&twist_c)), &Vec3::zeros());
         let control_c = rotate6(&rt, &control_explicit) + previous_c - implicit_c * coriolis_c;
-        let x = offset.motion_matrix_to_child();
-        let extra_body = x.transpose() * implicit_c * x;
+        let extra_body = offset.inertia_to_parent(&implicit_c);
         let wrench_body = offset.force_to_parent(&control_c);
 
         // 7. Forward dynamics of the virtual model (eq. 16), with the joint

@@ -92,8 +92,7 @@ pub fn crba<'a>(
     fk_unchecked(model, data, q);
     data.ia.copy_from_slice(&model.inertias);
     for i in (1..n).rev() {
-        let x = data.x_parent[i].motion_matrix_to_child();
-        let ic = x.transpose() * data.ia[i] * x;
+        let ic = data.x_parent[i].inertia_to_parent(&data.ia[i]);
         data.ia[i - 1] += ic;
     }
     for i in 0..n {
@@ -244,8 +243,7 @@ pub(crate) fn aba_after_fk(
         if i > 0 {
             let ia_art = ia - u_col * u_row.transpose() / d;
             let pa_art = data.pa[i] + ia_art * data.c[i] + u_col * (u / d);
-            let x = data.x_parent[i].motion_matrix_to_child();
-            let ia_parent = x.transpose() * ia_art * x;
+            let ia_parent = data.x_parent[i].inertia_to_parent(&ia_art);
             data.ia[i - 1] += ia_parent;
             let pa_parent = data.x_parent[i].force_to_parent(&pa_art);
             data.pa[i - 1] += pa_parent;

@@ -218,6 +218,28 @@ impl Transform {
         join(&(rt * fa), &(rt * (ang(f) - self.pos.cross(&fa))))
     }
 
+    /// A 6x6 inertia-like matrix `M` given in B coordinates (forces from
+    /// motions), expressed in A coordinates: `X^T M X` with `X` the motion
+    /// transform A -> B. Works block by block (rotate, then shift the
+    /// origin), about a third fewer products than the two 6x6 products, and
+    /// for non-symmetric `M` too.
+    pub fn inertia_to_parent(&self, m: &Mat6) -> Mat6 {
+        let r = &self.rot;
+        let rt = r.transpose();
+        let block = |i: usize, j: usize| -> Mat3 { r * m.fixed_view::<3, 3>(i, j) * rt };
+        let (a, b, c, d) = (block(0, 0), block(0, 3), block(3, 0), block(3, 3));
+        // Shift to A's origin with P = [p]x: [[A, B - A P], [P A + C, D + P B - (P A + C) P]].
+        let p = skew(&self.pos);
+        let lower_left = p * a + c;
+        let mut out = Mat6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&(b - a * p));
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&lower_left);
+        out.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&(d + p * b - lower_left * p));
+        out
+    }
+
     /// The 6x6 matrix `X` with `m_B = X m_A` for motions (its transpose maps
     /// forces from B to A).
     pub fn motion_matrix_to_child(&self) -> Mat6 {
@@ -261,6 +283,17 @@ mod tests {
         let mb = t.motion_to_child(&m);
         let fb = t.force_to_child(&f);
         assert!((mb.dot(&fb) - m.dot(&f)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn inertia_to_parent_is_x_transpose_m_x() {
+        let t = sample();
+        let mut m = Mat6::zeros();
+        for (k, v) in m.iter_mut().enumerate() {
+            *v = ((k * 37 % 11) as f64 - 5.0) * 0.3; // not symmetric on purpose
+        }
+        let x = t.motion_matrix_to_child();
+        assert!((t.inertia_to_parent(&m) - x.transpose() * m * x).norm() < 1e-12);
     }
 
     #[test]

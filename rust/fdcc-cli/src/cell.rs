@@ -125,29 +125,29 @@ impl Cell {
     /// One control cycle in which the robot is in a protective stop: the
     /// controller runs on the frozen measurement, the robot ignores it.
     pub fn step_stopped(&mut self, truth: &[f64; 6]) -> Result<(), String> {
-        let period = self.period();
-        self.reading = self.sensor.read(truth, period, &mut self.rng);
-        let q = self.arm.q().to_vec();
-        self.ctrl
-            .update(&q, &self.reading, period)
-            .map_err(|e| e.to_string())?;
-        self.arm.stop();
-        self.t += period;
-        Ok(())
+        self.cycle(truth, false)
     }
 
     /// One control cycle with `truth` the wrench the environment exerts on
     /// the tool, in the sensor frame. The sensor samples it; the controller
     /// updates from the measured joints; the robot moves.
     pub fn step(&mut self, truth: &[f64; 6]) -> Result<(), String> {
+        self.cycle(truth, true)
+    }
+
+    fn cycle(&mut self, truth: &[f64; 6], robot_follows: bool) -> Result<(), String> {
         let period = self.period();
         self.reading = self.sensor.read(truth, period, &mut self.rng);
         let q = self.arm.q().to_vec();
         self.ctrl
             .update(&q, &self.reading, period)
             .map_err(|e| format!("{} at t = {:.3} s: {e}", self.robot.name, self.t))?;
-        let cmd = self.ctrl.q_command().to_vec();
-        self.arm.command(&cmd);
+        if robot_follows {
+            let cmd = self.ctrl.q_command().to_vec();
+            self.arm.command(&cmd);
+        } else {
+            self.arm.stop();
+        }
         self.t += period;
         Ok(())
     }

@@ -81,6 +81,15 @@ endfunction()
 
 if(FDCC_BUILD_TESTS)
   enable_testing()
+  # The KDL oracle and the comparison benchmark use Debian's Orocos KDL,
+  # kdl_parser, urdfdom and Eigen.
+  find_package(GTest REQUIRED)
+  find_package(orocos_kdl REQUIRED)
+  find_package(Eigen3 REQUIRED NO_MODULE)
+  find_library(FDCC_KDL_PARSER_LIB kdl_parser REQUIRED)
+  find_library(FDCC_URDFDOM_LIB urdfdom_model REQUIRED)
+  find_library(FDCC_CONSOLE_BRIDGE_LIB console_bridge REQUIRED)
   add_subdirectory(examples)
   add_subdirectory(tests)
+  add_subdirectory(benches/compare)
 endif()

@@ -1,7 +1,6 @@
 # C/C++ tests of the C ABI: the gtest contract suite, a C99 header check,
 # the install + find_package consumer check, and (FDCC_SANITIZE) canaries
 # proving ASan/UBSan are linked, (FDCC_VALGRIND) memcheck runs.
-find_package(GTest REQUIRED)
 
 add_executable(capi_contract_test capi/contract_test.cpp)
 set_target_properties(capi_contract_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
@@ -57,11 +56,6 @@ endif()
 # The KDL oracle (DESIGN 7.3): Debian's Orocos KDL and kdl_parser against the
 # engine, on our URDFs and on example-robot-data's, fetched into a cache
 # outside the repository by a fixture test.
-find_package(orocos_kdl REQUIRED)
-find_package(Eigen3 REQUIRED NO_MODULE)
-find_library(FDCC_KDL_PARSER_LIB kdl_parser REQUIRED)
-find_library(FDCC_URDFDOM_LIB urdfdom_model REQUIRED)
-find_library(FDCC_CONSOLE_BRIDGE_LIB console_bridge REQUIRED)
 set(FDCC_CACHE_DIR "$ENV{HOME}/.cache/fdcc" CACHE PATH "Cache for test data fetched from PyPI")
 set(FDCC_ROBOT_DATA "${FDCC_CACHE_DIR}/example-robot-data-6.0.0/cmeel.prefix/share/example-robot-data/robots")
 

@@ -270,18 +270,20 @@ pub fn steps(
             .push((format!("fig9_steps_{}", robot.name.to_lowercase()), table));
     }
     if commanded_x.len() > 1 {
-        let len = commanded_x.iter().map(Vec::len).min().unwrap_or(0);
-        // Robots run at different rates: compare at the end of each 0.1 s.
+        // The robots run at different rates: compare their x steps at the
+        // same instants, every 0.1 s of the first step window.
+        let at = |samples: &[f64], rate: f64, t: f64| {
+            let i = ((t * rate).round() as usize)
+                .saturating_sub(1)
+                .min(samples.len().saturating_sub(1));
+            samples.get(i).copied().unwrap_or(f64::NAN)
+        };
         let mut worst = 0.0_f64;
-        for (i, robot) in robots.iter().enumerate().skip(1) {
-            let per = |r: &Robot, k: usize| ((k as f64 * 0.1) * r.rate).round() as usize;
-            for k in 1..40 {
-                let (a, b) = (per(&robots[0], k), per(robot, k));
-                if a < commanded_x[0].len().min(len * 2) && b < commanded_x[i].len() {
-                    worst = worst.max(
-                        (commanded_x[0][a.min(commanded_x[0].len() - 1)] - commanded_x[i][b]).abs(),
-                    );
-                }
+        for k in 1..40 {
+            let t = k as f64 * 0.1;
+            let reference = at(&commanded_x[0], robots[0].rate, t);
+            for (samples, robot) in commanded_x.iter().zip(robots).skip(1) {
+                worst = worst.max((at(samples, robot.rate, t) - reference).abs());
             }
         }
         out.metrics.push(metric(

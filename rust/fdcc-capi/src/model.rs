@@ -157,23 +157,36 @@ pub unsafe extern "C" fn fdcc_model_forward_kinematics(
 ) -> fdcc_status {
     ffi_guard!("fdcc_model_forward_kinematics", {
         non_null!(model, q, pose_out);
-        // SAFETY: checked non-NULL.
-        let m = unsafe { &*model };
-        expect_len!("n", n, m.model.dof());
-        // SAFETY: n readable doubles by contract.
-        let q = unsafe { input(q, n) };
-        with_data(m, |model, data| {
-            match engine::forward_kinematics(model, data, q) {
-                Ok(()) => {
-                    let pose =
-                        fdcc_pose::from_transform(&engine::frame_pose(model, data, model.tip()));
-                    // SAFETY: checked non-NULL.
-                    unsafe { *pose_out = pose };
-                    FDCC_OK
-                }
-                Err(e) => fail_engine(e),
-            }
-        })
+        // SAFETY: checked non-NULL; lengths by contract.
+        unsafe {
+            with_kinematics(&*model, q, n, |model, data| {
+                let pose = engine::frame_pose(model, data, model.tip());
+                *pose_out = fdcc_pose::from_transform(&pose);
+                FDCC_OK
+            })
+        }
+    })
+}
+
+/// The size check, the input slice and forward kinematics the kinematic
+/// queries share; `f` reads the result.
+///
+/// # Safety
+/// `q` n readable doubles.
+unsafe fn with_kinematics(
+    m: &fdcc_model,
+    q: *const f64,
+    n: usize,
+    f: impl FnOnce(&engine::Model, &mut engine::Data) -> fdcc_status,
+) -> fdcc_status {
+    expect_len!("n", n, m.model.dof());
+    // SAFETY: n readable doubles by contract.
+    let q = unsafe { input(q, n) };
+    with_data(m, |model, data| {
+        match engine::forward_kinematics(model, data, q) {
+            Ok(()) => f(model, data),
+            Err(e) => fail_engine(e),
+        }
     })
 }
 
@@ -192,35 +205,24 @@ pub unsafe extern "C" fn fdcc_model_link_pose(
 ) -> fdcc_status {
     ffi_guard!("fdcc_model_link_pose", {
         non_null!(model, link, q, pose_out);
-        // SAFETY: checked non-NULL.
-        let m = unsafe { &*model };
-        expect_len!("n", n, m.model.dof());
         // SAFETY: checked non-NULL, NUL-terminated by contract.
         let name = match unsafe { text(link, "link") } {
             Ok(s) => s,
             Err(s) => return s,
         };
-        let Some(frame) = m.model.frame_id(name) else {
-            return fail(
-                FDCC_ERR_UNKNOWN_LINK,
-                Failure::Static("link is not on the model's chain"),
-            );
-        };
-        // SAFETY: n readable doubles by contract.
-        let q = unsafe { input(q, n) };
-        with_data(m, |model, data| {
-            match engine::forward_kinematics(model, data, q) {
-                Ok(()) => {
-                    // SAFETY: checked non-NULL.
-                    unsafe {
-                        *pose_out =
-                            fdcc_pose::from_transform(&engine::frame_pose(model, data, frame))
-                    };
-                    FDCC_OK
-                }
-                Err(e) => fail_engine(e),
-            }
-        })
+        // SAFETY: checked non-NULL; lengths by contract.
+        unsafe {
+            with_kinematics(&*model, q, n, |model, data| {
+                let Some(frame) = model.frame_id(name) else {
+                    return fail(
+                        FDCC_ERR_UNKNOWN_LINK,
+                        Failure::Static("link is not on the model's chain"),
+                    );
+                };
+                *pose_out = fdcc_pose::from_transform(&engine::frame_pose(model, data, frame));
+                FDCC_OK
+            })
+        }
     })
 }
 
@@ -240,22 +242,14 @@ pub unsafe extern "C" fn fdcc_model_jacobian(
 ) -> fdcc_status {
     ffi_guard!("fdcc_model_jacobian", {
         non_null!(model, q, out6n);
-        // SAFETY: checked non-NULL.
-        let m = unsafe { &*model };
-        expect_len!("n", n, m.model.dof());
-        // SAFETY: n readable doubles by contract.
-        let q = unsafe { input(q, n) };
-        with_data(m, |model, data| {
-            match engine::forward_kinematics(model, data, q) {
-                Ok(()) => {
-                    let j = engine::jacobian(model, data, model.tip());
-                    // SAFETY: 6n writable doubles by contract; nalgebra is column-major.
-                    unsafe { output(j.as_slice(), out6n) };
-                    FDCC_OK
-                }
-                Err(e) => fail_engine(e),
-            }
-        })
+        // SAFETY: checked non-NULL; lengths by contract (6n writable doubles;
+        // nalgebra is column-major).
+        unsafe {
+            with_kinematics(&*model, q, n, |model, data| {
+                output(engine::jacobian(model, data, model.tip()).as_slice(), out6n);
+                FDCC_OK
+            })
+        }
     })
 }
 

@@ -85,34 +85,24 @@ std::vector<Robot> robots() {
   return r;
 }
 
-// Velocity limits of the chain's moving joints from urdfdom (inf where none).
-std::vector<double> velocity_limits(const std::string& xml, const KDL::Chain& chain) {
+// Position limits (+-pi where none) and velocity limits (inf where none)
+// of the chain's moving joints, from urdfdom.
+void read_limits(const std::string& xml, const KDL::Chain& chain, std::vector<std::pair<double, double>>* lim,
+                 std::vector<double>* vmax) {
   const auto model = urdf::parseURDF(xml);
-  std::vector<double> out;
   for (const auto& seg : chain.segments) {
     if (seg.getJoint().getType() == KDL::Joint::None) continue;
     const auto j = model->getJoint(seg.getJoint().getName());
-    out.push_back(j && j->limits && j->limits->velocity > 0 ? j->limits->velocity
-                                                            : std::numeric_limits<double>::infinity());
-  }
-  return out;
-}
-
-// Joint limits of the chain's moving joints from urdfdom (+-pi where none).
-std::vector<std::pair<double, double>> limits(const std::string& xml, const KDL::Chain& chain) {
-  const auto model = urdf::parseURDF(xml);
-  std::vector<std::pair<double, double>> out;
-  for (const auto& seg : chain.segments) {
-    if (seg.getJoint().getType() == KDL::Joint::None) continue;
-    const auto j = model->getJoint(seg.getJoint().getName());
+    const bool limited = j && j->limits;
     double lo = -kPi, hi = kPi;
-    if (j && j->limits && j->type != urdf::Joint::CONTINUOUS && j->limits->lower < j->limits->upper) {
+    if (limited && j->type != urdf::Joint::CONTINUOUS && j->limits->lower < j->limits->upper) {
       lo = j->limits->lower;
       hi = j->limits->upper;
     }
-    out.emplace_back(lo, hi);
+    lim->emplace_back(lo, hi);
+    vmax->push_back(limited && j->limits->velocity > 0 ? j->limits->velocity
+                                                       : std::numeric_limits<double>::infinity());
   }
-  return out;
 }
 
 struct Loaded {
@@ -120,6 +110,7 @@ struct Loaded {
   KDL::Chain chain;
   fdcc_model* model = nullptr;
   std::vector<std::pair<double, double>> lim;
+  std::vector<double> vmax;
   ~Loaded() { fdcc_model_free(model); }
 };
 
@@ -141,7 +132,7 @@ bool load(const Robot& r, Loaded* out) {
   size_t n = 0;
   fdcc_model_dof(out->model, &n);
   EXPECT_EQ(n, out->chain.getNrOfJoints()) << r.name;
-  out->lim = limits(out->xml, out->chain);
+  read_limits(out->xml, out->chain, &out->lim, &out->vmax);
   return n == out->chain.getNrOfJoints();
 }
 
@@ -527,7 +518,7 @@ TEST(KdlOracle, OneFullFdccStepMatchesAnIndependentImplementation) {
         for (const auto& lim : l.lim) inner.emplace_back(lim.first + 0.1, lim.second - 0.1);
         in.q = s.joints(inner);
         in.qd = s.vec(n, 0.5);
-        in.vmax = velocity_limits(l.xml, l.chain);
+        in.vmax = l.vmax;
         fdcc_pose here{};
         ASSERT_EQ(fdcc_model_forward_kinematics(l.model, in.q.data(), n, &here), FDCC_OK);
         KDL::Rotation rot = KDL::Rotation::Quaternion(here.orientation[0], here.orientation[1], here.orientation[2],

@@ -13,15 +13,18 @@ fn snapshot(c: &Controller) -> (Vec<f64>, Vec<f64>, fdcc::ControllerState) {
     (c.q_command().to_vec(), c.qd_command().to_vec(), *c.state())
 }
 
+/// A UR10 controller at its start, with a target `offset` away.
+fn ur10_towards(p: &Params, offset: Vec3) -> Controller {
+    let mut c = UR10.controller(p);
+    let start = c.state().pose;
+    c.set_target_pose(&Transform::new(start.rot, start.pos + offset))
+        .unwrap();
+    c
+}
+
 /// A controller in motion (a target 5 cm away), so a held command is visible.
 fn moving() -> (Controller, Vec<f64>) {
-    let mut c = UR10.controller(&Params::default());
-    let start = c.state().pose;
-    c.set_target_pose(&Transform::new(
-        start.rot,
-        start.pos + Vec3::new(0.05, 0.0, 0.0),
-    ))
-    .unwrap();
+    let mut c = ur10_towards(&Params::default(), Vec3::new(0.05, 0.0, 0.0));
     let mut q = c.q_command().to_vec();
     for _ in 0..20 {
         c.update(&q, &[0.0; 6], 0.008).unwrap();
@@ -268,13 +271,7 @@ fn velocity_limits_bound_every_step() {
         max_joint_velocity: vmax,
         ..Params::default()
     };
-    let mut c = UR10.controller(&p);
-    let start = c.state().pose;
-    c.set_target_pose(&Transform::new(
-        start.rot,
-        start.pos + Vec3::new(0.3, -0.3, 0.2),
-    ))
-    .unwrap();
+    let mut c = ur10_towards(&p, Vec3::new(0.3, -0.3, 0.2));
     let mut q = c.q_command().to_vec();
     let period = 0.008;
     let mut fastest = 0.0_f64;
@@ -500,13 +497,7 @@ fn acceleration_limits_bound_every_velocity_change() {
         max_joint_acceleration: amax,
         ..Params::default()
     };
-    let mut c = UR10.controller(&p);
-    let start = c.state().pose;
-    c.set_target_pose(&Transform::new(
-        start.rot,
-        start.pos + Vec3::new(0.1, 0.1, -0.1),
-    ))
-    .unwrap();
+    let mut c = ur10_towards(&p, Vec3::new(0.1, 0.1, -0.1));
     let mut q = c.q_command().to_vec();
     let mut qd = c.qd_command().to_vec();
     let period = 0.008;

@@ -323,6 +323,18 @@ const char *fdcc_version(void);
 fdcc_params fdcc_params_default(void);
 
 /**
+ * Checks parameters without a controller: `FDCC_OK`, or
+ * `FDCC_ERR_INVALID_PARAM` with a message naming the first bad field (the
+ * same check `fdcc_controller_new` and `fdcc_controller_set_params` make).
+ * Lets a caller validate a configuration before handing it to a real-time
+ * thread. Real-time safe.
+ *
+ * # Safety
+ * `params` readable.
+ */
+fdcc_status fdcc_params_validate(const fdcc_params *params);
+
+/**
  * Creates a controller on a copy of `model` with its compliance point at
  * the origin of `compliance_link` and its force-torque sensor at
  * `sensor_link` (both links on the model's chain). The virtual state is

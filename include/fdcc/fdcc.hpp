@@ -64,6 +64,10 @@ using Params = fdcc_params;
 /// The paper's parameters (see fdcc_params_default).
 inline Params default_params() noexcept { return fdcc_params_default(); }
 
+/// FDCC_OK if params are valid, else FDCC_ERR_INVALID_PARAM (the message,
+/// fdcc_last_error(), names the field). Real-time safe.
+inline fdcc_status validate(const Params& params) noexcept { return fdcc_params_validate(&params); }
+
 /// The crate version of the loaded library, e.g. "0.1.0".
 inline std::string version() { return fdcc_version(); }
 

@@ -328,6 +328,8 @@ TEST_F(Contract, EveryParameterIsValidated) {
   for (const Field& f : fields) {
     p = good;
     *f.value = kNaN;
+    EXPECT_EQ(fdcc_params_validate(&p), FDCC_ERR_INVALID_PARAM) << f.name;
+    EXPECT_NE(last_error().find(f.name), std::string::npos) << last_error();
     EXPECT_EQ(fdcc_controller_set_params(ctrl, &p), FDCC_ERR_INVALID_PARAM) << f.name;
     EXPECT_NE(last_error().find(f.name), std::string::npos) << last_error();
     fdcc_controller* c = nullptr;
@@ -344,6 +346,8 @@ TEST_F(Contract, EveryParameterIsValidated) {
   fdcc_params now{};
   ASSERT_EQ(fdcc_controller_get_params(ctrl, &now), FDCC_OK);
   EXPECT_TRUE(same_params(now, good)) << "rejected parameters must not be applied";
+  EXPECT_EQ(fdcc_params_validate(&good), FDCC_OK);
+  EXPECT_EQ(fdcc_params_validate(nullptr), FDCC_ERR_NULL);
   p = good;
   p.stiffness[0] = 800.0;
   p.exact_force_control = 1;

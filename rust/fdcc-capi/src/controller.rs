@@ -56,6 +56,26 @@ pub extern "C" fn fdcc_params_default() -> fdcc_params {
     fdcc_params::from(&engine::Params::default())
 }
 
+/// Checks parameters without a controller: `FDCC_OK`, or
+/// `FDCC_ERR_INVALID_PARAM` with a message naming the first bad field (the
+/// same check `fdcc_controller_new` and `fdcc_controller_set_params` make).
+/// Lets a caller validate a configuration before handing it to a real-time
+/// thread. Real-time safe.
+///
+/// # Safety
+/// `params` readable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_params_validate(params: *const fdcc_params) -> fdcc_status {
+    ffi_guard!("fdcc_params_validate", {
+        non_null!(params);
+        // SAFETY: checked non-NULL; readable by contract.
+        match unsafe { *params }.to_engine() {
+            Ok(_) => FDCC_OK,
+            Err(s) => s,
+        }
+    })
+}
+
 /// Creates a controller on a copy of `model` with its compliance point at
 /// the origin of `compliance_link` and its force-torque sensor at
 /// `sensor_link` (both links on the model's chain). The virtual state is

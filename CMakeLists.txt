@@ -79,6 +79,24 @@ function(fdcc_sanitize target)
   endif()
 endfunction()
 
+# The ROS 1 plugins (cpp/fdcc_controllers) and their rostests. With Debian's
+# ROS packages pass -DPYTHON_EXECUTABLE=/usr/bin/python3 (catkin's CMake
+# needs Debian's Python modules, not a pyenv interpreter).
+set(FDCC_BUILD_ROS AUTO CACHE STRING "Build the ROS 1 plugins: ON, OFF or AUTO (when roscpp is found)")
+set(FDCC_WITH_ROS OFF)
+if(FDCC_BUILD_ROS STREQUAL "AUTO")
+  find_package(roscpp QUIET)
+  set(FDCC_WITH_ROS ${roscpp_FOUND})
+elseif(FDCC_BUILD_ROS)
+  set(FDCC_WITH_ROS ON)
+endif()
+if(FDCC_WITH_ROS)
+  # Packages are staged here as rospack/pluginlib expect them (package.xml,
+  # plugin XML, lib/), so tests load the plugins from the build tree.
+  set(FDCC_ROS_STAGE "${PROJECT_BINARY_DIR}/ros_packages")
+  add_subdirectory(cpp/fdcc_controllers)
+endif()
+
 if(FDCC_BUILD_TESTS)
   enable_testing()
   # The KDL oracle and the comparison benchmark use Debian's Orocos KDL,
@@ -92,4 +110,7 @@ if(FDCC_BUILD_TESTS)
   add_subdirectory(examples)
   add_subdirectory(tests)
   add_subdirectory(benches/compare)
+  if(FDCC_WITH_ROS)
+    add_subdirectory(tests/ros)
+  endif()
 endif()

@@ -19,7 +19,12 @@ cd "$(dirname "$0")/.."
 
 APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libeigen3-dev libconsole-bridge-dev
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev
+  # ROS 1 (Debian's packages; no ros_control: tests/ros_control_api/ stands in)
+  libroscpp-dev pluginlib-dev libclass-loader-dev libnodeletlib-dev libnodelet-dev libnodeletlib-tools
+  liburdf-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev libstd-srvs-dev
+  libtrajectory-msgs-dev libtf2-ros-dev libdynamic-reconfigure-config-init-mutex-dev
+  python3-rosmaster python3-roslaunch python3-rostest librostest-dev catkin rosbash)
 CBINDGEN_VERSION=0.29
 
 missing=()
@@ -54,8 +59,10 @@ trap 'rm -f "$fresh"' EXIT
 cbindgen --config cbindgen.toml --output "$fresh" rust/fdcc-capi 2> /dev/null
 diff -u include/fdcc/fdcc.h "$fresh"
 
-echo "== CMake: C/C++ tests, examples, install, valgrind"
-cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON > /dev/null
+echo "== CMake: C/C++ tests, examples, install, valgrind, ROS (rostest)"
+# catkin's CMake (pulled in by the ROS packages) needs Debian's Python, not pyenv's.
+ROS_PYTHON=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3)
+cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON -DFDCC_BUILD_ROS=ON "${ROS_PYTHON[@]}" > /dev/null
 cmake --build build/ci
 ctest --test-dir build/ci --output-on-failure
 
@@ -63,6 +70,7 @@ echo "== fuzzing the C ABI (bounded: ${FDCC_FUZZ_SECONDS:-20} s per target)"
 bash tests/fuzz/run.sh
 
 echo "== CMake: C/C++ tests under ASan + UBSan"
-cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFDCC_SANITIZE=ON > /dev/null
+# (The ROS plugins are loaded by uninstrumented ROS processes: not here.)
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFDCC_SANITIZE=ON -DFDCC_BUILD_ROS=OFF > /dev/null
 cmake --build build/sanitize
 ctest --test-dir build/sanitize --output-on-failure

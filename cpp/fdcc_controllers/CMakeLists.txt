@@ -1,0 +1,98 @@
+# fdcc_controllers: the ROS 1 plugins over libfdcc.
+#
+# Built two ways:
+#  * as part of the fdcc tree (the top-level CMakeLists.txt adds this
+#    directory; libfdcc comes from cargo there). Against a real ros_control
+#    when find_package finds one, else against tests/ros_control_api/.
+#  * as a catkin package in a Noetic workspace (catkin_make / catkin build),
+#    with a real ros_control; libfdcc from an installed fdcc (find_package)
+#    or, failing that, built from this repository's sources.
+cmake_minimum_required(VERSION 3.16)
+project(fdcc_controllers VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+set(_ros_components roscpp nodelet pluginlib tf2_ros dynamic_reconfigure geometry_msgs sensor_msgs std_msgs
+    std_srvs trajectory_msgs)
+
+if(CATKIN_TOPLEVEL)
+  # Inside a catkin workspace.
+  find_package(catkin REQUIRED COMPONENTS ${_ros_components} controller_interface hardware_interface)
+  catkin_package(CATKIN_DEPENDS ${_ros_components} controller_interface hardware_interface)
+  set(FDCC_ROS_INCLUDE_DIRS ${catkin_INCLUDE_DIRS})
+  set(FDCC_ROS_LIBRARIES ${catkin_LIBRARIES})
+else()
+  foreach(_c ${_ros_components})
+    find_package(${_c} REQUIRED)
+    list(APPEND FDCC_ROS_INCLUDE_DIRS ${${_c}_INCLUDE_DIRS})
+    list(APPEND FDCC_ROS_LIBRARIES ${${_c}_LIBRARIES})
+  endforeach()
+  find_package(controller_interface QUIET)
+  find_package(hardware_interface QUIET)
+  if(controller_interface_FOUND AND hardware_interface_FOUND)
+    message(STATUS "fdcc_controllers: building against ros_control in ${controller_interface_DIR}")
+    set(FDCC_ROS_CONTROL_API "" CACHE INTERNAL "")
+    list(APPEND FDCC_ROS_INCLUDE_DIRS ${controller_interface_INCLUDE_DIRS} ${hardware_interface_INCLUDE_DIRS})
+  else()
+    set(FDCC_ROS_CONTROL_API "${CMAKE_CURRENT_SOURCE_DIR}/../../tests/ros_control_api/include" CACHE INTERNAL "")
+    message(STATUS "fdcc_controllers: no ros_control found; building against the stand-in ${FDCC_ROS_CONTROL_API}")
+    list(APPEND FDCC_ROS_INCLUDE_DIRS ${FDCC_ROS_CONTROL_API})
+  endif()
+endif()
+list(REMOVE_DUPLICATES FDCC_ROS_INCLUDE_DIRS)
+
+if(NOT TARGET fdcc::fdcc_static)
+  find_package(fdcc CONFIG QUIET)
+  if(NOT fdcc_FOUND)
+    # Build libfdcc from this repository (needs cargo).
+    set(FDCC_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+    set(FDCC_BUILD_ROS OFF CACHE BOOL "" FORCE)
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. fdcc EXCLUDE_FROM_ALL)
+  endif()
+endif()
+
+# Where pluginlib finds a package's libraries: <package dir>/lib. In the fdcc
+# tree the package is staged in the build directory (see FDCC_ROS_STAGE).
+if(FDCC_ROS_STAGE)
+  set(_lib_dir ${FDCC_ROS_STAGE}/fdcc_controllers/lib)
+elseif(CATKIN_TOPLEVEL)
+  set(_lib_dir ${CATKIN_DEVEL_PREFIX}/lib)
+else()
+  set(_lib_dir ${CMAKE_CURRENT_BINARY_DIR}/lib)
+endif()
+
+add_library(fdcc_ros_core STATIC src/config.cpp src/compliance_core.cpp src/reconfigure_group.cpp)
+set_target_properties(fdcc_ros_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(fdcc_ros_core PUBLIC include ${FDCC_ROS_INCLUDE_DIRS})
+target_link_libraries(fdcc_ros_core PUBLIC fdcc::fdcc_static ${FDCC_ROS_LIBRARIES})
+target_compile_options(fdcc_ros_core PRIVATE -Wall -Wextra -Werror)
+
+foreach(_lib fdcc_controllers fdcc_compliance_nodelet)
+  if(_lib STREQUAL fdcc_controllers)
+    add_library(${_lib} SHARED src/controllers.cpp)
+  else()
+    add_library(${_lib} SHARED src/compliance_nodelet.cpp)
+  endif()
+  target_link_libraries(${_lib} PRIVATE fdcc_ros_core)
+  target_compile_options(${_lib} PRIVATE -Wall -Wextra -Werror)
+  # Keep the Rust library's symbols inside the plugin.
+  target_link_options(${_lib} PRIVATE -Wl,--exclude-libs,ALL)
+  set_target_properties(${_lib} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_lib_dir})
+endforeach()
+
+if(FDCC_ROS_STAGE)
+  set(_stage ${FDCC_ROS_STAGE}/fdcc_controllers)
+  foreach(_f package.xml controller_plugins.xml nodelet_plugins.xml)
+    configure_file(${_f} ${_stage}/${_f} COPYONLY)
+  endforeach()
+  foreach(_d config launch)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${_d} ${_stage}/${_d} SYMBOLIC)
+  endforeach()
+endif()
+
+if(CATKIN_TOPLEVEL)
+  install(TARGETS fdcc_controllers fdcc_compliance_nodelet LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(FILES controller_plugins.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()

@@ -1,0 +1,120 @@
+// compliance_core.h: everything the ros_control plugins and the nodelet share:
+// configuration, the fdcc engine, the ROS inputs (targets, sensor, taring,
+// dynamic_reconfigure) handed to the real-time side through LatestValue
+// buffers, and state publishing off the real-time thread.
+#pragma once
+
+#include <fdcc/fdcc.hpp>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <ros/node_handle.h>
+#include <ros/time.h>
+#include <ros/timer.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fdcc_controllers/config.h"
+#include "fdcc_controllers/latest_value.h"
+#include "fdcc_controllers/reconfigure_group.h"
+
+namespace fdcc_controllers {
+
+class ComplianceCore {
+ public:
+  ComplianceCore() = default;
+  ComplianceCore(const ComplianceCore&) = delete;
+  ComplianceCore& operator=(const ComplianceCore&) = delete;
+  ~ComplianceCore();
+
+  /// Reads the configuration under nh, builds the engine for the chain and
+  /// starts the ROS interfaces. Joint arrays of the real-time calls are in
+  /// the order of config().joints (the hardware's names). Throws ConfigError
+  /// naming the parameter. Not real-time safe.
+  void init(ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys = {});
+
+  const Config& config() const noexcept { return config_; }
+  std::size_t dof() const noexcept { return q_.size(); }
+
+  /// Restarts the engine at rest at q (hold still there, target = here,
+  /// older targets dropped). Real-time safe.
+  fdcc_status start(const double* q) noexcept;
+
+  /// One control cycle: applies new parameters, targets, sensor data and
+  /// taring requests, runs the engine and writes the commands (q_cmd,
+  /// qd_cmd may be null). On any failure writes the last good command.
+  /// Real-time safe: no allocation, lock, blocking or logging.
+  fdcc_status update(const ros::Time& now, const double* q, double period_s, double* q_cmd,
+                     double* qd_cmd) noexcept;
+
+  /// The last good command. Real-time safe.
+  void hold(double* q_cmd, double* qd_cmd) noexcept;
+
+ private:
+  struct SensorSample {
+    fdcc_wrench wrench;
+    double received;  // ros::Time seconds
+  };
+
+  void build_engine();
+  void start_ros(ros::NodeHandle& nh);
+  void add_reconfigure(ros::NodeHandle& nh);
+  bool apply_live_params(std::string& why);
+  void on_target_frame(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
+  void on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
+  bool on_taring(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  void on_publish_timer(const ros::TimerEvent& event);
+  std::optional<tf2::Transform> base_from(const std::string& frame, std::string& why);
+  void write_commands(double* q_cmd, double* qd_cmd) noexcept;
+
+  Config config_;
+  std::string ns_;
+  std::unique_ptr<fdcc::Model> model_;
+  std::unique_ptr<fdcc::Controller> ctrl_;
+  std::vector<std::size_t> chain_index_;  // chain_index_[k]: chain position of config_.joints[k]
+  tf2::Transform ee_to_compliance_;       // constant (checked rigid)
+
+  // Real-time side buffers, sized in init().
+  std::vector<double> q_, q_cmd_, qd_cmd_;
+  SensorSample sensor_{};
+
+  // Non-real-time -> update().
+  std::mutex callback_mutex_;  // serialises the writers of the buffers below
+  LatestValue<fdcc_pose> target_pose_;
+  LatestValue<fdcc_wrench> target_wrench_;
+  LatestValue<SensorSample> sensor_in_;
+  LatestValue<fdcc_params> params_in_;
+  std::atomic<std::uint32_t> tare_requests_{0};
+  std::atomic<std::uint32_t> tares_done_{0};
+  // update() -> non-real-time.
+  LatestValue<fdcc_state> state_out_;
+  std::atomic<std::uint64_t> failed_updates_{0};
+  std::atomic<fdcc_status> last_failure_{FDCC_OK};
+  std::atomic<bool> sensor_stale_{false};
+  std::atomic<bool> running_{false};
+
+  // dynamic_reconfigure: the live copy its callbacks edit.
+  std::mutex live_mutex_;
+  fdcc_params live_params_{};
+  std::vector<std::unique_ptr<ReconfigureGroup>> reconfigure_;
+
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::vector<ros::Subscriber> subscribers_;
+  ros::ServiceServer taring_;
+  ros::Publisher pose_pub_, twist_pub_;
+  ros::Timer publish_timer_;
+  std::uint64_t failures_reported_ = 0;
+};
+
+}  // namespace fdcc_controllers

@@ -1,0 +1,65 @@
+// config.h: the controller configuration read from the ROS parameter server,
+// with the FZI cartesian_controllers names plus the FDCC additions. One
+// implementation for the ros_control plugins and the nodelet.
+#pragma once
+
+#include <fdcc/fdcc.h>
+#include <ros/node_handle.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fdcc_controllers {
+
+/// Which of the three FZI controller behaviours a plugin has.
+enum class Mode {
+  kCompliance,  ///< target pose + sensor + target wrench (spring, damper, force)
+  kMotion,      ///< target pose only; the sensor is not used
+  kForce,       ///< sensor + target wrench; no spring (stiffness forced to 0)
+};
+
+/// "compliance", "motion" or "force".
+const char* mode_name(Mode mode);
+
+/// Invalid configuration; what() names the parameter.
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(const std::string& parameter, const std::string& problem)
+      : std::runtime_error("parameter '" + parameter + "': " + problem), parameter_(parameter) {}
+  /// The ROS parameter at fault (relative to the controller's namespace).
+  const std::string& parameter() const noexcept { return parameter_; }
+
+ private:
+  std::string parameter_;
+};
+
+/// Everything the controllers and the nodelet read at start-up.
+struct Config {
+  Mode mode = Mode::kCompliance;
+  std::string robot_description;  ///< URDF text
+  std::string robot_base_link;
+  std::string end_effector_link;
+  std::string compliance_ref_link;  ///< default: end_effector_link
+  std::string ft_sensor_ref_link;   ///< default: end_effector_link
+  std::vector<std::string> joints;  ///< the hardware's joint names, in the order given
+  std::string target_frame_topic = "target_frame";
+  double publish_rate = 100.0;      ///< Hz, current_pose/current_twist (and the nodelet's commands)
+  double ft_sensor_timeout = 0.1;   ///< s without a sensor message before it counts as zero
+  fdcc_params params{};             ///< engine parameters (validated)
+};
+
+/// Reads and validates the configuration under nh (the controller's
+/// namespace). extra_keys are further top-level names the caller reads
+/// itself (so they are not reported as unknown). Throws ConfigError.
+Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys = {});
+
+/// The ROS parameter name for the engine field an fdcc error message names,
+/// e.g. "invalid parameter `stiffness[0]`: ..." gives "stiffness/trans_x".
+/// Empty if the message names no field.
+std::string ros_parameter_of(const std::string& engine_message);
+
+/// The FZI axis names, in the engine's 6-vector order.
+extern const char* const kAxes[6];
+
+}  // namespace fdcc_controllers

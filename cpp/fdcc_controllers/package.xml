@@ -1,0 +1,34 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>fdcc_controllers</name>
+  <version>0.1.0</version>
+  <description>
+    Forward Dynamics Compliance Control (Scherzinger et al., IROS 2017) for
+    position- and velocity-controlled arms: ros_control controller plugins
+    (drop-in for the FZI cartesian_controllers YAML) and a nodelet for cells
+    without ros_control, over the fdcc C library.
+  </description>
+  <maintainer email="fdcc-maintainers@users.noreply.github.com">fdcc maintainers</maintainer>
+  <license>Apache-2.0</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>controller_interface</depend>
+  <depend>hardware_interface</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>trajectory_msgs</depend>
+
+  <export>
+    <controller_interface plugin="${prefix}/controller_plugins.xml"/>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
+</package>

@@ -1,0 +1,433 @@
+#include "fdcc_controllers/compliance_core.h"
+
+#include <geometry_msgs/TwistStamped.h>
+#include <ros/console.h>
+#include <tf2/exceptions.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace fdcc_controllers {
+
+namespace {
+
+tf2::Transform to_tf(const fdcc_pose& p) {
+  return tf2::Transform(tf2::Quaternion(p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3]),
+                        tf2::Vector3(p.position[0], p.position[1], p.position[2]));
+}
+
+fdcc_pose to_fdcc(const tf2::Transform& t) {
+  const tf2::Quaternion q = t.getRotation().normalized();
+  return fdcc_pose{{t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z()}, {q.x(), q.y(), q.z(), q.w()}};
+}
+
+bool close(const tf2::Transform& a, const tf2::Transform& b) {
+  const tf2::Transform d = a.inverseTimes(b);
+  return d.getOrigin().length() < 1e-9 && std::abs(d.getRotation().getAngleShortestPath()) < 1e-9;
+}
+
+bool finite_pose(const geometry_msgs::Pose& p) {
+  for (double v : {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y, p.orientation.z,
+                   p.orientation.w}) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+bool finite_wrench(const geometry_msgs::Wrench& w) {
+  for (double v : {w.force.x, w.force.y, w.force.z, w.torque.x, w.torque.y, w.torque.z}) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+fdcc_wrench to_fdcc(const geometry_msgs::Wrench& w) {
+  return fdcc_wrench{{w.force.x, w.force.y, w.force.z}, {w.torque.x, w.torque.y, w.torque.z}};
+}
+
+const char* status_name(fdcc_status s) {
+  switch (s) {
+    case FDCC_ERR_NON_FINITE:
+      return "non-finite input";
+    case FDCC_ERR_INVALID_PARAM:
+      return "invalid parameters";
+    case FDCC_ERR_INVALID_PERIOD:
+      return "invalid period";
+    case FDCC_ERR_NUMERICAL:
+      return "numerical failure, rolled back";
+    case FDCC_ERR_PANIC:
+    case FDCC_ERR_POISONED:
+      return "engine poisoned; restart the controller";
+    case FDCC_ERR_SIZE:
+      return "wrong size";
+    default:
+      return "error";
+  }
+}
+
+/// Which of the two link parameters an engine message about links refers to.
+std::string which_link(const std::string& message, const std::string& first_key, const std::string& first,
+                       const std::string& second_key) {
+  return message.find("`" + first + "`") != std::string::npos ? first_key : second_key;
+}
+
+}  // namespace
+
+ComplianceCore::~ComplianceCore() {
+  // Stop every callback before the members they use go away.
+  publish_timer_.stop();
+  subscribers_.clear();
+  taring_.shutdown();
+  reconfigure_.clear();
+}
+
+void ComplianceCore::init(ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys) {
+  ns_ = nh.getNamespace();
+  config_ = read_config(nh, mode, extra_keys);
+  build_engine();
+  start_ros(nh);
+}
+
+void ComplianceCore::build_engine() {
+  const Config& c = config_;
+  // The engine's chain must hold all three links. The sensor (and the
+  // compliance frame) often hang below the end effector on fixed joints
+  // (FZI allows that), so the chain may be extended to one of them as long
+  // as that adds no moving joint.
+  try {
+    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(c.robot_description, c.robot_base_link,
+                                                                  c.end_effector_link));
+  } catch (const fdcc::Error& e) {
+    switch (e.status()) {
+      case FDCC_ERR_UNKNOWN_LINK:
+        throw ConfigError(which_link(e.what(), "end_effector_link", c.end_effector_link, "robot_base_link"),
+                          e.what());
+      case FDCC_ERR_CHAIN:
+        throw ConfigError("end_effector_link", e.what());
+      default:
+        throw ConfigError("robot_description", e.what());
+    }
+  }
+  auto holds_all_links = [&](const fdcc::Model& m) {
+    const std::vector<double> q(m.dof(), 0.0);
+    try {
+      for (const std::string* link : {&c.end_effector_link, &c.compliance_ref_link, &c.ft_sensor_ref_link}) {
+        m.link_pose(*link, q);
+      }
+      return true;
+    } catch (const fdcc::Error&) {
+      return false;
+    }
+  };
+  for (const std::string* tip : {&c.ft_sensor_ref_link, &c.compliance_ref_link}) {
+    if (holds_all_links(*model_)) break;
+    try {
+      auto longer = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(c.robot_description, c.robot_base_link, *tip));
+      if (longer->dof() == model_->dof() && holds_all_links(*longer)) model_ = std::move(longer);
+    } catch (const fdcc::Error&) {
+      // Not below the end effector; the controller below names the link.
+    }
+  }
+  const std::vector<std::string> chain = model_->joint_names();
+  std::string chain_list;
+  for (const std::string& j : chain) chain_list += (chain_list.empty() ? "" : ", ") + j;
+  const std::string chain_text = "the chain from '" + c.robot_base_link + "' to '" + c.end_effector_link +
+                                 "' has the joints [" + chain_list + "]";
+  chain_index_.clear();
+  for (const std::string& joint : c.joints) {
+    const auto found = std::find(chain.begin(), chain.end(), joint);
+    if (found == chain.end()) throw ConfigError("joints", "'" + joint + "' is not on the chain: " + chain_text);
+    chain_index_.push_back(static_cast<std::size_t>(found - chain.begin()));
+  }
+  for (const std::string& joint : chain) {
+    if (std::find(c.joints.begin(), c.joints.end(), joint) == c.joints.end()) {
+      throw ConfigError("joints", "misses '" + joint + "': " + chain_text);
+    }
+  }
+  try {
+    ctrl_ = std::make_unique<fdcc::Controller>(*model_, c.compliance_ref_link, c.ft_sensor_ref_link, c.params);
+  } catch (const fdcc::Error& e) {
+    if (e.status() == FDCC_ERR_INVALID_PARAM) throw ConfigError(ros_parameter_of(e.what()), e.what());
+    throw ConfigError(which_link(e.what(), "compliance_ref_link", c.compliance_ref_link, "ft_sensor_ref_link"),
+                      e.what());
+  }
+  // The target_frame is the end effector's; the engine's target is the
+  // compliance frame's. Both are on the chain; require them rigidly joined
+  // so that one constant transform converts between them.
+  const std::size_t n = chain.size();
+  std::vector<double> q(n, 0.0);
+  auto ee_to_compliance = [&] {
+    return to_tf(model_->link_pose(c.end_effector_link, q)).inverseTimes(to_tf(model_->link_pose(c.compliance_ref_link, q)));
+  };
+  ee_to_compliance_ = ee_to_compliance();
+  for (std::size_t i = 0; i < n; ++i) q[i] = 0.3 + 0.1 * static_cast<double>(i);
+  if (!close(ee_to_compliance(), ee_to_compliance_)) {
+    throw ConfigError("compliance_ref_link", "'" + c.compliance_ref_link + "' moves relative to end_effector_link '" +
+                                                 c.end_effector_link + "'; it must be rigidly attached to it");
+  }
+  q_.assign(n, 0.0);
+  q_cmd_.assign(n, 0.0);
+  qd_cmd_.assign(n, 0.0);
+  live_params_ = c.params;
+}
+
+void ComplianceCore::start_ros(ros::NodeHandle& nh) {
+  const Mode mode = config_.mode;
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+  if (mode != Mode::kForce) {
+    subscribers_.push_back(nh.subscribe(config_.target_frame_topic, 3, &ComplianceCore::on_target_frame, this));
+  }
+  if (mode != Mode::kMotion) {
+    subscribers_.push_back(nh.subscribe("target_wrench", 3, &ComplianceCore::on_target_wrench, this));
+    subscribers_.push_back(nh.subscribe("ft_sensor_wrench", 3, &ComplianceCore::on_sensor_wrench, this));
+    taring_ = nh.advertiseService("signal_taring", &ComplianceCore::on_taring, this);
+  }
+  pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("current_pose", 3);
+  twist_pub_ = nh.advertise<geometry_msgs::TwistStamped>("current_twist", 3);
+  add_reconfigure(nh);
+  publish_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate), &ComplianceCore::on_publish_timer, this);
+}
+
+void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
+  fdcc_params& p = live_params_;
+  auto apply = [this](std::string& why) { return apply_live_params(why); };
+  auto axes = [&](const std::string& ns, double* values, double max, const std::string& what) {
+    std::vector<ReconfigureGroup::Entry> entries;
+    for (int i = 0; i < 6; ++i) entries.push_back({kAxes[i], what + " along " + kAxes[i], 0.0, max, &values[i]});
+    reconfigure_.push_back(
+        std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, ns), entries, live_mutex_, apply));
+  };
+  if (config_.mode != Mode::kForce) axes("stiffness", p.stiffness, 1e6, "spring stiffness (N/m, N m/rad)");
+  axes("damping", p.damping, 1e6, "damper (N s/m, N m s/rad)");
+  for (int i = 0; i < 6; ++i) {
+    std::vector<ReconfigureGroup::Entry> gains = {
+        {"p", "proportional gain on the net wrench", 0.0, 1e4, &p.pd_p[i]},
+        {"d", "derivative gain on the net wrench (s)", 0.0, 1e2, &p.pd_d[i]}};
+    reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
+        ros::NodeHandle(nh, std::string("pd_gains/") + kAxes[i]), gains, live_mutex_, apply));
+  }
+  reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
+      ros::NodeHandle(nh, "end_effector"),
+      std::vector<ReconfigureGroup::Entry>{{"mass", "virtual end-effector mass (kg)", 1e-6, 1e4, &p.end_effector_mass}},
+      live_mutex_, apply));
+  const char* const names[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  std::vector<ReconfigureGroup::Entry> inertia;
+  for (int i = 0; i < 6; ++i) {
+    inertia.push_back({names[i], "virtual end-effector inertia (kg m^2)", i < 3 ? 1e-9 : -1e3, 1e3,
+                       &p.end_effector_inertia[i]});
+  }
+  reconfigure_.push_back(
+      std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, "end_effector/inertia"), inertia, live_mutex_, apply));
+}
+
+bool ComplianceCore::apply_live_params(std::string& why) {
+  // live_mutex_ is held by the caller.
+  if (fdcc::validate(live_params_) != FDCC_OK) {
+    why = fdcc_last_error();
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(callback_mutex_);
+  params_in_.write(live_params_);
+  return true;
+}
+
+std::optional<tf2::Transform> ComplianceCore::base_from(const std::string& frame, std::string& why) {
+  if (frame.empty() || frame == config_.robot_base_link) return tf2::Transform::getIdentity();
+  try {
+    const geometry_msgs::TransformStamped t = tf_buffer_->lookupTransform(config_.robot_base_link, frame, ros::Time(0));
+    const auto& r = t.transform.rotation;
+    const auto& p = t.transform.translation;
+    return tf2::Transform(tf2::Quaternion(r.x, r.y, r.z, r.w), tf2::Vector3(p.x, p.y, p.z));
+  } catch (const tf2::TransformException& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+}
+
+void ComplianceCore::on_target_frame(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  const auto& o = msg->pose.orientation;
+  if (!finite_pose(msg->pose)) {
+    ROS_WARN_THROTTLE(1.0, "%s: target_frame with NaN/Inf rejected; keeping the last target", ns_.c_str());
+    return;
+  }
+  const double norm = std::sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w);
+  if (std::abs(norm - 1.0) > 1e-3) {
+    ROS_WARN_THROTTLE(1.0, "%s: target_frame orientation is not a unit quaternion (norm %g); rejected", ns_.c_str(),
+                      norm);
+    return;
+  }
+  std::string why;
+  const auto base_from_frame = base_from(msg->header.frame_id, why);
+  if (!base_from_frame) {
+    ROS_WARN_THROTTLE(1.0, "%s: target_frame in unknown frame '%s' rejected (%s); keeping the last target",
+                      ns_.c_str(), msg->header.frame_id.c_str(), why.c_str());
+    return;
+  }
+  const tf2::Transform ee_target(tf2::Quaternion(o.x / norm, o.y / norm, o.z / norm, o.w / norm),
+                                 tf2::Vector3(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z));
+  const fdcc_pose target = to_fdcc(*base_from_frame * ee_target * ee_to_compliance_);
+  std::lock_guard<std::mutex> lock(callback_mutex_);
+  target_pose_.write(target);
+}
+
+void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
+  if (!finite_wrench(msg->wrench)) {
+    ROS_WARN_THROTTLE(1.0, "%s: target_wrench with NaN/Inf rejected; keeping the last target", ns_.c_str());
+    return;
+  }
+  const std::string& expected =
+      config_.params.hand_frame_control ? config_.compliance_ref_link : config_.robot_base_link;
+  const std::string& frame = msg->header.frame_id;
+  if (!frame.empty() && frame != expected) {
+    ROS_WARN_THROTTLE(1.0, "%s: target_wrench in frame '%s' rejected: it must be in '%s' (hand_frame_control %s)",
+                      ns_.c_str(), frame.c_str(), expected.c_str(),
+                      config_.params.hand_frame_control ? "true" : "false");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(callback_mutex_);
+  target_wrench_.write(to_fdcc(msg->wrench));
+}
+
+void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
+  if (!finite_wrench(msg->wrench)) {
+    ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench with NaN/Inf rejected", ns_.c_str());
+    return;
+  }
+  const std::string& frame = msg->header.frame_id;
+  if (!frame.empty() && frame != config_.ft_sensor_ref_link) {
+    ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench in frame '%s' rejected: ft_sensor_ref_link is '%s'", ns_.c_str(),
+                      frame.c_str(), config_.ft_sensor_ref_link.c_str());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(callback_mutex_);
+  sensor_in_.write(SensorSample{to_fdcc(msg->wrench), ros::Time::now().toSec()});
+}
+
+bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Trigger::Response& res) {
+  if (!running_.load()) {
+    res.success = false;
+    res.message = "the controller is not running";
+    return true;
+  }
+  const std::uint32_t ticket = tare_requests_.fetch_add(1) + 1;
+  // Wait (off the real-time thread) until update() has taken the reading.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  while (static_cast<std::int32_t>(tares_done_.load() - ticket) < 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      res.success = false;
+      res.message = "no control cycle within 1 s to take the reading";
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  res.success = true;
+  res.message = "sensor tared: the current reading is the new zero";
+  return true;
+}
+
+void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
+  const std::uint64_t failures = failed_updates_.load();
+  if (failures != failures_reported_) {
+    ROS_WARN_THROTTLE(2.0, "%s: %llu control cycles failed (last status %d: %s); holding the last good command",
+                      ns_.c_str(), static_cast<unsigned long long>(failures - failures_reported_),
+                      static_cast<int>(last_failure_.load()), status_name(last_failure_.load()));
+    failures_reported_ = failures;
+  }
+  if (sensor_stale_.load() && running_.load()) {
+    ROS_WARN_THROTTLE(10.0, "%s: no ft_sensor_wrench for more than %g s; using a zero wrench", ns_.c_str(),
+                      config_.ft_sensor_timeout);
+  }
+  fdcc_state s{};
+  if (!state_out_.read(s)) return;
+  const tf2::Transform compliance = to_tf(s.pose);
+  const tf2::Transform ee = compliance * ee_to_compliance_.inverse();
+  // Twist of the end-effector point: v_ee = v_c + w x (p_ee - p_c).
+  const tf2::Vector3 w(s.twist[3], s.twist[4], s.twist[5]);
+  const tf2::Vector3 v = tf2::Vector3(s.twist[0], s.twist[1], s.twist[2]) + w.cross(ee.getOrigin() - compliance.getOrigin());
+  const ros::Time stamp = ros::Time::now();
+  geometry_msgs::PoseStamped pose;
+  pose.header.stamp = stamp;
+  pose.header.frame_id = config_.robot_base_link;
+  const fdcc_pose e = to_fdcc(ee);
+  pose.pose.position.x = e.position[0];
+  pose.pose.position.y = e.position[1];
+  pose.pose.position.z = e.position[2];
+  pose.pose.orientation.x = e.orientation[0];
+  pose.pose.orientation.y = e.orientation[1];
+  pose.pose.orientation.z = e.orientation[2];
+  pose.pose.orientation.w = e.orientation[3];
+  pose_pub_.publish(pose);
+  geometry_msgs::TwistStamped twist;
+  twist.header = pose.header;
+  twist.twist.linear.x = v.x();
+  twist.twist.linear.y = v.y();
+  twist.twist.linear.z = v.z();
+  twist.twist.angular.x = w.x();
+  twist.twist.angular.y = w.y();
+  twist.twist.angular.z = w.z();
+  twist_pub_.publish(twist);
+}
+
+fdcc_status ComplianceCore::start(const double* q) noexcept {
+  for (std::size_t k = 0; k < chain_index_.size(); ++k) q_[chain_index_[k]] = q[k];
+  // Targets sent before the start are stale: the arm holds where it is.
+  fdcc_pose ignored_pose;
+  fdcc_wrench ignored_wrench;
+  target_pose_.read(ignored_pose);
+  target_wrench_.read(ignored_wrench);
+  fdcc_params p;
+  if (params_in_.read(p)) ctrl_->set_params(p);
+  const fdcc_status status = ctrl_->reset(q_.data());
+  running_.store(status == FDCC_OK);
+  return status;
+}
+
+fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double period_s, double* q_cmd,
+                                   double* qd_cmd) noexcept {
+  fdcc_params p;
+  if (params_in_.read(p)) ctrl_->set_params(p);  // validated by the callback
+  fdcc_pose pose;
+  if (target_pose_.read(pose)) ctrl_->set_target_pose(pose);
+  fdcc_wrench wrench;
+  if (target_wrench_.read(wrench)) ctrl_->set_target_wrench(wrench);
+  sensor_in_.read(sensor_);
+  const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
+  fdcc_wrench measured{};
+  if (config_.mode != Mode::kMotion) {
+    const bool stale = now.toSec() - sensor_.received > config_.ft_sensor_timeout;
+    sensor_stale_.store(stale, std::memory_order_relaxed);
+    if (!stale) measured = sensor_.wrench;
+  }
+  for (std::size_t k = 0; k < chain_index_.size(); ++k) q_[chain_index_[k]] = q[k];
+  const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
+  if (status != FDCC_OK) {
+    last_failure_.store(status, std::memory_order_relaxed);
+    failed_updates_.fetch_add(1, std::memory_order_relaxed);
+    ctrl_->command(q_cmd_.data(), qd_cmd_.data());
+  } else {
+    if (requested != tares_done_.load(std::memory_order_relaxed)) {
+      // The reading just used is the new zero.
+      if (ctrl_->tare() == FDCC_OK) tares_done_.store(requested, std::memory_order_release);
+    }
+    state_out_.write(ctrl_->state());
+  }
+  write_commands(q_cmd, qd_cmd);
+  return status;
+}
+
+void ComplianceCore::hold(double* q_cmd, double* qd_cmd) noexcept {
+  ctrl_->command(q_cmd_.data(), qd_cmd_.data());
+  write_commands(q_cmd, qd_cmd);
+}
+
+void ComplianceCore::write_commands(double* q_cmd, double* qd_cmd) noexcept {
+  for (std::size_t k = 0; k < chain_index_.size(); ++k) {
+    if (q_cmd != nullptr) q_cmd[k] = q_cmd_[chain_index_[k]];
+    if (qd_cmd != nullptr) qd_cmd[k] = qd_cmd_[chain_index_[k]];
+  }
+}
+
+}  // namespace fdcc_controllers

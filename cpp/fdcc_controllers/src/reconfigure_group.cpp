@@ -1,0 +1,114 @@
+#include "fdcc_controllers/reconfigure_group.h"
+
+#include <dynamic_reconfigure/ConfigDescription.h>
+#include <ros/console.h>
+
+#include <cmath>
+
+namespace fdcc_controllers {
+
+namespace {
+
+dynamic_reconfigure::GroupState default_group_state() {
+  dynamic_reconfigure::GroupState g;
+  g.name = "Default";
+  g.state = true;
+  g.id = 0;
+  g.parent = 0;
+  return g;
+}
+
+dynamic_reconfigure::Config config_of(const std::vector<ReconfigureGroup::Entry>& entries,
+                                      double (*pick)(const ReconfigureGroup::Entry&)) {
+  dynamic_reconfigure::Config c;
+  for (const auto& e : entries) {
+    dynamic_reconfigure::DoubleParameter d;
+    d.name = e.name;
+    d.value = pick(e);
+    c.doubles.push_back(d);
+  }
+  c.groups.push_back(default_group_state());
+  return c;
+}
+
+}  // namespace
+
+ReconfigureGroup::ReconfigureGroup(const ros::NodeHandle& nh, std::vector<Entry> entries, std::mutex& mutex,
+                                   Apply apply)
+    : nh_(nh), entries_(std::move(entries)), mutex_(mutex), apply_(std::move(apply)) {
+  dynamic_reconfigure::ConfigDescription description;
+  dynamic_reconfigure::Group group;
+  group.name = "Default";
+  group.parent = 0;
+  group.id = 0;
+  for (const auto& e : entries_) {
+    dynamic_reconfigure::ParamDescription p;
+    p.name = e.name;
+    p.type = "double";
+    p.level = 0;
+    p.description = e.description;
+    group.parameters.push_back(p);
+  }
+  description.groups.push_back(group);
+  description.min = config_of(entries_, [](const Entry& e) { return e.min; });
+  description.max = config_of(entries_, [](const Entry& e) { return e.max; });
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    description.dflt = current();
+  }
+  descriptions_ = nh_.advertise<dynamic_reconfigure::ConfigDescription>("parameter_descriptions", 1, true);
+  descriptions_.publish(description);
+  updates_ = nh_.advertise<dynamic_reconfigure::Config>("parameter_updates", 1, true);
+  publish_current();
+  service_ = nh_.advertiseService("set_parameters", &ReconfigureGroup::on_set, this);
+}
+
+dynamic_reconfigure::Config ReconfigureGroup::current() const {
+  return config_of(entries_, [](const Entry& e) { return *e.value; });
+}
+
+void ReconfigureGroup::publish_current() {
+  dynamic_reconfigure::Config c;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    c = current();
+  }
+  for (const auto& d : c.doubles) nh_.setParam(d.name, d.value);
+  updates_.publish(c);
+}
+
+bool ReconfigureGroup::on_set(dynamic_reconfigure::Reconfigure::Request& req,
+                              dynamic_reconfigure::Reconfigure::Response& res) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<double> before;
+    for (const auto& e : entries_) before.push_back(*e.value);
+    std::string why;
+    bool ok = true;
+    for (const auto& d : req.config.doubles) {
+      bool known = false;
+      for (auto& e : entries_) {
+        if (e.name != d.name) continue;
+        known = true;
+        if (!std::isfinite(d.value) || d.value < e.min || d.value > e.max) {
+          why = d.name + " = " + std::to_string(d.value) + " is outside [" + std::to_string(e.min) + ", " +
+                std::to_string(e.max) + "]";
+          ok = false;
+        } else {
+          *e.value = d.value;
+        }
+      }
+      if (!known) ROS_WARN("%s: no parameter '%s' to reconfigure", nh_.getNamespace().c_str(), d.name.c_str());
+    }
+    if (ok) ok = apply_(why);
+    if (!ok) {
+      for (std::size_t i = 0; i < entries_.size(); ++i) *entries_[i].value = before[i];
+      ROS_WARN("%s: reconfiguration rejected, parameters unchanged: %s", nh_.getNamespace().c_str(), why.c_str());
+    }
+    res.config = current();
+  }
+  publish_current();
+  return true;
+}
+
+}  // namespace fdcc_controllers

@@ -1,0 +1,40 @@
+# ROS integration tests (rostest, real roscore): the controller plugins loaded
+# through pluginlib by a host doing what controller_manager does, and the
+# nodelet in a real nodelet manager, both driving simulated robots.
+set(_stage ${FDCC_ROS_STAGE})
+if(FDCC_ROS_CONTROL_API)
+  # The stand-in registered as packages, so that pluginlib finds the
+  # controller_interface base class package.
+  foreach(_p controller_interface hardware_interface)
+    configure_file(${PROJECT_SOURCE_DIR}/tests/ros_control_api/${_p}.package.xml ${_stage}/${_p}/package.xml COPYONLY)
+  endforeach()
+endif()
+configure_file(package.xml ${_stage}/fdcc_ros_tests/package.xml COPYONLY)
+
+find_package(rostest REQUIRED)
+set(_bin ${_stage}/fdcc_ros_tests/bin)
+function(fdcc_ros_test_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE fdcc_ros_core GTest::gtest ${rostest_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${_bin})
+endfunction()
+fdcc_ros_test_program(controller_host_test controller_host_test.cpp)
+add_dependencies(controller_host_test fdcc_controllers)
+fdcc_ros_test_program(sim_robot_node sim_robot_node.cpp)
+fdcc_ros_test_program(nodelet_test nodelet_test.cpp)
+add_dependencies(nodelet_test fdcc_compliance_nodelet sim_robot_node)
+
+set(FDCC_UR10_URDF ${PROJECT_SOURCE_DIR}/robots/ur10.urdf)
+set(FDCC_ROS_TEST_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config)
+foreach(_t controllers nodelet)
+  configure_file(${_t}.test.in ${_stage}/fdcc_ros_tests/${_t}.test @ONLY)
+  # rostest starts its own roscore; ROS tools need Debian's Python.
+  add_test(NAME ros_${_t}
+    COMMAND ${CMAKE_COMMAND} -E env
+      "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}" "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
+      "ROSCONSOLE_FORMAT=[\${severity}] [\${node}]: \${message}"
+      rostest ${_stage}/fdcc_ros_tests/${_t}.test)
+  set_tests_properties(ros_${_t} PROPERTIES RUN_SERIAL ON TIMEOUT 600)
+endforeach()

@@ -1,0 +1,506 @@
+// controller_host_test.cpp: does what controller_manager does with the
+// fdcc_controllers plugins: loads each type by name through
+// pluginlib::ClassLoader<controller_interface::ControllerBase>, calls
+// initRequest with a simulated UR10 RobotHW, then starting and update at
+// 125 Hz in real time, while real topics, tf and services (real roscore,
+// started by rostest) reach the controller.
+#include <controller_interface/controller_base.h>
+#include <dynamic_reconfigure/Reconfigure.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <gtest/gtest.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+
+#include <memory>
+#include <pluginlib/class_loader.hpp>
+
+#include "ros_test_support.h"
+#include "sim_robot_hw.h"
+
+using namespace fdcc_test;
+using controller_interface::ControllerBase;
+
+namespace {
+
+constexpr double kDt = 1.0 / 125.0;
+const char* const kExampleNs = "/cartesian_compliance_controller";
+
+pluginlib::ClassLoader<ControllerBase>* g_loader = nullptr;
+LogCapture* g_log = nullptr;
+
+/// Copies the parameters of namespace from (all of them) to namespace to.
+void copy_params(const std::string& from, const std::string& to) {
+  XmlRpc::XmlRpcValue v;
+  ASSERT_TRUE(ros::param::get(from, v)) << from;
+  ros::param::del(to);
+  ros::param::set(to, v);
+}
+
+/// One controller on a simulated UR10, driven like controller_manager does.
+class Cell {
+ public:
+  Cell(const std::string& type, const std::string& ns, std::vector<std::string> joints = ur10_joints())
+      : hw_(joints, ur10_start()), nh_(ns), type_(type) {
+    velocity_ = type.find("/Velocity") != std::string::npos;
+    controller_ = g_loader->createSharedInstance(type);
+    std::string urdf;
+    ros::param::get("/robot_description", urdf);
+    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(urdf, "base_link", "tcp"));
+  }
+  ~Cell() {
+    if (controller_ && controller_->isRunning()) controller_->stopRequest(ros::Time::now());
+  }
+
+  bool init() {
+    ros::NodeHandle root;
+    claims_.clear();
+    return controller_->initRequest(&hw_, root, nh_, claims_);
+  }
+
+  void start() {
+    ASSERT_TRUE(controller_->startRequest(ros::Time::now()));
+    next_ = std::chrono::steady_clock::now();
+  }
+
+  /// Runs update + the simulated servo at 125 Hz for seconds of real time;
+  /// each_cycle runs before every update (e.g. to publish sensor data).
+  void run(double seconds, const std::function<void()>& each_cycle = {}) {
+    const int cycles = static_cast<int>(std::lround(seconds / kDt));
+    for (int i = 0; i < cycles; ++i) {
+      if (each_cycle) each_cycle();
+      controller_->updateRequest(ros::Time::now(), ros::Duration(kDt));
+      for (std::size_t j = 0; j < hw_.q.size(); ++j) {
+        const double cmd = velocity_ ? hw_.velocity_cmd[j] : hw_.position_cmd[j];
+        ASSERT_TRUE(std::isfinite(cmd)) << "non-finite command on joint " << j;
+      }
+      hw_.step(kDt, velocity_);
+      if (on_step) on_step(tip());
+      next_ += std::chrono::microseconds(8000);
+      std::this_thread::sleep_until(next_);
+    }
+  }
+
+  fdcc_pose tip() const { return model_->forward_kinematics(hw_.q); }
+  fdcc_pose link(const std::string& name) const { return model_->link_pose(name, hw_.q); }
+  SimRobotHW& hw() { return hw_; }
+  ros::NodeHandle& nh() { return nh_; }
+  const ControllerBase::ClaimedResources& claims() const { return claims_; }
+  std::function<void(const fdcc_pose&)> on_step;
+
+ private:
+  SimRobotHW hw_;
+  ros::NodeHandle nh_;
+  std::string type_;
+  bool velocity_ = false;
+  std::shared_ptr<ControllerBase> controller_;
+  std::unique_ptr<fdcc::Model> model_;
+  ControllerBase::ClaimedResources claims_;
+  std::chrono::steady_clock::time_point next_;
+};
+
+template <class Msg>
+void publish_when_connected(ros::Publisher& pub, const Msg& msg) {
+  ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }, 5.0)) << pub.getTopic() << " has no subscriber";
+  pub.publish(msg);
+}
+
+geometry_msgs::PoseStamped pose_msg(const fdcc_pose& p, const std::string& frame) {
+  geometry_msgs::PoseStamped m;
+  m.header.frame_id = frame;
+  m.header.stamp = ros::Time::now();
+  m.pose.position.x = p.position[0];
+  m.pose.position.y = p.position[1];
+  m.pose.position.z = p.position[2];
+  m.pose.orientation.x = p.orientation[0];
+  m.pose.orientation.y = p.orientation[1];
+  m.pose.orientation.z = p.orientation[2];
+  m.pose.orientation.w = p.orientation[3];
+  return m;
+}
+
+geometry_msgs::WrenchStamped wrench_msg(const Vec3& force, const Vec3& torque, const std::string& frame) {
+  geometry_msgs::WrenchStamped m;
+  m.header.frame_id = frame;
+  m.header.stamp = ros::Time::now();
+  m.wrench.force.x = force[0];
+  m.wrench.force.y = force[1];
+  m.wrench.force.z = force[2];
+  m.wrench.torque.x = torque[0];
+  m.wrench.torque.y = torque[1];
+  m.wrench.torque.z = torque[2];
+  return m;
+}
+
+double max_joint_change(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+const std::vector<std::string> kTypes = {
+    "fdcc_controllers/CartesianComplianceController",         "fdcc_controllers/CartesianMotionController",
+    "fdcc_controllers/CartesianForceController",              "fdcc_controllers/VelocityCartesianComplianceController",
+    "fdcc_controllers/VelocityCartesianMotionController",     "fdcc_controllers/VelocityCartesianForceController"};
+
+}  // namespace
+
+TEST(Plugins, AllSixTypesAreDeclared) {
+  const std::vector<std::string> declared = g_loader->getDeclaredClasses();
+  for (const std::string& type : kTypes) {
+    EXPECT_NE(std::find(declared.begin(), declared.end(), type), declared.end()) << type;
+  }
+}
+
+TEST(Plugins, EveryTypeLoadsInitialisesHoldsStillAndPublishesItsPose) {
+  for (const std::string& type : kTypes) {
+    SCOPED_TRACE(type);
+    const std::string ns = "/every_type/" + type.substr(type.find('/') + 1);
+    copy_params(kExampleNs, ns);
+    Cell cell(type, ns);
+    ASSERT_TRUE(cell.init()) << g_log->all();
+    ASSERT_EQ(cell.claims().size(), 1u);
+    const bool velocity = type.find("/Velocity") != std::string::npos;
+    EXPECT_EQ(cell.claims()[0].hardware_interface, velocity ? "hardware_interface::VelocityJointInterface"
+                                                             : "hardware_interface::PositionJointInterface");
+    EXPECT_EQ(cell.claims()[0].resources,
+              std::set<std::string>(ur10_joints().begin(), ur10_joints().end()));
+    std::mutex m;
+    std::vector<geometry_msgs::PoseStamped> poses;
+    ros::Subscriber sub = cell.nh().subscribe<geometry_msgs::PoseStamped>(
+        "current_pose", 10, [&](const geometry_msgs::PoseStamped::ConstPtr& p) {
+          std::lock_guard<std::mutex> lock(m);
+          poses.push_back(*p);
+        });
+    const std::vector<double> q0 = cell.hw().q;
+    cell.start();
+    cell.run(0.5);
+    EXPECT_LT(max_joint_change(cell.hw().q, q0), 1e-9) << "without targets the arm holds still";
+    ASSERT_TRUE(wait_for([&] { std::lock_guard<std::mutex> lock(m); return !poses.empty(); }, 2.0))
+        << "no current_pose";
+    std::lock_guard<std::mutex> lock(m);
+    const auto& last = poses.back();
+    EXPECT_EQ(last.header.frame_id, "base_link");
+    const fdcc_pose tip = cell.tip();
+    EXPECT_NEAR(last.pose.position.x, tip.position[0], 1e-6);
+    EXPECT_NEAR(last.pose.position.y, tip.position[1], 1e-6);
+    EXPECT_NEAR(last.pose.position.z, tip.position[2], 1e-6);
+    EXPECT_NEAR(std::abs(last.pose.orientation.x * tip.orientation[0] + last.pose.orientation.y * tip.orientation[1] +
+                         last.pose.orientation.z * tip.orientation[2] + last.pose.orientation.w * tip.orientation[3]),
+                1.0, 1e-9);
+  }
+}
+
+/// A target 50 mm away along base x: reached, no overshoot, straight.
+void reach_50mm(const std::string& type, const std::string& ns) {
+  copy_params(kExampleNs, ns);
+  Cell cell(type, ns);
+  ASSERT_TRUE(cell.init()) << g_log->all();
+  ros::Publisher pub = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 1);
+  const fdcc_pose start = cell.tip();
+  fdcc_pose target = start;
+  target.position[0] += 0.05;
+  const Vec3 dir = {1, 0, 0};
+  double progress_max = 0.0, lateral_max = 0.0;
+  cell.on_step = [&](const fdcc_pose& tip) {
+    const Vec3 d = sub(position(tip), position(start));
+    progress_max = std::max(progress_max, dot(d, dir));
+    lateral_max = std::max(lateral_max, std::hypot(d[1], d[2]));
+  };
+  cell.start();
+  publish_when_connected(pub, pose_msg(target, "base_link"));
+  cell.run(4.0);
+  const double error = norm(sub(position(cell.tip()), position(target)));
+  EXPECT_LT(error, 0.5e-3) << "final distance to the target (m)";
+  EXPECT_LT(progress_max, 0.05 + 0.2e-3) << "overshoot beyond the target (m)";
+  EXPECT_LT(lateral_max, 2e-3) << "deviation from the straight line (m)";
+}
+
+TEST(Targets, A50mmTargetIsReachedWithoutOvershootOnThePositionInterface) {
+  reach_50mm("fdcc_controllers/CartesianComplianceController", "/reach/position");
+}
+
+TEST(Targets, A50mmTargetIsReachedWithoutOvershootOnTheVelocityInterface) {
+  reach_50mm("fdcc_controllers/VelocityCartesianComplianceController", "/reach/velocity");
+}
+
+TEST(Targets, MotionControllerReachesTheTarget) {
+  reach_50mm("fdcc_controllers/CartesianMotionController", "/reach/motion");
+}
+
+TEST(Targets, ATargetInAnotherTfFrameIsTransformed) {
+  copy_params(kExampleNs, "/tf_target");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/tf_target");
+  ASSERT_TRUE(cell.init());
+  // work_table: 0.2 m, -0.1 m, 0.05 m from base_link, turned 90 deg about z.
+  tf2_ros::StaticTransformBroadcaster broadcaster;
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = ros::Time::now();
+  t.header.frame_id = "base_link";
+  t.child_frame_id = "work_table";
+  t.transform.translation.x = 0.2;
+  t.transform.translation.y = -0.1;
+  t.transform.translation.z = 0.05;
+  t.transform.rotation.z = std::sqrt(0.5);
+  t.transform.rotation.w = std::sqrt(0.5);
+  broadcaster.sendTransform(t);
+  // The desired base pose: 30 mm along y, -20 mm along z, same orientation.
+  const fdcc_pose start = cell.tip();
+  const Vec3 goal = {start.position[0], start.position[1] + 0.03, start.position[2] - 0.02};
+  // Express it in work_table: p_table = Rz(-90) (p_base - origin); q_table = q_z(-90) * q_base.
+  const Vec3 rel = sub(goal, {0.2, -0.1, 0.05});
+  fdcc_pose in_table{};
+  in_table.position[0] = rel[1];
+  in_table.position[1] = -rel[0];
+  in_table.position[2] = rel[2];
+  const double s = std::sqrt(0.5);
+  const double* qb = start.orientation;  // q_table = (0,0,-s,s) * q_base
+  const double aw = s, ax = 0, ay = 0, az = -s;
+  in_table.orientation[3] = aw * qb[3] - ax * qb[0] - ay * qb[1] - az * qb[2];
+  in_table.orientation[0] = aw * qb[0] + ax * qb[3] + ay * qb[2] - az * qb[1];
+  in_table.orientation[1] = aw * qb[1] - ax * qb[2] + ay * qb[3] + az * qb[0];
+  in_table.orientation[2] = aw * qb[2] + ax * qb[1] - ay * qb[0] + az * qb[3];
+  ros::Publisher pub = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 1);
+  cell.start();
+  // Give the controller's tf listener the static transform first.
+  ros::Duration(0.5).sleep();
+  publish_when_connected(pub, pose_msg(in_table, "work_table"));
+  cell.run(4.0);
+  EXPECT_LT(norm(sub(position(cell.tip()), goal)), 0.5e-3) << g_log->all();
+}
+
+TEST(Sensor, APushDeflectsByForceOverStiffnessAndTaringRemovesABias) {
+  copy_params(kExampleNs, "/push");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/push");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 10);
+  ASSERT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0; }, 5.0));
+  const fdcc_pose start = cell.tip();
+  // 10 N along the sensor's z axis: through the tcp (no torque there), so
+  // the tcp deflects by F / c = 10 / 500 = 20 mm along the force.
+  Vec3 force_s = {0, 0, 10.0};
+  Vec3 torque_s = {0, 0, 0};
+  auto publish_sensor = [&] { sensor.publish(wrench_msg(force_s, torque_s, "sensor_link")); };
+  cell.start();
+  const Vec3 push_dir = axis(cell.link("sensor_link"), 2);
+  cell.run(4.0, publish_sensor);
+  const Vec3 d = sub(position(cell.tip()), position(start));
+  EXPECT_NEAR(dot(d, push_dir), 10.0 / 500.0, 0.3e-3) << "deflection along the push (m)";
+  EXPECT_LT(norm(sub(d, {push_dir[0] * dot(d, push_dir), push_dir[1] * dot(d, push_dir),
+                          push_dir[2] * dot(d, push_dir)})),
+            0.5e-3)
+      << "deflection across the push (m)";
+
+  // A constant bias (e.g. a cable) is taken as the new zero: the arm returns.
+  force_s = {3.0, -2.0, 10.0};
+  torque_s = {0.2, 0.1, -0.1};
+  cell.run(0.5, publish_sensor);
+  ros::ServiceClient taring = cell.nh().serviceClient<std_srvs::Trigger>("signal_taring");
+  ASSERT_TRUE(taring.waitForExistence(ros::Duration(5.0)));
+  std_srvs::Trigger srv;
+  std::thread caller([&] { taring.call(srv); });
+  cell.run(0.2, publish_sensor);  // the tare happens in update()
+  caller.join();
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  cell.run(4.0, publish_sensor);
+  EXPECT_LT(norm(sub(position(cell.tip()), position(start))), 0.5e-3) << "back at the target after taring";
+}
+
+TEST(Force, TheForceControllerMovesAlongTheTargetWrench) {
+  copy_params("/cartesian_force_controller", "/force");
+  Cell cell("fdcc_controllers/CartesianForceController", "/force");
+  ASSERT_TRUE(cell.init()) << g_log->all();
+  ros::Publisher pub = cell.nh().advertise<geometry_msgs::WrenchStamped>("target_wrench", 1);
+  const fdcc_pose start = cell.tip();
+  const Vec3 dir = axis(start, 0);  // hand frame x
+  cell.start();
+  publish_when_connected(pub, wrench_msg({5.0, 0, 0}, {0, 0, 0}, ""));
+  cell.run(1.0);
+  const Vec3 d = sub(position(cell.tip()), position(start));
+  const double along = dot(d, dir);
+  // Steady speed F / k = 5 / 310 m/s: about 16 mm in a second.
+  EXPECT_GT(along, 8e-3);
+  EXPECT_LT(along, 20e-3);
+  EXPECT_LT(norm(sub(d, {dir[0] * along, dir[1] * along, dir[2] * along})), 0.1 * along) << "moves along the force";
+}
+
+TEST(BadConfigurations, EachFailsInitWithItsParameterNamed) {
+  struct Case {
+    std::string what;
+    std::function<void(const std::string& ns)> mutate;
+    std::string parameter;
+  };
+  auto set = [](const std::string& key, const XmlRpc::XmlRpcValue& v) {
+    return [key, v](const std::string& ns) { ros::param::set(ns + "/" + key, v); };
+  };
+  auto joints_without = [](const std::string& drop, const std::string& add) {
+    return [drop, add](const std::string& ns) {
+      std::vector<std::string> j;
+      for (const auto& name : ur10_joints()) {
+        if (name != drop) j.push_back(name);
+      }
+      if (!add.empty()) j.push_back(add);
+      ros::param::set(ns + "/joints", j);
+    };
+  };
+  const std::vector<Case> cases = {
+      {"no joints", [](const std::string& ns) { ros::param::del(ns + "/joints"); }, "joints"},
+      {"a joint missing", joints_without("wrist_3_joint", ""), "joints"},
+      {"a joint not on the chain", joints_without("", "gripper_finger_joint"), "joints"},
+      {"joints is not a list", set("joints", XmlRpc::XmlRpcValue("shoulder_pan_joint")), "joints"},
+      {"unknown end-effector link", set("end_effector_link", XmlRpc::XmlRpcValue("flange_of_nothing")),
+       "end_effector_link"},
+      {"no end-effector link", [](const std::string& ns) { ros::param::del(ns + "/end_effector_link"); },
+       "end_effector_link"},
+      {"unknown base link", set("robot_base_link", XmlRpc::XmlRpcValue("world_of_nothing")), "robot_base_link"},
+      {"negative stiffness", set("stiffness/trans_x", XmlRpc::XmlRpcValue(-5.0)), "stiffness/trans_x"},
+      {"zero mass", set("end_effector/mass", XmlRpc::XmlRpcValue(0.0)), "end_effector/mass"},
+      {"inertia not positive definite", set("end_effector/inertia/xy", XmlRpc::XmlRpcValue(1.0)),
+       "end_effector/inertia"},
+      {"damping as text", set("damping/rot_z", XmlRpc::XmlRpcValue("soft")), "damping/rot_z"},
+      {"misspelt axis", set("stiffness/trans_q", XmlRpc::XmlRpcValue(100.0)), "stiffness/trans_q"},
+      {"zero internal rate", set("internal_rate", XmlRpc::XmlRpcValue(0.0)), "internal_rate"},
+      {"flag as a number", set("exact_force_control", XmlRpc::XmlRpcValue(3)), "exact_force_control"},
+      {"sensor link off the chain", set("ft_sensor_ref_link", XmlRpc::XmlRpcValue("camera_link")),
+       "ft_sensor_ref_link"},
+      {"compliance link moving against the end effector", set("compliance_ref_link", XmlRpc::XmlRpcValue("upper_arm_link")),
+       "compliance_ref_link"},
+      {"negative PD gain", set("pd_gains/rot_y/p", XmlRpc::XmlRpcValue(-1.0)), "pd_gains/rot_y/p"},
+      {"malformed URDF", set("robot_description", XmlRpc::XmlRpcValue("<robot name='x'><link name=")),
+       "robot_description"},
+  };
+  int index = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const std::string ns = "/bad/case" + std::to_string(index++);
+    copy_params(kExampleNs, ns);
+    c.mutate(ns);
+    g_log->clear();
+    Cell cell("fdcc_controllers/CartesianComplianceController", ns);
+    EXPECT_FALSE(cell.init());
+    EXPECT_NE(g_log->find("parameter '" + c.parameter, ros::console::levels::Error), "") << g_log->all();
+  }
+  // A hardware without one of the configured joints.
+  copy_params(kExampleNs, "/bad/hardware");
+  std::vector<std::string> five(ur10_joints().begin(), ur10_joints().end() - 1);
+  five.push_back("some_other_joint");
+  g_log->clear();
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/bad/hardware", five);
+  EXPECT_FALSE(cell.init());
+  EXPECT_NE(g_log->find("parameter 'joints'", ros::console::levels::Error), "") << g_log->all();
+  EXPECT_NE(g_log->find("wrist_3_joint", ros::console::levels::Error), "") << g_log->all();
+}
+
+TEST(BadMessages, NanInfUnknownFramesAndBadQuaternionsChangeNothing) {
+  copy_params(kExampleNs, "/bad_messages");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/bad_messages");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 5);
+  ros::Publisher wrench = cell.nh().advertise<geometry_msgs::WrenchStamped>("target_wrench", 5);
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 5);
+  cell.start();
+  const std::vector<double> q0 = cell.hw().q;
+  fdcc_pose p = cell.tip();
+  p.position[0] = std::nan("");
+  g_log->clear();
+  publish_when_connected(target, pose_msg(p, "base_link"));
+  p = cell.tip();
+  p.position[2] += 0.05;
+  publish_when_connected(target, pose_msg(p, "frame_nobody_publishes"));
+  fdcc_pose not_unit = cell.tip();
+  for (double& c : not_unit.orientation) c *= 1.5;
+  publish_when_connected(target, pose_msg(not_unit, "base_link"));
+  publish_when_connected(wrench, wrench_msg({std::numeric_limits<double>::infinity(), 0, 0}, {0, 0, 0}, ""));
+  publish_when_connected(wrench, wrench_msg({10, 0, 0}, {0, 0, 0}, "some_other_frame"));
+  cell.run(1.0, [&] { sensor.publish(wrench_msg({0, std::nan(""), 0}, {0, 0, 0}, "sensor_link")); });
+  EXPECT_LT(max_joint_change(cell.hw().q, q0), 1e-9) << "rejected messages must not move the arm";
+  for (const char* needle : {"target_frame with NaN/Inf rejected", "unknown frame 'frame_nobody_publishes'",
+                             "not a unit quaternion", "target_wrench with NaN/Inf rejected",
+                             "target_wrench in frame 'some_other_frame' rejected",
+                             "ft_sensor_wrench with NaN/Inf rejected"}) {
+    EXPECT_NE(g_log->find(needle), "") << needle << "\n" << g_log->all();
+  }
+  // The subscriptions work: a good target moves the arm.
+  p = cell.tip();
+  p.position[2] += 0.01;
+  target.publish(pose_msg(p, "base_link"));
+  cell.run(1.5);
+  EXPECT_GT(max_joint_change(cell.hw().q, q0), 1e-3);
+}
+
+TEST(Compatibility, AnFziYamlWorksWithOnlyTheTypeChanged) {
+  const std::string ns = "/fzi_cartesian_compliance_controller";
+  std::string type;
+  ASSERT_TRUE(ros::param::get(ns + "/type", type));
+  g_log->clear();
+  Cell cell(type, ns);
+  ASSERT_TRUE(cell.init()) << g_log->all();
+  EXPECT_EQ(g_log->find("unknown parameter"), "") << "every FZI key is understood";
+  ros::Publisher pub = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 1);
+  // FZI's target_frame is for end_effector_link (tool0 here).
+  const fdcc_pose start = cell.link("tool0");
+  fdcc_pose target = start;
+  target.position[1] += 0.02;
+  cell.start();
+  publish_when_connected(pub, pose_msg(target, "base_link"));
+  cell.run(5.0);
+  EXPECT_LT(norm(sub(position(cell.link("tool0")), position(target))), 1e-3);
+}
+
+TEST(Reconfigure, StiffnessChangesLiveAndInvalidValuesAreRejected) {
+  copy_params(kExampleNs, "/reconfigure");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/reconfigure");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 10);
+  ros::ServiceClient set = cell.nh().serviceClient<dynamic_reconfigure::Reconfigure>("stiffness/set_parameters");
+  ASSERT_TRUE(set.waitForExistence(ros::Duration(5.0)));
+  dynamic_reconfigure::Reconfigure srv;
+  for (const char* axis : {"trans_x", "trans_y", "trans_z"}) {
+    dynamic_reconfigure::DoubleParameter d;
+    d.name = axis;
+    d.value = 1000.0;
+    srv.request.config.doubles.push_back(d);
+  }
+  ASSERT_TRUE(set.call(srv));
+  double stiffness = 0.0;
+  ASSERT_TRUE(ros::param::get("/reconfigure/stiffness/trans_z", stiffness));
+  EXPECT_EQ(stiffness, 1000.0) << "the parameter server follows";
+  dynamic_reconfigure::Reconfigure bad;
+  dynamic_reconfigure::DoubleParameter negative;
+  negative.name = "trans_x";
+  negative.value = -1.0;
+  bad.request.config.doubles.push_back(negative);
+  ASSERT_TRUE(set.call(bad));
+  ASSERT_FALSE(bad.response.config.doubles.empty());
+  for (const auto& d : bad.response.config.doubles) {
+    if (d.name == "trans_x") {
+      EXPECT_EQ(d.value, 1000.0) << "rejected value not applied";
+    }
+  }
+  const fdcc_pose start = cell.tip();
+  cell.start();
+  const Vec3 push_dir = axis(cell.link("sensor_link"), 2);
+  ASSERT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0; }, 5.0));
+  cell.run(4.0, [&] { sensor.publish(wrench_msg({0, 0, 10.0}, {0, 0, 0}, "sensor_link")); });
+  EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), 10.0 / 1000.0, 0.3e-3);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "controller_host_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  LogCapture log;
+  g_log = &log;
+  int result = 1;
+  {
+    pluginlib::ClassLoader<ControllerBase> loader("controller_interface", "controller_interface::ControllerBase");
+    g_loader = &loader;
+    result = RUN_ALL_TESTS();
+    g_loader = nullptr;  // every instance is gone before the loader
+  }
+  spinner.stop();
+  g_log = nullptr;
+  return result;
+}

@@ -1,0 +1,253 @@
+// nodelet_test.cpp: fdcc_controllers/ComplianceNodelet running in a real
+// nodelet manager (started by nodelet.test) and commanding sim_robot_node.
+// The test only talks ROS: it watches joint_states, commands and /rosout,
+// publishes targets and sensor data, and calls the simulation's services and
+// the manager's load service.
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <gtest/gtest.h>
+#include <nodelet/NodeletLoad.h>
+#include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
+#include <trajectory_msgs/JointTrajectory.h>
+
+#include <atomic>
+#include <memory>
+
+#include "ros_test_support.h"
+
+using namespace fdcc_test;
+
+namespace {
+
+/// What the test observes of the running cell.
+class Observer {
+ public:
+  Observer() {
+    std::string urdf;
+    ros::param::get("/robot_description", urdf);
+    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(urdf, "base_link", "tcp"));
+    joints_ = nh_.subscribe("/joint_states", 50, &Observer::on_joints, this);
+    commands_ = nh_.subscribe("/fdcc/command", 50, &Observer::on_command, this);
+    rosout_ = nh_.subscribe("/rosout", 200, &Observer::on_log, this);
+  }
+
+  std::vector<double> q() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return q_;
+  }
+  fdcc_pose tip() { return model_->forward_kinematics(q()); }
+  fdcc_pose tip_at(const std::vector<double>& q) { return model_->forward_kinematics(q); }
+  fdcc_pose link(const std::string& name) { return model_->link_pose(name, q()); }
+  int commands() const { return commands_seen_.load(); }
+  std::vector<double> last_command() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return last_command_;
+  }
+  bool said(const std::string& needle) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& l : logs_) {
+      if (l.find(needle) != std::string::npos) return true;
+    }
+    return false;
+  }
+  std::string logs() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string out;
+    for (const auto& l : logs_) out += l + "\n";
+    return out;
+  }
+  std::function<void(const fdcc_pose&)> on_tip;
+
+ private:
+  void on_joints(const sensor_msgs::JointState::ConstPtr& msg) {
+    std::vector<double> q(ur10_joints().size(), 0.0);
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      for (std::size_t i = 0; i < msg->name.size(); ++i) {
+        if (msg->name[i] == ur10_joints()[k]) q[k] = msg->position[i];
+      }
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      q_ = q;
+    }
+    if (on_tip) on_tip(model_->forward_kinematics(q));
+  }
+  void on_command(const trajectory_msgs::JointTrajectory::ConstPtr& msg) {
+    ASSERT_EQ(msg->points.size(), 1u);
+    for (double v : msg->points[0].positions) ASSERT_TRUE(std::isfinite(v));
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_command_ = msg->points[0].positions;
+    ++commands_seen_;
+  }
+  void on_log(const rosgraph_msgs::Log::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    logs_.push_back(msg->name + ": " + msg->msg);
+  }
+
+  ros::NodeHandle nh_;
+  std::unique_ptr<fdcc::Model> model_;
+  std::mutex mutex_;
+  std::vector<double> q_, last_command_;
+  std::atomic<int> commands_seen_{0};
+  std::vector<std::string> logs_;
+  ros::Subscriber joints_, commands_, rosout_;
+};
+
+Observer* g_obs = nullptr;
+
+geometry_msgs::PoseStamped pose_msg(const fdcc_pose& p) {
+  geometry_msgs::PoseStamped m;
+  m.header.frame_id = "base_link";
+  m.pose.position.x = p.position[0];
+  m.pose.position.y = p.position[1];
+  m.pose.position.z = p.position[2];
+  m.pose.orientation.x = p.orientation[0];
+  m.pose.orientation.y = p.orientation[1];
+  m.pose.orientation.z = p.orientation[2];
+  m.pose.orientation.w = p.orientation[3];
+  return m;
+}
+
+void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+/// Publishes a sensor wrench (in sensor_link) at 100 Hz for seconds.
+void push_for(ros::Publisher& pub, const Vec3& force, double seconds) {
+  geometry_msgs::WrenchStamped w;
+  w.header.frame_id = "sensor_link";
+  w.wrench.force.x = force[0];
+  w.wrench.force.y = force[1];
+  w.wrench.force.z = force[2];
+  for (int i = 0; i < static_cast<int>(seconds * 100); ++i) {
+    w.header.stamp = ros::Time::now();
+    pub.publish(w);
+    sleep_s(0.01);
+  }
+}
+
+bool set_pause(bool on) {
+  std_srvs::SetBool srv;
+  srv.request.data = on;
+  return ros::service::call("/sim_robot/pause", srv) && srv.response.success;
+}
+
+}  // namespace
+
+TEST(Nodelet, IsCommandingTheRobot) {
+  ASSERT_TRUE(wait_for([] { return g_obs->commands() > 10; }, 20.0)) << g_obs->logs();
+  ASSERT_TRUE(wait_for([] { return g_obs->said("commanding from the measured joints"); }, 5.0)) << g_obs->logs();
+}
+
+TEST(Nodelet, ReachesA50mmTargetWithoutOvershoot) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<geometry_msgs::PoseStamped>("/fdcc/target_frame", 1);
+  ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }, 10.0));
+  const fdcc_pose start = g_obs->tip();
+  fdcc_pose target = start;
+  target.position[0] += 0.05;
+  std::mutex m;
+  double progress_max = 0.0;
+  g_obs->on_tip = [&](const fdcc_pose& tip) {
+    std::lock_guard<std::mutex> lock(m);
+    progress_max = std::max(progress_max, tip.position[0] - start.position[0]);
+  };
+  pub.publish(pose_msg(target));
+  sleep_s(4.0);
+  g_obs->on_tip = nullptr;
+  EXPECT_LT(norm(sub(position(g_obs->tip()), position(target))), 0.5e-3);
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_LT(progress_max, 0.05 + 0.2e-3) << "overshoot (m)";
+}
+
+TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndAStaleSensorCountsAsZero) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<geometry_msgs::WrenchStamped>("/fdcc/ft_sensor_wrench", 10);
+  ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }, 10.0));
+  const fdcc_pose rest = g_obs->tip();
+  const Vec3 dir = axis(g_obs->link("sensor_link"), 2);
+  push_for(pub, {0, 0, 10.0}, 4.0);
+  EXPECT_NEAR(dot(sub(position(g_obs->tip()), position(rest)), dir), 10.0 / 500.0, 0.3e-3) << "F / c";
+  // The sensor goes silent mid-push: after ft_sensor_timeout its last
+  // reading no longer counts and the arm returns to the target.
+  sleep_s(4.0);
+  EXPECT_LT(norm(sub(position(g_obs->tip()), position(rest))), 0.5e-3);
+  EXPECT_TRUE(g_obs->said("no ft_sensor_wrench for more than")) << g_obs->logs();
+}
+
+TEST(Nodelet, StopsCommandingWithoutJointStatesAndResumesWithoutAJump) {
+  ASSERT_TRUE(set_pause(true));
+  sleep_s(1.0);  // > joint_states_timeout (0.5 s)
+  const int before = g_obs->commands();
+  sleep_s(0.5);
+  EXPECT_EQ(g_obs->commands(), before) << "no commands while joint_states are missing";
+  EXPECT_TRUE(g_obs->said("stopped commanding")) << g_obs->logs();
+  const std::vector<double> q = g_obs->q();
+  ASSERT_TRUE(set_pause(false));
+  ASSERT_TRUE(wait_for([&] { return g_obs->commands() > before + 10; }, 5.0));
+  // The first commands after the outage start from the measured joints.
+  EXPECT_LT(norm(sub(position(g_obs->tip()), position(g_obs->tip_at(q)))), 0.5e-3);
+}
+
+TEST(Nodelet, AJumpOfTheMeasuredJointsReSyncsInsteadOfYankingBack) {
+  const double before = g_obs->q()[0];
+  std_srvs::Trigger jump;
+  ASSERT_TRUE(ros::service::call("/sim_robot/jump", jump));
+  sleep_s(1.5);
+  EXPECT_NEAR(g_obs->q()[0], before + 0.3, 0.01) << "the arm stays where it was moved";
+  EXPECT_NEAR(g_obs->last_command()[0], before + 0.3, 0.01) << "commands follow the new position";
+  EXPECT_TRUE(g_obs->said("re-syncing")) << g_obs->logs();
+}
+
+TEST(Nodelet, BadParametersAreRejectedAtLoad) {
+  XmlRpc::XmlRpcValue good;
+  ASSERT_TRUE(ros::param::get("/fdcc", good));
+  struct Case {
+    std::string key;
+    XmlRpc::XmlRpcValue value;
+    std::string parameter;
+  };
+  const std::vector<Case> cases = {
+      {"stiffness/trans_x", XmlRpc::XmlRpcValue(-1.0), "stiffness/trans_x"},
+      {"command_type", XmlRpc::XmlRpcValue("banana"), "command_type"},
+      {"end_effector_link", XmlRpc::XmlRpcValue("nowhere"), "end_effector_link"},
+      {"joint_states_timeout", XmlRpc::XmlRpcValue(0.0), "joint_states_timeout"},
+      {"mode", XmlRpc::XmlRpcValue("gentle"), "mode"},
+  };
+  ASSERT_TRUE(ros::service::waitForService("/manager/load_nodelet", ros::Duration(10.0)));
+  int i = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.key);
+    const std::string name = "/bad_fdcc_" + std::to_string(i++);
+    ros::param::set(name, good);
+    ros::param::set(name + "/" + c.key, c.value);
+    nodelet::NodeletLoad load;
+    load.request.name = name;
+    load.request.type = "fdcc_controllers/ComplianceNodelet";
+    // The manager's load service fails the call when the nodelet's onInit throws.
+    const bool called = ros::service::call("/manager/load_nodelet", load);
+    EXPECT_FALSE(called && load.response.success) << "a bad configuration must not load";
+    EXPECT_TRUE(wait_for([&] { return g_obs->said(name + ": parameter '" + c.parameter + "'"); }, 5.0))
+        << g_obs->logs();
+  }
+  // The running nodelet is unaffected.
+  const int before = g_obs->commands();
+  EXPECT_TRUE(wait_for([&] { return g_obs->commands() > before + 10; }, 5.0));
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "nodelet_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  int result = 1;
+  {
+    Observer observer;
+    g_obs = &observer;
+    result = RUN_ALL_TESTS();
+    g_obs = nullptr;
+  }
+  spinner.stop();
+  return result;
+}

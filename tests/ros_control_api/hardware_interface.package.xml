@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>hardware_interface</name>
+  <version>0.20.0</version>
+  <description>Test stand-in for ros_control's hardware_interface (fdcc tests only).</description>
+  <maintainer email="fdcc-maintainers@users.noreply.github.com">fdcc maintainers</maintainer>
+  <license>Apache-2.0</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+</package>

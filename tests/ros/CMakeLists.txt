@@ -38,3 +38,11 @@ foreach(_t controllers nodelet)
       rostest ${_stage}/fdcc_ros_tests/${_t}.test)
   set_tests_properties(ros_${_t} PROPERTIES RUN_SERIAL ON TIMEOUT 600)
 endforeach()
+
+# The example launch files parse and name existing packages and files
+# (controller_manager itself is not on this platform: not started).
+add_test(NAME ros_example_launch_files
+  COMMAND ${CMAKE_COMMAND} -E env "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}"
+    "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
+    sh -c "roslaunch --nodes fdcc_controllers ur10_compliance.launch && roslaunch --nodes fdcc_controllers ur10_nodelet.launch")
+set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager")

@@ -215,7 +215,7 @@ TEST(Nodelet, BadParametersAreRejectedAtLoad) {
       {"joint_states_timeout", XmlRpc::XmlRpcValue(0.0), "joint_states_timeout"},
       {"mode", XmlRpc::XmlRpcValue("gentle"), "mode"},
   };
-  ASSERT_TRUE(ros::service::waitForService("/manager/load_nodelet", ros::Duration(10.0)));
+  ASSERT_TRUE(ros::service::waitForService("/fdcc_manager/load_nodelet", ros::Duration(10.0)));
   int i = 0;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.key);
@@ -226,7 +226,7 @@ TEST(Nodelet, BadParametersAreRejectedAtLoad) {
     load.request.name = name;
     load.request.type = "fdcc_controllers/ComplianceNodelet";
     // The manager's load service fails the call when the nodelet's onInit throws.
-    const bool called = ros::service::call("/manager/load_nodelet", load);
+    const bool called = ros::service::call("/fdcc_manager/load_nodelet", load);
     EXPECT_FALSE(called && load.response.success) << "a bad configuration must not load";
     EXPECT_TRUE(wait_for([&] { return g_obs->said(name + ": parameter '" + c.parameter + "'"); }, 5.0))
         << g_obs->logs();

@@ -22,6 +22,41 @@
 using namespace fdcc_test;
 using controller_interface::ControllerBase;
 
+// Allocation counting for the real-time test: every heap allocation of the
+// process (C++ new and Rust both end in malloc) goes through these, and
+// those made on a thread while t_counting is set are counted.
+namespace {
+thread_local bool t_counting = false;
+std::atomic<long> g_allocations{0};
+}  // namespace
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* __libc_memalign(size_t, size_t);
+void* malloc(size_t n) {
+  if (t_counting) ++g_allocations;
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t size) {
+  if (t_counting) ++g_allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, size_t n) {
+  if (t_counting) ++g_allocations;
+  return __libc_realloc(p, n);
+}
+int posix_memalign(void** out, size_t alignment, size_t n) {
+  if (t_counting) ++g_allocations;
+  *out = __libc_memalign(alignment, n);
+  return *out == nullptr ? 12 /* ENOMEM */ : 0;
+}
+void* aligned_alloc(size_t alignment, size_t n) {
+  if (t_counting) ++g_allocations;
+  return __libc_memalign(alignment, n);
+}
+}
+
 namespace {
 
 constexpr double kDt = 1.0 / 125.0;
@@ -70,7 +105,12 @@ class Cell {
     const int cycles = static_cast<int>(std::lround(seconds / kDt));
     for (int i = 0; i < cycles; ++i) {
       if (each_cycle) each_cycle();
-      controller_->updateRequest(ros::Time::now(), ros::Duration(kDt));
+      const ros::Time now = ros::Time::now();
+      const ros::Duration period(next_period_ >= 0.0 ? next_period_ : kDt);
+      next_period_ = -1.0;
+      t_counting = count_allocations;
+      controller_->updateRequest(now, period);
+      t_counting = false;
       for (std::size_t j = 0; j < hw_.q.size(); ++j) {
         const double cmd = velocity_ ? hw_.velocity_cmd[j] : hw_.position_cmd[j];
         ASSERT_TRUE(std::isfinite(cmd)) << "non-finite command on joint " << j;
@@ -88,8 +128,13 @@ class Cell {
   ros::NodeHandle& nh() { return nh_; }
   const ControllerBase::ClaimedResources& claims() const { return claims_; }
   std::function<void(const fdcc_pose&)> on_step;
+  /// Count heap allocations inside update() (see g_allocations).
+  bool count_allocations = false;
+  /// The period handed to the next update only (to inject bad periods).
+  void next_period(double seconds) { next_period_ = seconds; }
 
  private:
+  double next_period_ = -1.0;
   SimRobotHW hw_;
   ros::NodeHandle nh_;
   std::string type_;
@@ -484,6 +529,156 @@ TEST(Reconfigure, StiffnessChangesLiveAndInvalidValuesAreRejected) {
   ASSERT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0; }, 5.0));
   cell.run(4.0, [&] { sensor.publish(wrench_msg({0, 0, 10.0}, {0, 0, 0}, "sensor_link")); });
   EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), 10.0 / 1000.0, 0.3e-3);
+}
+
+TEST(RealTime, TheAllocationCounterSeesCppAndRustAllocations) {
+  std::string urdf;
+  ros::param::get("/robot_description", urdf);
+  const fdcc::Model model = fdcc::Model::from_urdf(urdf, "base_link", "tcp");
+  const std::vector<double> q = ur10_start();
+  g_allocations = 0;
+  t_counting = true;
+  std::vector<double> v(1000, 1.0);
+  t_counting = false;
+  EXPECT_GE(g_allocations.load(), 1) << "C++ new";
+  g_allocations = 0;
+  t_counting = true;
+  const fdcc_pose pose = model.link_pose("sensor_link", q);  // allocates a workspace inside libfdcc
+  t_counting = false;
+  EXPECT_GE(g_allocations.load(), 1) << "Rust's allocator";
+  EXPECT_TRUE(std::isfinite(pose.position[0] + v[0]));
+}
+
+TEST(RealTime, UpdateNeverAllocates) {
+  for (const std::string type :
+       {"fdcc_controllers/CartesianComplianceController", "fdcc_controllers/VelocityCartesianForceController"}) {
+    SCOPED_TRACE(type);
+    const std::string ns = type.find("Force") != std::string::npos ? "/rt/force" : "/rt/compliance";
+    copy_params(type.find("Force") != std::string::npos ? "/cartesian_force_controller" : kExampleNs, ns);
+    Cell cell(type, ns);
+    ASSERT_TRUE(cell.init());
+    ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 5);
+    ros::Publisher wrench = cell.nh().advertise<geometry_msgs::WrenchStamped>("target_wrench", 5);
+    ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 5);
+    ros::ServiceClient reconfigure =
+        cell.nh().serviceClient<dynamic_reconfigure::Reconfigure>("damping/set_parameters");
+    ros::ServiceClient taring = cell.nh().serviceClient<std_srvs::Trigger>("signal_taring");
+    ASSERT_TRUE(reconfigure.waitForExistence(ros::Duration(5.0)));
+    ASSERT_TRUE(taring.waitForExistence(ros::Duration(5.0)));
+    const std::vector<double> q0 = cell.hw().q;
+    cell.start();
+    cell.count_allocations = true;
+    g_allocations = 0;
+    int cycle = 0;
+    std::thread services;
+    cell.run(2.0, [&] {
+      ++cycle;
+      sensor.publish(wrench_msg({0, 0, 2.0 + 0.01 * cycle}, {0, 0, 0}, "sensor_link"));
+      if (cycle % 25 == 0) {
+        fdcc_pose p = cell.tip();
+        p.position[2] += 0.002;
+        target.publish(pose_msg(p, "base_link"));
+        wrench.publish(wrench_msg({1.0, 0, 0}, {0, 0, 0}, ""));
+      }
+      if (cycle == 60) {
+        // New parameters and a taring request arrive while update() runs.
+        services = std::thread([&] {
+          dynamic_reconfigure::Reconfigure srv;
+          dynamic_reconfigure::DoubleParameter d;
+          d.name = "trans_x";
+          d.value = 250.0;
+          srv.request.config.doubles.push_back(d);
+          reconfigure.call(srv);
+          std_srvs::Trigger tare;
+          taring.call(tare);
+        });
+      }
+      if (cycle == 150) cell.next_period(0.0);  // the failure path: held command
+    });
+    services.join();
+    cell.count_allocations = false;
+    EXPECT_EQ(g_allocations.load(), 0) << "heap allocations inside update()";
+    EXPECT_GT(max_joint_change(cell.hw().q, q0), 1e-3) << "the inputs reached the controller";
+  }
+}
+
+TEST(Faults, EachHasItsDocumentedReaction) {
+  copy_params(kExampleNs, "/faults");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/faults");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 5);
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 5);
+  ASSERT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0 && target.getNumSubscribers() > 0; }, 5.0));
+  const std::vector<double> vmax = {2.0944, 2.0944, 3.1416, 3.1416, 3.1416, 3.1416};  // robots/ur10.urdf
+  std::vector<double> last_cmd = cell.hw().position_cmd;
+  double worst_ratio = 0.0;  // largest per-cycle command step / (vmax dt)
+  auto watch = [&] {
+    for (std::size_t j = 0; j < vmax.size(); ++j) {
+      worst_ratio = std::max(worst_ratio, std::abs(cell.hw().position_cmd[j] - last_cmd[j]) / (vmax[j] * kDt));
+    }
+    last_cmd = cell.hw().position_cmd;
+  };
+  cell.start();
+  const fdcc_pose home = cell.tip();
+
+  // A 10 kN spike for one cycle: clamped by the joint velocity limits, then back.
+  int cycle = 0;
+  cell.run(3.0, [&] {
+    watch();
+    const double f = ++cycle == 5 ? 10000.0 : 0.0;
+    sensor.publish(wrench_msg({0, 0, f}, {0, 0, 0}, "sensor_link"));
+  });
+  EXPECT_LE(worst_ratio, 1.0 + 1e-9) << "joint speed limit respected during the spike";
+  EXPECT_GT(worst_ratio, 0.5) << "the spike did reach the controller";
+  EXPECT_LT(norm(sub(position(cell.tip()), position(home))), 1e-3) << "back at the target after the spike";
+
+  // Periods of 0 s and 10 s are rejected: the command holds exactly.
+  g_log->clear();
+  for (double period : {0.0, 10.0}) {
+    const std::vector<double> held = cell.hw().position_cmd;
+    cell.next_period(period);
+    cell.run(kDt);
+    EXPECT_EQ(cell.hw().position_cmd, held) << "period " << period;
+  }
+  EXPECT_TRUE(wait_for([] { return !g_log->find("control cycles failed").empty(); }, 2.0)) << g_log->all();
+
+  // A target 1 m away: approached at the joint speed limits, never faster.
+  worst_ratio = 0.0;
+  last_cmd = cell.hw().position_cmd;
+  fdcc_pose far = home;
+  far.position[0] -= 1.0;
+  target.publish(pose_msg(far, "base_link"));
+  cell.run(1.0, watch);
+  EXPECT_LE(worst_ratio, 1.0 + 1e-9);
+  EXPECT_GT(norm(sub(position(cell.tip()), position(home))), 0.05) << "it does move towards the target";
+  target.publish(pose_msg(home, "base_link"));
+  cell.run(4.0);
+
+  // The measured joints jump (protective stop, arm moved by hand): the
+  // controller re-syncs to them instead of pulling the arm back.
+  cell.hw().q[0] += 0.3;
+  cell.hw().position_cmd = cell.hw().q;
+  const double moved_to = cell.hw().q[0];
+  cell.run(0.5);
+  EXPECT_NEAR(cell.hw().position_cmd[0], moved_to, 1e-3);
+  EXPECT_NEAR(cell.hw().q[0], moved_to, 1e-3);
+
+  // An invalid parameter set mid-run is rejected; the old one stays.
+  ros::ServiceClient inertia =
+      cell.nh().serviceClient<dynamic_reconfigure::Reconfigure>("end_effector/inertia/set_parameters");
+  ASSERT_TRUE(inertia.waitForExistence(ros::Duration(5.0)));
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::DoubleParameter xy;
+  xy.name = "xy";
+  xy.value = 0.5;  // |xy| > xx: not positive definite
+  srv.request.config.doubles.push_back(xy);
+  ASSERT_TRUE(inertia.call(srv));
+  for (const auto& d : srv.response.config.doubles) {
+    if (d.name == "xy") {
+      EXPECT_EQ(d.value, 0.0);
+    }
+  }
+  EXPECT_TRUE(wait_for([] { return !g_log->find("reconfiguration rejected").empty(); }, 2.0));
 }
 
 int main(int argc, char** argv) {

@@ -46,3 +46,11 @@ add_test(NAME ros_example_launch_files
     "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
     sh -c "roslaunch --nodes fdcc_controllers ur10_compliance.launch && roslaunch --nodes fdcc_controllers ur10_nodelet.launch")
 set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager")
+
+# The README's catkin workspace instructions (catkin_make, then the nodelet
+# from the devel space in a real nodelet manager).
+add_test(NAME ros_catkin_workspace
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/catkin_workspace.sh ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR}/catkin_ws ${FDCC_CARGO_TARGET_DIR})
+set_tests_properties(ros_catkin_workspace PROPERTIES RUN_SERIAL ON TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "catkin: catkin_make ok.*catkin: nodelet loaded from the devel space")

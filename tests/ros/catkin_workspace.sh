@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The README's catkin instructions, checked: a workspace with this
+# repository in src/ builds with catkin_make, and the nodelet from its devel
+# space loads in a real nodelet manager. ros_control is played by the
+# stand-in headers, wrapped as two catkin packages (a Noetic machine has the
+# real ones).
+# Usage: catkin_workspace.sh <repo> <scratch dir> <cargo target dir>
+set -euo pipefail
+repo=$1 ws=$2 cargo_target=$3
+export PATH=/usr/bin:$PATH   # Debian's Python for catkin and roslaunch
+rm -rf "$ws"
+mkdir -p "$ws/src/fdcc"
+(cd "$repo" && git ls-files -z --cached --others --exclude-standard | xargs -0 cp --parents -t "$ws/src/fdcc")
+for p in controller_interface hardware_interface; do
+  d="$ws/src/standin_$p"
+  mkdir -p "$d/include"
+  cp "$repo/tests/ros_control_api/$p.package.xml" "$d/package.xml"
+  printf 'cmake_minimum_required(VERSION 3.16)\nproject(%s)\nfind_package(catkin REQUIRED COMPONENTS roscpp)\ncatkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp)\n' "$p" > "$d/CMakeLists.txt"
+done
+cp -r "$repo/tests/ros_control_api/include/." "$ws/src/standin_controller_interface/include/"
+cd "$ws"
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+  -DFDCC_CARGO_TARGET_DIR="$cargo_target" > catkin_make.log 2>&1 || { tail -40 catkin_make.log; exit 1; }
+echo "catkin: catkin_make ok"
+cat > try.launch <<'LAUNCH'
+<launch>
+  <param name="robot_description" textfile="$(find fdcc_controllers)/../../robots/ur10.urdf"/>
+  <include file="$(find fdcc_controllers)/launch/ur10_nodelet.launch"/>
+</launch>
+LAUNCH
+set +u
+# shellcheck disable=SC1091
+source devel/setup.bash
+set -u
+export ROS_HOME="$ws/ros_home"
+port=$((20000 + RANDOM % 20000))
+timeout 20 roslaunch -p "$port" try.launch > launch.log 2>&1 || true
+if grep -q "FDCC compliance nodelet on 6 joints" launch.log; then
+  echo "catkin: nodelet loaded from the devel space"
+else
+  cat launch.log
+  exit 1
+fi

@@ -9,6 +9,7 @@
 #include <nodelet/NodeletLoad.h>
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <trajectory_msgs/JointTrajectory.h>
@@ -198,6 +199,55 @@ TEST(Nodelet, AJumpOfTheMeasuredJointsReSyncsInsteadOfYankingBack) {
   EXPECT_NEAR(g_obs->q()[0], before + 0.3, 0.01) << "the arm stays where it was moved";
   EXPECT_NEAR(g_obs->last_command()[0], before + 0.3, 0.01) << "commands follow the new position";
   EXPECT_TRUE(g_obs->said("re-syncing")) << g_obs->logs();
+}
+
+TEST(Nodelet, PublishesItsPoseAndTares) {
+  ros::NodeHandle nh;
+  std::mutex m;
+  geometry_msgs::PoseStamped pose;
+  int poses = 0;
+  ros::Subscriber sub = nh.subscribe<geometry_msgs::PoseStamped>(
+      "/fdcc/current_pose", 5, [&](const geometry_msgs::PoseStamped::ConstPtr& p) {
+        std::lock_guard<std::mutex> lock(m);
+        pose = *p;
+        ++poses;
+      });
+  ASSERT_TRUE(wait_for([&] { std::lock_guard<std::mutex> lock(m); return poses > 3; }, 5.0));
+  {
+    std::lock_guard<std::mutex> lock(m);
+    EXPECT_EQ(pose.header.frame_id, "base_link");
+    const fdcc_pose tip = g_obs->tip();
+    EXPECT_NEAR(pose.pose.position.x, tip.position[0], 1e-3);
+    EXPECT_NEAR(pose.pose.position.z, tip.position[2], 1e-3);
+  }
+  std_srvs::Trigger tare;
+  ASSERT_TRUE(ros::service::call("/fdcc/signal_taring", tare));
+  EXPECT_TRUE(tare.response.success) << tare.response.message;
+}
+
+TEST(Nodelet, CommandsCanBeAFloat64MultiArray) {
+  // A second instance in the same manager, publishing arrays.
+  XmlRpc::XmlRpcValue good;
+  ASSERT_TRUE(ros::param::get("/fdcc", good));
+  ros::param::set("/fdcc_array", good);
+  ros::param::set("/fdcc_array/command_type", "array");
+  ros::NodeHandle nh;
+  std::mutex m;
+  std::vector<double> data;
+  ros::Subscriber sub = nh.subscribe<std_msgs::Float64MultiArray>(
+      "/fdcc_array/command", 5, [&](const std_msgs::Float64MultiArray::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(m);
+        data = msg->data;
+      });
+  nodelet::NodeletLoad load;
+  load.request.name = "/fdcc_array";
+  load.request.type = "fdcc_controllers/ComplianceNodelet";
+  ASSERT_TRUE(ros::service::call("/fdcc_manager/load_nodelet", load)) << g_obs->logs();
+  ASSERT_TRUE(wait_for([&] { std::lock_guard<std::mutex> lock(m); return !data.empty(); }, 5.0));
+  std::lock_guard<std::mutex> lock(m);
+  const std::vector<double> q = g_obs->q();
+  ASSERT_EQ(data.size(), q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) EXPECT_NEAR(data[i], q[i], 1e-2) << "joint order as in joints";
 }
 
 TEST(Nodelet, BadParametersAreRejectedAtLoad) {

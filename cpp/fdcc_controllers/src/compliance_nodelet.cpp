@@ -2,6 +2,7 @@
 // Reads joint_states, runs the same ComplianceCore as the controllers on a
 // timer at publish_rate, and publishes joint position commands.
 #include <nodelet/nodelet.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
@@ -14,6 +15,7 @@
 #endif
 
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -26,6 +28,7 @@ class ComplianceNodelet : public nodelet::Nodelet {
  public:
   ~ComplianceNodelet() override {
     timer_.stop();
+    if (control_spinner_) control_spinner_->stop();
     joint_sub_.shutdown();
   }
 
@@ -83,7 +86,14 @@ class ComplianceNodelet : public nodelet::Nodelet {
       command_pub_ = pnh.advertise<std_msgs::Float64MultiArray>(topic, 1);
     }
     joint_sub_ = getNodeHandle().subscribe("joint_states", 3, &ComplianceNodelet::on_joint_states, this);
-    timer_ = pnh.createTimer(ros::Duration(1.0 / core_.config().publish_rate), &ComplianceNodelet::on_timer, this);
+    // The control cycle runs on its own thread, as update() does in a
+    // ros_control cell, so that service callbacks waiting for it (taring)
+    // cannot stall it.
+    ros::NodeHandle control_nh(pnh);
+    control_nh.setCallbackQueue(&control_queue_);
+    timer_ = control_nh.createTimer(ros::Duration(1.0 / core_.config().publish_rate), &ComplianceNodelet::on_timer, this);
+    control_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &control_queue_);
+    control_spinner_->start();
     NODELET_INFO("%s: FDCC %s nodelet on %zu joints, commands as %s on '%s' at %g Hz", pnh.getNamespace().c_str(),
                  mode_name(m), n, type.c_str(), command_pub_.getTopic().c_str(), core_.config().publish_rate);
   }
@@ -189,7 +199,9 @@ class ComplianceNodelet : public nodelet::Nodelet {
   ros::Time last_update_;
   ros::Publisher command_pub_;
   ros::Subscriber joint_sub_;
+  ros::CallbackQueue control_queue_;  // outlives the timer on it
   ros::Timer timer_;
+  std::unique_ptr<ros::AsyncSpinner> control_spinner_;
 };
 
 }  // namespace fdcc_controllers

@@ -1,14 +1,14 @@
-// Side-by-side cost of one FDCC internal step on the UR10: fdcc through its
-// C ABI, and the step as the FZI cartesian_controllers do it with Orocos KDL
-// (JntToMass, inverse, Jacobian, Euler, FK, FK velocity). A benchmark: it
-// measures and prints, it never fails on a slow machine.
+// compare_bench: the cost of one FDCC internal step, fdcc through its C ABI
+// against the step as the FZI cartesian_controllers do it with Orocos KDL
+// (JntToMass, inverse, Jacobian, Euler, FK, FK velocity), on any chain from
+// base_link to tcp. A benchmark: it measures and prints, it never fails on
+// a slow machine. benches/compare/run.sh drives it (with pinocchio_bench and
+// the Rust bench) and prints the table.
 //
-//   compare_bench <ur10.urdf>               ns per step (median of 21 runs)
-//   compare_bench <ur10.urdf> count WHICH N run N steps of WHICH (fdcc | kdl)
-//                                           for valgrind --tool=callgrind
-//
-// benches/compare/run.sh prints both, with instructions per step from two
-// callgrind runs (N = 1000 and 2000, the difference divided by 1000).
+//   compare_bench urdfs DIR               write the synthetic chains chain{12,24,48}.urdf
+//   compare_bench time URDF               ns per step, median of 21 runs: "time kdl|fdcc NS"
+//   compare_bench count kdl|fdcc URDF N   N steps with callgrind collecting only them
+//   compare_bench latency URDF N          distribution of N fdcc_controller_update calls
 #include <fdcc/fdcc.h>
 
 #include <Eigen/Dense>
@@ -20,40 +20,41 @@
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_common.h"
+
 namespace {
 
-const double kQ0[6] = {0.3, -1.2, 1.5, -1.9, -1.57, 0.2};
-
-// The FZI-style solver step on a KDL chain.
+// The FZI-style solver step on a KDL chain. The solvers keep a reference to
+// the chain, so the step owns it (declared first, so it is built first).
 class KdlStep {
  public:
   explicit KdlStep(const KDL::Chain& chain)
-      : n_(chain.getNrOfJoints()),
-        mass_(chain, KDL::Vector::Zero()),
-        jac_(chain),
-        fk_(chain),
-        fk_vel_(chain),
+      : chain_(chain),
+        n_(chain_.getNrOfJoints()),
+        mass_(chain_, KDL::Vector::Zero()),
+        jac_(chain_),
+        fk_(chain_),
+        fk_vel_(chain_),
         q_(n_),
         qd_(n_),
         h_(n_),
         j_(n_) {
-    for (unsigned i = 0; i < n_; ++i) q_(i) = kQ0[i % 6];
+    const std::vector<double> q0 = bench::start_configuration(n_);
+    for (unsigned i = 0; i < n_; ++i) q_(i) = q0[i];
+    wrench_ << 2.0, -1.0, 3.0, 0.1, 0.0, -0.1;
   }
-  void step(const Eigen::Matrix<double, 6, 1>& wrench, double dt) {
+  void step() {
+    const double dt = 0.001;
     mass_.JntToMass(q_, h_);
     jac_.JntToJac(q_, j_);
-    const Eigen::VectorXd qdd = h_.data.inverse() * j_.data.transpose() * wrench;
+    const Eigen::VectorXd qdd = h_.data.inverse() * j_.data.transpose() * wrench_;
     q_.data += qd_.data * dt;
     qd_.data += qdd * dt;
     qd_.data *= 0.9;  // the FZI solver's global damping
@@ -64,6 +65,7 @@ class KdlStep {
   double probe() const { return pose_.p.x() + twist_.p.v.x(); }
 
  private:
+  KDL::Chain chain_;
   unsigned n_;
   KDL::ChainDynParam mass_;
   KDL::ChainJntToJacSolver jac_;
@@ -74,87 +76,106 @@ class KdlStep {
   KDL::Jacobian j_;
   KDL::Frame pose_;
   KDL::FrameVel twist_;
+  Eigen::Matrix<double, 6, 1> wrench_;
 };
 
-struct Fdcc {
-  fdcc_model* model = nullptr;
-  fdcc_controller* ctrl = nullptr;
-  double q[6];
-  fdcc_wrench push = {{2.0, -1.0, 3.0}, {0.1, 0.0, -0.1}};
-  explicit Fdcc(const std::string& urdf) {
+// fdcc through the C ABI: one update of one internal step (period = 1 ms at
+// the default 1 kHz internal rate), the arm pushed by a constant wrench.
+class FdccStep {
+ public:
+  explicit FdccStep(const std::string& urdf) {
     fdcc_params p = fdcc_params_default();
-    if (fdcc_model_from_urdf(urdf.c_str(), "base_link", "tcp", &model) != FDCC_OK ||
-        fdcc_controller_new(model, "tcp", "sensor_link", &p, &ctrl) != FDCC_OK) {
+    if (fdcc_model_from_urdf(urdf.c_str(), "base_link", "tcp", &model_) != FDCC_OK ||
+        fdcc_controller_new(model_, "tcp", "sensor_link", &p, &ctrl_) != FDCC_OK ||
+        fdcc_controller_dof(ctrl_, &n_) != FDCC_OK) {
       std::fprintf(stderr, "fdcc: %s\n", fdcc_last_error());
       std::exit(2);
     }
-    std::copy(kQ0, kQ0 + 6, q);
-    fdcc_controller_reset(ctrl, q, 6);
+    q_ = bench::start_configuration(n_);
+    cmd_.resize(n_);
+    fdcc_controller_reset(ctrl_, q_.data(), n_);
   }
-  ~Fdcc() {
-    fdcc_controller_free(ctrl);
-    fdcc_model_free(model);
+  ~FdccStep() {
+    fdcc_controller_free(ctrl_);
+    fdcc_model_free(model_);
   }
-  // `steps` internal steps per update (the period spans them at 1 kHz).
-  void update(int steps) {
-    double cmd[6];
-    fdcc_controller_update(ctrl, q, 6, &push, 0.001 * steps, cmd, nullptr);
-  }
+  fdcc_status step() { return fdcc_controller_update(ctrl_, q_.data(), n_, &push_, 0.001, cmd_.data(), nullptr); }
+  double probe() const { return cmd_[0]; }
+  std::size_t dof() const { return n_; }
+
+ private:
+  fdcc_model* model_ = nullptr;
+  fdcc_controller* ctrl_ = nullptr;
+  std::size_t n_ = 0;
+  std::vector<double> q_, cmd_;
+  fdcc_wrench push_ = {{2.0, -1.0, 3.0}, {0.1, 0.0, -0.1}};
 };
 
-template <typename F>
-double median_ns(F&& f, int iterations, int per_iteration) {
-  std::vector<double> runs;
-  for (int r = 0; r < 21; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < iterations; ++i) f();
-    const auto t1 = std::chrono::steady_clock::now();
-    runs.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / (iterations * per_iteration));
+KDL::Chain kdl_chain(const std::string& urdf) {
+  KDL::Tree tree;
+  KDL::Chain chain;
+  if (!kdl_parser::treeFromString(urdf, tree) || !tree.getChain("base_link", "tcp", chain)) {
+    std::fprintf(stderr, "kdl_parser failed\n");
+    std::exit(2);
   }
-  std::sort(runs.begin(), runs.end());
-  return runs[runs.size() / 2];
+  return chain;
+}
+
+int latency(const std::string& urdf, long n) {
+  FdccStep ours(urdf);
+  std::vector<float> ns(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const fdcc_status s = ours.step();
+    const auto t1 = std::chrono::steady_clock::now();
+    if (s != FDCC_OK) {
+      std::fprintf(stderr, "update failed: %s\n", fdcc_last_error());
+      return 1;
+    }
+    ns[static_cast<std::size_t>(i)] = std::chrono::duration<float, std::nano>(t1 - t0).count();
+  }
+  std::sort(ns.begin(), ns.end());
+  auto at = [&](double quantile) { return ns[static_cast<std::size_t>(quantile * static_cast<double>(n - 1))]; };
+  std::printf("latency fdcc_controller_update, %ld calls (ns): median %.0f  p99 %.0f  p99.99 %.0f  max %.0f\n", n,
+              at(0.5), at(0.99), at(0.9999), ns.back());
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s ur10.urdf [count fdcc|kdl N]\n", argv[0]);
-    return 2;
-  }
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
-  std::ifstream f(argv[1]);
-  std::stringstream s;
-  s << f.rdbuf();
-  const std::string urdf = s.str();
-  KDL::Tree tree;
-  KDL::Chain chain;
-  if (!kdl_parser::treeFromString(urdf, tree) || !tree.getChain("base_link", "tcp", chain)) {
-    std::fprintf(stderr, "kdl_parser failed on %s\n", argv[1]);
-    return 2;
-  }
-  KdlStep kdl(chain);
-  Fdcc ours(urdf);
-  Eigen::Matrix<double, 6, 1> wrench;
-  wrench << 2.0, -1.0, 3.0, 0.1, 0.0, -0.1;
-
-  if (argc == 5 && std::strcmp(argv[2], "count") == 0) {
-    const long n = std::atol(argv[4]);
-    if (std::strcmp(argv[3], "kdl") == 0) {
-      for (long i = 0; i < n; ++i) kdl.step(wrench, 0.001);
-    } else {
-      for (long i = 0; i < n / 8; ++i) ours.update(8);
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "urdfs" && argc == 3) {
+    for (int n : {12, 24, 48}) {
+      const std::string path = std::string(argv[2]) + "/chain" + std::to_string(n) + ".urdf";
+      std::ofstream(path) << bench::synthetic_chain_urdf(n);
     }
-    std::printf("%g\n", kdl.probe() + ours.q[0]);
     return 0;
   }
-  const double kdl_ns = median_ns([&] { kdl.step(wrench, 0.001); }, 2000, 1);
-  const double fdcc_1 = median_ns([&] { ours.update(1); }, 2000, 1);
-  const double fdcc_8 = median_ns([&] { ours.update(8); }, 500, 8);
-  std::printf("UR10, one internal step (median of 21 runs, ns):\n");
-  std::printf("  KDL, FZI-style (JntToMass, inverse, Jacobian, FK, FK velocity): %8.0f\n", kdl_ns);
-  std::printf("  fdcc C ABI, 8 steps per update (125 Hz cycle), per step:       %8.0f   KDL / fdcc = %.1f\n", fdcc_8,
-              kdl_ns / fdcc_8);
-  std::printf("  fdcc C ABI, 1 step per update (incl. per-update state):         %8.0f\n", fdcc_1);
-  return 0;
+  if (mode == "time" && argc == 3) {
+    const std::string urdf = bench::read_file(argv[2]);
+    KdlStep kdl(kdl_chain(urdf));
+    FdccStep ours(urdf);
+    const int calls = bench::calls_for(ours.dof());
+    std::printf("time kdl %.1f\n", bench::median_ns([&] { kdl.step(); }, calls));
+    std::printf("time fdcc %.1f\n", bench::median_ns([&] { ours.step(); }, calls));
+    return kdl.probe() + ours.probe() > 1e300;  // keep the results alive
+  }
+  if (mode == "count" && argc == 5) {
+    const std::string urdf = bench::read_file(argv[3]);
+    const long n = std::atol(argv[4]);
+    if (std::strcmp(argv[2], "kdl") == 0) {
+      KdlStep kdl(kdl_chain(urdf));
+      bench::counted([&] { kdl.step(); }, n);
+      return kdl.probe() > 1e300;
+    }
+    FdccStep ours(urdf);
+    bench::counted([&] { ours.step(); }, n);
+    return ours.probe() > 1e300;
+  }
+  if (mode == "latency" && argc == 4) return latency(bench::read_file(argv[2]), std::atol(argv[3]));
+  std::fprintf(stderr,
+               "usage: %s urdfs DIR | time URDF | count kdl|fdcc URDF N | latency URDF N\n", argv[0]);
+  return 2;
 }

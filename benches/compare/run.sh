@@ -27,7 +27,7 @@ if [ -z "${FDCC_BENCH_NO_PINOCCHIO:-}" ]; then
     echo "$venv/lib/python3.11/site-packages/cmeel.prefix")
   prefix_args=(-DCMAKE_PREFIX_PATH="$prefix")
 fi
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_BUILD_ROS=OFF "${prefix_args[@]}" > /dev/null
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_BUILD_ROS=OFF "${prefix_args[@]}" > /dev/null 2>&1
 cmake --build "$build" --target compare_bench > /dev/null
 exe="$build/benches/compare/compare_bench"
 pin="$build/benches/compare/pinocchio_bench"

@@ -151,33 +151,6 @@ void publish_when_connected(ros::Publisher& pub, const Msg& msg) {
   pub.publish(msg);
 }
 
-geometry_msgs::PoseStamped pose_msg(const fdcc_pose& p, const std::string& frame) {
-  geometry_msgs::PoseStamped m;
-  m.header.frame_id = frame;
-  m.header.stamp = ros::Time::now();
-  m.pose.position.x = p.position[0];
-  m.pose.position.y = p.position[1];
-  m.pose.position.z = p.position[2];
-  m.pose.orientation.x = p.orientation[0];
-  m.pose.orientation.y = p.orientation[1];
-  m.pose.orientation.z = p.orientation[2];
-  m.pose.orientation.w = p.orientation[3];
-  return m;
-}
-
-geometry_msgs::WrenchStamped wrench_msg(const Vec3& force, const Vec3& torque, const std::string& frame) {
-  geometry_msgs::WrenchStamped m;
-  m.header.frame_id = frame;
-  m.header.stamp = ros::Time::now();
-  m.wrench.force.x = force[0];
-  m.wrench.force.y = force[1];
-  m.wrench.force.z = force[2];
-  m.wrench.torque.x = torque[0];
-  m.wrench.torque.y = torque[1];
-  m.wrench.torque.z = torque[2];
-  return m;
-}
-
 double max_joint_change(const std::vector<double>& a, const std::vector<double>& b) {
   double m = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));

@@ -99,31 +99,12 @@ class Observer {
 
 Observer* g_obs = nullptr;
 
-geometry_msgs::PoseStamped pose_msg(const fdcc_pose& p) {
-  geometry_msgs::PoseStamped m;
-  m.header.frame_id = "base_link";
-  m.pose.position.x = p.position[0];
-  m.pose.position.y = p.position[1];
-  m.pose.position.z = p.position[2];
-  m.pose.orientation.x = p.orientation[0];
-  m.pose.orientation.y = p.orientation[1];
-  m.pose.orientation.z = p.orientation[2];
-  m.pose.orientation.w = p.orientation[3];
-  return m;
-}
-
 void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
 /// Publishes a sensor wrench (in sensor_link) at 100 Hz for seconds.
 void push_for(ros::Publisher& pub, const Vec3& force, double seconds) {
-  geometry_msgs::WrenchStamped w;
-  w.header.frame_id = "sensor_link";
-  w.wrench.force.x = force[0];
-  w.wrench.force.y = force[1];
-  w.wrench.force.z = force[2];
   for (int i = 0; i < static_cast<int>(seconds * 100); ++i) {
-    w.header.stamp = ros::Time::now();
-    pub.publish(w);
+    pub.publish(wrench_msg(force, {0, 0, 0}, "sensor_link"));
     sleep_s(0.01);
   }
 }
@@ -154,7 +135,7 @@ TEST(Nodelet, ReachesA50mmTargetWithoutOvershoot) {
     std::lock_guard<std::mutex> lock(m);
     progress_max = std::max(progress_max, tip.position[0] - start.position[0]);
   };
-  pub.publish(pose_msg(target));
+  pub.publish(pose_msg(target, "base_link"));
   sleep_s(4.0);
   g_obs->on_tip = nullptr;
   EXPECT_LT(norm(sub(position(g_obs->tip()), position(target))), 0.5e-3);

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <fdcc/fdcc.hpp>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
 #include <ros/console.h>
 #include <ros/ros.h>
 
@@ -81,6 +83,35 @@ inline Vec3 axis(const fdcc_pose& p, int c) {
   if (c == 0) return {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
   if (c == 1) return {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
   return {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
+}
+
+/// A stamped pose message of p in frame.
+inline geometry_msgs::PoseStamped pose_msg(const fdcc_pose& p, const std::string& frame) {
+  geometry_msgs::PoseStamped m;
+  m.header.frame_id = frame;
+  m.header.stamp = ros::Time::now();
+  m.pose.position.x = p.position[0];
+  m.pose.position.y = p.position[1];
+  m.pose.position.z = p.position[2];
+  m.pose.orientation.x = p.orientation[0];
+  m.pose.orientation.y = p.orientation[1];
+  m.pose.orientation.z = p.orientation[2];
+  m.pose.orientation.w = p.orientation[3];
+  return m;
+}
+
+/// A stamped wrench message in frame.
+inline geometry_msgs::WrenchStamped wrench_msg(const Vec3& force, const Vec3& torque, const std::string& frame) {
+  geometry_msgs::WrenchStamped m;
+  m.header.frame_id = frame;
+  m.header.stamp = ros::Time::now();
+  m.wrench.force.x = force[0];
+  m.wrench.force.y = force[1];
+  m.wrench.force.z = force[2];
+  m.wrench.torque.x = torque[0];
+  m.wrench.torque.y = torque[1];
+  m.wrench.torque.z = torque[2];
+  return m;
 }
 
 /// Waits (spinning elsewhere) until pred holds or timeout_s passes.

@@ -7,14 +7,14 @@
 //! ```
 //! prints `time rust NS`.
 
+#![allow(clippy::print_stdout)] // printing the measurement is the point
+
 use std::time::Instant;
 
 use fdcc::{Controller, Model, Params};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let path = std::env::args()
-        .nth(1)
-        .ok_or("usage: bench_chain URDF")?;
+    let path = std::env::args().nth(1).ok_or("usage: bench_chain URDF")?;
     let urdf = std::fs::read_to_string(&path)?;
     let model = Model::from_urdf(&urdf, "base_link", "tcp")?;
     let mut c = Controller::new(&model, "tcp", "sensor_link", &Params::default())?;
@@ -22,7 +22,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The configurations of benches/compare/bench_common.h.
     let q6 = [0.3, -1.2, 1.5, -1.9, -1.57, 0.2];
     let q: Vec<f64> = (0..n)
-        .map(|i| if n == 6 { q6[i] } else { 0.2 + 0.05 * (i % 7) as f64 })
+        .map(|i| {
+            if n == 6 {
+                q6[i]
+            } else {
+                0.2 + 0.05 * (i % 7) as f64
+            }
+        })
         .collect();
     c.reset(&q)?;
     let push = [2.0, -1.0, 3.0, 0.1, 0.0, -0.1];

@@ -88,6 +88,75 @@ pub struct Controller {
     time_carry: f64,
     initialized: bool,
     state: ControllerState,
+    /// What depends only on the parameters and dt, recomputed when either changes.
+    consts: StepConstants,
+}
+
+/// The matrices of step 6 that depend only on the parameters and the step
+/// length, computed once instead of every step.
+#[derive(Clone, Copy, Debug)]
+struct StepConstants {
+    /// The dt they were made for; NaN: stale.
+    dt: f64,
+    /// `I + dt K` in the compliance frame.
+    ee_c: Mat6,
+    /// `(k_p + k_d / dt) (I + dt K)`, compliance frame: the implicit inertia.
+    implicit_c: Mat6,
+    /// The same on the end-effector body (body coordinates).
+    extra_body: Mat6,
+    /// Per-axis gains with the FZI error scale applied.
+    kp: [f64; 6],
+    kd: [f64; 6],
+    kd_dt: [f64; 6],
+    /// Whether any derivative gain is non-zero (else the D terms vanish).
+    has_kd: bool,
+}
+
+impl StepConstants {
+    fn stale() -> Self {
+        Self {
+            dt: f64::NAN,
+            ee_c: Mat6::zeros(),
+            implicit_c: Mat6::zeros(),
+            extra_body: Mat6::zeros(),
+            kp: [0.0; 6],
+            kd: [0.0; 6],
+            kd_dt: [0.0; 6],
+            has_kd: false,
+        }
+    }
+
+    fn new(p: &Params, offset: &Transform, dt: f64) -> Self {
+        let kp = p.pd_p.map(|g| g * p.error_scale);
+        let kd = p.pd_d.map(|g| g * p.error_scale);
+        let kd_dt = kd.map(|g| g / dt);
+        // The 6x6 end-effector inertia of eq. 7 plus the damper's implicit share.
+        let mut ee_c = Mat6::zeros();
+        ee_c.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Mat3::identity() * p.end_effector_mass));
+        ee_c.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&p.inertia_matrix());
+        for (i, k) in p.damping.iter().enumerate() {
+            ee_c[(i, i)] += k * dt;
+        }
+        // diag(k_p + k_d / dt) ee_c: row i scaled by its gain.
+        let mut implicit_c = ee_c;
+        for (i, (p_i, d_i)) in kp.iter().zip(&kd_dt).enumerate() {
+            for j in 0..6 {
+                implicit_c[(i, j)] *= p_i + d_i;
+            }
+        }
+        Self {
+            dt,
+            ee_c,
+            implicit_c,
+            extra_body: offset.inertia_to_parent(&implicit_c),
+            kp,
+            kd,
+            kd_dt,
+            has_kd: kd.iter().any(|g| *g != 0.0),
+        }
+    }
 }
 
 impl Controller {
@@ -135,6 +204,7 @@ impl Controller {
             time_carry: 0.0,
             initialized: false,
             state: ControllerState::default(),
+            consts: StepConstants::stale(),
         };
         c.refresh_state();
         Ok(c)
@@ -187,6 +257,7 @@ impl Controller {
         params.validate()?;
         self.params = *params;
         self.vm.set_params(params);
+        self.consts = StepConstants::stale();
         Ok(())
     }
 
@@ -413,14 +484,26 @@ impl Controller {
         // for its derivative, it is the inertia (k_p + k_d / dt) M added to
         // the end-effector body, plus (k_d / dt) M xdd_prev as a known wrench.
         // The derivative of E is low-pass filtered (sensor noise lives there).
-        let kp = p.pd_p.map(|g| g * p.error_scale);
-        let kd = p.pd_d.map(|g| g * p.error_scale);
-        let kd_dt = kd.map(|g| g / dt);
+        #[allow(clippy::float_cmp)] // exactly the dt the constants were made for
+        if self.consts.dt != dt {
+            self.consts = StepConstants::new(&p, self.vm.offset(), dt);
+        }
+        let StepConstants {
+            ee_c,
+            implicit_c,
+            extra_body,
+            kp,
+            kd,
+            kd_dt,
+            has_kd,
+            ..
+        } = self.consts;
         let rt = r.transpose();
-        let ee_c = self.ee_inertia_in_frame(dt);
-        let implicit_c = Mat6::from_diagonal(&(Vec6::from(kp) + Vec6::from(kd_dt))) * ee_c;
-        let previous_c =
-            Mat6::from_diagonal(&Vec6::from(kd_dt)) * ee_c * rotate6(&rt, &self.acc_prev);
+        let previous_c = if has_kd {
+            Mat6::from_diagonal(&Vec6::from(kd_dt)) * ee_c * rotate6(&rt, &self.acc_prev)
+        } else {
+            Vec6::zeros()
+        };
         let control_explicit = in_frame(&kp, &explicit) + in_frame(&kd, &self.explicit_rate);
         let offset = *self.vm.offset();
         // Classical acceleration = spatial acceleration + [w x v; 0]: that
@@ -428,7 +511,6 @@ impl Controller {
         let twist_c = rotate6(&rt, &twist);
         let coriolis_c = join(&ang(&twist_c).cross(&lin(&twist_c)), &Vec3::zeros());
         let control_c = rotate6(&rt, &control_explicit) + previous_c - implicit_c * coriolis_c;
-        let extra_body = offset.inertia_to_parent(&implicit_c);
         let wrench_body = offset.force_to_parent(&control_c);
 
         // 7. Forward dynamics of the virtual model (eq. 16), with the joint
@@ -497,18 +579,6 @@ impl Controller {
         st.sensor_wrench = sensor;
         st.target_wrench = target_wrench;
         st.control_wrench = rotate6(&r, &(control_c - implicit_c * a_c));
-    }
-
-    /// `I + dt K` in the compliance frame: the 6x6 end-effector inertia of
-    /// eq. 7 plus the damper's implicit share.
-    fn ee_inertia_in_frame(&self, dt: f64) -> Mat6 {
-        let p = &self.params;
-        let mut m = Mat6::zeros();
-        m.fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&(Mat3::identity() * p.end_effector_mass));
-        m.fixed_view_mut::<3, 3>(3, 3)
-            .copy_from(&p.inertia_matrix());
-        m + Mat6::from_diagonal(&Vec6::from(p.damping)) * dt
     }
 }
 

@@ -15,11 +15,12 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(
 /// [`forward_kinematics`] without the input checks.
 pub(crate) fn fk_unchecked(model: &Model, data: &mut Data, q: &[f64]) {
     let mut parent = Transform::identity();
-    for (i, joint) in model.joints.iter().enumerate() {
-        let x = joint.transform(q[i]);
+    let bodies = data.x_parent.iter_mut().zip(data.o_m.iter_mut());
+    for ((kin, q), (x_parent, o_m)) in model.kinematics.iter().zip(q).zip(bodies) {
+        let x = kin.transform(*q);
         parent = parent.compose(&x);
-        data.x_parent[i] = x;
-        data.o_m[i] = parent;
+        *x_parent = x;
+        *o_m = parent;
     }
 }
 
@@ -59,4 +60,26 @@ pub fn jacobian<'a>(
         col.fixed_rows_mut::<3>(3).copy_from(&w);
     }
     &data.jacobian
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::model::Model;
+
+    #[test]
+    fn the_precomputed_joint_transform_is_the_joint_transform() {
+        let model = Model::from_urdf(
+            include_str!("../../../tests/urdf/tricky.urdf"),
+            "base_link",
+            "tool",
+        )
+        .expect("tricky.urdf loads");
+        for (joint, kin) in model.joints.iter().zip(&model.kinematics) {
+            for q in [-2.5, -0.3, 0.0, 0.7, 3.1] {
+                let (a, b) = (joint.transform(q), kin.transform(q));
+                assert!((a.rot - b.rot).norm() < 1e-15, "{}", joint.name);
+                assert!((a.pos - b.pos).norm() < 1e-15, "{}", joint.name);
+            }
+        }
+    }
 }

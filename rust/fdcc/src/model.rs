@@ -7,7 +7,7 @@
 
 use nalgebra::{DMatrix, Matrix6xX};
 
-use crate::spatial::{Mat6, Transform, Vec3, Vec6, axis_angle, join};
+use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, axis_angle, join, skew};
 
 /// The motion a joint allows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -71,6 +71,49 @@ impl Joint {
     }
 }
 
+/// A joint's transform with its constant parts multiplied out. With
+/// `K = [axis]x`, Rodrigues' formula gives
+/// `placement.rot * Rot(axis, q) = rot + sin q (rot K) + (1 - cos q) (rot K^2)`:
+/// 18 multiplications per joint instead of building the rotation and a 3x3
+/// product (forward kinematics runs every internal step).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct JointKinematics {
+    kind: JointKind,
+    rot: Mat3,
+    rot_k: Mat3,
+    rot_k2: Mat3,
+    pos: Vec3,
+    /// `placement.rot * axis`: the direction a prismatic joint moves in.
+    axis_in_parent: Vec3,
+}
+
+impl JointKinematics {
+    fn new(joint: &Joint) -> Self {
+        let k = skew(&joint.axis);
+        let rot = joint.placement.rot;
+        Self {
+            kind: joint.kind,
+            rot,
+            rot_k: rot * k,
+            rot_k2: rot * k * k,
+            pos: joint.placement.pos,
+            axis_in_parent: rot * joint.axis,
+        }
+    }
+
+    /// [`Joint::transform`], the same to rounding.
+    #[inline]
+    pub(crate) fn transform(&self, q: f64) -> Transform {
+        match self.kind {
+            JointKind::Revolute => {
+                let (s, c) = q.sin_cos();
+                Transform::new(self.rot + self.rot_k * s + self.rot_k2 * (1.0 - c), self.pos)
+            }
+            JointKind::Prismatic => Transform::new(self.rot, self.pos + self.axis_in_parent * q),
+        }
+    }
+}
+
 /// Identifies a link frame on the chain of a [`Model`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct FrameId(pub(crate) usize);
@@ -91,6 +134,8 @@ pub struct Frame {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Model {
     pub(crate) joints: Vec<Joint>,
+    /// Per joint, the constants forward kinematics needs (derived from `joints`).
+    pub(crate) kinematics: Vec<JointKinematics>,
     /// Spatial inertia of each body in its own frame (linear first).
     pub(crate) inertias: Vec<Mat6>,
     /// Every link on the chain, base first, tip last.
@@ -104,6 +149,7 @@ impl Model {
         debug_assert_eq!(joints.len(), inertias.len());
         debug_assert!(frames.len() >= 2);
         Self {
+            kinematics: joints.iter().map(JointKinematics::new).collect(),
             joints,
             inertias,
             frames,

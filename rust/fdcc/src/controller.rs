@@ -77,8 +77,12 @@ pub struct Controller {
     sensor_raw: Vec6,
     /// Sensor bias stored by the last tare (sensor frame).
     bias: Vec6,
-    /// Orientation of the sensor frame after the last update.
-    sensor_rot: Mat3,
+    /// Pose of the sensor frame after the last update.
+    sensor_pose: Transform,
+    /// Whether `data`, `state.pose`, `state.twist` and `sensor_pose` are the
+    /// kinematics of the current `q`, `qd` (then the next step need not
+    /// recompute them: saves one FK and Jacobian per update).
+    kinematics_fresh: bool,
     /// The acceleration-independent part of F_net at the last step, its
     /// filtered rate, and the acceleration of the last step (base frame),
     /// for the D term of eq. 13.
@@ -197,7 +201,8 @@ impl Controller {
             target_wrench: Vec6::zeros(),
             sensor_raw: Vec6::zeros(),
             bias: Vec6::zeros(),
-            sensor_rot: Mat3::identity(),
+            sensor_pose: Transform::identity(),
+            kinematics_fresh: false,
             explicit_prev: None,
             explicit_rate: Vec6::zeros(),
             acc_prev: Vec6::zeros(),
@@ -296,7 +301,7 @@ impl Controller {
     /// Stores the current sensor reading (tool weight removed) as the bias
     /// to subtract from now on. Real-time safe.
     pub fn tare(&mut self) {
-        self.bias = self.sensor_raw - self.tool_weight(&self.sensor_rot);
+        self.bias = self.sensor_raw - self.tool_weight(&self.sensor_pose.rot);
     }
 
     /// Joint position command (the virtual `q`), rad or m.
@@ -359,6 +364,7 @@ impl Controller {
             .any(|(v, m)| (v - m).abs() > self.params.resync_tolerance);
         if self.params.sync_to_measured {
             self.q.copy_from_slice(q_measured);
+            self.kinematics_fresh = false;
         } else if drifted {
             // The robot is not where the model is (a protective stop, a
             // manual jog): restart from it, holding still, as `reset` does.
@@ -420,22 +426,27 @@ impl Controller {
     fn refresh_state(&mut self) {
         fk_unchecked(&self.model, &mut self.data, &self.q);
         self.state.pose = frame_pose(&self.model, &self.data, self.compliance);
-        self.sensor_rot = frame_pose(&self.model, &self.data, self.sensor).rot;
+        self.sensor_pose = frame_pose(&self.model, &self.data, self.sensor);
         let j = jacobian(&self.model, &mut self.data, self.compliance);
         self.state.twist = twist_of(j, &self.qd);
+        self.kinematics_fresh = true;
     }
 
     /// One internal step of length `dt` (DESIGN 4.3, steps 1-8).
     fn step(&mut self, dt: f64) {
         let p = self.params;
-        // 1. Pose and twist of the compliance frame from the virtual state.
-        fk_unchecked(&self.model, &mut self.data, &self.q);
-        let pose = frame_pose(&self.model, &self.data, self.compliance);
-        let sensor_pose = frame_pose(&self.model, &self.data, self.sensor);
-        let twist = twist_of(
-            jacobian(&self.model, &mut self.data, self.compliance),
-            &self.qd,
-        );
+        // 1. Pose and twist of the compliance frame from the virtual state
+        // (the ones the last update ended with, if q and qd did not change).
+        if !self.kinematics_fresh {
+            fk_unchecked(&self.model, &mut self.data, &self.q);
+            self.state.pose = frame_pose(&self.model, &self.data, self.compliance);
+            self.sensor_pose = frame_pose(&self.model, &self.data, self.sensor);
+            self.state.twist = twist_of(
+                jacobian(&self.model, &mut self.data, self.compliance),
+                &self.qd,
+            );
+        }
+        let (pose, sensor_pose, twist) = (self.state.pose, self.sensor_pose, self.state.twist);
         let r = pose.rot;
         // Diagonal gains act along the compliance frame's axes.
         let in_frame = |gains: &[f64; 6], w: &Vec6| -> Vec6 {
@@ -569,6 +580,7 @@ impl Controller {
             self.q[i] = q;
             self.qd[i] = qd;
         }
+        self.kinematics_fresh = false;
 
         let st = &mut self.state;
         st.acceleration = acc;

@@ -107,7 +107,10 @@ impl JointKinematics {
         match self.kind {
             JointKind::Revolute => {
                 let (s, c) = q.sin_cos();
-                Transform::new(self.rot + self.rot_k * s + self.rot_k2 * (1.0 - c), self.pos)
+                Transform::new(
+                    self.rot + self.rot_k * s + self.rot_k2 * (1.0 - c),
+                    self.pos,
+                )
             }
             JointKind::Prismatic => Transform::new(self.rot, self.pos + self.axis_in_parent * q),
         }

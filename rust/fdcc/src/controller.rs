@@ -108,6 +108,9 @@ struct StepConstants {
     implicit_c: Mat6,
     /// The same on the end-effector body (body coordinates).
     extra_body: Mat6,
+    /// Whether it is symmetric (uniform PD gains, the default): then the
+    /// dynamics take their cheaper symmetric path.
+    symmetric: bool,
     /// Per-axis gains with the FZI error scale applied.
     kp: [f64; 6],
     kd: [f64; 6],
@@ -123,6 +126,7 @@ impl StepConstants {
             ee_c: Mat6::zeros(),
             implicit_c: Mat6::zeros(),
             extra_body: Mat6::zeros(),
+            symmetric: true,
             kp: [0.0; 6],
             kd: [0.0; 6],
             kd_dt: [0.0; 6],
@@ -150,11 +154,19 @@ impl StepConstants {
                 implicit_c[(i, j)] *= p_i + d_i;
             }
         }
+        // With equal gains on every axis the implicit inertia is a multiple
+        // of a symmetric one, and exactly symmetric.
+        let symmetric = implicit_c == implicit_c.transpose();
         Self {
             dt,
             ee_c,
             implicit_c,
-            extra_body: offset.inertia_to_parent(&implicit_c),
+            extra_body: if symmetric {
+                offset.inertia_to_parent_symmetric(&implicit_c)
+            } else {
+                offset.inertia_to_parent(&implicit_c)
+            },
+            symmetric,
             kp,
             kd,
             kd_dt,
@@ -503,6 +515,7 @@ impl Controller {
             ee_c,
             implicit_c,
             extra_body,
+            symmetric,
             kp,
             kd,
             kd_dt,
@@ -538,7 +551,7 @@ impl Controller {
             &mut self.data,
             &self.qd,
             &self.tau,
-            Some(extra_body),
+            Some((extra_body, symmetric)),
             armature,
             wrench_body,
         );

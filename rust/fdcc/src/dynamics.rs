@@ -129,6 +129,7 @@ pub fn aba<'a>(
         armature: 0.0,
         gravity: Vec3::from(*gravity),
         body_wrench: ext,
+        symmetric: true, // rigid-body inertias
     };
     aba_after_fk(model, data, qd, tau, &input);
     Ok(&data.qdd)
@@ -190,6 +191,9 @@ pub(crate) struct AbaInput<'a> {
     pub gravity: Vec3,
     /// An external wrench on one body, in body coordinates about its origin.
     pub body_wrench: Option<(usize, Vec6)>,
+    /// Every inertia, the extra one included, is symmetric: the articulated
+    /// inertias stay symmetric and the cheaper transform applies.
+    pub symmetric: bool,
 }
 
 /// The three ABA passes, after [`fk_unchecked`] has filled `data.x_parent`.
@@ -233,7 +237,11 @@ pub(crate) fn aba_after_fk(
         let s = model.joints[i].motion_subspace();
         let ia = data.ia[i];
         let u_col = ia * s;
-        let u_row = ia.transpose() * s;
+        let u_row = if input.symmetric {
+            u_col
+        } else {
+            ia.transpose() * s
+        };
         let d = s.dot(&u_col) + input.armature;
         let u = tau[i] - s.dot(&data.pa[i]);
         data.u_col[i] = u_col;
@@ -243,7 +251,11 @@ pub(crate) fn aba_after_fk(
         if i > 0 {
             let ia_art = ia - u_col * u_row.transpose() / d;
             let pa_art = data.pa[i] + ia_art * data.c[i] + u_col * (u / d);
-            let ia_parent = data.x_parent[i].inertia_to_parent(&ia_art);
+            let ia_parent = if input.symmetric {
+                data.x_parent[i].inertia_to_parent_symmetric(&ia_art)
+            } else {
+                data.x_parent[i].inertia_to_parent(&ia_art)
+            };
             data.ia[i - 1] += ia_parent;
             let pa_parent = data.x_parent[i].force_to_parent(&pa_art);
             data.pa[i - 1] += pa_parent;

@@ -240,6 +240,38 @@ impl Transform {
         out
     }
 
+    /// [`Transform::inertia_to_parent`] for a symmetric `M` (every rigid-body
+    /// and articulated inertia with a symmetric extra inertia): the upper
+    /// right block is the transpose of the lower left, so three blocks are
+    /// rotated instead of four, and the products with `[p]x` are cross
+    /// products. Reads the lower triangle's blocks `A`, `C`, `D` only.
+    pub fn inertia_to_parent_symmetric(&self, m: &Mat6) -> Mat6 {
+        let r = &self.rot;
+        let rt = r.transpose();
+        let block = |i: usize, j: usize| -> Mat3 { r * m.fixed_view::<3, 3>(i, j) * rt };
+        let (a, c, d) = (block(0, 0), block(3, 0), block(3, 3));
+        let p = &self.pos;
+        // [p]x X, column by column, and X [p]x = -([p]x X^T)^T.
+        let p_times = |x: &Mat3| -> Mat3 {
+            Mat3::from_columns(&[
+                p.cross(&x.column(0).into_owned()),
+                p.cross(&x.column(1).into_owned()),
+                p.cross(&x.column(2).into_owned()),
+            ])
+        };
+        let lower_left = p_times(&a) + c;
+        // D' = D + P C^T - (P A + C) P, with X P = -(P X^T)^T.
+        let lower_right =
+            d + p_times(&c.transpose()) + p_times(&lower_left.transpose()).transpose();
+        let mut out = Mat6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
+        out.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&lower_left.transpose());
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&lower_left);
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&lower_right);
+        out
+    }
+
     /// The 6x6 matrix `X` with `m_B = X m_A` for motions (its transpose maps
     /// forces from B to A).
     pub fn motion_matrix_to_child(&self) -> Mat6 {
@@ -294,6 +326,23 @@ mod tests {
         }
         let x = t.motion_matrix_to_child();
         assert!((t.inertia_to_parent(&m) - x.transpose() * m * x).norm() < 1e-12);
+    }
+
+    #[test]
+    fn the_symmetric_inertia_transform_is_the_general_one() {
+        let t = sample();
+        let ic = Mat3::new(0.2, 0.01, 0.02, 0.01, 0.3, 0.03, 0.02, 0.03, 0.4);
+        let mut m = rigid_inertia(2.0, &Vec3::new(0.1, -0.2, 0.3), &ic);
+        m[(0, 4)] += 0.05; // an articulated inertia need not be rigid, only symmetric
+        m[(4, 0)] += 0.05;
+        let general = t.inertia_to_parent(&m);
+        let fast = t.inertia_to_parent_symmetric(&m);
+        assert!(
+            (general - fast).norm() < 1e-14 * general.norm(),
+            "{}",
+            general - fast
+        );
+        assert!((fast - fast.transpose()).norm() < 1e-14);
     }
 
     #[test]

@@ -100,7 +100,7 @@ impl VirtualModel {
     }
 
     /// ABA on the virtual inertias after FK, with an optional extra inertia
-    /// (body coordinates) on the end-effector body, an armature on every
+    /// (body coordinates; flagged if symmetric) on the end-effector body, an armature on every
     /// joint and a wrench on the end-effector body (body coordinates about
     /// the body origin).
     // The kernel's inputs are all needed; grouping them would only rename them.
@@ -111,17 +111,71 @@ impl VirtualModel {
         data: &mut Data,
         qd: &[f64],
         tau: &[f64],
-        extra: Option<Mat6>,
+        extra: Option<(Mat6, bool)>,
         armature: f64,
         wrench: Vec6,
     ) {
         let input = AbaInput {
             inertias: &self.inertias,
-            extra_inertia: extra.map(|m| (self.body, m)),
+            extra_inertia: extra.map(|(m, _)| (self.body, m)),
             armature,
             gravity: Vec3::zeros(),
             body_wrench: Some((self.body, wrench)),
+            symmetric: extra.is_none_or(|(_, symmetric)| symmetric),
         };
         aba_after_fk(model, data, qd, tau, &input);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The symmetric fast path of the dynamics against the general one, on
+    /// the virtual model with a symmetric extra inertia (equal PD gains).
+    #[test]
+    fn the_symmetric_path_gives_the_general_result() {
+        let model = Model::from_urdf(
+            include_str!("../../../robots/lwa4p.urdf"),
+            "base_link",
+            "tcp",
+        )
+        .expect("lwa4p loads");
+        let compliance = model.frame_id("tcp").expect("tcp on the chain");
+        let vm = VirtualModel::new(&model, compliance, &Params::default()).expect("valid");
+        let mut extra = Mat6::from_diagonal(&Vec6::new(1.0, 1.0, 1.0, 0.04, 0.04, 0.04));
+        extra[(0, 4)] = 0.02;
+        extra[(4, 0)] = 0.02;
+        let extra = vm.offset().inertia_to_parent(&(extra * 1.3));
+        let extra = (extra + extra.transpose()) * 0.5;
+        let n = model.dof();
+        let q: Vec<f64> = (0..n).map(|i| 0.3 - 0.2 * i as f64).collect();
+        let qd: Vec<f64> = (0..n).map(|i| 0.1 * i as f64 - 0.2).collect();
+        let tau: Vec<f64> = (0..n).map(|i| 0.05 * i as f64).collect();
+        let wrench = Vec6::new(2.0, -1.0, 3.0, 0.1, 0.2, -0.3);
+        let mut data = Data::new(&model);
+        fk_unchecked(&model, &mut data, &q);
+        vm.solve(
+            &model,
+            &mut data,
+            &qd,
+            &tau,
+            Some((extra, true)),
+            0.001,
+            wrench,
+        );
+        let fast = data.qdd.clone();
+        vm.solve(
+            &model,
+            &mut data,
+            &qd,
+            &tau,
+            Some((extra, false)),
+            0.001,
+            wrench,
+        );
+        for (f, g) in fast.iter().zip(&data.qdd) {
+            assert!((f - g).abs() <= 1e-9 * g.abs().max(1.0), "{f} vs {g}");
+        }
     }
 }

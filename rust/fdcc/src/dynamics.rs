@@ -9,7 +9,7 @@
 
 use crate::error::{Result, check_finite, check_input};
 use crate::kinematics::{fk_unchecked, frame_pose};
-use crate::model::{Data, FrameId, Model};
+use crate::model::{Data, FrameId, JointKind, Model};
 use crate::spatial::{Mat6, Transform, Vec3, Vec6, cross_force, cross_motion, join};
 
 /// An external wrench `[fx fy fz tx ty tz]` in base coordinates acting at the
@@ -234,27 +234,35 @@ pub(crate) fn aba_after_fk(
         v_parent = v;
     }
     for i in (0..n).rev() {
-        let s = model.joints[i].motion_subspace();
-        let ia = data.ia[i];
-        let u_col = ia * s;
-        let u_row = if input.symmetric {
+        let joint = &model.joints[i];
+        // S is the axis in the angular (revolute) or linear (prismatic)
+        // half, so IA S and IA^T S take three columns or rows of IA.
+        let half = match joint.kind {
+            JointKind::Revolute => 3,
+            JointKind::Prismatic => 0,
+        };
+        let ia = &data.ia[i];
+        let u_col: Vec6 = ia.fixed_columns::<3>(half) * joint.axis;
+        let u_row: Vec6 = if input.symmetric {
             u_col
         } else {
-            ia.transpose() * s
+            ia.fixed_rows::<3>(half).transpose() * joint.axis
         };
-        let d = s.dot(&u_col) + input.armature;
-        let u = tau[i] - s.dot(&data.pa[i]);
+        let d = u_col.fixed_rows::<3>(half).dot(&joint.axis) + input.armature;
+        let u = tau[i] - data.pa[i].fixed_rows::<3>(half).dot(&joint.axis);
         data.u_col[i] = u_col;
         data.u_row[i] = u_row;
         data.d[i] = d;
         data.u[i] = u;
         if i > 0 {
-            let ia_art = ia - u_col * u_row.transpose() / d;
-            let pa_art = data.pa[i] + ia_art * data.c[i] + u_col * (u / d);
+            // The articulated inertia, in place: IA - U_col U_row^T / d.
+            let ia = &mut data.ia[i];
+            ia.ger(-1.0 / d, &u_col, &u_row, 1.0);
+            let pa_art = data.pa[i] + &*ia * data.c[i] + u_col * (u / d);
             let ia_parent = if input.symmetric {
-                data.x_parent[i].inertia_to_parent_symmetric(&ia_art)
+                data.x_parent[i].inertia_to_parent_symmetric(ia)
             } else {
-                data.x_parent[i].inertia_to_parent(&ia_art)
+                data.x_parent[i].inertia_to_parent(ia)
             };
             data.ia[i - 1] += ia_parent;
             let pa_parent = data.x_parent[i].force_to_parent(&pa_art);

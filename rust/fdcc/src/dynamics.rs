@@ -258,7 +258,7 @@ pub(crate) fn aba_after_fk(
             // The articulated inertia, in place: IA - U_col U_row^T / d.
             let ia = &mut data.ia[i];
             ia.ger(-1.0 / d, &u_col, &u_row, 1.0);
-            let pa_art = data.pa[i] + &*ia * data.c[i] + u_col * (u / d);
+            let pa_art = data.pa[i] + *ia * data.c[i] + u_col * (u / d);
             let ia_parent = if input.symmetric {
                 data.x_parent[i].inertia_to_parent_symmetric(ia)
             } else {

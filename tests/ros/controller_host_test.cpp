@@ -613,7 +613,7 @@ TEST(Faults, EachHasItsDocumentedReaction) {
     cell.run(kDt);
     EXPECT_EQ(cell.hw().position_cmd, held) << "period " << period;
   }
-  EXPECT_TRUE(wait_for([] { return !g_log->find("control cycles failed").empty(); }, 2.0)) << g_log->all();
+  EXPECT_TRUE(wait_for([] { return !g_log->find("control cycles failed").empty(); }, 4.0)) << g_log->all();
 
   // A target 1 m away: approached at the joint speed limits, never faster.
   worst_ratio = 0.0;

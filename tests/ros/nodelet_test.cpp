@@ -47,13 +47,14 @@ class Observer {
     std::lock_guard<std::mutex> lock(mutex_);
     return last_command_;
   }
-  bool said(const std::string& needle) {
+  /// How many /rosout messages so far contain needle.
+  int times_said(const std::string& needle) {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& l : logs_) {
-      if (l.find(needle) != std::string::npos) return true;
-    }
-    return false;
+    int n = 0;
+    for (const auto& l : logs_) n += l.find(needle) != std::string::npos;
+    return n;
   }
+  bool said(const std::string& needle) { return times_said(needle) > 0; }
   std::string logs() {
     std::lock_guard<std::mutex> lock(mutex_);
     std::string out;
@@ -118,8 +119,9 @@ bool set_pause(bool on) {
 }  // namespace
 
 TEST(Nodelet, IsCommandingTheRobot) {
+  // (Its start-up message may precede this test's /rosout subscription;
+  // the outage test below checks the message on resumption.)
   ASSERT_TRUE(wait_for([] { return g_obs->commands() > 10; }, 20.0)) << g_obs->logs();
-  ASSERT_TRUE(wait_for([] { return g_obs->said("commanding from the measured joints"); }, 5.0)) << g_obs->logs();
 }
 
 TEST(Nodelet, ReachesA50mmTargetWithoutOvershoot) {
@@ -149,13 +151,15 @@ TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndAStaleSensorCountsAsZero
   ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }, 10.0));
   const fdcc_pose rest = g_obs->tip();
   const Vec3 dir = axis(g_obs->link("sensor_link"), 2);
+  const int stale_before = g_obs->times_said("no ft_sensor_wrench for more than");
   push_for(pub, {0, 0, 10.0}, 4.0);
   EXPECT_NEAR(dot(sub(position(g_obs->tip()), position(rest)), dir), 10.0 / 500.0, 0.3e-3) << "F / c";
   // The sensor goes silent mid-push: after ft_sensor_timeout its last
   // reading no longer counts and the arm returns to the target.
   sleep_s(4.0);
   EXPECT_LT(norm(sub(position(g_obs->tip()), position(rest))), 0.5e-3);
-  EXPECT_TRUE(g_obs->said("no ft_sensor_wrench for more than")) << g_obs->logs();
+  EXPECT_GT(g_obs->times_said("no ft_sensor_wrench for more than"), stale_before) << g_obs->logs();
+  EXPECT_TRUE(g_obs->said("ft_sensor_wrench is back")) << g_obs->logs();
 }
 
 TEST(Nodelet, StopsCommandingWithoutJointStatesAndResumesWithoutAJump) {
@@ -166,8 +170,12 @@ TEST(Nodelet, StopsCommandingWithoutJointStatesAndResumesWithoutAJump) {
   EXPECT_EQ(g_obs->commands(), before) << "no commands while joint_states are missing";
   EXPECT_TRUE(g_obs->said("stopped commanding")) << g_obs->logs();
   const std::vector<double> q = g_obs->q();
+  const int resumed_before = g_obs->times_said("commanding from the measured joints");
   ASSERT_TRUE(set_pause(false));
   ASSERT_TRUE(wait_for([&] { return g_obs->commands() > before + 10; }, 5.0));
+  EXPECT_TRUE(wait_for(
+      [&] { return g_obs->times_said("commanding from the measured joints") > resumed_before; }, 5.0))
+      << g_obs->logs();
   // The first commands after the outage start from the measured joints.
   EXPECT_LT(norm(sub(position(g_obs->tip()), position(g_obs->tip_at(q)))), 0.5e-3);
 }

@@ -336,10 +336,17 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
                       static_cast<int>(last_failure_.load()), status_name(last_failure_.load()));
     failures_reported_ = failures;
   }
-  if (sensor_stale_.load() && running_.load()) {
-    ROS_WARN_THROTTLE(10.0, "%s: no ft_sensor_wrench for more than %g s; using a zero wrench", ns_.c_str(),
-                      config_.ft_sensor_timeout);
+  // Say so when the sensor goes stale and when it is back; remind while stale.
+  const bool stale = sensor_stale_.load() && running_.load();
+  if (stale && !sensor_reported_stale_) {
+    ROS_WARN("%s: no ft_sensor_wrench for more than %g s; using a zero wrench", ns_.c_str(),
+             config_.ft_sensor_timeout);
+  } else if (stale) {
+    ROS_WARN_THROTTLE(10.0, "%s: still no ft_sensor_wrench; using a zero wrench", ns_.c_str());
+  } else if (sensor_reported_stale_ && running_.load()) {
+    ROS_INFO("%s: ft_sensor_wrench is back", ns_.c_str());
   }
+  sensor_reported_stale_ = stale;
   fdcc_state s{};
   if (!state_out_.read(s)) return;
   const tf2::Transform compliance = to_tf(s.pose);

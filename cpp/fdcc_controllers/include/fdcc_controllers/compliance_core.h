@@ -115,6 +115,7 @@ class ComplianceCore {
   ros::Publisher pose_pub_, twist_pub_;
   ros::Timer publish_timer_;
   std::uint64_t failures_reported_ = 0;
+  bool sensor_reported_stale_ = false;
 };
 
 }  // namespace fdcc_controllers

@@ -281,10 +281,14 @@ TEST(Targets, ATargetInAnotherTfFrameIsTransformed) {
   in_table.orientation[2] = aw * qb[2] + ax * qb[1] - ay * qb[0] + az * qb[3];
   ros::Publisher pub = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 1);
   cell.start();
-  // Give the controller's tf listener the static transform first.
+  // Give the controller's tf listener the static transform first; a target
+  // that still arrives before it is rejected, so it is sent again for 2 s.
   ros::Duration(0.5).sleep();
   publish_when_connected(pub, pose_msg(in_table, "work_table"));
-  cell.run(4.0);
+  int cycle = 0;
+  cell.run(4.0, [&] {
+    if (++cycle % 50 == 0 && cycle <= 250) pub.publish(pose_msg(in_table, "work_table"));
+  });
   EXPECT_LT(norm(sub(position(cell.tip()), goal)), 0.5e-3) << g_log->all();
 }
 

@@ -122,6 +122,13 @@ class Cell {
     }
   }
 
+  void stop() { ASSERT_TRUE(controller_->stopRequest(ros::Time::now())); }
+
+  /// Steps only the simulated robot (no controller update) for seconds.
+  void coast(double seconds) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds / kDt)); ++i) hw_.step(kDt, velocity_);
+  }
+
   fdcc_pose tip() const { return model_->forward_kinematics(hw_.q); }
   fdcc_pose link(const std::string& name) const { return model_->link_pose(name, hw_.q); }
   SimRobotHW& hw() { return hw_; }
@@ -245,6 +252,37 @@ TEST(Targets, A50mmTargetIsReachedWithoutOvershootOnTheVelocityInterface) {
 
 TEST(Targets, MotionControllerReachesTheTarget) {
   reach_50mm("fdcc_controllers/CartesianMotionController", "/reach/motion");
+}
+
+TEST(Targets, StoppingMidMotionLeavesTheArmStill) {
+  for (const std::string type :
+       {"fdcc_controllers/CartesianComplianceController", "fdcc_controllers/VelocityCartesianComplianceController"}) {
+    SCOPED_TRACE(type);
+    const bool velocity = type.find("/Velocity") != std::string::npos;
+    const std::string ns = velocity ? "/stopping/velocity" : "/stopping/position";
+    copy_params(kExampleNs, ns);
+    Cell cell(type, ns);
+    ASSERT_TRUE(cell.init());
+    ros::Publisher pub = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 1);
+    fdcc_pose target = cell.tip();
+    target.position[0] += 0.2;
+    const std::vector<double> q0 = cell.hw().q;
+    cell.start();
+    publish_when_connected(pub, pose_msg(target, "base_link"));
+    cell.run(0.5);
+    ASSERT_GT(max_joint_change(cell.hw().q, q0), 1e-3) << "moving when stopped";
+    cell.stop();
+    for (std::size_t j = 0; j < q0.size(); ++j) {
+      if (velocity) {
+        EXPECT_EQ(cell.hw().velocity_cmd[j], 0.0);
+      } else {
+        EXPECT_EQ(cell.hw().position_cmd[j], cell.hw().q[j]);
+      }
+    }
+    const std::vector<double> at_stop = cell.hw().q;
+    cell.coast(0.5);
+    EXPECT_LT(max_joint_change(cell.hw().q, at_stop), 1e-12) << "the arm stays where it stopped";
+  }
 }
 
 TEST(Targets, ATargetInAnotherTfFrameIsTransformed) {

@@ -292,13 +292,7 @@ fn velocity_limits_bound_every_step() {
 #[test]
 fn the_motion_does_not_depend_on_the_callers_period() {
     let run = |period: f64| {
-        let mut c = UR10.controller(&Params::default());
-        let start = c.state().pose;
-        c.set_target_pose(&Transform::new(
-            start.rot,
-            start.pos + Vec3::new(0.0, 0.05, 0.02),
-        ))
-        .unwrap();
+        let mut c = ur10_towards(&Params::default(), Vec3::new(0.0, 0.05, 0.02));
         let mut q = c.q_command().to_vec();
         for _ in 0..(1.0 / period).round() as usize {
             c.update(&q, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0], period)
@@ -314,13 +308,7 @@ fn the_motion_does_not_depend_on_the_callers_period() {
         assert!(diff < 1e-9, "period {period}: commands differ by {diff}");
     }
     // Periods that are not multiples of the internal step carry the remainder.
-    let mut c = UR10.controller(&Params::default());
-    let start = c.state().pose;
-    c.set_target_pose(&Transform::new(
-        start.rot,
-        start.pos + Vec3::new(0.0, 0.05, 0.02),
-    ))
-    .unwrap();
+    let mut c = ur10_towards(&Params::default(), Vec3::new(0.0, 0.05, 0.02));
     let q0 = c.q_command().to_vec();
     c.update(&q0, &[0.0; 6], 0.0004).unwrap();
     assert_eq!(

@@ -528,7 +528,10 @@ impl Controller {
         } else {
             Vec6::zeros()
         };
-        let control_explicit = in_frame(&kp, &explicit) + in_frame(&kd, &self.explicit_rate);
+        let mut control_explicit = in_frame(&kp, &explicit);
+        if has_kd {
+            control_explicit += in_frame(&kd, &self.explicit_rate);
+        }
         let offset = *self.vm.offset();
         // Classical acceleration = spatial acceleration + [w x v; 0]: that
         // velocity term is known now and goes in as a wrench.

@@ -3,10 +3,10 @@
 //! virtual model's forward dynamics integrated into joint commands.
 
 use crate::error::{Error, Result, check_finite, check_input};
-use crate::kinematics::{fk_unchecked, frame_pose, jacobian};
-use crate::model::{Data, FrameId, Model};
+use crate::model::{FrameId, Model};
 use crate::params::Params;
-use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
+use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
+use crate::virtual_dynamics::{EndEffector, Workspace, at_point};
 use crate::virtual_model::VirtualModel;
 
 /// What the controller exposes after each update, all of the compliance
@@ -60,10 +60,10 @@ impl Default for ControllerState {
 #[derive(Clone, Debug)]
 pub struct Controller {
     model: Model,
-    data: Data,
+    /// The buffers of the virtual model's dynamics.
+    ws: Workspace,
     vm: VirtualModel,
     params: Params,
-    compliance: FrameId,
     sensor: FrameId,
     /// Virtual joint state; `q` is the position command, `qd` the velocity command.
     q: Vec<f64>,
@@ -79,7 +79,7 @@ pub struct Controller {
     bias: Vec6,
     /// Pose of the sensor frame after the last update.
     sensor_pose: Transform,
-    /// Whether `data`, `state.pose`, `state.twist` and `sensor_pose` are the
+    /// Whether `ws`, `state.pose`, `state.twist` and `sensor_pose` are the
     /// kinematics of the current `q`, `qd` (then the next step need not
     /// recompute them: saves one FK and Jacobian per update).
     kinematics_fresh: bool,
@@ -96,6 +96,21 @@ pub struct Controller {
     consts: StepConstants,
 }
 
+/// A 6x6 matrix that is block diagonal with a diagonal linear block, the
+/// form of every inertia of step 6 in compliance axes.
+#[derive(Clone, Copy, Debug)]
+struct BlockDiagonal {
+    lin: Vec3,
+    ang: Mat3,
+}
+
+impl BlockDiagonal {
+    #[inline]
+    fn times(&self, v: &Vec6) -> Vec6 {
+        join(&self.lin.component_mul(&lin(v)), &(self.ang * ang(v)))
+    }
+}
+
 /// The matrices of step 6 that depend only on the parameters and the step
 /// length, computed once instead of every step.
 #[derive(Clone, Copy, Debug)]
@@ -103,14 +118,11 @@ struct StepConstants {
     /// The dt they were made for; NaN: stale.
     dt: f64,
     /// `I + dt K` in the compliance frame.
-    ee_c: Mat6,
+    ee_c: BlockDiagonal,
     /// `(k_p + k_d / dt) (I + dt K)`, compliance frame: the implicit inertia.
-    implicit_c: Mat6,
-    /// The same on the end-effector body (body coordinates).
-    extra_body: Mat6,
-    /// Whether it is symmetric (uniform PD gains, the default): then the
-    /// dynamics take their cheaper symmetric path.
-    symmetric: bool,
+    implicit_c: BlockDiagonal,
+    /// The end effector with the implicit inertia added to its acceleration.
+    ee: EndEffector,
     /// Per-axis gains with the FZI error scale applied.
     kp: [f64; 6],
     kd: [f64; 6],
@@ -121,12 +133,15 @@ struct StepConstants {
 
 impl StepConstants {
     fn stale() -> Self {
+        let zero = BlockDiagonal {
+            lin: Vec3::zeros(),
+            ang: Mat3::zeros(),
+        };
         Self {
             dt: f64::NAN,
-            ee_c: Mat6::zeros(),
-            implicit_c: Mat6::zeros(),
-            extra_body: Mat6::zeros(),
-            symmetric: true,
+            ee_c: zero,
+            implicit_c: zero,
+            ee: EndEffector::default(),
             kp: [0.0; 6],
             kd: [0.0; 6],
             kd_dt: [0.0; 6],
@@ -134,39 +149,29 @@ impl StepConstants {
         }
     }
 
-    fn new(p: &Params, offset: &Transform, dt: f64) -> Self {
+    fn new(p: &Params, vm: &VirtualModel, dt: f64) -> Self {
         let kp = p.pd_p.map(|g| g * p.error_scale);
         let kd = p.pd_d.map(|g| g * p.error_scale);
         let kd_dt = kd.map(|g| g / dt);
-        // The 6x6 end-effector inertia of eq. 7 plus the damper's implicit share.
-        let mut ee_c = Mat6::zeros();
-        ee_c.fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&(Mat3::identity() * p.end_effector_mass));
-        ee_c.fixed_view_mut::<3, 3>(3, 3)
-            .copy_from(&p.inertia_matrix());
-        for (i, k) in p.damping.iter().enumerate() {
-            ee_c[(i, i)] += k * dt;
-        }
-        // diag(k_p + k_d / dt) ee_c: row i scaled by its gain.
-        let mut implicit_c = ee_c;
-        for (i, (p_i, d_i)) in kp.iter().zip(&kd_dt).enumerate() {
-            for j in 0..6 {
-                implicit_c[(i, j)] *= p_i + d_i;
-            }
-        }
-        // With equal gains on every axis the implicit inertia is a multiple
-        // of a symmetric one, and exactly symmetric.
-        let symmetric = implicit_c == implicit_c.transpose();
+        let gain = |i: usize| kp[i] + kd_dt[i];
+        let d = |i: usize| p.damping[i];
+        // The end-effector inertia of eq. 7 plus the damper's implicit share.
+        let ee_c = BlockDiagonal {
+            lin: Vec3::repeat(p.end_effector_mass) + Vec3::new(d(0), d(1), d(2)) * dt,
+            ang: p.inertia_matrix() + Mat3::from_diagonal(&Vec3::new(d(3), d(4), d(5))) * dt,
+        };
+        // diag(k_p + k_d / dt) ee_c: rows scaled by their gains.
+        let implicit_c = BlockDiagonal {
+            lin: ee_c
+                .lin
+                .component_mul(&Vec3::new(gain(0), gain(1), gain(2))),
+            ang: Mat3::from_diagonal(&Vec3::new(gain(3), gain(4), gain(5))) * ee_c.ang,
+        };
         Self {
             dt,
             ee_c,
             implicit_c,
-            extra_body: if symmetric {
-                offset.inertia_to_parent_symmetric(&implicit_c)
-            } else {
-                offset.inertia_to_parent(&implicit_c)
-            },
-            symmetric,
+            ee: vm.end_effector(implicit_c.lin, &implicit_c.ang),
             kp,
             kd,
             kd_dt,
@@ -199,10 +204,9 @@ impl Controller {
         let n = model.dof();
         let mut c = Self {
             model: model.clone(),
-            data: Data::new(model),
+            ws: Workspace::new(n),
             vm,
             params: *params,
-            compliance,
             sensor,
             q: vec![0.0; n],
             qd: vec![0.0; n],
@@ -436,46 +440,41 @@ impl Controller {
 
     /// Pose, twist and sensor orientation from the virtual state.
     fn refresh_state(&mut self) {
-        fk_unchecked(&self.model, &mut self.data, &self.q);
-        self.state.pose = frame_pose(&self.model, &self.data, self.compliance);
-        self.sensor_pose = frame_pose(&self.model, &self.data, self.sensor);
-        let j = jacobian(&self.model, &mut self.data, self.compliance);
-        self.state.twist = twist_of(j, &self.qd);
+        self.vm.kinematics(&mut self.ws, &self.q, &self.qd);
+        self.state.pose = self.vm.compliance_pose(&self.ws);
+        self.sensor_pose = self.vm.frame_pose(&self.ws, self.sensor);
+        self.state.twist = self.vm.compliance_twist(&self.ws, &self.state.pose);
         self.kinematics_fresh = true;
     }
 
     /// One internal step of length `dt` (DESIGN 4.3, steps 1-8).
+    ///
+    /// The diagonal gains act along the compliance frame's axes, so the
+    /// wrenches are formed there (suffix `_c`) and rotated into the base
+    /// frame once for the state.
     fn step(&mut self, dt: f64) {
-        let p = self.params;
         // 1. Pose and twist of the compliance frame from the virtual state
         // (the ones the last update ended with, if q and qd did not change).
         if !self.kinematics_fresh {
-            fk_unchecked(&self.model, &mut self.data, &self.q);
-            self.state.pose = frame_pose(&self.model, &self.data, self.compliance);
-            self.sensor_pose = frame_pose(&self.model, &self.data, self.sensor);
-            self.state.twist = twist_of(
-                jacobian(&self.model, &mut self.data, self.compliance),
-                &self.qd,
-            );
+            self.refresh_state();
         }
+        #[allow(clippy::float_cmp)] // exactly the dt the constants were made for
+        if self.consts.dt != dt {
+            self.consts = StepConstants::new(&self.params, &self.vm, dt);
+        }
+        let (p, k) = (&self.params, &self.consts);
         let (pose, sensor_pose, twist) = (self.state.pose, self.sensor_pose, self.state.twist);
-        let r = pose.rot;
-        // Diagonal gains act along the compliance frame's axes.
-        let in_frame = |gains: &[f64; 6], w: &Vec6| -> Vec6 {
-            let l = r * Vec3::new(gains[0], gains[1], gains[2])
-                .component_mul(&(r.transpose() * lin(w)));
-            let a = r * Vec3::new(gains[3], gains[4], gains[5])
-                .component_mul(&(r.transpose() * ang(w)));
-            join(&l, &a)
-        };
+        let r = &pose.rot;
+        let rt = r.transpose();
+        let twist_c = rotate6(&rt, &twist);
 
         // 2. Impedance: spring (eq. 2) and the explicit part of the damper (eq. 3).
         let error = join(
             &(self.target.pos - pose.pos),
-            &log_rotation(&(self.target.rot * r.transpose())),
+            &log_rotation(&(self.target.rot * rt)),
         );
-        let mut spring = in_frame(&p.stiffness, &error);
-        let damper_explicit = -in_frame(&p.damping, &twist);
+        let mut spring_c = scaled(&p.stiffness, &rotate6(&rt, &error));
+        let damper_explicit_c = -scaled(&p.damping, &twist_c);
 
         // 3. Admittance: sensor wrench without bias and tool weight, moved to
         // the compliance point (force rotated, moment shifted), base axes.
@@ -484,20 +483,21 @@ impl Controller {
         let m_s = sensor_pose.rot * ang(&s) + (sensor_pose.pos - pose.pos).cross(&f_s);
         let sensor = join(&f_s, &m_s);
 
-        // 4. Force control: the target wrench in base axes.
-        let target_wrench = if p.hand_frame_control {
-            rotate6(&r, &self.target_wrench)
-        } else {
+        // 4. Force control: the target wrench in compliance axes.
+        let target_c = if p.hand_frame_control {
             self.target_wrench
+        } else {
+            rotate6(&rt, &self.target_wrench)
         };
 
-        // 5. Exact force control (eqs. 9-12): drop the spring's part along F_d.
+        // 5. Exact force control (eqs. 9-12): drop the spring's part along F_d
+        // (a projection, so the same in any axes).
         if p.exact_force_control {
-            let f = remove_parallel(&lin(&spring), &lin(&target_wrench));
-            let m = remove_parallel(&ang(&spring), &ang(&target_wrench));
-            spring = join(&f, &m);
+            let f = remove_parallel(&lin(&spring_c), &lin(&target_c));
+            let m = remove_parallel(&ang(&spring_c), &ang(&target_c));
+            spring_c = join(&f, &m);
         }
-        let explicit = sensor + target_wrench + spring + damper_explicit;
+        let explicit_c = rotate6(&rt, &sensor) + target_c + spring_c + damper_explicit_c;
 
         // 6. PD on the net wrench (eq. 13), per axis of the compliance frame:
         // F_c = k_p F_net + k_d dF_net/dt with F_net = E - M xdd, where E is
@@ -505,40 +505,19 @@ impl Controller {
         // implicit share of the damper. The xdd-dependent part is solved
         // together with the dynamics (DESIGN 4.3): with a backward difference
         // for its derivative, it is the inertia (k_p + k_d / dt) M added to
-        // the end-effector body, plus (k_d / dt) M xdd_prev as a known wrench.
-        // The derivative of E is low-pass filtered (sensor noise lives there).
-        #[allow(clippy::float_cmp)] // exactly the dt the constants were made for
-        if self.consts.dt != dt {
-            self.consts = StepConstants::new(&p, self.vm.offset(), dt);
+        // the end effector, plus (k_d / dt) M xdd_prev as a known wrench.
+        // The derivative of E (base axes) is low-pass filtered (sensor noise
+        // lives there).
+        let mut control_c = scaled(&k.kp, &explicit_c);
+        if k.has_kd {
+            let previous_c = k.ee_c.times(&rotate6(&rt, &self.acc_prev));
+            control_c +=
+                scaled(&k.kd, &rotate6(&rt, &self.explicit_rate)) + scaled(&k.kd_dt, &previous_c);
         }
-        let StepConstants {
-            ee_c,
-            implicit_c,
-            extra_body,
-            symmetric,
-            kp,
-            kd,
-            kd_dt,
-            has_kd,
-            ..
-        } = self.consts;
-        let rt = r.transpose();
-        let previous_c = if has_kd {
-            Mat6::from_diagonal(&Vec6::from(kd_dt)) * ee_c * rotate6(&rt, &self.acc_prev)
-        } else {
-            Vec6::zeros()
-        };
-        let mut control_explicit = in_frame(&kp, &explicit);
-        if has_kd {
-            control_explicit += in_frame(&kd, &self.explicit_rate);
-        }
-        let offset = *self.vm.offset();
         // Classical acceleration = spatial acceleration + [w x v; 0]: that
         // velocity term is known now and goes in as a wrench.
-        let twist_c = rotate6(&rt, &twist);
-        let coriolis_c = join(&ang(&twist_c).cross(&lin(&twist_c)), &Vec3::zeros());
-        let control_c = rotate6(&rt, &control_explicit) + previous_c - implicit_c * coriolis_c;
-        let wrench_body = offset.force_to_parent(&control_c);
+        let coriolis_c = ang(&twist_c).cross(&lin(&twist_c));
+        control_c -= join(&k.implicit_c.lin.component_mul(&coriolis_c), &Vec3::zeros());
 
         // 7. Forward dynamics of the virtual model (eq. 16), with the joint
         // damping of Section III-B: tau = -d (qd + dt qdd), implicit, so that
@@ -549,29 +528,28 @@ impl Controller {
             *t = -p.nullspace_damping * v;
         }
         let armature = p.nullspace_damping * dt;
-        self.vm.solve(
-            &self.model,
-            &mut self.data,
-            &self.qd,
+        let a_body = self.vm.solve(
+            &mut self.ws,
+            &pose,
+            &k.ee,
             &self.tau,
-            Some((extra_body, symmetric)),
             armature,
-            wrench_body,
+            &rotate6(r, &control_c),
         );
 
-        // The classical acceleration of the compliance frame this step produced.
-        let body = self.vm.body();
-        let a_c = offset.motion_to_child(&self.data.a[body]);
-        let v_c = offset.motion_to_child(&self.data.v[body]);
-        let acc_c = join(&(lin(&a_c) + ang(&v_c).cross(&lin(&v_c))), &ang(&a_c));
-        let acc = rotate6(&r, &acc_c);
-        let implicit = rotate6(&r, &(ee_c * acc_c));
-        let inertia = -mass_times(&p, &r, &acc);
-        let damper = -implicit - inertia + damper_explicit;
-        let net = explicit - implicit;
+        // The classical acceleration of the compliance frame this step
+        // produced (base axes), and its spatial acceleration (compliance axes).
+        let a_point = at_point(&a_body, &pose.pos);
+        let acc = join(
+            &(lin(&a_point) + ang(&twist).cross(&lin(&twist))),
+            &ang(&a_point),
+        );
+        let acc_c = rotate6(&rt, &acc);
+        let a_c = rotate6(&rt, &a_point);
 
         // Filtered derivative of E and this step's acceleration, for the D
         // term of the next step.
+        let explicit = rotate6(r, &explicit_c);
         if let Some(prev) = self.explicit_prev {
             let alpha = dt / (p.pd_d_filter_time + dt);
             self.explicit_rate += alpha * ((explicit - prev) / dt - self.explicit_rate);
@@ -583,7 +561,7 @@ impl Controller {
         for (i, joint) in self.model.joints().iter().enumerate() {
             let amax = joint.max_acceleration.min(p.max_joint_acceleration);
             let vmax = joint.max_velocity.min(p.max_joint_velocity);
-            let qdd = self.data.qdd[i].clamp(-amax, amax);
+            let qdd = self.ws.qdd[i].clamp(-amax, amax);
             let mut qd = (self.qd[i] + qdd * dt).clamp(-vmax, vmax);
             let mut q = self.q[i] + qd * dt;
             if q > joint.upper {
@@ -598,25 +576,26 @@ impl Controller {
         }
         self.kinematics_fresh = false;
 
+        // The wrenches of Fig. 4 in base axes.
+        let implicit = rotate6(r, &k.ee_c.times(&acc_c));
+        let inertia = -mass_times(p, r, &acc);
+        let damper_explicit = rotate6(r, &damper_explicit_c);
         let st = &mut self.state;
         st.acceleration = acc;
-        st.net_wrench = net;
-        st.spring_wrench = spring;
-        st.damper_wrench = damper;
+        st.net_wrench = explicit - implicit;
+        st.spring_wrench = rotate6(r, &spring_c);
+        st.damper_wrench = -implicit - inertia + damper_explicit;
         st.inertia_wrench = inertia;
         st.sensor_wrench = sensor;
-        st.target_wrench = target_wrench;
-        st.control_wrench = rotate6(&r, &(control_c - implicit_c * a_c));
+        st.target_wrench = rotate6(r, &target_c);
+        st.control_wrench = rotate6(r, &(control_c - k.implicit_c.times(&a_c)));
     }
 }
 
-/// `J qd` for a 6 x n Jacobian.
-fn twist_of(j: &nalgebra::Matrix6xX<f64>, qd: &[f64]) -> Vec6 {
-    let mut t = Vec6::zeros();
-    for (col, v) in j.column_iter().zip(qd) {
-        t += col * *v;
-    }
-    t
+/// A 6-vector scaled entry by entry by diagonal gains.
+#[inline]
+fn scaled(gains: &[f64; 6], v: &Vec6) -> Vec6 {
+    Vec6::from(*gains).component_mul(v)
 }
 
 /// The 6D inertia of eq. 7 (compliance-frame axes) times a base-frame acceleration.

@@ -40,6 +40,7 @@ mod model;
 mod params;
 pub mod spatial;
 mod urdf;
+mod virtual_dynamics;
 mod virtual_model;
 
 pub use controller::{Controller, ControllerState};

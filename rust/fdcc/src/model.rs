@@ -236,6 +236,8 @@ pub struct Data {
     pub mass_matrix: DMatrix<f64>,
     /// Jacobian of the last [`crate::jacobian`] (6 x n, rows `[v; w]`).
     pub jacobian: Matrix6xX<f64>,
+    /// The buffers of the virtual model's fast path.
+    pub(crate) fast: crate::virtual_dynamics::Workspace,
 }
 
 impl Data {
@@ -259,6 +261,7 @@ impl Data {
             qdd: vec![0.0; n],
             mass_matrix: DMatrix::zeros(n, n),
             jacobian: Matrix6xX::zeros(n),
+            fast: crate::virtual_dynamics::Workspace::new(n),
         }
     }
 }

@@ -2,12 +2,13 @@
 //! with every moving link nearly massless and one freely chosen inertia at
 //! the compliance point, without gravity.
 
+#[cfg(test)]
 use crate::dynamics::{AbaInput, aba_after_fk};
 use crate::error::{Error, Result, check_finite, check_input};
-use crate::kinematics::fk_unchecked;
 use crate::model::{Data, FrameId, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, rigid_inertia};
+use crate::virtual_dynamics::{self, AlignedChain, EndEffector, PointMassLinks, Workspace};
 
 /// Radius of gyration giving each link its negligible rotational inertia
 /// `link_mass * r^2` (kg m^2): small enough not to matter (1e-6 kg m^2 for the
@@ -17,9 +18,17 @@ pub const LINK_GYRATION_RADIUS: f64 = 0.01;
 /// Inertias of the virtual model of a chain, ready for forward dynamics.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VirtualModel {
+    /// Body-frame inertias, for the general algorithms and inspection.
     inertias: Vec<Mat6>,
     body: usize,
     offset: Transform,
+    compliance: FrameId,
+    /// The fast path's view of the same model (`virtual_dynamics`).
+    chain: AlignedChain,
+    links: PointMassLinks,
+    ee_mass: f64,
+    /// Rotational inertia of the end effector in compliance axes.
+    ee_rot: Mat3,
 }
 
 impl VirtualModel {
@@ -38,6 +47,14 @@ impl VirtualModel {
             inertias: vec![Mat6::zeros(); model.dof()],
             body,
             offset: frame.offset,
+            compliance,
+            chain: AlignedChain::new(model),
+            links: PointMassLinks {
+                mass: 0.0,
+                rot: 0.0,
+            },
+            ee_mass: 0.0,
+            ee_rot: Mat3::zeros(),
         };
         vm.set_params(params);
         Ok(vm)
@@ -56,6 +73,12 @@ impl VirtualModel {
         let ee_rot = r * params.inertia_matrix() * r.transpose();
         self.inertias[self.body] +=
             rigid_inertia(params.end_effector_mass, &self.offset.pos, &ee_rot);
+        self.links = PointMassLinks {
+            mass: link,
+            rot: link * LINK_GYRATION_RADIUS * LINK_GYRATION_RADIUS,
+        };
+        self.ee_mass = params.end_effector_mass;
+        self.ee_rot = params.inertia_matrix();
     }
 
     /// Spatial inertia of each body of the virtual model in its own frame.
@@ -90,22 +113,73 @@ impl VirtualModel {
         check_input("qd", qd, n)?;
         check_input("tau", tau, n)?;
         check_finite("wrench", wrench)?;
-        fk_unchecked(model, data, q);
-        let pose = data.o_m[self.body].compose(&self.offset);
-        // Base axes at the compliance point -> body coordinates.
-        let at = Transform::new(Mat3::identity(), pose.pos);
-        let w = data.o_m[self.body].force_to_child(&at.force_to_parent(&Vec6::from(*wrench)));
-        self.solve(model, data, qd, tau, None, 0.0, w);
+        let ws = &mut data.fast;
+        self.kinematics(ws, q, qd);
+        let pose = self.compliance_pose(ws);
+        let ee = self.end_effector(Vec3::zeros(), &Mat3::zeros());
+        self.solve(ws, &pose, &ee, tau, 0.0, &Vec6::from(*wrench));
+        data.qdd.copy_from_slice(&data.fast.qdd);
         Ok(&data.qdd)
     }
 
-    /// ABA on the virtual inertias after FK, with an optional extra inertia
-    /// (body coordinates; flagged if symmetric) on the end-effector body, an armature on every
-    /// joint and a wrench on the end-effector body (body coordinates about
-    /// the body origin).
-    // The kernel's inputs are all needed; grouping them would only rename them.
-    #[allow(clippy::too_many_arguments)]
+    /// The fast path's kinematics of every body at `(q, qd)` (sizes checked
+    /// by the caller).
+    pub(crate) fn kinematics(&self, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
+        self.chain.kinematics(ws, q, qd);
+    }
+
+    /// Pose of a chain frame after [`Self::kinematics`].
+    pub(crate) fn frame_pose(&self, ws: &Workspace, frame: FrameId) -> Transform {
+        self.chain.frame_pose(ws, frame)
+    }
+
+    /// Pose of the compliance frame after [`Self::kinematics`].
+    pub(crate) fn compliance_pose(&self, ws: &Workspace) -> Transform {
+        self.chain.frame_pose(ws, self.compliance)
+    }
+
+    /// Twist `[v; w]` of the compliance frame at its origin `pose.pos`
+    /// (base axes) after [`Self::kinematics`].
+    pub(crate) fn compliance_twist(&self, ws: &Workspace, pose: &Transform) -> Vec6 {
+        self.chain.frame_twist(ws, self.compliance, &pose.pos)
+    }
+
+    /// The end effector with an extra inertia on its acceleration, block
+    /// diagonal in compliance axes (diagonal linear block `extra_lin`,
+    /// angular block `extra_ang`).
+    pub(crate) fn end_effector(&self, extra_lin: Vec3, extra_ang: &Mat3) -> EndEffector {
+        EndEffector {
+            body: self.body,
+            mass: self.ee_mass,
+            rot_inertia: self.ee_rot,
+            accel_lin: Vec3::repeat(self.ee_mass) + extra_lin,
+            accel_ang: self.ee_rot + extra_ang,
+        }
+    }
+
+    /// The fast path's forward dynamics after [`Self::kinematics`], with an
+    /// armature on every joint and a `wrench` (base axes) at the compliance
+    /// point `pose`; `ws.qdd` gets the joint accelerations, the end-effector
+    /// body's spatial acceleration (base coordinates, about the base origin)
+    /// is returned.
     pub(crate) fn solve(
+        &self,
+        ws: &mut Workspace,
+        pose: &Transform,
+        ee: &EndEffector,
+        tau: &[f64],
+        armature: f64,
+        wrench: &Vec6,
+    ) -> Vec6 {
+        virtual_dynamics::forward_dynamics(ws, &self.links, ee, pose, tau, armature, wrench)
+    }
+
+    /// The general ABA (body coordinates) on the same model: the reference
+    /// the fast path is tested against. `extra` is an inertia on the
+    /// end-effector body's acceleration (body coordinates), `wrench` acts on
+    /// that body (body coordinates about its origin).
+    #[cfg(test)]
+    pub(crate) fn solve_general(
         &self,
         model: &Model,
         data: &mut Data,
@@ -130,6 +204,7 @@ impl VirtualModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kinematics::fk_unchecked;
 
     /// The symmetric fast path of the dynamics against the general one, on
     /// the virtual model with a symmetric extra inertia (equal PD gains).
@@ -155,7 +230,7 @@ mod tests {
         let wrench = Vec6::new(2.0, -1.0, 3.0, 0.1, 0.2, -0.3);
         let mut data = Data::new(&model);
         fk_unchecked(&model, &mut data, &q);
-        vm.solve(
+        vm.solve_general(
             &model,
             &mut data,
             &qd,
@@ -165,7 +240,7 @@ mod tests {
             wrench,
         );
         let fast = data.qdd.clone();
-        vm.solve(
+        vm.solve_general(
             &model,
             &mut data,
             &qd,

@@ -179,6 +179,7 @@ impl VirtualModel {
     /// end-effector body's acceleration (body coordinates), `wrench` acts on
     /// that body (body coordinates about its origin).
     #[cfg(test)]
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn solve_general(
         &self,
         model: &Model,
@@ -251,6 +252,176 @@ mod tests {
         );
         for (f, g) in fast.iter().zip(&data.qdd) {
             assert!((f - g).abs() <= 1e-9 * g.abs().max(1.0), "{f} vs {g}");
+        }
+    }
+
+    /// Deterministic pseudo-random numbers in [-1, 1) for the tests' states.
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+        fn vec(&mut self, n: usize, scale: f64) -> Vec<f64> {
+            (0..n).map(|_| scale * self.next()).collect()
+        }
+    }
+
+    /// The chains the fast path is checked on: revolute and prismatic joints,
+    /// skewed axes, and a compliance frame on a body before the last.
+    fn chains() -> Vec<(Model, &'static str, &'static str)> {
+        let load = |urdf: &str, base: &str, tip: &str| {
+            Model::from_urdf(urdf, base, tip).expect("test chain loads")
+        };
+        vec![
+            (
+                load(
+                    include_str!("../../../robots/ur10.urdf"),
+                    "base_link",
+                    "tcp",
+                ),
+                "tcp",
+                "sensor_link",
+            ),
+            (
+                load(
+                    include_str!("../../../robots/lwa4p.urdf"),
+                    "base_link",
+                    "tcp",
+                ),
+                "tcp",
+                "sensor_link",
+            ),
+            (
+                load(
+                    include_str!("../../../tests/urdf/arm7.urdf"),
+                    "base_link",
+                    "tcp",
+                ),
+                "tcp",
+                "sensor_link",
+            ),
+            (
+                load(
+                    include_str!("../../../tests/urdf/tricky.urdf"),
+                    "world",
+                    "tool",
+                ),
+                "tool",
+                "rod",
+            ),
+            (
+                load(
+                    include_str!("../../../tests/urdf/tricky.urdf"),
+                    "world",
+                    "tool",
+                ),
+                "bracket_link",
+                "base_link",
+            ),
+        ]
+    }
+
+    fn close(what: &str, fast: &[f64], general: &[f64]) {
+        let scale = general.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+        for (f, g) in fast.iter().zip(general) {
+            assert!((f - g).abs() <= 1e-10 * scale, "{what}: {f} vs {g}");
+        }
+    }
+
+    /// The fast path's kinematics against forward kinematics and the Jacobian
+    /// of the general algorithms.
+    #[test]
+    fn the_fast_kinematics_are_the_general_ones() {
+        let mut rng = Lcg(7);
+        for (model, compliance, _) in chains() {
+            let frame = model.frame_id(compliance).expect("on the chain");
+            let vm = VirtualModel::new(&model, frame, &Params::default()).expect("valid");
+            let mut data = Data::new(&model);
+            let n = model.dof();
+            for _ in 0..20 {
+                let (q, qd) = (rng.vec(n, 2.5), rng.vec(n, 1.5));
+                vm.kinematics(&mut data.fast, &q, &qd);
+                fk_unchecked(&model, &mut data, &q);
+                for id in 0..model.frames().len() {
+                    let fast = vm.frame_pose(&data.fast, FrameId(id));
+                    let general = crate::kinematics::frame_pose(&model, &data, FrameId(id));
+                    close("rotation", fast.rot.as_slice(), general.rot.as_slice());
+                    close("position", fast.pos.as_slice(), general.pos.as_slice());
+                }
+                let pose = vm.compliance_pose(&data.fast);
+                let twist = vm.compliance_twist(&data.fast, &pose);
+                let j = crate::kinematics::jacobian(&model, &mut data, frame);
+                let expected = j * nalgebra::DVector::from_column_slice(&qd);
+                close("twist", twist.as_slice(), expected.as_slice());
+            }
+        }
+    }
+
+    /// The fast path's forward dynamics against the general ABA on the same
+    /// inertias, with symmetric and non-symmetric extra end-effector
+    /// inertias, an armature, joint torques and a wrench.
+    #[test]
+    fn the_fast_dynamics_are_the_general_aba() {
+        let mut rng = Lcg(11);
+        for (model, compliance, _) in chains() {
+            let frame = model.frame_id(compliance).expect("on the chain");
+            let params = Params {
+                link_mass: 0.03,
+                end_effector_mass: 2.5,
+                end_effector_inertia: [0.05, 0.06, 0.04, 0.004, -0.003, 0.002],
+                ..Params::default()
+            };
+            let vm = VirtualModel::new(&model, frame, &params).expect("valid");
+            let mut data = Data::new(&model);
+            let n = model.dof();
+            for k in 0..40 {
+                let (q, qd, tau) = (rng.vec(n, 2.5), rng.vec(n, 1.5), rng.vec(n, 0.5));
+                let w = Vec6::from_column_slice(&rng.vec(6, 10.0));
+                let lin = Vec3::new(3.0 + rng.next(), 2.0 + rng.next(), 4.0 + rng.next());
+                let mut ang = Mat3::from_diagonal(&Vec3::new(0.3, 0.2, 0.4));
+                ang[(0, 1)] = 0.05 * rng.next();
+                ang[(1, 0)] = if k % 2 == 0 { ang[(0, 1)] } else { 0.03 };
+                ang[(2, 1)] = 0.02;
+                ang[(1, 2)] = if k % 2 == 0 { 0.02 } else { -0.01 };
+                let armature = 0.001 * (k % 3) as f64;
+
+                vm.kinematics(&mut data.fast, &q, &qd);
+                let pose = vm.compliance_pose(&data.fast);
+                let ee = vm.end_effector(lin, &ang);
+                let a_fast = vm.solve(&mut data.fast, &pose, &ee, &tau, armature, &w);
+
+                fk_unchecked(&model, &mut data, &q);
+                let mut extra_c = Mat6::zeros();
+                extra_c
+                    .fixed_view_mut::<3, 3>(0, 0)
+                    .copy_from(&Mat3::from_diagonal(&lin));
+                extra_c.fixed_view_mut::<3, 3>(3, 3).copy_from(&ang);
+                let symmetric = extra_c == extra_c.transpose();
+                let extra = vm.offset().inertia_to_parent(&extra_c);
+                let at = Transform::new(Mat3::identity(), pose.pos);
+                let body = vm.body();
+                let w_body = data.o_m[body].force_to_child(&at.force_to_parent(&w));
+                vm.solve_general(
+                    &model,
+                    &mut data,
+                    &qd,
+                    &tau,
+                    Some((extra, symmetric)),
+                    armature,
+                    w_body,
+                );
+                close("qdd", &data.fast.qdd, &data.qdd);
+                let a_general = data.o_m[body].motion_to_parent(&data.a[body]);
+                close(
+                    "end-effector acceleration",
+                    a_fast.as_slice(),
+                    a_general.as_slice(),
+                );
+            }
         }
     }
 }

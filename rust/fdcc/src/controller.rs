@@ -6,7 +6,7 @@ use crate::error::{Error, Result, check_finite, check_input};
 use crate::model::{FrameId, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
-use crate::virtual_dynamics::{EndEffector, Workspace, at_point};
+use crate::virtual_dynamics::{EndEffector, Workspace};
 use crate::virtual_model::VirtualModel;
 
 /// What the controller exposes after each update, all of the compliance
@@ -77,9 +77,11 @@ pub struct Controller {
     sensor_raw: Vec6,
     /// Sensor bias stored by the last tare (sensor frame).
     bias: Vec6,
-    /// Pose of the sensor frame after the last update.
-    sensor_pose: Transform,
-    /// Whether `ws`, `state.pose`, `state.twist` and `sensor_pose` are the
+    /// Pose of the sensor frame in the compliance frame after the last update.
+    sensor_in_c: Transform,
+    /// Twist of the compliance frame in its own axes after the last update.
+    twist_c: Vec6,
+    /// Whether `ws`, `state.pose`, `state.twist`, `twist_c` and `sensor_in_c` are the
     /// kinematics of the current `q`, `qd` (then the next step need not
     /// recompute them: saves one FK and Jacobian per update).
     kinematics_fresh: bool,
@@ -217,7 +219,8 @@ impl Controller {
             target_wrench: Vec6::zeros(),
             sensor_raw: Vec6::zeros(),
             bias: Vec6::zeros(),
-            sensor_pose: Transform::identity(),
+            sensor_in_c: Transform::identity(),
+            twist_c: Vec6::zeros(),
             kinematics_fresh: false,
             explicit_prev: None,
             explicit_rate: Vec6::zeros(),
@@ -317,7 +320,9 @@ impl Controller {
     /// Stores the current sensor reading (tool weight removed) as the bias
     /// to subtract from now on. Real-time safe.
     pub fn tare(&mut self) {
-        self.bias = self.sensor_raw - self.tool_weight(&self.sensor_pose.rot);
+        let sensor_rot = self.state.pose.rot * self.sensor_in_c.rot;
+        self.bias = self.sensor_raw
+            - self.tool_weight(&(sensor_rot.transpose() * Vec3::from(self.params.gravity)));
     }
 
     /// Joint position command (the virtual `q`), rad or m.
@@ -431,19 +436,21 @@ impl Controller {
         self.acc_prev = Vec6::zeros();
     }
 
-    /// The weight of the tool as the sensor sees it, for a sensor orientation.
-    fn tool_weight(&self, sensor_rot: &Mat3) -> Vec6 {
+    /// The weight of the tool as the sensor sees it, for gravity in sensor axes.
+    fn tool_weight(&self, gravity_in_sensor: &Vec3) -> Vec6 {
         let p = &self.params;
-        let g = sensor_rot.transpose() * Vec3::from(p.gravity) * p.tool_mass;
+        let g = gravity_in_sensor * p.tool_mass;
         join(&g, &Vec3::from(p.tool_com).cross(&g))
     }
 
-    /// Pose, twist and sensor orientation from the virtual state.
+    /// Pose, twist and sensor pose from the virtual state.
     fn refresh_state(&mut self) {
         self.vm.kinematics(&mut self.ws, &self.q, &self.qd);
-        self.state.pose = self.vm.compliance_pose(&self.ws);
-        self.sensor_pose = self.vm.frame_pose(&self.ws, self.sensor);
-        self.state.twist = self.vm.compliance_twist(&self.ws, &self.state.pose);
+        let pose = self.vm.compliance_pose(&self.ws);
+        self.sensor_in_c = self.vm.frame_in_compliance(&self.ws, self.sensor);
+        self.twist_c = self.vm.compliance_twist(&self.ws);
+        self.state.twist = rotate6(&pose.rot, &self.twist_c);
+        self.state.pose = pose;
         self.kinematics_fresh = true;
     }
 
@@ -463,10 +470,9 @@ impl Controller {
             self.consts = StepConstants::new(&self.params, &self.vm, dt);
         }
         let (p, k) = (&self.params, &self.consts);
-        let (pose, sensor_pose, twist) = (self.state.pose, self.sensor_pose, self.state.twist);
+        let (pose, sensor, twist_c) = (self.state.pose, self.sensor_in_c, self.twist_c);
         let r = &pose.rot;
         let rt = r.transpose();
-        let twist_c = rotate6(&rt, &twist);
 
         // 2. Impedance: spring (eq. 2) and the explicit part of the damper (eq. 3).
         let error = join(
@@ -477,11 +483,14 @@ impl Controller {
         let damper_explicit_c = -scaled(&p.damping, &twist_c);
 
         // 3. Admittance: sensor wrench without bias and tool weight, moved to
-        // the compliance point (force rotated, moment shifted), base axes.
-        let s = self.sensor_raw - self.bias - self.tool_weight(&sensor_pose.rot);
-        let f_s = sensor_pose.rot * lin(&s);
-        let m_s = sensor_pose.rot * ang(&s) + (sensor_pose.pos - pose.pos).cross(&f_s);
-        let sensor = join(&f_s, &m_s);
+        // the compliance point (force rotated, moment shifted).
+        let mut s = self.sensor_raw - self.bias;
+        if p.tool_mass != 0.0 {
+            let g = sensor.rot.transpose() * (rt * Vec3::from(p.gravity));
+            s -= self.tool_weight(&g);
+        }
+        let f_s = sensor.rot * lin(&s);
+        let sensor_c = join(&f_s, &(sensor.rot * ang(&s) + sensor.pos.cross(&f_s)));
 
         // 4. Force control: the target wrench in compliance axes.
         let target_c = if p.hand_frame_control {
@@ -497,7 +506,7 @@ impl Controller {
             let m = remove_parallel(&ang(&spring_c), &ang(&target_c));
             spring_c = join(&f, &m);
         }
-        let explicit_c = rotate6(&rt, &sensor) + target_c + spring_c + damper_explicit_c;
+        let explicit_c = sensor_c + target_c + spring_c + damper_explicit_c;
 
         // 6. PD on the net wrench (eq. 13), per axis of the compliance frame:
         // F_c = k_p F_net + k_d dF_net/dt with F_net = E - M xdd, where E is
@@ -528,24 +537,14 @@ impl Controller {
             *t = -p.nullspace_damping * v;
         }
         let armature = p.nullspace_damping * dt;
-        let a_body = self.vm.solve(
-            &mut self.ws,
-            &pose,
-            &k.ee,
-            &self.tau,
-            armature,
-            &rotate6(r, &control_c),
-        );
+        let a_c = self
+            .vm
+            .solve(&mut self.ws, &k.ee, &self.tau, armature, &control_c);
 
         // The classical acceleration of the compliance frame this step
-        // produced (base axes), and its spatial acceleration (compliance axes).
-        let a_point = at_point(&a_body, &pose.pos);
-        let acc = join(
-            &(lin(&a_point) + ang(&twist).cross(&lin(&twist))),
-            &ang(&a_point),
-        );
-        let acc_c = rotate6(&rt, &acc);
-        let a_c = rotate6(&rt, &a_point);
+        // produced: its spatial acceleration plus [w x v; 0].
+        let acc_c = a_c + join(&coriolis_c, &Vec3::zeros());
+        let acc = rotate6(r, &acc_c);
 
         // Filtered derivative of E and this step's acceleration, for the D
         // term of the next step.
@@ -586,7 +585,7 @@ impl Controller {
         st.spring_wrench = rotate6(r, &spring_c);
         st.damper_wrench = -implicit - inertia + damper_explicit;
         st.inertia_wrench = inertia;
-        st.sensor_wrench = sensor;
+        st.sensor_wrench = rotate6(r, &sensor_c);
         st.target_wrench = rotate6(r, &target_c);
         st.control_wrench = rotate6(r, &(control_c - k.implicit_c.times(&a_c)));
     }

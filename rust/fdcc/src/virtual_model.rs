@@ -7,7 +7,7 @@ use crate::dynamics::{AbaInput, aba_after_fk};
 use crate::error::{Error, Result, check_finite, check_input};
 use crate::model::{Data, FrameId, Model};
 use crate::params::Params;
-use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, rigid_inertia};
+use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, rigid_inertia, rotate6};
 use crate::virtual_dynamics::{self, AlignedChain, EndEffector, PointMassLinks, Workspace};
 
 /// Radius of gyration giving each link its negligible rotational inertia
@@ -48,7 +48,7 @@ impl VirtualModel {
             body,
             offset: frame.offset,
             compliance,
-            chain: AlignedChain::new(model),
+            chain: AlignedChain::new(model, compliance),
             links: PointMassLinks {
                 mass: 0.0,
                 rot: 0.0,
@@ -117,31 +117,32 @@ impl VirtualModel {
         self.kinematics(ws, q, qd);
         let pose = self.compliance_pose(ws);
         let ee = self.end_effector(Vec3::zeros(), &Mat3::zeros());
-        self.solve(ws, &pose, &ee, tau, 0.0, &Vec6::from(*wrench));
+        let rt = pose.rot.transpose();
+        self.solve(ws, &ee, tau, 0.0, &rotate6(&rt, &Vec6::from(*wrench)));
         data.qdd.copy_from_slice(&data.fast.qdd);
         Ok(&data.qdd)
     }
 
-    /// The fast path's kinematics of every body at `(q, qd)` (sizes checked
-    /// by the caller).
+    /// The fast path's kinematics of every body at `(q, qd)`, in compliance
+    /// coordinates (sizes checked by the caller).
     pub(crate) fn kinematics(&self, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
         self.chain.kinematics(ws, q, qd);
     }
 
-    /// Pose of a chain frame after [`Self::kinematics`].
-    pub(crate) fn frame_pose(&self, ws: &Workspace, frame: FrameId) -> Transform {
-        self.chain.frame_pose(ws, frame)
-    }
-
-    /// Pose of the compliance frame after [`Self::kinematics`].
+    /// Pose of the compliance frame in the base frame after [`Self::kinematics`].
     pub(crate) fn compliance_pose(&self, ws: &Workspace) -> Transform {
-        self.chain.frame_pose(ws, self.compliance)
+        ws.base_in_reference().inverse()
     }
 
-    /// Twist `[v; w]` of the compliance frame at its origin `pose.pos`
-    /// (base axes) after [`Self::kinematics`].
-    pub(crate) fn compliance_twist(&self, ws: &Workspace, pose: &Transform) -> Vec6 {
-        self.chain.frame_twist(ws, self.compliance, &pose.pos)
+    /// Pose of a chain frame in the compliance frame after [`Self::kinematics`].
+    pub(crate) fn frame_in_compliance(&self, ws: &Workspace, frame: FrameId) -> Transform {
+        self.chain.frame_in_reference(ws, frame)
+    }
+
+    /// Twist `[v; w]` of the compliance frame (velocity of its origin) in
+    /// compliance axes after [`Self::kinematics`].
+    pub(crate) fn compliance_twist(&self, ws: &Workspace) -> Vec6 {
+        *ws.body_velocity(self.chain.reference_body())
     }
 
     /// The end effector with an extra inertia on its acceleration, block
@@ -158,20 +159,19 @@ impl VirtualModel {
     }
 
     /// The fast path's forward dynamics after [`Self::kinematics`], with an
-    /// armature on every joint and a `wrench` (base axes) at the compliance
-    /// point `pose`; `ws.qdd` gets the joint accelerations, the end-effector
-    /// body's spatial acceleration (base coordinates, about the base origin)
-    /// is returned.
+    /// armature on every joint and a `wrench` `[f; m]` at the compliance
+    /// point in compliance axes; `ws.qdd` gets the joint accelerations, the
+    /// end-effector body's spatial acceleration (compliance coordinates) is
+    /// returned.
     pub(crate) fn solve(
         &self,
         ws: &mut Workspace,
-        pose: &Transform,
         ee: &EndEffector,
         tau: &[f64],
         armature: f64,
         wrench: &Vec6,
     ) -> Vec6 {
-        virtual_dynamics::forward_dynamics(ws, &self.links, ee, pose, tau, armature, wrench)
+        virtual_dynamics::forward_dynamics(ws, &self.links, ee, tau, armature, wrench)
     }
 
     /// The general ABA (body coordinates) on the same model: the reference
@@ -346,14 +346,14 @@ mod tests {
                 let (q, qd) = (rng.vec(n, 2.5), rng.vec(n, 1.5));
                 vm.kinematics(&mut data.fast, &q, &qd);
                 fk_unchecked(&model, &mut data, &q);
+                let pose = vm.compliance_pose(&data.fast);
                 for id in 0..model.frames().len() {
-                    let fast = vm.frame_pose(&data.fast, FrameId(id));
+                    let fast = pose.compose(&vm.frame_in_compliance(&data.fast, FrameId(id)));
                     let general = crate::kinematics::frame_pose(&model, &data, FrameId(id));
                     close("rotation", fast.rot.as_slice(), general.rot.as_slice());
                     close("position", fast.pos.as_slice(), general.pos.as_slice());
                 }
-                let pose = vm.compliance_pose(&data.fast);
-                let twist = vm.compliance_twist(&data.fast, &pose);
+                let twist = rotate6(&pose.rot, &vm.compliance_twist(&data.fast));
                 let j = crate::kinematics::jacobian(&model, &mut data, frame);
                 let expected = j * nalgebra::DVector::from_column_slice(&qd);
                 close("twist", twist.as_slice(), expected.as_slice());
@@ -392,7 +392,8 @@ mod tests {
                 vm.kinematics(&mut data.fast, &q, &qd);
                 let pose = vm.compliance_pose(&data.fast);
                 let ee = vm.end_effector(lin, &ang);
-                let a_fast = vm.solve(&mut data.fast, &pose, &ee, &tau, armature, &w);
+                let w_c = rotate6(&pose.rot.transpose(), &w);
+                let a_fast = vm.solve(&mut data.fast, &ee, &tau, armature, &w_c);
 
                 fk_unchecked(&model, &mut data, &q);
                 let mut extra_c = Mat6::zeros();
@@ -415,7 +416,8 @@ mod tests {
                     w_body,
                 );
                 close("qdd", &data.fast.qdd, &data.qdd);
-                let a_general = data.o_m[body].motion_to_parent(&data.a[body]);
+                let a_base = data.o_m[body].motion_to_parent(&data.a[body]);
+                let a_general = pose.motion_to_child(&a_base);
                 close(
                     "end-effector acceleration",
                     a_fast.as_slice(),

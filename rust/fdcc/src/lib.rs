@@ -39,6 +39,7 @@ mod kinematics;
 mod model;
 mod params;
 pub mod spatial;
+mod trig;
 mod urdf;
 mod virtual_dynamics;
 mod virtual_model;

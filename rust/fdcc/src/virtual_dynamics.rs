@@ -30,6 +30,7 @@
 
 use crate::model::{FrameId, JointKind, Model};
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin};
+use crate::trig::sin_cos;
 
 /// A joint with its frames turned so that it moves about or along z.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,7 +70,7 @@ fn z_to(axis: &Vec3) -> Mat3 {
     Mat3::from_columns(&[x, y, *axis])
 }
 
-/// `m Rz(q)` (`sign` 1) or `m Rz(q)^T` (`sign` -1): two columns mixed.
+/// `m Rz(angle)` from the angle's sine and cosine: two columns mixed.
 #[inline]
 fn turn_about_z(m: &Mat3, sin: f64, cos: f64) -> Mat3 {
     let (c0, c1) = (m.column(0), m.column(1));
@@ -133,16 +134,16 @@ impl AlignedChain {
         // this body's pose times the inverse joint transform.
         let mut rot = self.body_in_reference.rot;
         let mut pos = self.body_in_reference.pos;
-        for i in (0..=b).rev() {
-            let (joint, body) = (&self.joints[i], &mut ws.bodies[i]);
+        let inner = self.joints[..=b].iter().zip(&q[..=b]);
+        for ((joint, q), body) in inner.zip(&mut ws.bodies[..=b]).rev() {
             body.store_pose(&rot, &pos, joint.kind);
             let m = match joint.kind {
                 JointKind::Revolute => {
-                    let (s, c) = q[i].sin_cos();
+                    let (s, c) = sin_cos(*q);
                     turn_about_z(&rot, -s, c)
                 }
                 JointKind::Prismatic => {
-                    pos -= rot.column(2) * q[i];
+                    pos -= rot.column(2) * *q;
                     rot
                 }
             };
@@ -153,21 +154,21 @@ impl AlignedChain {
         // Beyond the reference body (towards the tip), forwards.
         let mut rot = ws.bodies[b].rot;
         let mut pos = ws.bodies[b].pos;
-        for i in b + 1..self.joints.len() {
-            let joint = &self.joints[i];
+        let outer = self.joints[b + 1..].iter().zip(&q[b + 1..]);
+        for ((joint, q), body) in outer.zip(&mut ws.bodies[b + 1..]) {
             let m = rot * joint.rot;
             pos += rot * joint.pos;
             rot = match joint.kind {
                 JointKind::Revolute => {
-                    let (s, c) = q[i].sin_cos();
+                    let (s, c) = sin_cos(*q);
                     turn_about_z(&m, s, c)
                 }
                 JointKind::Prismatic => {
-                    pos += m.column(2) * q[i];
+                    pos += m.column(2) * *q;
                     m
                 }
             };
-            ws.bodies[i].store_pose(&rot, &pos, joint.kind);
+            body.store_pose(&rot, &pos, joint.kind);
         }
         // Velocities and velocity-product accelerations, from the base.
         let mut v = Vec6::zeros();

@@ -416,7 +416,7 @@ pub unsafe extern "C" fn fdcc_controller_state(
     // SAFETY: forwarded contract.
     unsafe {
         with_controller(ctrl, "fdcc_controller_state", true, |c| {
-            *state_out = fdcc_state::from_engine(c.inner.state());
+            *state_out = fdcc_state::from_engine(&c.inner.state());
             FDCC_OK
         })
     }

@@ -93,7 +93,11 @@ pub struct Controller {
     acc_prev: Vec6,
     time_carry: f64,
     initialized: bool,
-    state: ControllerState,
+    /// Pose of the compliance frame after the last update.
+    pose: Transform,
+    /// The wrenches of the last step, compliance axes (rotated into the
+    /// base frame only when [`Controller::state`] asks).
+    last_step: StepWrenches,
     /// What depends only on the parameters and dt, recomputed when either changes.
     consts: StepConstants,
 }
@@ -227,7 +231,8 @@ impl Controller {
             acc_prev: Vec6::zeros(),
             time_carry: 0.0,
             initialized: false,
-            state: ControllerState::default(),
+            pose: Transform::identity(),
+            last_step: StepWrenches::default(),
             consts: StepConstants::stale(),
         };
         c.refresh_state();
@@ -255,7 +260,7 @@ impl Controller {
     pub fn reset(&mut self, q: &[f64]) -> Result<()> {
         check_input("q", q, self.model.dof())?;
         self.sync_to(q);
-        self.target = self.state.pose;
+        self.target = self.pose;
         self.target_wrench = Vec6::zeros();
         self.initialized = true;
         Ok(())
@@ -320,7 +325,7 @@ impl Controller {
     /// Stores the current sensor reading (tool weight removed) as the bias
     /// to subtract from now on. Real-time safe.
     pub fn tare(&mut self) {
-        let sensor_rot = self.state.pose.rot * self.sensor_in_c.rot;
+        let sensor_rot = self.pose.rot * self.sensor_in_c.rot;
         self.bias = self.sensor_raw
             - self.tool_weight(&(sensor_rot.transpose() * Vec3::from(self.params.gravity)));
     }
@@ -335,9 +340,23 @@ impl Controller {
         &self.qd
     }
 
-    /// The state after the last update.
-    pub fn state(&self) -> &ControllerState {
-        &self.state
+    /// The state after the last update (computed on demand: the step keeps
+    /// its wrenches in compliance axes).
+    pub fn state(&self) -> ControllerState {
+        let w = &self.last_step;
+        let r = &w.rot;
+        ControllerState {
+            pose: self.pose,
+            twist: rotate6(&self.pose.rot, &self.twist_c),
+            acceleration: rotate6(r, &w.acceleration),
+            net_wrench: rotate6(r, &w.net),
+            spring_wrench: rotate6(r, &w.spring),
+            damper_wrench: rotate6(r, &w.damper),
+            inertia_wrench: rotate6(r, &w.inertia),
+            sensor_wrench: rotate6(r, &w.sensor),
+            target_wrench: rotate6(r, &w.target),
+            control_wrench: rotate6(r, &w.control),
+        }
     }
 
     /// One control cycle: takes the measured joint positions (length n), the
@@ -449,8 +468,7 @@ impl Controller {
         let pose = self.vm.compliance_pose(&self.ws);
         self.sensor_in_c = self.vm.frame_in_compliance(&self.ws, self.sensor);
         self.twist_c = self.vm.compliance_twist(&self.ws);
-        self.state.twist = rotate6(&pose.rot, &self.twist_c);
-        self.state.pose = pose;
+        self.pose = pose;
         self.kinematics_fresh = true;
     }
 
@@ -470,7 +488,7 @@ impl Controller {
             self.consts = StepConstants::new(&self.params, &self.vm, dt);
         }
         let (p, k) = (&self.params, &self.consts);
-        let (pose, sensor, twist_c) = (self.state.pose, self.sensor_in_c, self.twist_c);
+        let (pose, sensor, twist_c) = (self.pose, self.sensor_in_c, self.twist_c);
         let r = &pose.rot;
         let rt = r.transpose();
 
@@ -544,17 +562,21 @@ impl Controller {
         // The classical acceleration of the compliance frame this step
         // produced: its spatial acceleration plus [w x v; 0].
         let acc_c = a_c + join(&coriolis_c, &Vec3::zeros());
-        let acc = rotate6(r, &acc_c);
 
-        // Filtered derivative of E and this step's acceleration, for the D
-        // term of the next step.
-        let explicit = rotate6(r, &explicit_c);
-        if let Some(prev) = self.explicit_prev {
-            let alpha = dt / (p.pd_d_filter_time + dt);
-            self.explicit_rate += alpha * ((explicit - prev) / dt - self.explicit_rate);
+        // Filtered derivative of E and this step's acceleration (base axes),
+        // for the D term of the next step; without D gains they rest.
+        if k.has_kd {
+            let explicit = rotate6(r, &explicit_c);
+            if let Some(prev) = self.explicit_prev {
+                let alpha = dt / (p.pd_d_filter_time + dt);
+                self.explicit_rate += alpha * ((explicit - prev) / dt - self.explicit_rate);
+            }
+            self.explicit_prev = Some(explicit);
+            self.acc_prev = rotate6(r, &acc_c);
+        } else {
+            self.explicit_prev = None;
+            self.explicit_rate = Vec6::zeros();
         }
-        self.explicit_prev = Some(explicit);
-        self.acc_prev = acc;
 
         // 8. Semi-implicit Euler with the joint limits on the virtual state.
         for (i, joint) in self.model.joints().iter().enumerate() {
@@ -575,33 +597,45 @@ impl Controller {
         }
         self.kinematics_fresh = false;
 
-        // The wrenches of Fig. 4 in base axes.
-        let implicit = rotate6(r, &k.ee_c.times(&acc_c));
-        let inertia = -mass_times(p, r, &acc);
-        let damper_explicit = rotate6(r, &damper_explicit_c);
-        let st = &mut self.state;
-        st.acceleration = acc;
-        st.net_wrench = explicit - implicit;
-        st.spring_wrench = rotate6(r, &spring_c);
-        st.damper_wrench = -implicit - inertia + damper_explicit;
-        st.inertia_wrench = inertia;
-        st.sensor_wrench = rotate6(r, &sensor_c);
-        st.target_wrench = rotate6(r, &target_c);
-        st.control_wrench = rotate6(r, &(control_c - k.implicit_c.times(&a_c)));
+        // The wrenches of Fig. 4 (compliance axes).
+        let implicit = k.ee_c.times(&acc_c);
+        let inertia = -join(
+            &(lin(&acc_c) * p.end_effector_mass),
+            &(p.inertia_matrix() * ang(&acc_c)),
+        );
+        self.last_step = StepWrenches {
+            rot: *r,
+            acceleration: acc_c,
+            net: explicit_c - implicit,
+            spring: spring_c,
+            damper: -implicit - inertia + damper_explicit_c,
+            inertia,
+            sensor: sensor_c,
+            target: target_c,
+            control: control_c - k.implicit_c.times(&a_c),
+        };
     }
+}
+
+/// The wrenches of one step in compliance axes, and the rotation into the
+/// base frame they were formed with.
+#[derive(Clone, Copy, Debug, Default)]
+struct StepWrenches {
+    rot: Mat3,
+    acceleration: Vec6,
+    net: Vec6,
+    spring: Vec6,
+    damper: Vec6,
+    inertia: Vec6,
+    sensor: Vec6,
+    target: Vec6,
+    control: Vec6,
 }
 
 /// A 6-vector scaled entry by entry by diagonal gains.
 #[inline]
 fn scaled(gains: &[f64; 6], v: &Vec6) -> Vec6 {
     Vec6::from(*gains).component_mul(v)
-}
-
-/// The 6D inertia of eq. 7 (compliance-frame axes) times a base-frame acceleration.
-fn mass_times(p: &Params, r: &Mat3, acc: &Vec6) -> Vec6 {
-    let f = lin(acc) * p.end_effector_mass;
-    let m = r * (p.inertia_matrix() * (r.transpose() * ang(acc)));
-    join(&f, &m)
 }
 
 /// `v` minus its component along `d` (eqs. 11-12); `v` unchanged where `d` is zero.

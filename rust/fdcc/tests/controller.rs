@@ -10,7 +10,7 @@ use common::{KR16, LWA4P, UR10, in_sensor_frame, max_diff, run_closed_loop};
 use fdcc::{Controller, Error, Model, Params, Transform, spatial::Vec3};
 
 fn snapshot(c: &Controller) -> (Vec<f64>, Vec<f64>, fdcc::ControllerState) {
-    (c.q_command().to_vec(), c.qd_command().to_vec(), *c.state())
+    (c.q_command().to_vec(), c.qd_command().to_vec(), c.state())
 }
 
 /// A UR10 controller at its start, with a target `offset` away.

@@ -118,7 +118,7 @@ proptest! {
             ctrl.update(&q, &[0.0; 6], 0.008).unwrap();
             q.copy_from_slice(ctrl.q_command());
         }
-        let before = (ctrl.q_command().to_vec(), ctrl.qd_command().to_vec(), *ctrl.state(), *ctrl.target_pose(), *ctrl.params());
+        let before = (ctrl.q_command().to_vec(), ctrl.qd_command().to_vec(), ctrl.state(), *ctrl.target_pose(), *ctrl.params());
         let mut qm = q.clone();
         let mut w = [0.0; 6];
         let mut pose = *ctrl.target_pose();
@@ -135,7 +135,7 @@ proptest! {
             _ => { let i = index % qm.len(); qm[i] = bad; ctrl.reset(&qm).is_err() }
         };
         prop_assert!(rejected);
-        let after = (ctrl.q_command().to_vec(), ctrl.qd_command().to_vec(), *ctrl.state(), *ctrl.target_pose(), *ctrl.params());
+        let after = (ctrl.q_command().to_vec(), ctrl.qd_command().to_vec(), ctrl.state(), *ctrl.target_pose(), *ctrl.params());
         prop_assert_eq!(after.0, before.0);
         prop_assert_eq!(after.1, before.1);
         prop_assert_eq!(after.2, before.2);

@@ -2,7 +2,7 @@
 //! control summed into one net wrench, a PD controller on it, and the
 //! virtual model's forward dynamics integrated into joint commands.
 
-use crate::error::{Error, Result, check_finite, check_input};
+use crate::error::{Error, Result, all_finite, check_finite, check_input};
 use crate::model::{FrameId, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
@@ -71,6 +71,8 @@ pub struct Controller {
     q_backup: Vec<f64>,
     qd_backup: Vec<f64>,
     tau: Vec<f64>,
+    /// Per joint, the limits of step 8 (from the model and the parameters).
+    limits: Vec<JointLimits>,
     target: Transform,
     target_wrench: Vec6,
     /// Last sensor reading in the sensor frame, sign already applied.
@@ -100,6 +102,28 @@ pub struct Controller {
     last_step: StepWrenches,
     /// What depends only on the parameters and dt, recomputed when either changes.
     consts: StepConstants,
+}
+
+/// The limits step 8 applies to one joint: the URDF's, capped by the
+/// parameters.
+#[derive(Clone, Copy, Debug)]
+struct JointLimits {
+    acceleration: f64,
+    velocity: f64,
+    lower: f64,
+    upper: f64,
+}
+
+/// Fills `limits` (one per joint, already sized) from the model and `p`.
+fn set_limits(limits: &mut [JointLimits], model: &Model, p: &Params) {
+    for (lim, joint) in limits.iter_mut().zip(model.joints()) {
+        *lim = JointLimits {
+            acceleration: joint.max_acceleration.min(p.max_joint_acceleration),
+            velocity: joint.max_velocity.min(p.max_joint_velocity),
+            lower: joint.lower,
+            upper: joint.upper,
+        };
+    }
 }
 
 /// A 6x6 matrix that is block diagonal with a diagonal linear block, the
@@ -219,6 +243,15 @@ impl Controller {
             q_backup: vec![0.0; n],
             qd_backup: vec![0.0; n],
             tau: vec![0.0; n],
+            limits: vec![
+                JointLimits {
+                    acceleration: 0.0,
+                    velocity: 0.0,
+                    lower: 0.0,
+                    upper: 0.0,
+                };
+                n
+            ],
             target: Transform::identity(),
             target_wrench: Vec6::zeros(),
             sensor_raw: Vec6::zeros(),
@@ -235,6 +268,7 @@ impl Controller {
             last_step: StepWrenches::default(),
             consts: StepConstants::stale(),
         };
+        set_limits(&mut c.limits, model, params);
         c.refresh_state();
         Ok(c)
     }
@@ -286,6 +320,7 @@ impl Controller {
         params.validate()?;
         self.params = *params;
         self.vm.set_params(params);
+        set_limits(&mut self.limits, &self.model, params);
         self.consts = StepConstants::stale();
         Ok(())
     }
@@ -401,7 +436,8 @@ impl Controller {
             .q
             .iter()
             .zip(q_measured)
-            .any(|(v, m)| (v - m).abs() > self.params.resync_tolerance);
+            .fold(0.0_f64, |worst, (v, m)| worst.max((v - m).abs()))
+            > self.params.resync_tolerance;
         if self.params.sync_to_measured {
             self.q.copy_from_slice(q_measured);
             self.kinematics_fresh = false;
@@ -413,7 +449,7 @@ impl Controller {
         for _ in 0..steps {
             self.step(dt);
         }
-        let finite = self.q.iter().chain(&self.qd).all(|v| v.is_finite());
+        let finite = all_finite(self.q.iter().chain(&self.qd));
         if !finite {
             self.q.copy_from_slice(&self.q_backup);
             self.qd.copy_from_slice(&self.qd_backup);
@@ -579,21 +615,20 @@ impl Controller {
         }
 
         // 8. Semi-implicit Euler with the joint limits on the virtual state.
-        for (i, joint) in self.model.joints().iter().enumerate() {
-            let amax = joint.max_acceleration.min(p.max_joint_acceleration);
-            let vmax = joint.max_velocity.min(p.max_joint_velocity);
-            let qdd = self.ws.qdd[i].clamp(-amax, amax);
-            let mut qd = (self.qd[i] + qdd * dt).clamp(-vmax, vmax);
-            let mut q = self.q[i] + qd * dt;
-            if q > joint.upper {
-                q = joint.upper;
-                qd = qd.min(0.0);
-            } else if q < joint.lower {
-                q = joint.lower;
-                qd = qd.max(0.0);
+        let joints = self.limits.iter().zip(&self.ws.qdd);
+        for ((lim, qdd), (q, qd)) in joints.zip(self.q.iter_mut().zip(&mut self.qd)) {
+            let qdd = qdd.clamp(-lim.acceleration, lim.acceleration);
+            let mut v = (*qd + qdd * dt).clamp(-lim.velocity, lim.velocity);
+            let mut x = *q + v * dt;
+            if x > lim.upper {
+                x = lim.upper;
+                v = v.min(0.0);
+            } else if x < lim.lower {
+                x = lim.lower;
+                v = v.max(0.0);
             }
-            self.q[i] = q;
-            self.qd[i] = qd;
+            *q = x;
+            *qd = v;
         }
         self.kinematics_fresh = false;
 

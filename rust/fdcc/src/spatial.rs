@@ -90,6 +90,19 @@ pub fn axis_angle(axis: &Vec3, angle: f64) -> Mat3 {
     Mat3::identity() + s * k + (1.0 - c) * (k * k)
 }
 
+/// Taylor coefficients of asin(x) / x in x^2: (2k)! / (4^k (k!)^2 (2k + 1)).
+const ASIN_OVER_X: [f64; 9] = [
+    1.0,
+    1.0 / 6.0,
+    3.0 / 40.0,
+    5.0 / 112.0,
+    35.0 / 1152.0,
+    63.0 / 2816.0,
+    231.0 / 13312.0,
+    143.0 / 10240.0,
+    6435.0 / 557_056.0,
+];
+
 /// Rotation vector (axis times angle in [0, pi], the SO(3) log map) of a
 /// rotation matrix. Robust to rounding: the angle comes from `atan2`, never
 /// from `acos` of a trace that rounding pushed past 3.
@@ -103,6 +116,13 @@ pub fn log_rotation(r: &Mat3) -> Vec3 {
         );
     let c = (0.5 * (r.trace() - 1.0)).clamp(-1.0, 1.0);
     let sin = s.norm();
+    if c > 0.0 && sin < 0.125 {
+        // Small angles (the usual pose error): angle / sin = asin(x) / x in
+        // powers of x^2, the omitted terms below 1e-18; no atan2 needed.
+        let x2 = sin * sin;
+        let ratio = ASIN_OVER_X.iter().rev().fold(0.0, |acc, a| acc * x2 + a);
+        return s * ratio;
+    }
     let angle = sin.atan2(c);
     if c > -0.9 {
         // Away from pi: the skew part is well conditioned (and exact to first
@@ -375,6 +395,15 @@ mod tests {
             let w = log_rotation(&r);
             assert!((w - angle * axis).norm() < 1e-9, "angle {angle}: {w:?}");
             assert!(w.iter().all(|x| x.is_finite()));
+        }
+        // On both sides of the small-angle series' bound, to the last digits.
+        for angle in [0.05, 0.1249, 0.125, 0.1251, 0.2] {
+            let r = axis_angle(&axis, angle);
+            let w = log_rotation(&r);
+            assert!(
+                (w - angle * axis).norm() < 4e-16 * angle.max(0.1),
+                "angle {angle}: {w:?}"
+            );
         }
         // Rounding that pushes the trace above 3 must not give NaN.
         let almost = Mat3::identity() * (1.0 + 1e-15);

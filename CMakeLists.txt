@@ -6,20 +6,31 @@
 #
 # Options: FDCC_BUILD_TESTS (ON), FDCC_SANITIZE (OFF: build the C/C++ tests
 # with AddressSanitizer + UndefinedBehaviorSanitizer), FDCC_VALGRIND (OFF: also
-# run the C/C++ tests under valgrind memcheck).
+# run the C/C++ tests under valgrind memcheck), FDCC_TARGET_CPU (empty: tune
+# libfdcc for a CPU level, e.g. x86-64-v3 (AVX2 + FMA) or native, through
+# rustc's -C target-cpu; the library then runs only on CPUs that have those
+# instructions).
 cmake_minimum_required(VERSION 3.16)
 project(fdcc VERSION 0.1.0 LANGUAGES C CXX)
 
 option(FDCC_BUILD_TESTS "Build the C/C++ examples and tests" ON)
 option(FDCC_SANITIZE "Build the C/C++ tests with ASan + UBSan" OFF)
 option(FDCC_VALGRIND "Run the C/C++ tests under valgrind memcheck too" OFF)
+set(FDCC_TARGET_CPU "" CACHE STRING "CPU to tune libfdcc for (rustc -C target-cpu), empty: portable")
 
 include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 find_program(CARGO cargo REQUIRED)
 
-# One cargo target directory for every CMake build tree of this checkout.
-set(FDCC_CARGO_TARGET_DIR "${PROJECT_SOURCE_DIR}/target" CACHE PATH "cargo --target-dir")
+# One cargo target directory for every CMake build tree of this checkout (a
+# second one for the CPU-tuned build, so the two never overwrite each other).
+if(FDCC_TARGET_CPU)
+  set(FDCC_CARGO_TARGET_DIR "${PROJECT_SOURCE_DIR}/target/${FDCC_TARGET_CPU}" CACHE PATH "cargo --target-dir")
+  set(FDCC_CARGO_ENV RUSTFLAGS=-Ctarget-cpu=${FDCC_TARGET_CPU})
+else()
+  set(FDCC_CARGO_TARGET_DIR "${PROJECT_SOURCE_DIR}/target" CACHE PATH "cargo --target-dir")
+  set(FDCC_CARGO_ENV)
+endif()
 set(FDCC_RUST_OUT "${FDCC_CARGO_TARGET_DIR}/release")
 set(FDCC_STATIC_LIB "${FDCC_RUST_OUT}/libfdcc.a")
 set(FDCC_SHARED_LIB "${FDCC_RUST_OUT}/libfdcc.so")
@@ -28,7 +39,8 @@ file(GLOB_RECURSE FDCC_RUST_SOURCES CONFIGURE_DEPENDS
 
 add_custom_command(
   OUTPUT "${FDCC_STATIC_LIB}" "${FDCC_SHARED_LIB}"
-  COMMAND "${CARGO}" build --release --locked -p fdcc-capi --target-dir "${FDCC_CARGO_TARGET_DIR}"
+  COMMAND ${CMAKE_COMMAND} -E env ${FDCC_CARGO_ENV}
+          "${CARGO}" build --release --locked -p fdcc-capi --target-dir "${FDCC_CARGO_TARGET_DIR}"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
   DEPENDS ${FDCC_RUST_SOURCES} "${PROJECT_SOURCE_DIR}/Cargo.toml" "${PROJECT_SOURCE_DIR}/Cargo.lock"
   COMMENT "cargo build -p fdcc-capi (libfdcc.a, libfdcc.so)"

@@ -58,6 +58,7 @@ echo "date: $(date -u +%Y-%m-%d), machine: $(nproc) cores, $(sed -n 's/^model na
 printf "\n%-8s %4s | %9s %9s %9s %9s | %8s %8s %8s | %9s %9s | %9s %9s\n" chain dof "Rust ns" "C ABI ns" "KDL ns" "Pin ns" \
   "fdcc Ir" "KDL Ir" "Pin Ir" "KDL/fdcc" "Pin/fdcc" "KDL/fdcc" "Pin/fdcc"
 printf "%-8s %4s | %39s | %26s | %19s | %19s\n" "" "" "ns per step (median of 21 runs)" "instructions per step" "time ratio" "instruction ratio"
+declare -A kdl_ns kdl_ir pin_ns pin_ir
 for chain in ur10 arm7 chain12 chain24 chain48; do
   urdf="$urdfs/$chain.urdf"
   dof=$(grep -c 'type="revolute"\|type="continuous"\|type="prismatic"' "$urdf")
@@ -74,11 +75,39 @@ for chain in ur10 arm7 chain12 chain24 chain48; do
     t_pin=$("$pin" time "$urdf" | field pinocchio)
     i_pin=$(count pinocchio "$urdf" "$n")
   fi
+  kdl_ns[$chain]=$t_kdl kdl_ir[$chain]=$i_kdl pin_ns[$chain]=$t_pin pin_ir[$chain]=$i_pin
   awk -v c="$chain" -v d="$dof" -v tr="$t_rust" -v tf="$t_fdcc" -v tk="$t_kdl" -v tp="$t_pin" \
     -v jf="$i_fdcc" -v jk="$i_kdl" -v jp="$i_pin" 'BEGIN {
       printf "%-8s %4d | %9.0f %9.0f %9.0f %9s | %8d %8d %8s | %9.1f %9s | %9.1f %9s\n", c, d, tr, tf, tk,
         (tp == "nan" ? "-" : sprintf("%.0f", tp)), jf, jk, (jp == "nan" ? "-" : jp), tk / tf,
         (tp == "nan" ? "-" : sprintf("%.2f", tp / tf)), jk / jf, (jp == "nan" ? "-" : sprintf("%.2f", jp / jf)) }'
 done
+
+# The same library tuned for x86-64-v3 (AVX2 + FMA; rustc -C target-cpu),
+# where this CPU has it. KDL and Pinocchio stay the precompiled portable
+# libraries of the table above (rebuilding the wheel's Pinocchio for another
+# CPU level breaks its ABI), so these ratios favour fdcc.
+if grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo; then
+  cmake -S . -B "$build-v3" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_BUILD_ROS=OFF \
+    -DFDCC_TARGET_CPU=x86-64-v3 > /dev/null 2>&1
+  cmake --build "$build-v3" --target compare_bench > /dev/null
+  exe_v3="$build-v3/benches/compare/compare_bench"
+  echo
+  echo "libfdcc built with -C target-cpu=x86-64-v3 (KDL, Pinocchio: as above)"
+  printf "%-8s %4s | %9s | %8s | %9s %9s | %9s %9s\n" chain dof "C ABI ns" "fdcc Ir" "KDL/fdcc" "Pin/fdcc" "KDL/fdcc" "Pin/fdcc"
+  printf "%-8s %4s | %9s | %8s | %19s | %19s\n" "" "" "" "" "time ratio" "instruction ratio"
+  for chain in ur10 arm7 chain12 chain24 chain48; do
+    urdf="$urdfs/$chain.urdf"
+    dof=$(grep -c 'type="revolute"\|type="continuous"\|type="prismatic"' "$urdf")
+    n=2000
+    [ "$dof" -gt 12 ] && n=300
+    t_v3=$("$exe_v3" time "$urdf" 2> /dev/null | field fdcc)
+    i_v3=$(exe="$exe_v3" count fdcc "$urdf" "$n")
+    awk -v c="$chain" -v d="$dof" -v tf="$t_v3" -v jf="$i_v3" -v tk="${kdl_ns[$chain]}" -v jk="${kdl_ir[$chain]}" \
+      -v tp="${pin_ns[$chain]}" -v jp="${pin_ir[$chain]}" 'BEGIN {
+        printf "%-8s %4d | %9.0f | %8d | %9.1f %9s | %9.1f %9s\n", c, d, tf, jf, tk / tf,
+          (tp == "nan" ? "-" : sprintf("%.2f", tp / tf)), jk / jf, (jp == "nan" ? "-" : sprintf("%.2f", jp / jf)) }'
+  done
+fi
 echo
 "$exe" latency "$urdfs/ur10.urdf" 1000000

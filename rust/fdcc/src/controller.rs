@@ -436,8 +436,7 @@ impl Controller {
             .q
             .iter()
             .zip(q_measured)
-            .fold(0.0_f64, |worst, (v, m)| worst.max((v - m).abs()))
-            > self.params.resync_tolerance;
+            .any(|(v, m)| (v - m).abs() > self.params.resync_tolerance);
         if self.params.sync_to_measured {
             self.q.copy_from_slice(q_measured);
             self.kinematics_fresh = false;
@@ -449,7 +448,7 @@ impl Controller {
         for _ in 0..steps {
             self.step(dt);
         }
-        let finite = all_finite(self.q.iter().chain(&self.qd));
+        let finite = all_finite(&self.q) && all_finite(&self.qd);
         if !finite {
             self.q.copy_from_slice(&self.q_backup);
             self.qd.copy_from_slice(&self.qd_backup);

@@ -126,8 +126,8 @@ pub(crate) fn check_input(what: &'static str, values: &[f64], expected: usize) -
 /// Whether every entry is finite: `v * 0` is 0 for a finite `v` and NaN
 /// otherwise, so the sum is 0 exactly when all are (no branch per entry).
 #[inline]
-pub(crate) fn all_finite<'a>(values: impl IntoIterator<Item = &'a f64>) -> bool {
-    values.into_iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0
+pub(crate) fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0
 }
 
 /// Checks that every entry of `values` is finite.

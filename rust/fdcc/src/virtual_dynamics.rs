@@ -291,12 +291,57 @@ pub(crate) struct PointMassLinks {
     pub(crate) rot: f64,
 }
 
+/// How [`forward_dynamics`] solves; both give the same accelerations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Method {
+    /// The articulated-body algorithm: O(n), any end-effector inertia.
+    Articulated,
+    /// The joint-space inertia (composite inertias) and an LDL^T
+    /// factorisation: O(n^3), cheaper on short chains; symmetric
+    /// end-effector inertias only.
+    Dense,
+}
+
+impl Method {
+    /// The cheaper method for a chain of `dof` joints and this end effector.
+    pub(crate) fn for_chain(dof: usize, ee: &EndEffector) -> Self {
+        if Self::dense_for(dof) && ee.accel_ang == ee.accel_ang.transpose() {
+            Method::Dense
+        } else {
+            Method::Articulated
+        }
+    }
+
+    /// Whether the dense method is made for chains of `dof` joints: up to
+    /// six, where it is the cheaper one (it is unrolled per size; callgrind
+    /// on the UR10: 6.2k instructions per step against 6.6k with the ABA; on
+    /// a 7-joint arm the two are level, so 7 and more use the ABA).
+    pub(crate) fn dense_for(dof: usize) -> bool {
+        (1..=6).contains(&dof)
+    }
+}
+
 /// Forward dynamics (eq. 16) after [`AlignedChain::kinematics`]: joint
 /// torques `tau`, an armature on every joint and a `wrench` `[f; m]` on the
 /// end effector at the reference origin (reference axes). Fills `ws.qdd` and
 /// returns the spatial acceleration of the end-effector body (reference
 /// coordinates).
 pub(crate) fn forward_dynamics(
+    ws: &mut Workspace,
+    links: &PointMassLinks,
+    ee: &EndEffector,
+    tau: &[f64],
+    armature: f64,
+    wrench: &Vec6,
+) -> Vec6 {
+    let method = Method::for_chain(ws.bodies.len(), ee);
+    forward_dynamics_by(method, ws, links, ee, tau, armature, wrench)
+}
+
+/// [`forward_dynamics`] by the given method (`Dense` needs a symmetric
+/// `ee.accel_ang`).
+pub(crate) fn forward_dynamics_by(
+    method: Method,
     ws: &mut Workspace,
     links: &PointMassLinks,
     ee: &EndEffector,
@@ -314,6 +359,17 @@ pub(crate) fn forward_dynamics(
         &(ee.mass * w.cross(&v) + ee.accel_lin.component_mul(&avl) - lin(wrench)),
         &(w.cross(&(ee.rot_inertia * w)) + ee.accel_ang * ava - ang(wrench)),
     );
+    if method == Method::Dense {
+        return match ws.bodies.len() {
+            1 => solve_dense::<1>(ws, links, ee, &bias, tau, armature),
+            2 => solve_dense::<2>(ws, links, ee, &bias, tau, armature),
+            3 => solve_dense::<3>(ws, links, ee, &bias, tau, armature),
+            4 => solve_dense::<4>(ws, links, ee, &bias, tau, armature),
+            5 => solve_dense::<5>(ws, links, ee, &bias, tau, armature),
+            6 => solve_dense::<6>(ws, links, ee, &bias, tau, armature),
+            _ => unreachable_dense(),
+        };
+    }
     let mut inertia = [0.0; 36];
     for i in 0..3 {
         inertia[7 * i] = ee.accel_lin[i];
@@ -346,12 +402,7 @@ fn solve<const SYMMETRIC: bool>(
     for (i, (body, tau)) in ws.bodies.iter_mut().zip(tau).enumerate().rev() {
         let p = &body.pos;
         add_point_mass(ia, links.mass, p, links.rot);
-        // The link's RNEA force at zero qdd: m times the acceleration of its
-        // origin (a point of the body), and rot times its angular acceleration.
-        let (w, alpha) = (ang(&body.v), ang(&body.a_vp));
-        let u = lin(&body.v) + w.cross(p);
-        let g = links.mass * (lin(&body.a_vp) + alpha.cross(p) + w.cross(&u));
-        pa += join(&g, &(p.cross(&g) + alpha * links.rot));
+        pa += link_bias(links, body);
         if i == ee_body {
             for (a, b) in ia.iter_mut().zip(ee_inertia) {
                 *a += b;
@@ -387,6 +438,158 @@ fn solve<const SYMMETRIC: bool>(
         }
     }
     a_ee
+}
+
+/// Forward dynamics through the joint-space inertia: with one set of
+/// coordinates the composite inertia of the links below joint i is a
+/// rigid-body inertia (10 numbers), so `H_ji = S_j . (IC_i S_i)` (the
+/// composite-rigid-body algorithm without a single transform); the bias is
+/// `S_i` on the summed RNEA forces at zero acceleration. Then `H qdd = rhs`
+/// by LDL^T (H is symmetric positive definite: every link has mass).
+// Kept out of line: inlined six times into the dispatch it made the
+// surrounding code slower (callgrind, UR10: 6.33k against 6.24k).
+#[inline(never)]
+// A triangular factorisation reads as indices; iterators would hide it.
+#[allow(clippy::needless_range_loop)]
+fn solve_dense<const N: usize>(
+    ws: &mut Workspace,
+    links: &PointMassLinks,
+    ee: &EndEffector,
+    ee_bias: &Vec6,
+    tau: &[f64],
+    armature: f64,
+) -> Vec6 {
+    let Ok(bodies) = <&[BodyState; N]>::try_from(&ws.bodies[..]) else {
+        unreachable_dense()
+    };
+    let mut h = [[0.0; N]; N];
+    let mut rhs = [0.0; N];
+    // The joint axes by component, so a row of H is six scaled rows of this.
+    let mut axes = [[0.0; N]; 6];
+    for (j, body) in bodies.iter().enumerate() {
+        for (k, row) in axes.iter_mut().enumerate() {
+            row[j] = body.s[k];
+        }
+    }
+    let mut composite = [0.0; 10];
+    let mut pa = Vec6::zeros();
+    let mut with_ee = false;
+    for i in (0..N).rev() {
+        let body = &bodies[i];
+        add_point_mass_rigid(&mut composite, links.mass, &body.pos, links.rot);
+        pa += link_bias(links, body);
+        if i == ee.body {
+            pa += ee_bias;
+            with_ee = true;
+        }
+        let s: [f64; 6] = body.s.into();
+        let mut f = rigid_times(&composite, &s);
+        if with_ee {
+            // The end effector's acceleration inertia, block diagonal.
+            let (sl, sa) = (lin(&body.s), ang(&body.s));
+            let fa = ee.accel_ang * sa;
+            for k in 0..3 {
+                f[k] += ee.accel_lin[k] * sl[k];
+                f[3 + k] += fa[k];
+            }
+        }
+        rhs[i] = tau[i] - body.s.dot(&pa);
+        // H_ij = S_j . f for j <= i (the whole row; the part beyond i is
+        // overwritten by later rows' symmetric entries, never read).
+        let row = &mut h[i];
+        for (axis, fk) in axes.iter().zip(&f) {
+            for (hij, sj) in row.iter_mut().zip(axis) {
+                *hij += sj * fk;
+            }
+        }
+        row[i] += armature;
+    }
+    // LDL^T in place on the lower triangle: L below the diagonal, D on it.
+    for i in 0..N {
+        for j in 0..i {
+            let mut sum = h[i][j];
+            for k in 0..j {
+                sum -= h[i][k] * h[j][k] * h[k][k];
+            }
+            h[i][j] = sum / h[j][j];
+        }
+        let mut d = h[i][i];
+        for k in 0..i {
+            d -= h[i][k] * h[i][k] * h[k][k];
+        }
+        h[i][i] = d;
+    }
+    // L y = rhs, D z = y, L^T qdd = z.
+    let mut x = rhs;
+    for i in 0..N {
+        for k in 0..i {
+            x[i] -= h[i][k] * x[k];
+        }
+    }
+    for i in (0..N).rev() {
+        x[i] /= h[i][i];
+        for k in i + 1..N {
+            x[i] -= h[k][i] * x[k];
+        }
+    }
+    ws.qdd.copy_from_slice(&x);
+    let mut a_ee = bodies[ee.body].a_vp;
+    for (body, qdd) in bodies[..=ee.body].iter().zip(&x) {
+        a_ee += body.s * *qdd;
+    }
+    a_ee
+}
+
+/// [`Method::for_chain`] picks the dense method only for the sizes
+/// [`solve_dense`] is instantiated for.
+fn unreachable_dense() -> ! {
+    unreachable!("the dense method for a chain size it is not made for")
+}
+
+/// A link's RNEA force at zero qdd: its mass times the acceleration of its
+/// origin (a point of the body), and its rotational inertia times its
+/// angular acceleration.
+#[inline]
+fn link_bias(links: &PointMassLinks, body: &BodyState) -> Vec6 {
+    let p = &body.pos;
+    let (w, alpha) = (ang(&body.v), ang(&body.a_vp));
+    let u = lin(&body.v) + w.cross(p);
+    let g = links.mass * (lin(&body.a_vp) + alpha.cross(p) + w.cross(&u));
+    join(&g, &(p.cross(&g) + alpha * links.rot))
+}
+
+/// Adds a point mass `m` at `p` with rotational inertia `rot` about every
+/// axis to a rigid-body inertia `[m, h, J]` (mass, first moment, rotational
+/// inertia about the origin as `[xx, yy, zz, xy, xz, yz]`): `h += m p`,
+/// `J += rot 1 + m (|p|^2 1 - p p^T)`.
+#[inline]
+fn add_point_mass_rigid(r: &mut [f64; 10], m: f64, p: &Vec3, rot: f64) {
+    let (x, y, z) = (p.x * m, p.y * m, p.z * m);
+    r[0] += m;
+    r[1] += x;
+    r[2] += y;
+    r[3] += z;
+    r[4] += rot + y * p.y + z * p.z;
+    r[5] += rot + x * p.x + z * p.z;
+    r[6] += rot + x * p.x + y * p.y;
+    r[7] -= x * p.y;
+    r[8] -= x * p.z;
+    r[9] -= y * p.z;
+}
+
+/// `[[m 1, -[h]x], [[h]x, J]] s` for a rigid-body inertia `[m, h, J]`.
+#[inline]
+fn rigid_times(r: &[f64; 10], s: &[f64; 6]) -> [f64; 6] {
+    let (m, hx, hy, hz) = (r[0], r[1], r[2], r[3]);
+    let (l0, l1, l2, a0, a1, a2) = (s[0], s[1], s[2], s[3], s[4], s[5]);
+    [
+        m * l0 - (hy * a2 - hz * a1),
+        m * l1 - (hz * a0 - hx * a2),
+        m * l2 - (hx * a1 - hy * a0),
+        (hy * l2 - hz * l1) + r[4] * a0 + r[7] * a1 + r[8] * a2,
+        (hz * l0 - hx * l2) + r[7] * a0 + r[5] * a1 + r[9] * a2,
+        (hx * l1 - hy * l0) + r[8] * a0 + r[9] * a1 + r[6] * a2,
+    ]
 }
 
 /// `M s` for a column-major 6x6 `M`: columns scaled and summed.

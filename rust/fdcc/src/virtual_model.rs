@@ -206,6 +206,7 @@ impl VirtualModel {
 mod tests {
     use super::*;
     use crate::kinematics::fk_unchecked;
+    use crate::virtual_dynamics::Method;
 
     /// The symmetric fast path of the dynamics against the general one, on
     /// the virtual model with a symmetric extra inertia (equal PD gains).
@@ -271,58 +272,32 @@ mod tests {
     }
 
     /// The chains the fast path is checked on: revolute and prismatic joints,
-    /// skewed axes, and a compliance frame on a body before the last.
+    /// skewed axes, a compliance frame on a body before the last, and 1 to 7
+    /// joints (every size the dense method is made for).
     fn chains() -> Vec<(Model, &'static str, &'static str)> {
-        let load = |urdf: &str, base: &str, tip: &str| {
-            Model::from_urdf(urdf, base, tip).expect("test chain loads")
-        };
-        vec![
-            (
-                load(
-                    include_str!("../../../robots/ur10.urdf"),
-                    "base_link",
-                    "tcp",
-                ),
-                "tcp",
-                "sensor_link",
-            ),
-            (
-                load(
-                    include_str!("../../../robots/lwa4p.urdf"),
-                    "base_link",
-                    "tcp",
-                ),
-                "tcp",
-                "sensor_link",
-            ),
-            (
-                load(
-                    include_str!("../../../tests/urdf/arm7.urdf"),
-                    "base_link",
-                    "tcp",
-                ),
-                "tcp",
-                "sensor_link",
-            ),
-            (
-                load(
-                    include_str!("../../../tests/urdf/tricky.urdf"),
-                    "world",
-                    "tool",
-                ),
-                "tool",
-                "rod",
-            ),
-            (
-                load(
-                    include_str!("../../../tests/urdf/tricky.urdf"),
-                    "world",
-                    "tool",
-                ),
-                "bracket_link",
-                "base_link",
-            ),
-        ]
+        let ur10 = include_str!("../../../robots/ur10.urdf");
+        let lwa4p = include_str!("../../../robots/lwa4p.urdf");
+        let arm7 = include_str!("../../../tests/urdf/arm7.urdf");
+        let tricky = include_str!("../../../tests/urdf/tricky.urdf");
+        // (URDF, base, tip, compliance frame, sensor frame)
+        let cases = [
+            (ur10, "base_link", "tcp", "tcp", "sensor_link"),
+            (lwa4p, "base_link", "tcp", "tcp", "sensor_link"),
+            (arm7, "base_link", "tcp", "tcp", "sensor_link"),
+            (arm7, "base_link", "l5", "l5", "l3"),
+            (tricky, "world", "tool", "tool", "rod"),
+            (tricky, "world", "tool", "bracket_link", "base_link"),
+            (tricky, "world", "rod", "rod", "base_link"),
+            (tricky, "world", "bracket_link", "bracket_link", "base_link"),
+            (tricky, "world", "carriage", "carriage", "base_link"),
+        ];
+        cases
+            .into_iter()
+            .map(|(urdf, base, tip, compliance, sensor)| {
+                let model = Model::from_urdf(urdf, base, tip).expect("test chain loads");
+                (model, compliance, sensor)
+            })
+            .collect()
     }
 
     fn close(what: &str, fast: &[f64], general: &[f64]) {
@@ -393,7 +368,23 @@ mod tests {
                 let pose = vm.compliance_pose(&data.fast);
                 let ee = vm.end_effector(lin, &ang);
                 let w_c = rotate6(&pose.rot.transpose(), &w);
-                let a_fast = vm.solve(&mut data.fast, &ee, &tau, armature, &w_c);
+                let mut fast = Vec::new();
+                for method in [Method::Articulated, Method::Dense] {
+                    let dense_applies = Method::dense_for(n) && ang == ang.transpose();
+                    if method == Method::Dense && !dense_applies {
+                        continue; // symmetric inertias on arm-sized chains only
+                    }
+                    let a = virtual_dynamics::forward_dynamics_by(
+                        method,
+                        &mut data.fast,
+                        &vm.links,
+                        &ee,
+                        &tau,
+                        armature,
+                        &w_c,
+                    );
+                    fast.push((method, data.fast.qdd.clone(), a));
+                }
 
                 fk_unchecked(&model, &mut data, &q);
                 let mut extra_c = Mat6::zeros();
@@ -415,14 +406,14 @@ mod tests {
                     armature,
                     w_body,
                 );
-                close("qdd", &data.fast.qdd, &data.qdd);
                 let a_base = data.o_m[body].motion_to_parent(&data.a[body]);
                 let a_general = pose.motion_to_child(&a_base);
-                close(
-                    "end-effector acceleration",
-                    a_fast.as_slice(),
-                    a_general.as_slice(),
-                );
+                assert!(!fast.is_empty());
+                for (method, qdd, a) in &fast {
+                    close(&format!("{method:?} qdd"), qdd, &data.qdd);
+                    let what = format!("{method:?} end-effector acceleration");
+                    close(&what, a.as_slice(), a_general.as_slice());
+                }
             }
         }
     }

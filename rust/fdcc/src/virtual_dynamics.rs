@@ -1,8 +1,9 @@
 //! The virtual model's forward dynamics on its fast path (DESIGN 8): one
-//! kinematic pass and the articulated-body algorithm in the coordinates of
-//! the compliance frame, specialised to the virtual model of Section III
-//! (point-mass links with an isotropic rotational inertia, one end-effector
-//! inertia, no gravity).
+//! kinematic pass, then the articulated-body algorithm or, on chains of up
+//! to six joints, the joint-space inertia and LDL^T ([`Method`]), all in the
+//! coordinates of the compliance frame and specialised to the virtual model
+//! of Section III (point-mass links with an isotropic rotational inertia, one
+//! end-effector inertia, no gravity).
 //!
 //! Why one fixed set of coordinates: the general ABA ([`crate::aba`]) works
 //! in body coordinates and moves a 6x6 articulated inertia into the parent

@@ -322,26 +322,13 @@ impl Method {
     }
 }
 
-/// Forward dynamics (eq. 16) after [`AlignedChain::kinematics`]: joint
-/// torques `tau`, an armature on every joint and a `wrench` `[f; m]` on the
-/// end effector at the reference origin (reference axes). Fills `ws.qdd` and
-/// returns the spatial acceleration of the end-effector body (reference
-/// coordinates).
+/// Forward dynamics (eq. 16) after [`AlignedChain::kinematics`] by
+/// `method` ([`Method::for_chain`] picks the cheaper one; `Dense` needs a
+/// symmetric `ee.accel_ang`): joint torques `tau`, an armature on every
+/// joint and a `wrench` `[f; m]` on the end effector at the reference origin
+/// (reference axes). Fills `ws.qdd` and returns the spatial acceleration of
+/// the end-effector body (reference coordinates).
 pub(crate) fn forward_dynamics(
-    ws: &mut Workspace,
-    links: &PointMassLinks,
-    ee: &EndEffector,
-    tau: &[f64],
-    armature: f64,
-    wrench: &Vec6,
-) -> Vec6 {
-    let method = Method::for_chain(ws.bodies.len(), ee);
-    forward_dynamics_by(method, ws, links, ee, tau, armature, wrench)
-}
-
-/// [`forward_dynamics`] by the given method (`Dense` needs a symmetric
-/// `ee.accel_ang`).
-pub(crate) fn forward_dynamics_by(
     method: Method,
     ws: &mut Workspace,
     links: &PointMassLinks,

@@ -8,7 +8,7 @@ use crate::error::{Error, Result, check_finite, check_input};
 use crate::model::{Data, FrameId, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, rigid_inertia, rotate6};
-use crate::virtual_dynamics::{self, AlignedChain, EndEffector, PointMassLinks, Workspace};
+use crate::virtual_dynamics::{self, AlignedChain, EndEffector, Method, PointMassLinks, Workspace};
 
 /// Radius of gyration giving each link its negligible rotational inertia
 /// `link_mass * r^2` (kg m^2): small enough not to matter (1e-6 kg m^2 for the
@@ -171,7 +171,8 @@ impl VirtualModel {
         armature: f64,
         wrench: &Vec6,
     ) -> Vec6 {
-        virtual_dynamics::forward_dynamics(ws, &self.links, ee, tau, armature, wrench)
+        let method = Method::for_chain(tau.len(), ee);
+        virtual_dynamics::forward_dynamics(method, ws, &self.links, ee, tau, armature, wrench)
     }
 
     /// The general ABA (body coordinates) on the same model: the reference
@@ -206,7 +207,6 @@ impl VirtualModel {
 mod tests {
     use super::*;
     use crate::kinematics::fk_unchecked;
-    use crate::virtual_dynamics::Method;
 
     /// The symmetric fast path of the dynamics against the general one, on
     /// the virtual model with a symmetric extra inertia (equal PD gains).
@@ -374,7 +374,7 @@ mod tests {
                     if method == Method::Dense && !dense_applies {
                         continue; // symmetric inertias on arm-sized chains only
                     }
-                    let a = virtual_dynamics::forward_dynamics_by(
+                    let a = virtual_dynamics::forward_dynamics(
                         method,
                         &mut data.fast,
                         &vm.links,

@@ -83,9 +83,9 @@ pub struct Controller {
     sensor_in_c: Transform,
     /// Twist of the compliance frame in its own axes after the last update.
     twist_c: Vec6,
-    /// Whether `ws`, `state.pose`, `state.twist`, `twist_c` and `sensor_in_c` are the
-    /// kinematics of the current `q`, `qd` (then the next step need not
-    /// recompute them: saves one FK and Jacobian per update).
+    /// Whether `ws`, `pose`, `twist_c` and `sensor_in_c` are the kinematics
+    /// of the current `q`, `qd` (then the next step need not recompute them:
+    /// saves one kinematic pass per update).
     kinematics_fresh: bool,
     /// The acceleration-independent part of F_net at the last step, its
     /// filtered rate, and the acceleration of the last step (base frame),

@@ -3,7 +3,7 @@
 //! virtual model's forward dynamics integrated into joint commands.
 
 use crate::error::{Error, Result, all_finite, check_finite, check_input};
-use crate::model::{FrameId, Model};
+use crate::model::{FrameId, Joint, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
 use crate::virtual_dynamics::{EndEffector, Workspace};
@@ -114,15 +114,14 @@ struct JointLimits {
     upper: f64,
 }
 
-/// Fills `limits` (one per joint, already sized) from the model and `p`.
-fn set_limits(limits: &mut [JointLimits], model: &Model, p: &Params) {
-    for (lim, joint) in limits.iter_mut().zip(model.joints()) {
-        *lim = JointLimits {
+impl JointLimits {
+    fn new(joint: &Joint, p: &Params) -> Self {
+        Self {
             acceleration: joint.max_acceleration.min(p.max_joint_acceleration),
             velocity: joint.max_velocity.min(p.max_joint_velocity),
             lower: joint.lower,
             upper: joint.upper,
-        };
+        }
     }
 }
 
@@ -243,15 +242,11 @@ impl Controller {
             q_backup: vec![0.0; n],
             qd_backup: vec![0.0; n],
             tau: vec![0.0; n],
-            limits: vec![
-                JointLimits {
-                    acceleration: 0.0,
-                    velocity: 0.0,
-                    lower: 0.0,
-                    upper: 0.0,
-                };
-                n
-            ],
+            limits: model
+                .joints()
+                .iter()
+                .map(|j| JointLimits::new(j, params))
+                .collect(),
             target: Transform::identity(),
             target_wrench: Vec6::zeros(),
             sensor_raw: Vec6::zeros(),
@@ -268,7 +263,6 @@ impl Controller {
             last_step: StepWrenches::default(),
             consts: StepConstants::stale(),
         };
-        set_limits(&mut c.limits, model, params);
         c.refresh_state();
         Ok(c)
     }
@@ -320,7 +314,10 @@ impl Controller {
         params.validate()?;
         self.params = *params;
         self.vm.set_params(params);
-        set_limits(&mut self.limits, &self.model, params);
+        // In place: set_params is real-time safe.
+        for (lim, joint) in self.limits.iter_mut().zip(self.model.joints()) {
+            *lim = JointLimits::new(joint, params);
+        }
         self.consts = StepConstants::stale();
         Ok(())
     }

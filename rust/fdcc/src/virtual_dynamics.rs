@@ -282,6 +282,34 @@ pub(crate) struct EndEffector {
     pub(crate) rot_inertia: Mat3,
     pub(crate) accel_lin: Vec3,
     pub(crate) accel_ang: Mat3,
+    /// Whether `accel_ang` is symmetric (set by [`EndEffector::new`], so the
+    /// step does not compare the matrix with its transpose every time).
+    symmetric: bool,
+}
+
+impl EndEffector {
+    pub(crate) fn new(
+        body: usize,
+        mass: f64,
+        rot_inertia: Mat3,
+        accel_lin: Vec3,
+        accel_ang: Mat3,
+    ) -> Self {
+        Self {
+            body,
+            mass,
+            rot_inertia,
+            accel_lin,
+            accel_ang,
+            symmetric: accel_ang == accel_ang.transpose(),
+        }
+    }
+
+    /// Whether the acceleration inertia is symmetric.
+    #[cfg(test)]
+    pub(crate) fn symmetric(&self) -> bool {
+        self.symmetric
+    }
 }
 
 /// The virtual model's links: every body has `mass` at its origin with the
@@ -306,7 +334,7 @@ pub(crate) enum Method {
 impl Method {
     /// The cheaper method for a chain of `dof` joints and this end effector.
     pub(crate) fn for_chain(dof: usize, ee: &EndEffector) -> Self {
-        if Self::dense_for(dof) && ee.accel_ang == ee.accel_ang.transpose() {
+        if Self::dense_for(dof) && ee.symmetric {
             Method::Dense
         } else {
             Method::Articulated
@@ -365,7 +393,7 @@ pub(crate) fn forward_dynamics(
             inertia[6 * (3 + j) + 3 + i] = ee.accel_ang[(i, j)];
         }
     }
-    if ee.accel_ang == ee.accel_ang.transpose() {
+    if ee.symmetric {
         solve::<true>(ws, links, ee.body, &inertia, &bias, tau, armature)
     } else {
         solve::<false>(ws, links, ee.body, &inertia, &bias, tau, armature)

@@ -149,13 +149,13 @@ impl VirtualModel {
     /// diagonal in compliance axes (diagonal linear block `extra_lin`,
     /// angular block `extra_ang`).
     pub(crate) fn end_effector(&self, extra_lin: Vec3, extra_ang: &Mat3) -> EndEffector {
-        EndEffector {
-            body: self.body,
-            mass: self.ee_mass,
-            rot_inertia: self.ee_rot,
-            accel_lin: Vec3::repeat(self.ee_mass) + extra_lin,
-            accel_ang: self.ee_rot + extra_ang,
-        }
+        EndEffector::new(
+            self.body,
+            self.ee_mass,
+            self.ee_rot,
+            Vec3::repeat(self.ee_mass) + extra_lin,
+            self.ee_rot + extra_ang,
+        )
     }
 
     /// The fast path's forward dynamics after [`Self::kinematics`], with an
@@ -370,7 +370,7 @@ mod tests {
                 let w_c = rotate6(&pose.rot.transpose(), &w);
                 let mut fast = Vec::new();
                 for method in [Method::Articulated, Method::Dense] {
-                    let dense_applies = Method::dense_for(n) && ang == ang.transpose();
+                    let dense_applies = Method::dense_for(n) && ee.symmetric();
                     if method == Method::Dense && !dense_applies {
                         continue; // symmetric inertias on arm-sized chains only
                     }

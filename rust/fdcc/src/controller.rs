@@ -97,11 +97,16 @@ pub struct Controller {
     initialized: bool,
     /// Pose of the compliance frame after the last update.
     pose: Transform,
-    /// The wrenches of the last step, compliance axes (rotated into the
-    /// base frame only when [`Controller::state`] asks).
-    last_step: StepWrenches,
-    /// What depends only on the parameters and dt, recomputed when either changes.
+    /// What the last step formed, compliance axes (the wrenches of Fig. 4
+    /// are derived and rotated into the base frame only when
+    /// [`Controller::state`] asks).
+    last_step: StepRecord,
+    /// What depends only on the parameters and dt, recomputed by the first
+    /// step after either changes (so until then they are the ones the last
+    /// step used, which [`Controller::state`] needs).
     consts: StepConstants,
+    /// Whether the parameters changed since `consts` were made.
+    params_changed: bool,
 }
 
 /// The limits step 8 applies to one joint: the URDF's, capped by the
@@ -260,8 +265,9 @@ impl Controller {
             time_carry: 0.0,
             initialized: false,
             pose: Transform::identity(),
-            last_step: StepWrenches::default(),
+            last_step: StepRecord::default(),
             consts: StepConstants::stale(),
+            params_changed: false,
         };
         c.refresh_state();
         Ok(c)
@@ -318,7 +324,7 @@ impl Controller {
         for (lim, joint) in self.limits.iter_mut().zip(self.model.joints()) {
             *lim = JointLimits::new(joint, params);
         }
-        self.consts = StepConstants::stale();
+        self.params_changed = true;
         Ok(())
     }
 
@@ -376,18 +382,27 @@ impl Controller {
     /// its wrenches in compliance axes).
     pub fn state(&self) -> ControllerState {
         let w = &self.last_step;
+        let k = &self.consts;
         let r = &w.rot;
+        // The implicit wrenches of step 6 from the acceleration the step
+        // produced: (I + dt K) xdd, and the end-effector inertia's share.
+        let implicit = k.ee_c.times(&w.acceleration);
+        let inertia = -join(
+            &(lin(&w.acceleration) * k.ee.mass),
+            &(k.ee.rot_inertia * ang(&w.acceleration)),
+        );
+        let explicit = w.sensor + w.target + w.spring + w.damper_explicit;
         ControllerState {
             pose: self.pose,
             twist: rotate6(&self.pose.rot, &self.twist_c),
             acceleration: rotate6(r, &w.acceleration),
-            net_wrench: rotate6(r, &w.net),
+            net_wrench: rotate6(r, &(explicit - implicit)),
             spring_wrench: rotate6(r, &w.spring),
-            damper_wrench: rotate6(r, &w.damper),
-            inertia_wrench: rotate6(r, &w.inertia),
+            damper_wrench: rotate6(r, &(w.damper_explicit - implicit - inertia)),
+            inertia_wrench: rotate6(r, &inertia),
             sensor_wrench: rotate6(r, &w.sensor),
             target_wrench: rotate6(r, &w.target),
-            control_wrench: rotate6(r, &w.control),
+            control_wrench: rotate6(r, &(w.control - k.implicit_c.times(&w.spatial))),
         }
     }
 
@@ -516,8 +531,9 @@ impl Controller {
             self.refresh_state();
         }
         #[allow(clippy::float_cmp)] // exactly the dt the constants were made for
-        if self.consts.dt != dt {
+        if self.params_changed || self.consts.dt != dt {
             self.consts = StepConstants::new(&self.params, &self.vm, dt);
+            self.params_changed = false;
         }
         let (p, k) = (&self.params, &self.consts);
         let (pose, sensor, twist_c) = (self.pose, self.sensor_in_c, self.twist_c);
@@ -628,38 +644,35 @@ impl Controller {
         }
         self.kinematics_fresh = false;
 
-        // The wrenches of Fig. 4 (compliance axes).
-        let implicit = k.ee_c.times(&acc_c);
-        let inertia = -join(
-            &(lin(&acc_c) * p.end_effector_mass),
-            &(p.inertia_matrix() * ang(&acc_c)),
-        );
-        self.last_step = StepWrenches {
+        self.last_step = StepRecord {
             rot: *r,
             acceleration: acc_c,
-            net: explicit_c - implicit,
+            spatial: a_c,
             spring: spring_c,
-            damper: -implicit - inertia + damper_explicit_c,
-            inertia,
+            damper_explicit: damper_explicit_c,
             sensor: sensor_c,
             target: target_c,
-            control: control_c - k.implicit_c.times(&a_c),
+            control: control_c,
         };
     }
 }
 
-/// The wrenches of one step in compliance axes, and the rotation into the
-/// base frame they were formed with.
+/// What one step formed, in compliance axes, and the rotation into the base
+/// frame it was formed with; the wrenches of Fig. 4 follow from it and the
+/// step's constants.
 #[derive(Clone, Copy, Debug, Default)]
-struct StepWrenches {
+struct StepRecord {
     rot: Mat3,
+    /// Classical and spatial acceleration of the compliance frame.
     acceleration: Vec6,
-    net: Vec6,
+    spatial: Vec6,
     spring: Vec6,
-    damper: Vec6,
-    inertia: Vec6,
+    /// The damper's explicit part, `-D xd`.
+    damper_explicit: Vec6,
     sensor: Vec6,
     target: Vec6,
+    /// The control wrench without its implicit part (which acts through the
+    /// end effector's inertia).
     control: Vec6,
 }
 

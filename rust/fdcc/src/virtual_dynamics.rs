@@ -51,11 +51,23 @@ struct AlignedJoint {
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct AlignedChain {
     joints: Vec<AlignedJoint>,
-    frames: Vec<(Option<usize>, Transform)>,
+    frames: Vec<FramePlace>,
     /// The body carrying the reference frame, and that body's aligned frame
     /// in the reference frame.
     reference_body: usize,
     body_in_reference: Transform,
+}
+
+/// Where a chain frame is, for [`AlignedChain::frame_in_reference`].
+#[derive(Clone, Debug, PartialEq)]
+enum FramePlace {
+    /// Fixed to the base: its pose in the base frame.
+    Base(Transform),
+    /// On a body: the body and the frame's pose in its aligned frame.
+    Body(usize, Transform),
+    /// On the reference body: its pose in the reference frame, constant
+    /// (the sensor frame usually is; no product per step).
+    Reference(Transform),
 }
 
 /// A rotation taking z to the unit vector `axis`; exactly a signed
@@ -102,23 +114,24 @@ impl AlignedChain {
             });
             parent = *a;
         }
-        let frames: Vec<(Option<usize>, Transform)> = model
+        let in_body = |b: usize, offset: &Transform| {
+            let at = align[b].transpose();
+            Transform::new(at * offset.rot, at * offset.pos)
+        };
+        let reference_frame = &model.frames[reference.0];
+        let reference_body = reference_frame.body.unwrap_or(0);
+        let body_in_reference = in_body(reference_body, &reference_frame.offset).inverse();
+        let frames = model
             .frames
             .iter()
-            .map(|f| {
-                let offset = match f.body {
-                    Some(b) => {
-                        let at = align[b].transpose();
-                        Transform::new(at * f.offset.rot, at * f.offset.pos)
-                    }
-                    None => f.offset,
-                };
-                (f.body, offset)
+            .map(|f| match f.body {
+                Some(b) if b == reference_body => {
+                    FramePlace::Reference(body_in_reference.compose(&in_body(b, &f.offset)))
+                }
+                Some(b) => FramePlace::Body(b, in_body(b, &f.offset)),
+                None => FramePlace::Base(f.offset),
             })
             .collect();
-        let (body, offset) = &frames[reference.0];
-        let reference_body = body.unwrap_or(0);
-        let body_in_reference = offset.inverse();
         Self {
             joints,
             frames,
@@ -189,11 +202,12 @@ impl AlignedChain {
     /// Pose of a chain frame in the reference frame after [`Self::kinematics`].
     pub(crate) fn frame_in_reference(&self, ws: &Workspace, frame: FrameId) -> Transform {
         match &self.frames[frame.0] {
-            (Some(b), offset) => {
+            FramePlace::Reference(pose) => *pose,
+            FramePlace::Body(b, offset) => {
                 let body = &ws.bodies[*b];
                 Transform::new(body.rot * offset.rot, body.pos + body.rot * offset.pos)
             }
-            (None, offset) => ws.base_in_reference.compose(offset),
+            FramePlace::Base(offset) => ws.base_in_reference.compose(offset),
         }
     }
 
@@ -480,13 +494,6 @@ fn solve_dense<const N: usize>(
     };
     let mut h = [[0.0; N]; N];
     let mut rhs = [0.0; N];
-    // The joint axes by component, so a row of H is six scaled rows of this.
-    let mut axes = [[0.0; N]; 6];
-    for (j, body) in bodies.iter().enumerate() {
-        for (k, row) in axes.iter_mut().enumerate() {
-            row[j] = body.s[k];
-        }
-    }
     let mut composite = [0.0; 10];
     let mut pa = Vec6::zeros();
     let mut with_ee = false;
@@ -510,30 +517,31 @@ fn solve_dense<const N: usize>(
             }
         }
         rhs[i] = tau[i] - body.s.dot(&pa);
-        // H_ij = S_j . f for j <= i (the whole row; the part beyond i is
-        // overwritten by later rows' symmetric entries, never read).
-        let row = &mut h[i];
-        for (axis, fk) in axes.iter().zip(&f) {
-            for (hij, sj) in row.iter_mut().zip(axis) {
-                *hij += sj * fk;
-            }
+        // H_ij = S_j . f for j <= i (the lower triangle is all LDL^T reads).
+        for (hij, bj) in h[i].iter_mut().zip(&bodies[..=i]) {
+            let sj: [f64; 6] = bj.s.into();
+            *hij = dot6(&sj, &f);
         }
-        row[i] += armature;
+        h[i][i] += armature;
     }
-    // LDL^T in place on the lower triangle: L below the diagonal, D on it.
+    // LDL^T in place on the lower triangle: L below the diagonal, and the
+    // reciprocals of D aside (one division per joint). Row by row, `u` holds
+    // the row of L D: u_j = H_ij - sum_k<j u_k L_jk, L_ij = u_j / D_j.
+    let mut inv_d = [0.0; N];
     for i in 0..N {
-        for j in 0..i {
-            let mut sum = h[i][j];
-            for k in 0..j {
-                sum -= h[i][k] * h[j][k] * h[k][k];
-            }
-            h[i][j] = sum / h[j][j];
-        }
+        let mut u = [0.0; N];
         let mut d = h[i][i];
-        for k in 0..i {
-            d -= h[i][k] * h[i][k] * h[k][k];
+        for j in 0..i {
+            let mut uj = h[i][j];
+            for k in 0..j {
+                uj -= u[k] * h[j][k];
+            }
+            u[j] = uj;
+            let l = uj * inv_d[j];
+            h[i][j] = l;
+            d -= uj * l;
         }
-        h[i][i] = d;
+        inv_d[i] = 1.0 / d;
     }
     // L y = rhs, D z = y, L^T qdd = z.
     let mut x = rhs;
@@ -543,7 +551,7 @@ fn solve_dense<const N: usize>(
         }
     }
     for i in (0..N).rev() {
-        x[i] /= h[i][i];
+        x[i] *= inv_d[i];
         for k in i + 1..N {
             x[i] -= h[k][i] * x[k];
         }

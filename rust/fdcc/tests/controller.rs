@@ -506,3 +506,92 @@ fn acceleration_limits_bound_every_velocity_change() {
         "the limit should be reached ({hardest})"
     );
 }
+
+/// `R diag(g) R^T v` for a 6-vector, per 3-block: a gain along the axes of
+/// the frame `R`, applied to a vector in base axes.
+fn along_axes(r: &fdcc::spatial::Mat3, g: &[f64; 6], v: &fdcc::spatial::Vec6) -> [f64; 6] {
+    let block =
+        |gains: [f64; 3], x: Vec3| r * Vec3::from(gains).component_mul(&(r.transpose() * x));
+    let l = block([g[0], g[1], g[2]], v.fixed_rows::<3>(0).into());
+    let a = block([g[3], g[4], g[5]], v.fixed_rows::<3>(3).into());
+    [l.x, l.y, l.z, a.x, a.y, a.z]
+}
+
+#[test]
+fn the_wrenches_of_fig_4_have_their_closed_forms() {
+    let p = Params {
+        stiffness: [400.0, 500.0, 650.0, 20.0, 30.0, 45.0],
+        damping: [250.0, 310.0, 330.0, 60.0, 75.0, 90.0],
+        end_effector_inertia: [0.05, 0.04, 0.03, 0.004, -0.002, 0.001],
+        pd_p: [1.0, 0.9, 1.1, 0.8, 1.2, 1.0],
+        solver_iterations: 1,
+        ..Params::default()
+    };
+    let dt = 0.002;
+    let mut c = ur10_towards(&p, Vec3::new(0.04, -0.03, 0.02));
+    c.set_target_wrench(&[1.0, 2.0, -1.5, 0.1, 0.0, 0.2])
+        .unwrap();
+    let sensor = [3.0, -2.0, 5.0, 0.1, 0.4, -0.2];
+    let mut q = c.q_command().to_vec();
+    for _ in 0..10 {
+        c.update(&q, &sensor, dt).unwrap();
+        q.copy_from_slice(c.q_command());
+    }
+    let before = c.state();
+    c.update(&q, &sensor, dt).unwrap();
+    let s = c.state();
+    let r = before.pose.rot;
+    let near = |what: &str, got: &fdcc::spatial::Vec6, want: [f64; 6]| {
+        let d = max_diff(got.as_slice(), &want);
+        assert!(
+            d < 1e-9 * (1.0 + want.iter().map(|x| x.abs()).fold(0.0, f64::max)),
+            "{what}: {got:?} vs {want:?}"
+        );
+    };
+    // Eq. 2: K on the pose error of the step's start, along the compliance axes.
+    let target = c.target_pose();
+    let error = fdcc::spatial::join(
+        &(target.pos - before.pose.pos),
+        &fdcc::spatial::log_rotation(&(target.rot * r.transpose())),
+    );
+    near(
+        "spring",
+        &s.spring_wrench,
+        along_axes(&r, &p.stiffness, &error),
+    );
+    // Eq. 4: F_in = -M xdd, with I along the compliance axes.
+    let (a_lin, a_ang) = (
+        s.acceleration.fixed_rows::<3>(0),
+        s.acceleration.fixed_rows::<3>(3),
+    );
+    let i_ang = r * p.inertia_matrix() * r.transpose() * a_ang;
+    let m = p.end_effector_mass;
+    near(
+        "inertia",
+        &s.inertia_wrench,
+        [
+            -m * a_lin[0],
+            -m * a_lin[1],
+            -m * a_lin[2],
+            -i_ang[0],
+            -i_ang[1],
+            -i_ang[2],
+        ],
+    );
+    // Eq. 3, implicit: the damper acts on the twist at the end of the step.
+    let twist_end = before.twist + s.acceleration * dt;
+    let damper = along_axes(&r, &p.damping, &twist_end).map(|x| -x);
+    near("damper", &s.damper_wrench, damper);
+    // Eq. 8: the net wrench is their sum, and without D gains eq. 13 is k_p F_net.
+    let net =
+        s.sensor_wrench + s.target_wrench + s.spring_wrench + s.damper_wrench + s.inertia_wrench;
+    near("net", &s.net_wrench, net.into());
+    near(
+        "control",
+        &s.control_wrench,
+        along_axes(&r, &p.pd_p, &s.net_wrench),
+    );
+    // New parameters change the next step, not the report of the last one.
+    c.set_params(&Params::default()).unwrap();
+    assert_eq!(c.state(), s);
+}

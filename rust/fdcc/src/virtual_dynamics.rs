@@ -22,12 +22,15 @@
 //! rotation so that its joint moves about (or along) its z axis; a joint's
 //! rotation then only mixes two columns of a rotation matrix.
 //!
-//! Velocity-product accelerations (`c_i` of Featherstone's ABA) are summed
-//! along the chain in the kinematic pass (`a_vp`), and the ABA runs on the
-//! accelerations that remain, `a - a_vp`: the bias force of each body is then
-//! its RNEA force at zero joint acceleration, and the articulated inertia
-//! never multiplies a `c_i`. The tests check everything against the general
-//! FK, Jacobian and ABA.
+//! Velocity terms: the kinematic pass carries, from the base, the angular
+//! velocity and the acceleration at zero `qdd` of every body, and the
+//! velocity and acceleration at zero `qdd` of its origin, the point where its
+//! link's mass is (classical point kinematics: no spatial cross products).
+//! A link's bias force is then its mass times that acceleration, and the
+//! dynamics run on the accelerations that remain (`a - a_vp`, Featherstone's
+//! `c_i` summed): the articulated inertia never multiplies a `c_i`. Only the
+//! end-effector body's motion is turned into spatial vectors. The tests check
+//! everything against the general FK, Jacobian and ABA.
 
 use crate::model::{FrameId, JointKind, Model};
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin};
@@ -184,18 +187,37 @@ impl AlignedChain {
             };
             body.store_pose(&rot, &pos, joint.kind);
         }
-        // Velocities and velocity-product accelerations, from the base.
-        let mut v = Vec6::zeros();
-        let mut a_vp = Vec6::zeros();
-        for (body, qd) in ws.bodies.iter_mut().zip(qd) {
-            let vj = body.s * *qd;
-            // c_i = v_{i-1} x_m (S_i qd_i) (the same with v_i: S x_m S = 0).
-            let (w, vl) = (ang(&v), lin(&v));
-            let (sl, sw) = (lin(&vj), ang(&vj));
-            a_vp += join(&(w.cross(&sl) + vl.cross(&sw)), &w.cross(&sw));
-            v += vj;
-            body.v = v;
-            body.a_vp = a_vp;
+        // Velocities and accelerations at zero qdd, from the base, of each
+        // body's origin p_i as a point (where its link's mass is): p_i is a
+        // point of the parent as well, so with r = p_i - p_{i-1} and the
+        // parent's w, alpha: vel_i = vel_{i-1} + w x r and acc_i = acc_{i-1}
+        // + alpha x r + w x (w x r); a prismatic joint adds z qd and its
+        // Coriolis term 2 w x z qd, a revolute one w x z qd to alpha.
+        let (mut w, mut alpha) = (Vec3::zeros(), Vec3::zeros());
+        let (mut vel, mut acc) = (Vec3::zeros(), Vec3::zeros());
+        // The base is at rest: r does not matter at the first body.
+        let mut previous = ws.bodies[0].pos;
+        for ((body, qd), joint) in ws.bodies.iter_mut().zip(qd).zip(&self.joints) {
+            let r = body.pos - previous;
+            let t = w.cross(&r);
+            acc += alpha.cross(&r) + w.cross(&t);
+            vel += t;
+            let zq = body.rot.column(2) * *qd;
+            match joint.kind {
+                JointKind::Revolute => {
+                    alpha += w.cross(&zq);
+                    w += zq;
+                }
+                JointKind::Prismatic => {
+                    acc += 2.0 * w.cross(&zq);
+                    vel += zq;
+                }
+            }
+            body.w = w;
+            body.alpha = alpha;
+            body.vel = vel;
+            body.acc = acc;
+            previous = body.pos;
         }
     }
 
@@ -225,9 +247,12 @@ struct BodyState {
     pos: Vec3,
     /// Motion subspace (joint axis).
     s: Vec6,
-    v: Vec6,
-    /// Velocity-product acceleration (the acceleration at zero `qdd`).
-    a_vp: Vec6,
+    /// Angular velocity and angular acceleration at zero `qdd`.
+    w: Vec3,
+    alpha: Vec3,
+    /// Velocity of the origin `pos` and its acceleration at zero `qdd`.
+    vel: Vec3,
+    acc: Vec3,
     /// `IA^T S` and `1 / D` of the ABA, and its `u` (at `a - a_vp`).
     u_row: Vec6,
     inv_d: f64,
@@ -235,6 +260,22 @@ struct BodyState {
 }
 
 impl BodyState {
+    /// The spatial velocity and velocity-product acceleration (the
+    /// acceleration at zero `qdd`) about the reference origin: the body's
+    /// point there moves with `vel + w x (0 - p)`, and a spatial acceleration
+    /// is the classical one of that point minus `w x v`, which sums to
+    /// `acc - alpha x p - w x vel`.
+    #[inline]
+    fn spatial_motion(&self) -> (Vec6, Vec6) {
+        let p = &self.pos;
+        let v = join(&(self.vel - self.w.cross(p)), &self.w);
+        let a = join(
+            &(self.acc - self.alpha.cross(p) - self.w.cross(&self.vel)),
+            &self.alpha,
+        );
+        (v, a)
+    }
+
     #[inline]
     fn store_pose(&mut self, rot: &Mat3, pos: &Vec3, kind: JointKind) {
         self.rot = *rot;
@@ -279,8 +320,8 @@ impl Workspace {
     }
 
     /// Spatial velocity of a body (reference coordinates) after the kinematics.
-    pub(crate) fn body_velocity(&self, body: usize) -> &Vec6 {
-        &self.bodies[body].v
+    pub(crate) fn body_velocity(&self, body: usize) -> Vec6 {
+        self.bodies[body].spatial_motion().0
     }
 }
 
@@ -379,18 +420,18 @@ pub(crate) fn forward_dynamics(
     armature: f64,
     wrench: &Vec6,
 ) -> Vec6 {
-    let body = &ws.bodies[ee.body];
+    let (v6, a_vp) = ws.bodies[ee.body].spatial_motion();
     // The end effector's bias: the velocity terms of its rigid inertia
     // (m w x v at the origin, w x I w), its acceleration inertia on a_vp,
     // minus the applied wrench.
-    let (v, w) = (lin(&body.v), ang(&body.v));
-    let (avl, ava) = (lin(&body.a_vp), ang(&body.a_vp));
+    let (v, w) = (lin(&v6), ang(&v6));
+    let (avl, ava) = (lin(&a_vp), ang(&a_vp));
     let bias = join(
         &(ee.mass * w.cross(&v) + ee.accel_lin.component_mul(&avl) - lin(wrench)),
         &(w.cross(&(ee.rot_inertia * w)) + ee.accel_ang * ava - ang(wrench)),
     );
     if method == Method::Dense {
-        return match ws.bodies.len() {
+        let a_ee = match ws.bodies.len() {
             1 => solve_dense::<1>(ws, links, ee, &bias, tau, armature),
             2 => solve_dense::<2>(ws, links, ee, &bias, tau, armature),
             3 => solve_dense::<3>(ws, links, ee, &bias, tau, armature),
@@ -399,6 +440,7 @@ pub(crate) fn forward_dynamics(
             6 => solve_dense::<6>(ws, links, ee, &bias, tau, armature),
             _ => unreachable_dense(),
         };
+        return a_ee + a_vp;
     }
     let mut inertia = [0.0; 36];
     for i in 0..3 {
@@ -407,11 +449,12 @@ pub(crate) fn forward_dynamics(
             inertia[6 * (3 + j) + 3 + i] = ee.accel_ang[(i, j)];
         }
     }
-    if ee.symmetric {
+    let a_ee = if ee.symmetric {
         solve::<true>(ws, links, ee.body, &inertia, &bias, tau, armature)
     } else {
         solve::<false>(ws, links, ee.body, &inertia, &bias, tau, armature)
-    }
+    };
+    a_ee + a_vp
 }
 
 /// The ABA's backward and forward passes (Featherstone 2008, Table 7.1) in
@@ -464,7 +507,7 @@ fn solve<const SYMMETRIC: bool>(
         *qdd = (body.u - body.u_row.dot(&a)) * body.inv_d;
         a += body.s * *qdd;
         if i == ee_body {
-            a_ee = a + body.a_vp;
+            a_ee = a;
         }
     }
     a_ee
@@ -557,7 +600,7 @@ fn solve_dense<const N: usize>(
         }
     }
     ws.qdd.copy_from_slice(&x);
-    let mut a_ee = bodies[ee.body].a_vp;
+    let mut a_ee = Vec6::zeros();
     for (body, qdd) in bodies[..=ee.body].iter().zip(&x) {
         a_ee += body.s * *qdd;
     }
@@ -575,11 +618,8 @@ fn unreachable_dense() -> ! {
 /// angular acceleration.
 #[inline]
 fn link_bias(links: &PointMassLinks, body: &BodyState) -> Vec6 {
-    let p = &body.pos;
-    let (w, alpha) = (ang(&body.v), ang(&body.a_vp));
-    let u = lin(&body.v) + w.cross(p);
-    let g = links.mass * (lin(&body.a_vp) + alpha.cross(p) + w.cross(&u));
-    join(&g, &(p.cross(&g) + alpha * links.rot))
+    let g = links.mass * body.acc;
+    join(&g, &(body.pos.cross(&g) + body.alpha * links.rot))
 }
 
 /// Adds a point mass `m` at `p` with rotational inertia `rot` about every

@@ -142,7 +142,7 @@ impl VirtualModel {
     /// Twist `[v; w]` of the compliance frame (velocity of its origin) in
     /// compliance axes after [`Self::kinematics`].
     pub(crate) fn compliance_twist(&self, ws: &Workspace) -> Vec6 {
-        *ws.body_velocity(self.chain.reference_body())
+        ws.body_velocity(self.chain.reference_body())
     }
 
     /// The end effector with an extra inertia on its acceleration, block

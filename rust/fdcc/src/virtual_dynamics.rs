@@ -514,9 +514,11 @@ fn solve<const SYMMETRIC: bool>(
 }
 
 /// Forward dynamics through the joint-space inertia: with one set of
-/// coordinates the composite inertia of the links below joint i is a
-/// rigid-body inertia (10 numbers), so `H_ji = S_j . (IC_i S_i)` (the
-/// composite-rigid-body algorithm without a single transform); the bias is
+/// coordinates the composite inertia of the bodies below joint i is 12
+/// numbers (a rigid-body inertia whose linear block is a general diagonal,
+/// as the end effector's acceleration inertia makes it), so
+/// `H_ji = S_j . (IC_i S_i)` (the composite-rigid-body algorithm without a
+/// single transform); the bias is
 /// `S_i` on the summed RNEA forces at zero acceleration. Then `H qdd = rhs`
 /// by LDL^T (H is symmetric positive definite: every link has mass).
 // Kept out of line: inlined six times into the dispatch it made the
@@ -537,28 +539,33 @@ fn solve_dense<const N: usize>(
     };
     let mut h = [[0.0; N]; N];
     let mut rhs = [0.0; N];
-    let mut composite = [0.0; 10];
+    let mut composite = [0.0; 12];
     let mut pa = Vec6::zeros();
-    let mut with_ee = false;
     for i in (0..N).rev() {
         let body = &bodies[i];
-        add_point_mass_rigid(&mut composite, links.mass, &body.pos, links.rot);
+        add_point_mass_composite(&mut composite, links.mass, &body.pos, links.rot);
         pa += link_bias(links, body);
         if i == ee.body {
+            // The end effector's acceleration inertia is block diagonal at
+            // the origin: it adds to the linear diagonal and to J only.
             pa += ee_bias;
-            with_ee = true;
-        }
-        let s: [f64; 6] = body.s.into();
-        let mut f = rigid_times(&composite, &s);
-        if with_ee {
-            // The end effector's acceleration inertia, block diagonal.
-            let (sl, sa) = (lin(&body.s), ang(&body.s));
-            let fa = ee.accel_ang * sa;
             for k in 0..3 {
-                f[k] += ee.accel_lin[k] * sl[k];
-                f[3 + k] += fa[k];
+                composite[k] += ee.accel_lin[k];
+            }
+            let j = &ee.accel_ang;
+            for (c, e) in composite[6..].iter_mut().zip([
+                j[(0, 0)],
+                j[(1, 1)],
+                j[(2, 2)],
+                j[(0, 1)],
+                j[(0, 2)],
+                j[(1, 2)],
+            ]) {
+                *c += e;
             }
         }
+        let s: [f64; 6] = body.s.into();
+        let f = composite_times(&composite, &s);
         rhs[i] = tau[i] - body.s.dot(&pa);
         // H_ij = S_j . f for j <= i (the lower triangle is all LDL^T reads).
         for (hij, bj) in h[i].iter_mut().zip(&bodies[..=i]) {
@@ -623,36 +630,40 @@ fn link_bias(links: &PointMassLinks, body: &BodyState) -> Vec6 {
 }
 
 /// Adds a point mass `m` at `p` with rotational inertia `rot` about every
-/// axis to a rigid-body inertia `[m, h, J]` (mass, first moment, rotational
-/// inertia about the origin as `[xx, yy, zz, xy, xz, yz]`): `h += m p`,
+/// axis to a composite inertia `[M, h, J]`: a diagonal linear block `M`
+/// (`m 1` for rigid bodies; the end effector's acceleration inertia makes it
+/// a general diagonal), the first moment `h` and the rotational inertia about
+/// the origin `J` as `[xx, yy, zz, xy, xz, yz]`: `M += m 1`, `h += m p`,
 /// `J += rot 1 + m (|p|^2 1 - p p^T)`.
 #[inline]
-fn add_point_mass_rigid(r: &mut [f64; 10], m: f64, p: &Vec3, rot: f64) {
+fn add_point_mass_composite(r: &mut [f64; 12], m: f64, p: &Vec3, rot: f64) {
     let (x, y, z) = (p.x * m, p.y * m, p.z * m);
     r[0] += m;
-    r[1] += x;
-    r[2] += y;
-    r[3] += z;
-    r[4] += rot + y * p.y + z * p.z;
-    r[5] += rot + x * p.x + z * p.z;
-    r[6] += rot + x * p.x + y * p.y;
-    r[7] -= x * p.y;
-    r[8] -= x * p.z;
-    r[9] -= y * p.z;
+    r[1] += m;
+    r[2] += m;
+    r[3] += x;
+    r[4] += y;
+    r[5] += z;
+    r[6] += rot + y * p.y + z * p.z;
+    r[7] += rot + x * p.x + z * p.z;
+    r[8] += rot + x * p.x + y * p.y;
+    r[9] -= x * p.y;
+    r[10] -= x * p.z;
+    r[11] -= y * p.z;
 }
 
-/// `[[m 1, -[h]x], [[h]x, J]] s` for a rigid-body inertia `[m, h, J]`.
+/// `[[M, -[h]x], [[h]x, J]] s` for a composite inertia `[M, h, J]`.
 #[inline]
-fn rigid_times(r: &[f64; 10], s: &[f64; 6]) -> [f64; 6] {
-    let (m, hx, hy, hz) = (r[0], r[1], r[2], r[3]);
+fn composite_times(r: &[f64; 12], s: &[f64; 6]) -> [f64; 6] {
+    let (hx, hy, hz) = (r[3], r[4], r[5]);
     let (l0, l1, l2, a0, a1, a2) = (s[0], s[1], s[2], s[3], s[4], s[5]);
     [
-        m * l0 - (hy * a2 - hz * a1),
-        m * l1 - (hz * a0 - hx * a2),
-        m * l2 - (hx * a1 - hy * a0),
-        (hy * l2 - hz * l1) + r[4] * a0 + r[7] * a1 + r[8] * a2,
-        (hz * l0 - hx * l2) + r[7] * a0 + r[5] * a1 + r[9] * a2,
-        (hx * l1 - hy * l0) + r[8] * a0 + r[9] * a1 + r[6] * a2,
+        r[0] * l0 - (hy * a2 - hz * a1),
+        r[1] * l1 - (hz * a0 - hx * a2),
+        r[2] * l2 - (hx * a1 - hy * a0),
+        (hy * l2 - hz * l1) + r[6] * a0 + r[9] * a1 + r[10] * a2,
+        (hz * l0 - hx * l2) + r[9] * a0 + r[7] * a1 + r[11] * a2,
+        (hx * l1 - hy * l0) + r[10] * a0 + r[11] * a1 + r[8] * a2,
     ]
 }
 

@@ -83,7 +83,7 @@ pub struct Controller {
     sensor_in_c: Transform,
     /// Twist of the compliance frame in its own axes after the last update.
     twist_c: Vec6,
-    /// Whether `ws`, `pose`, `twist_c` and `sensor_in_c` are the kinematics
+    /// Whether `ws`, `twist_c` and `sensor_in_c` are the kinematics
     /// of the current `q`, `qd` (then the next step need not recompute them:
     /// saves one kinematic pass per update).
     kinematics_fresh: bool,
@@ -95,8 +95,6 @@ pub struct Controller {
     acc_prev: Vec6,
     time_carry: f64,
     initialized: bool,
-    /// Pose of the compliance frame after the last update.
-    pose: Transform,
     /// What the last step formed, compliance axes (the wrenches of Fig. 4
     /// are derived and rotated into the base frame only when
     /// [`Controller::state`] asks).
@@ -264,7 +262,6 @@ impl Controller {
             acc_prev: Vec6::zeros(),
             time_carry: 0.0,
             initialized: false,
-            pose: Transform::identity(),
             last_step: StepRecord::default(),
             consts: StepConstants::stale(),
             params_changed: false,
@@ -294,7 +291,7 @@ impl Controller {
     pub fn reset(&mut self, q: &[f64]) -> Result<()> {
         check_input("q", q, self.model.dof())?;
         self.sync_to(q);
-        self.target = self.pose;
+        self.target = self.pose();
         self.target_wrench = Vec6::zeros();
         self.initialized = true;
         Ok(())
@@ -363,7 +360,7 @@ impl Controller {
     /// Stores the current sensor reading (tool weight removed) as the bias
     /// to subtract from now on. Real-time safe.
     pub fn tare(&mut self) {
-        let sensor_rot = self.pose.rot * self.sensor_in_c.rot;
+        let sensor_rot = self.pose().rot * self.sensor_in_c.rot;
         self.bias = self.sensor_raw
             - self.tool_weight(&(sensor_rot.transpose() * Vec3::from(self.params.gravity)));
     }
@@ -383,7 +380,8 @@ impl Controller {
     pub fn state(&self) -> ControllerState {
         let w = &self.last_step;
         let k = &self.consts;
-        let r = &w.rot;
+        let r = &w.to_compliance.transpose();
+        let pose = self.pose();
         // The implicit wrenches of step 6 from the acceleration the step
         // produced: (I + dt K) xdd, and the end-effector inertia's share.
         let implicit = k.ee_c.times(&w.acceleration);
@@ -393,8 +391,8 @@ impl Controller {
         );
         let explicit = w.sensor + w.target + w.spring + w.damper_explicit;
         ControllerState {
-            pose: self.pose,
-            twist: rotate6(&self.pose.rot, &self.twist_c),
+            twist: rotate6(&pose.rot, &self.twist_c),
+            pose,
             acceleration: rotate6(r, &w.acceleration),
             net_wrench: rotate6(r, &(explicit - implicit)),
             spring_wrench: rotate6(r, &w.spring),
@@ -509,13 +507,16 @@ impl Controller {
         join(&g, &Vec3::from(p.tool_com).cross(&g))
     }
 
-    /// Pose, twist and sensor pose from the virtual state.
+    /// Pose of the compliance frame in the base frame at the virtual state.
+    fn pose(&self) -> Transform {
+        self.vm.compliance_pose(&self.ws)
+    }
+
+    /// Kinematics, twist and sensor pose from the virtual state.
     fn refresh_state(&mut self) {
         self.vm.kinematics(&mut self.ws, &self.q, &self.qd);
-        let pose = self.vm.compliance_pose(&self.ws);
         self.sensor_in_c = self.vm.frame_in_compliance(&self.ws, self.sensor);
         self.twist_c = self.vm.compliance_twist(&self.ws);
-        self.pose = pose;
         self.kinematics_fresh = true;
     }
 
@@ -536,16 +537,21 @@ impl Controller {
             self.params_changed = false;
         }
         let (p, k) = (&self.params, &self.consts);
-        let (pose, sensor, twist_c) = (self.pose, self.sensor_in_c, self.twist_c);
-        let r = &pose.rot;
-        let rt = r.transpose();
+        let (sensor, twist_c) = (self.sensor_in_c, self.twist_c);
+        // The base in the compliance frame: `rt` is R^T for the compliance
+        // frame's orientation R in the base frame.
+        let base = *self.ws.base_in_reference();
+        let rt = base.rot;
 
-        // 2. Impedance: spring (eq. 2) and the explicit part of the damper (eq. 3).
-        let error = join(
-            &(self.target.pos - pose.pos),
-            &log_rotation(&(self.target.rot * rt)),
+        // 2. Impedance: spring (eq. 2) and the explicit part of the damper
+        // (eq. 3). The pose error in compliance axes: R^T (p_d - p) is the
+        // target's position in the compliance frame, and R^T log(R_d R^T) =
+        // log(R^T R_d).
+        let error_c = join(
+            &(rt * self.target.pos + base.pos),
+            &log_rotation(&(rt * self.target.rot)),
         );
-        let mut spring_c = scaled(&p.stiffness, &rotate6(&rt, &error));
+        let mut spring_c = scaled(&p.stiffness, &error_c);
         let damper_explicit_c = -scaled(&p.damping, &twist_c);
 
         // 3. Admittance: sensor wrench without bias and tool weight, moved to
@@ -614,13 +620,14 @@ impl Controller {
         // Filtered derivative of E and this step's acceleration (base axes),
         // for the D term of the next step; without D gains they rest.
         if k.has_kd {
-            let explicit = rotate6(r, &explicit_c);
+            let r = rt.transpose();
+            let explicit = rotate6(&r, &explicit_c);
             if let Some(prev) = self.explicit_prev {
                 let alpha = dt / (p.pd_d_filter_time + dt);
                 self.explicit_rate += alpha * ((explicit - prev) / dt - self.explicit_rate);
             }
             self.explicit_prev = Some(explicit);
-            self.acc_prev = rotate6(r, &acc_c);
+            self.acc_prev = rotate6(&r, &acc_c);
         } else {
             self.explicit_prev = None;
             self.explicit_rate = Vec6::zeros();
@@ -645,7 +652,7 @@ impl Controller {
         self.kinematics_fresh = false;
 
         self.last_step = StepRecord {
-            rot: *r,
+            to_compliance: rt,
             acceleration: acc_c,
             spatial: a_c,
             spring: spring_c,
@@ -657,12 +664,13 @@ impl Controller {
     }
 }
 
-/// What one step formed, in compliance axes, and the rotation into the base
-/// frame it was formed with; the wrenches of Fig. 4 follow from it and the
+/// What one step formed, in compliance axes, and the rotation into them
+/// from the base frame it was formed with; the wrenches of Fig. 4 follow from it and the
 /// step's constants.
 #[derive(Clone, Copy, Debug, Default)]
 struct StepRecord {
-    rot: Mat3,
+    /// R^T: base axes to compliance axes.
+    to_compliance: Mat3,
     /// Classical and spatial acceleration of the compliance frame.
     acceleration: Vec6,
     spatial: Vec6,

@@ -3,7 +3,7 @@
 //! Every internal step needs `sin q` and `cos q` of every revolute joint;
 //! through libm that is about a sixth of the step. Joint angles are small
 //! (a few turns at most), so a reduction by multiples of pi/2 in three parts
-//! (Cody and Waite) and Taylor polynomials on [-pi/4, pi/4] give both to
+//! (Cody and Waite) and minimax polynomials on [-pi/4, pi/4] give both to
 //! within an ulp or two at a fraction of the cost. Arguments beyond
 //! [`REDUCED_RANGE`] (or not finite) go to libm.
 
@@ -19,28 +19,25 @@ const PIO2_3: f64 = 2.022_266_248_795_950_6e-21;
 /// a libm call (SSE2 has no rounding instruction).
 const ROUND: f64 = 6_755_399_441_055_744.0;
 
-/// Taylor coefficients: (-1)^k / (2k + 1)! for the sine from x^3 and
-/// (-1)^k / (2k)! for the cosine from x^4. On |r| <= pi/4 the first omitted
-/// terms are below 1e-19.
-const SIN: [f64; 8] = [
-    -0.166_666_666_666_666_66,
-    0.008_333_333_333_333_333,
-    -0.000_198_412_698_412_698_4,
-    2.755_731_922_398_589_3e-6,
-    -2.505_210_838_544_172e-8,
-    1.605_904_383_682_161_3e-10,
-    -7.647_163_731_819_816e-13,
-    2.811_457_254_345_520_6e-15,
+/// Minimax polynomial coefficients on [-pi/4, pi/4] (the published ones of
+/// fdlibm's `__kernel_sin` and `__kernel_cos`, error below 2^-58): the sine
+/// from x^3, the cosine from x^4. Six terms each, where a Taylor series
+/// needs eight for the same accuracy.
+const SIN: [f64; 6] = [
+    -1.666_666_666_666_663_243_48e-1,
+    8.333_333_333_322_489_461_24e-3,
+    -1.984_126_982_985_794_931_34e-4,
+    2.755_731_370_707_006_767_89e-6,
+    -2.505_076_025_340_686_341_95e-8,
+    1.589_690_995_211_550_102_21e-10,
 ];
-const COS: [f64; 8] = [
-    0.041_666_666_666_666_664,
-    -0.001_388_888_888_888_889,
-    2.480_158_730_158_73e-5,
-    -2.755_731_922_398_589e-7,
-    2.087_675_698_786_81e-9,
-    -1.147_074_559_772_972_5e-11,
-    4.779_477_332_387_385e-14,
-    -1.561_920_696_858_622_5e-16,
+const COS: [f64; 6] = [
+    4.166_666_666_666_660_190_37e-2,
+    -1.388_888_888_887_410_957_49e-3,
+    2.480_158_728_947_672_941_78e-5,
+    -2.755_731_435_139_066_330_35e-7,
+    2.087_572_321_298_174_827_90e-9,
+    -1.135_964_755_778_819_482_65e-11,
 ];
 
 /// `(sin x, cos x)`.
@@ -52,7 +49,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     let k = (x * std::f64::consts::FRAC_2_PI + ROUND) - ROUND;
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let z = r * r;
-    let horner = |c: &[f64; 8]| c.iter().rev().fold(0.0, |acc, ci| acc * z + ci);
+    let horner = |c: &[f64; 6]| c.iter().rev().fold(0.0, |acc, ci| acc * z + ci);
     let s = r + r * z * horner(&SIN);
     let c = 1.0 - 0.5 * z + z * z * horner(&COS);
     // The quadrant: x = k pi/2 + r.

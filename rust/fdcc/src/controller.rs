@@ -458,8 +458,10 @@ impl Controller {
         for _ in 0..steps {
             self.step(dt);
         }
-        let finite = all_finite(&self.q) && all_finite(&self.qd);
-        if !finite {
+        // The positions are enough: step 8 makes q non-finite whenever qd
+        // is (q + v dt), unless a position limit stops the joint, which sets
+        // qd to a finite min/max with 0.
+        if !all_finite(&self.q) {
             self.q.copy_from_slice(&self.q_backup);
             self.qd.copy_from_slice(&self.qd_backup);
             self.time_carry = carry_backup;

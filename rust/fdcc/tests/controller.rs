@@ -595,3 +595,16 @@ fn the_wrenches_of_fig_4_have_their_closed_forms() {
     c.set_params(&Params::default()).unwrap();
     assert_eq!(c.state(), s);
 }
+
+#[test]
+fn a_numerical_failure_keeps_the_last_command() {
+    let mut c = UR10.controller(&Params::default());
+    let q = c.q_command().to_vec();
+    // Velocity products overflow: the forward dynamics give NaN.
+    c.set_virtual_state(&q, &vec![1e200; q.len()]).unwrap();
+    let (q_before, qd_before) = (c.q_command().to_vec(), c.qd_command().to_vec());
+    let result = c.update(&q, &[0.0; 6], 0.001);
+    assert!(matches!(result, Err(Error::Numerical(_))), "{result:?}");
+    assert_eq!(c.q_command(), &q_before[..]);
+    assert_eq!(c.qd_command(), &qd_before[..]);
+}

@@ -482,7 +482,9 @@ impl Controller {
         let rate = self.params.internal_rate;
         let total = self.time_carry + period;
         // The small epsilon keeps 1/rate-multiples from losing a step to rounding.
-        let steps = (total * rate + 1e-9).floor();
+        // The count is >= 0, so truncating is its floor (and needs no libm
+        // call on SSE2).
+        let steps = ((total * rate + 1e-9) as u64) as f64;
         self.time_carry = (total - steps / rate).max(0.0);
         (steps as u32, 1.0 / rate)
     }

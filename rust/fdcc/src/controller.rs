@@ -79,13 +79,9 @@ pub struct Controller {
     sensor_raw: Vec6,
     /// Sensor bias stored by the last tare (sensor frame).
     bias: Vec6,
-    /// Pose of the sensor frame in the compliance frame after the last update.
-    sensor_in_c: Transform,
-    /// Twist of the compliance frame in its own axes after the last update.
-    twist_c: Vec6,
-    /// Whether `ws`, `twist_c` and `sensor_in_c` are the kinematics
-    /// of the current `q`, `qd` (then the next step need not recompute them:
-    /// saves one kinematic pass per update).
+    /// Whether `ws` holds the kinematics of the current `q`, `qd` (then the
+    /// next step need not recompute them: saves one kinematic pass per
+    /// update).
     kinematics_fresh: bool,
     /// The acceleration-independent part of F_net at the last step, its
     /// filtered rate, and the acceleration of the last step (base frame),
@@ -254,8 +250,6 @@ impl Controller {
             target_wrench: Vec6::zeros(),
             sensor_raw: Vec6::zeros(),
             bias: Vec6::zeros(),
-            sensor_in_c: Transform::identity(),
-            twist_c: Vec6::zeros(),
             kinematics_fresh: false,
             explicit_prev: None,
             explicit_rate: Vec6::zeros(),
@@ -266,7 +260,7 @@ impl Controller {
             consts: StepConstants::stale(),
             params_changed: false,
         };
-        c.refresh_state();
+        c.refresh_kinematics();
         Ok(c)
     }
 
@@ -306,7 +300,7 @@ impl Controller {
         self.sync_to(q);
         self.qd.copy_from_slice(qd);
         self.initialized = true;
-        self.refresh_state();
+        self.refresh_kinematics();
         Ok(())
     }
 
@@ -360,7 +354,8 @@ impl Controller {
     /// Stores the current sensor reading (tool weight removed) as the bias
     /// to subtract from now on. Real-time safe.
     pub fn tare(&mut self) {
-        let sensor_rot = self.pose().rot * self.sensor_in_c.rot;
+        let sensor_in_c = self.vm.frame_in_compliance(&self.ws, self.sensor);
+        let sensor_rot = self.pose().rot * sensor_in_c.rot;
         self.bias = self.sensor_raw
             - self.tool_weight(&(sensor_rot.transpose() * Vec3::from(self.params.gravity)));
     }
@@ -391,7 +386,7 @@ impl Controller {
         );
         let explicit = w.sensor + w.target + w.spring + w.damper_explicit;
         ControllerState {
-            twist: rotate6(&pose.rot, &self.twist_c),
+            twist: rotate6(&pose.rot, &self.vm.compliance_twist(&self.ws)),
             pose,
             acceleration: rotate6(r, &w.acceleration),
             net_wrench: rotate6(r, &(explicit - implicit)),
@@ -466,10 +461,10 @@ impl Controller {
             self.qd.copy_from_slice(&self.qd_backup);
             self.time_carry = carry_backup;
             self.clear_filters();
-            self.refresh_state();
+            self.refresh_kinematics();
             return Err(Error::Numerical("the virtual model's forward dynamics"));
         }
-        self.refresh_state();
+        self.refresh_kinematics();
         Ok(())
     }
 
@@ -495,7 +490,7 @@ impl Controller {
         self.qd.fill(0.0);
         self.clear_filters();
         self.time_carry = 0.0;
-        self.refresh_state();
+        self.refresh_kinematics();
     }
 
     fn clear_filters(&mut self) {
@@ -516,11 +511,9 @@ impl Controller {
         self.vm.compliance_pose(&self.ws)
     }
 
-    /// Kinematics, twist and sensor pose from the virtual state.
-    fn refresh_state(&mut self) {
+    /// The kinematics of the virtual state.
+    fn refresh_kinematics(&mut self) {
         self.vm.kinematics(&mut self.ws, &self.q, &self.qd);
-        self.sensor_in_c = self.vm.frame_in_compliance(&self.ws, self.sensor);
-        self.twist_c = self.vm.compliance_twist(&self.ws);
         self.kinematics_fresh = true;
     }
 
@@ -533,7 +526,7 @@ impl Controller {
         // 1. Pose and twist of the compliance frame from the virtual state
         // (the ones the last update ended with, if q and qd did not change).
         if !self.kinematics_fresh {
-            self.refresh_state();
+            self.refresh_kinematics();
         }
         #[allow(clippy::float_cmp)] // exactly the dt the constants were made for
         if self.params_changed || self.consts.dt != dt {
@@ -541,7 +534,8 @@ impl Controller {
             self.params_changed = false;
         }
         let (p, k) = (&self.params, &self.consts);
-        let (sensor, twist_c) = (self.sensor_in_c, self.twist_c);
+        let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor);
+        let twist_c = self.vm.compliance_twist(&self.ws);
         // The base in the compliance frame: `rt` is R^T for the compliance
         // frame's orientation R in the base frame.
         let base = *self.ws.base_in_reference();

@@ -104,8 +104,9 @@ const ASIN_OVER_X: [f64; 9] = [
 ];
 
 /// Rotation vector (axis times angle in [0, pi], the SO(3) log map) of a
-/// rotation matrix. Robust to rounding: the angle comes from `atan2`, never
-/// from `acos` of a trace that rounding pushed past 3.
+/// rotation matrix. Robust to rounding: the angle comes from a series in its
+/// sine (small angles) or from `atan2`, never from `acos` of a trace that
+/// rounding pushed past 3.
 pub fn log_rotation(r: &Mat3) -> Vec3 {
     // 0.5 vee(R - R^T) = sin(angle) axis; 0.5 (tr R - 1) = cos(angle).
     let s = 0.5

@@ -143,8 +143,9 @@ impl AlignedChain {
         }
     }
 
-    /// Pose, velocity and velocity-product acceleration of every body at
-    /// `(q, qd)`, in reference coordinates.
+    /// Pose of every body at `(q, qd)`, the velocities and accelerations at
+    /// zero `qdd` the dynamics need, and the reference body's spatial motion,
+    /// in reference coordinates.
     pub(crate) fn kinematics(&self, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
         let b = self.reference_body;
         // From the reference body down to the base: the parent's pose is
@@ -219,6 +220,9 @@ impl AlignedChain {
             body.acc = acc;
             previous = body.pos;
         }
+        ws.reference_body = b;
+        ws.reference_velocity = ws.bodies[b].spatial_velocity();
+        ws.reference_a_vp = ws.bodies[b].spatial_a_vp();
     }
 
     /// Pose of a chain frame in the reference frame after [`Self::kinematics`].
@@ -231,11 +235,6 @@ impl AlignedChain {
             }
             FramePlace::Base(offset) => ws.base_in_reference.compose(offset),
         }
-    }
-
-    /// The body carrying the reference frame.
-    pub(crate) fn reference_body(&self) -> usize {
-        self.reference_body
     }
 }
 
@@ -260,20 +259,21 @@ struct BodyState {
 }
 
 impl BodyState {
-    /// The spatial velocity and velocity-product acceleration (the
-    /// acceleration at zero `qdd`) about the reference origin: the body's
-    /// point there moves with `vel + w x (0 - p)`, and a spatial acceleration
-    /// is the classical one of that point minus `w x v`, which sums to
+    /// The spatial velocity about the reference origin: the body's point
+    /// there moves with `vel + w x (0 - p)`.
+    fn spatial_velocity(&self) -> Vec6 {
+        join(&(self.vel - self.w.cross(&self.pos)), &self.w)
+    }
+
+    /// The velocity-product acceleration (the spatial acceleration at zero
+    /// `qdd`) about the reference origin: a spatial acceleration is the
+    /// classical one of the body's point there minus `w x v`, which sums to
     /// `acc - alpha x p - w x vel`.
-    #[inline]
-    fn spatial_motion(&self) -> (Vec6, Vec6) {
-        let p = &self.pos;
-        let v = join(&(self.vel - self.w.cross(p)), &self.w);
-        let a = join(
-            &(self.acc - self.alpha.cross(p) - self.w.cross(&self.vel)),
+    fn spatial_a_vp(&self) -> Vec6 {
+        join(
+            &(self.acc - self.alpha.cross(&self.pos) - self.w.cross(&self.vel)),
             &self.alpha,
-        );
-        (v, a)
+        )
     }
 
     #[inline]
@@ -300,6 +300,11 @@ pub(crate) struct Workspace {
     /// registers.
     ia: [f64; 36],
     base_in_reference: Transform,
+    /// The body carrying the reference frame (the end effector's), and its
+    /// spatial velocity and velocity-product acceleration.
+    reference_body: usize,
+    reference_velocity: Vec6,
+    reference_a_vp: Vec6,
     /// Joint accelerations of the last [`forward_dynamics`].
     pub(crate) qdd: Vec<f64>,
 }
@@ -310,6 +315,9 @@ impl Workspace {
             bodies: vec![BodyState::default(); dof],
             ia: [0.0; 36],
             base_in_reference: Transform::identity(),
+            reference_body: 0,
+            reference_velocity: Vec6::zeros(),
+            reference_a_vp: Vec6::zeros(),
             qdd: vec![0.0; dof],
         }
     }
@@ -319,44 +327,68 @@ impl Workspace {
         &self.base_in_reference
     }
 
-    /// Spatial velocity of a body (reference coordinates) after the kinematics.
-    pub(crate) fn body_velocity(&self, body: usize) -> Vec6 {
-        self.bodies[body].spatial_motion().0
+    /// Spatial velocity of the reference body (reference coordinates, about
+    /// the reference origin) after the kinematics.
+    pub(crate) fn reference_velocity(&self) -> &Vec6 {
+        &self.reference_velocity
     }
 }
 
-/// The end effector of the virtual model as the dynamics see it, in the
-/// reference (compliance) frame: its rigid inertia (mass at the origin,
-/// rotational inertia) and the inertia that acts on its spatial acceleration,
-/// the rigid one plus the controller's implicit terms, block diagonal: a
-/// diagonal linear block and an angular block.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// The end effector of the virtual model as the dynamics see it, on the
+/// reference body in the reference (compliance) frame: its rigid inertia
+/// (mass at the origin, rotational inertia) and the inertia that acts on its
+/// spatial acceleration, the rigid one plus the controller's implicit terms,
+/// block diagonal: a diagonal linear block and an angular block.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct EndEffector {
-    pub(crate) body: usize,
     pub(crate) mass: f64,
     pub(crate) rot_inertia: Mat3,
     pub(crate) accel_lin: Vec3,
     pub(crate) accel_ang: Mat3,
-    /// Whether `accel_ang` is symmetric (set by [`EndEffector::new`], so the
-    /// step does not compare the matrix with its transpose every time).
+    /// Whether `accel_ang` is symmetric, and the acceleration inertia in the
+    /// forms the two methods add it in (a composite inertia, a column-major
+    /// 6x6), all made once by [`EndEffector::new`] rather than every step.
     symmetric: bool,
+    composite: [f64; 12],
+    matrix: [f64; 36],
+}
+
+impl Default for EndEffector {
+    fn default() -> Self {
+        Self::new(0.0, Mat3::zeros(), Vec3::zeros(), Mat3::zeros())
+    }
 }
 
 impl EndEffector {
-    pub(crate) fn new(
-        body: usize,
-        mass: f64,
-        rot_inertia: Mat3,
-        accel_lin: Vec3,
-        accel_ang: Mat3,
-    ) -> Self {
+    pub(crate) fn new(mass: f64, rot_inertia: Mat3, accel_lin: Vec3, accel_ang: Mat3) -> Self {
+        // Block diagonal at the origin: the linear diagonal and J only
+        // (upper triangle; the dense method needs it symmetric).
+        let j = &accel_ang;
+        let mut composite = [0.0; 12];
+        composite[..3].copy_from_slice(accel_lin.as_slice());
+        composite[6..].copy_from_slice(&[
+            j[(0, 0)],
+            j[(1, 1)],
+            j[(2, 2)],
+            j[(0, 1)],
+            j[(0, 2)],
+            j[(1, 2)],
+        ]);
+        let mut matrix = [0.0; 36];
+        for i in 0..3 {
+            matrix[7 * i] = accel_lin[i];
+            for k in 0..3 {
+                matrix[6 * (3 + k) + 3 + i] = j[(i, k)];
+            }
+        }
         Self {
-            body,
             mass,
             rot_inertia,
             accel_lin,
             accel_ang,
             symmetric: accel_ang == accel_ang.transpose(),
+            composite,
+            matrix,
         }
     }
 
@@ -420,7 +452,7 @@ pub(crate) fn forward_dynamics(
     armature: f64,
     wrench: &Vec6,
 ) -> Vec6 {
-    let (v6, a_vp) = ws.bodies[ee.body].spatial_motion();
+    let (v6, a_vp) = (ws.reference_velocity, ws.reference_a_vp);
     // The end effector's bias: the velocity terms of its rigid inertia
     // (m w x v at the origin, w x I w), its acceleration inertia on a_vp,
     // minus the applied wrench.
@@ -442,33 +474,27 @@ pub(crate) fn forward_dynamics(
         };
         return a_ee + a_vp;
     }
-    let mut inertia = [0.0; 36];
-    for i in 0..3 {
-        inertia[7 * i] = ee.accel_lin[i];
-        for j in 0..3 {
-            inertia[6 * (3 + j) + 3 + i] = ee.accel_ang[(i, j)];
-        }
-    }
     let a_ee = if ee.symmetric {
-        solve::<true>(ws, links, ee.body, &inertia, &bias, tau, armature)
+        solve::<true>(ws, links, &ee.matrix, &bias, tau, armature)
     } else {
-        solve::<false>(ws, links, ee.body, &inertia, &bias, tau, armature)
+        solve::<false>(ws, links, &ee.matrix, &bias, tau, armature)
     };
     a_ee + a_vp
 }
 
 /// The ABA's backward and forward passes (Featherstone 2008, Table 7.1) in
 /// reference coordinates on `a - a_vp`, with the end-effector inertia (6x6,
-/// column major) and bias. `SYMMETRIC`: the inertias are, so `IA^T S = IA S`.
+/// column major) and bias on the reference body. `SYMMETRIC`: the inertias
+/// are, so `IA^T S = IA S`.
 fn solve<const SYMMETRIC: bool>(
     ws: &mut Workspace,
     links: &PointMassLinks,
-    ee_body: usize,
     ee_inertia: &[f64; 36],
     ee_bias: &Vec6,
     tau: &[f64],
     armature: f64,
 ) -> Vec6 {
+    let ee_body = ws.reference_body;
     let ia = &mut ws.ia;
     ia.fill(0.0);
     let mut pa = Vec6::zeros();
@@ -518,9 +544,9 @@ fn solve<const SYMMETRIC: bool>(
 /// numbers (a rigid-body inertia whose linear block is a general diagonal,
 /// as the end effector's acceleration inertia makes it), so
 /// `H_ji = S_j . (IC_i S_i)` (the composite-rigid-body algorithm without a
-/// single transform); the bias is
-/// `S_i` on the summed RNEA forces at zero acceleration. Then `H qdd = rhs`
-/// by LDL^T (H is symmetric positive definite: every link has mass).
+/// single transform); the bias is `S_i` on the summed RNEA forces at zero
+/// acceleration. Then `H qdd = rhs` by LDL^T (H is symmetric positive
+/// definite: every link has mass).
 // Kept out of line: inlined six times into the dispatch it made the
 // surrounding code slower (callgrind, UR10: 6.33k against 6.24k).
 #[inline(never)]
@@ -537,6 +563,7 @@ fn solve_dense<const N: usize>(
     let Ok(bodies) = <&[BodyState; N]>::try_from(&ws.bodies[..]) else {
         unreachable_dense()
     };
+    let ee_body = ws.reference_body;
     let mut h = [[0.0; N]; N];
     let mut rhs = [0.0; N];
     let mut composite = [0.0; 12];
@@ -545,22 +572,9 @@ fn solve_dense<const N: usize>(
         let body = &bodies[i];
         add_point_mass_composite(&mut composite, links.mass, &body.pos, links.rot);
         pa += link_bias(links, body);
-        if i == ee.body {
-            // The end effector's acceleration inertia is block diagonal at
-            // the origin: it adds to the linear diagonal and to J only.
+        if i == ee_body {
             pa += ee_bias;
-            for k in 0..3 {
-                composite[k] += ee.accel_lin[k];
-            }
-            let j = &ee.accel_ang;
-            for (c, e) in composite[6..].iter_mut().zip([
-                j[(0, 0)],
-                j[(1, 1)],
-                j[(2, 2)],
-                j[(0, 1)],
-                j[(0, 2)],
-                j[(1, 2)],
-            ]) {
+            for (c, e) in composite.iter_mut().zip(&ee.composite) {
                 *c += e;
             }
         }
@@ -608,7 +622,7 @@ fn solve_dense<const N: usize>(
     }
     ws.qdd.copy_from_slice(&x);
     let mut a_ee = Vec6::zeros();
-    for (body, qdd) in bodies[..=ee.body].iter().zip(&x) {
+    for (body, qdd) in bodies[..=ee_body].iter().zip(&x) {
         a_ee += body.s * *qdd;
     }
     a_ee

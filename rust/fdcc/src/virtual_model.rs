@@ -115,9 +115,10 @@ impl VirtualModel {
         check_finite("wrench", wrench)?;
         let ws = &mut data.fast;
         self.kinematics(ws, q, qd);
-        let pose = self.compliance_pose(ws);
         let ee = self.end_effector(Vec3::zeros(), &Mat3::zeros());
-        let rt = pose.rot.transpose();
+        // The base's rotation in the compliance frame takes base axes to
+        // compliance axes.
+        let rt = ws.base_in_reference().rot;
         self.solve(ws, &ee, tau, 0.0, &rotate6(&rt, &Vec6::from(*wrench)));
         data.qdd.copy_from_slice(&data.fast.qdd);
         Ok(&data.qdd)
@@ -142,7 +143,7 @@ impl VirtualModel {
     /// Twist `[v; w]` of the compliance frame (velocity of its origin) in
     /// compliance axes after [`Self::kinematics`].
     pub(crate) fn compliance_twist(&self, ws: &Workspace) -> Vec6 {
-        ws.body_velocity(self.chain.reference_body())
+        *ws.reference_velocity()
     }
 
     /// The end effector with an extra inertia on its acceleration, block
@@ -150,7 +151,6 @@ impl VirtualModel {
     /// angular block `extra_ang`).
     pub(crate) fn end_effector(&self, extra_lin: Vec3, extra_ang: &Mat3) -> EndEffector {
         EndEffector::new(
-            self.body,
             self.ee_mass,
             self.ee_rot,
             Vec3::repeat(self.ee_mass) + extra_lin,

@@ -634,8 +634,8 @@ impl Controller {
         // 8. Semi-implicit Euler with the joint limits on the virtual state.
         let joints = self.limits.iter().zip(&self.ws.qdd);
         for ((lim, qdd), (q, qd)) in joints.zip(self.q.iter_mut().zip(&mut self.qd)) {
-            let qdd = qdd.clamp(-lim.acceleration, lim.acceleration);
-            let mut v = (*qd + qdd * dt).clamp(-lim.velocity, lim.velocity);
+            let qdd = within(*qdd, lim.acceleration);
+            let mut v = within(*qd + qdd * dt, lim.velocity);
             let mut x = *q + v * dt;
             if x > lim.upper {
                 x = lim.upper;
@@ -680,6 +680,20 @@ struct StepRecord {
     /// The control wrench without its implicit part (which acts through the
     /// end effector's inertia).
     control: Vec6,
+}
+
+/// `x` limited to `[-limit, limit]` (`limit >= 0`); NaN stays NaN, so the
+/// update's finiteness check still sees it (`f64::clamp` would too, but
+/// checks its bounds on every call, and `min`/`max` would drop the NaN).
+#[inline]
+fn within(x: f64, limit: f64) -> f64 {
+    if x > limit {
+        limit
+    } else if x < -limit {
+        -limit
+    } else {
+        x
+    }
 }
 
 /// A 6-vector scaled entry by entry by diagonal gains.

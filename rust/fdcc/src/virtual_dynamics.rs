@@ -36,27 +36,37 @@ use crate::model::{FrameId, JointKind, Model};
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin};
 use crate::trig::sin_cos;
 
-/// A joint with its frames turned so that it moves about or along z.
+/// A joint between two body frames chosen so that it moves about or along
+/// its z axis and the constant part of the step is one turn about x (a
+/// Denavit-Hartenberg-like form): `R_i = R_{i-1} X(twist) Z(q_i + offset)`
+/// (revolute) or `R_{i-1} X(twist) Z(offset)` (prismatic), and the joint's
+/// origin is `p_{i-1} + R_{i-1} pos`.
 #[derive(Clone, Debug, PartialEq)]
 struct AlignedJoint {
     kind: JointKind,
-    /// Rotation of the aligned joint frame at q = 0 in the aligned parent
-    /// frame, and its transpose.
-    rot: Mat3,
-    rot_t: Mat3,
-    /// Origin of the joint frame in the aligned parent frame.
+    /// Sine and cosine of the twist about x.
+    twist: (f64, f64),
+    /// The turn about z at zero joint position: the angle a revolute joint
+    /// adds to its position, and its sine and cosine (a prismatic joint turns
+    /// by them).
+    offset: f64,
+    offset_sin_cos: (f64, f64),
+    /// Origin of the joint frame in the parent body's frame.
     pos: Vec3,
 }
 
 /// The constant part of the fast path for one chain and one reference
-/// (compliance) frame: aligned joints and the pose of every chain frame in
-/// its body's aligned frame.
+/// (compliance) frame: the joints in their chosen frames and the pose of
+/// every chain frame in its body's frame.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct AlignedChain {
     joints: Vec<AlignedJoint>,
+    /// The turn about z from the first joint's parent frame to the base:
+    /// `R_base = R_{-1} Z(-base_turn)`, as sine and cosine.
+    base_turn: (f64, f64),
     frames: Vec<FramePlace>,
-    /// The body carrying the reference frame, and that body's aligned frame
-    /// in the reference frame.
+    /// The body carrying the reference frame, and that body's frame in the
+    /// reference frame.
     reference_body: usize,
     body_in_reference: Transform,
 }
@@ -86,6 +96,32 @@ fn z_to(axis: &Vec3) -> Mat3 {
     Mat3::from_columns(&[x, y, *axis])
 }
 
+/// The rotation about z by the angle with sine `s` and cosine `c`.
+fn rot_z((s, c): (f64, f64)) -> Mat3 {
+    Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// A sine and cosine pair scaled onto the unit circle (`(0, 1)` if both
+/// vanish); exact when they already are 0 and +-1.
+fn unit((s, c): (f64, f64)) -> (f64, f64) {
+    let r = s.hypot(c);
+    if r > 0.0 { (s / r, c / r) } else { (0.0, 1.0) }
+}
+
+/// The turn about z that leads the rotation `f = Z(a) X(b) Z(g)`: the
+/// direction of `f`'s z axis about z, `(sin a, cos a)`. Any value is right
+/// when that axis is z itself (b = 0 or pi).
+fn leading_turn(f: &Mat3) -> (f64, f64) {
+    unit((f[(0, 2)], -f[(1, 2)]))
+}
+
+/// The factors of a rotation `g = X(b) Z(o)`: `(sin b, cos b)` and
+/// `(sin o, cos o)`, read from `g = [[co, -so, 0], [cb so, cb co, -sb],
+/// [sb so, sb co, cb]]`.
+fn twist_and_turn(g: &Mat3) -> ((f64, f64), (f64, f64)) {
+    (unit((-g[(1, 2)], g[(2, 2)])), unit((-g[(0, 1)], g[(0, 0)])))
+}
+
 /// `m Rz(angle)` from the angle's sine and cosine: two columns mixed.
 #[inline]
 fn turn_about_z(m: &Mat3, sin: f64, cos: f64) -> Mat3 {
@@ -97,29 +133,67 @@ fn turn_about_z(m: &Mat3, sin: f64, cos: f64) -> Mat3 {
     ])
 }
 
+/// `m Rx(angle)` from the angle's sine and cosine.
+#[inline]
+fn turn_about_x(m: &Mat3, sin: f64, cos: f64) -> Mat3 {
+    let (c1, c2) = (m.column(1), m.column(2));
+    Mat3::from_columns(&[
+        m.column(0).into_owned(),
+        c1 * cos + c2 * sin,
+        c2 * cos - c1 * sin,
+    ])
+}
+
 impl AlignedChain {
     /// The fast path's view of `model` with the reference frame `reference`,
     /// which must be attached to a body (after a moving joint).
     pub(crate) fn new(model: &Model, reference: FrameId) -> Self {
+        // First every body frame is turned by A_i so that its joint moves
+        // about (or along) z; the constant rotation between two such frames
+        // is F_i = A_{i-1}^T P_i A_i = Z(a_i) X(b_i) Z(g_i). Turning body
+        // i-1's frame further about z by a_i (its joint does not notice)
+        // leaves X(b_i) Z(g_i), and Z(g_i) joins the joint's own turn.
+        let n = model.dof();
         let align: Vec<Mat3> = model.joints.iter().map(|j| z_to(&j.axis)).collect();
-        let mut parent = Mat3::identity();
-        let mut joints = Vec::with_capacity(model.dof());
-        for (joint, a) in model.joints.iter().zip(&align) {
-            // Body i's aligned frame is its frame turned by A_i:
-            // R'_i = R'_{i-1} (A_{i-1}^T P_i A_i) Rz(q).
-            let pt = parent.transpose();
-            let rot = pt * joint.placement.rot * a;
-            joints.push(AlignedJoint {
-                kind: joint.kind,
-                rot,
-                rot_t: rot.transpose(),
-                pos: pt * joint.placement.pos,
-            });
-            parent = *a;
-        }
+        let constant = |i: usize| {
+            let parent = if i == 0 {
+                Mat3::identity()
+            } else {
+                align[i - 1]
+            };
+            parent.transpose() * model.joints[i].placement.rot * align[i]
+        };
+        let lead: Vec<(f64, f64)> = (0..n).map(|i| leading_turn(&constant(i))).collect();
+        // Body i's frame is A_i Z(a_{i+1}); the first joint's parent frame
+        // is the base turned by a_0.
+        let frame: Vec<Mat3> = (0..n)
+            .map(|i| match lead.get(i + 1) {
+                Some(a) => align[i] * rot_z(*a),
+                None => align[i],
+            })
+            .collect();
+        let base_frame = rot_z(lead[0]);
+        let joints = model
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, joint)| {
+                let parent = if i == 0 { &base_frame } else { &frame[i - 1] };
+                let pt = parent.transpose();
+                let (twist, offset_sin_cos) =
+                    twist_and_turn(&(pt * joint.placement.rot * frame[i]));
+                AlignedJoint {
+                    kind: joint.kind,
+                    twist,
+                    offset: offset_sin_cos.0.atan2(offset_sin_cos.1),
+                    offset_sin_cos,
+                    pos: pt * joint.placement.pos,
+                }
+            })
+            .collect();
         let in_body = |b: usize, offset: &Transform| {
-            let at = align[b].transpose();
-            Transform::new(at * offset.rot, at * offset.pos)
+            let ft = frame[b].transpose();
+            Transform::new(ft * offset.rot, ft * offset.pos)
         };
         let reference_frame = &model.frames[reference.0];
         let reference_body = reference_frame.body.unwrap_or(0);
@@ -137,6 +211,7 @@ impl AlignedChain {
             .collect();
         Self {
             joints,
+            base_turn: lead[0],
             frames,
             reference_body,
             body_in_reference,
@@ -155,37 +230,34 @@ impl AlignedChain {
         let inner = self.joints[..=b].iter().zip(&q[..=b]);
         for ((joint, q), body) in inner.zip(&mut ws.bodies[..=b]).rev() {
             body.store_pose(&rot, &pos, joint.kind);
-            let m = match joint.kind {
-                JointKind::Revolute => {
-                    let (s, c) = sin_cos(*q);
-                    turn_about_z(&rot, -s, c)
-                }
+            let (s, c) = match joint.kind {
+                JointKind::Revolute => sin_cos(*q + joint.offset),
                 JointKind::Prismatic => {
                     pos -= rot.column(2) * *q;
-                    rot
+                    joint.offset_sin_cos
                 }
             };
-            rot = m * joint.rot_t;
+            let (ts, tc) = joint.twist;
+            rot = turn_about_x(&turn_about_z(&rot, -s, c), -ts, tc);
             pos -= rot * joint.pos;
         }
-        ws.base_in_reference = Transform::new(rot, pos);
+        let (s, c) = self.base_turn;
+        ws.base_in_reference = Transform::new(turn_about_z(&rot, -s, c), pos);
         // Beyond the reference body (towards the tip), forwards.
         let mut rot = ws.bodies[b].rot;
         let mut pos = ws.bodies[b].pos;
         let outer = self.joints[b + 1..].iter().zip(&q[b + 1..]);
         for ((joint, q), body) in outer.zip(&mut ws.bodies[b + 1..]) {
-            let m = rot * joint.rot;
             pos += rot * joint.pos;
-            rot = match joint.kind {
-                JointKind::Revolute => {
-                    let (s, c) = sin_cos(*q);
-                    turn_about_z(&m, s, c)
-                }
+            let m = turn_about_x(&rot, joint.twist.0, joint.twist.1);
+            let (s, c) = match joint.kind {
+                JointKind::Revolute => sin_cos(*q + joint.offset),
                 JointKind::Prismatic => {
                     pos += m.column(2) * *q;
-                    m
+                    joint.offset_sin_cos
                 }
             };
+            rot = turn_about_z(&m, s, c);
             body.store_pose(&rot, &pos, joint.kind);
         }
         // Velocities and accelerations at zero qdd, from the base, of each
@@ -512,7 +584,7 @@ fn solve<const SYMMETRIC: bool>(
         let col = times(ia, &s);
         let row = if SYMMETRIC { col } else { tr_times(ia, &s) };
         let inv_d = 1.0 / (dot6(&s, &col) + armature);
-        let u = tau - body.s.dot(&pa);
+        let u = tau - dot6(&s, &pa.into());
         body.u_row = row.into();
         body.inv_d = inv_d;
         body.u = u;
@@ -530,7 +602,7 @@ fn solve<const SYMMETRIC: bool>(
     let mut a = Vec6::zeros();
     let mut a_ee = Vec6::zeros();
     for (i, (body, qdd)) in ws.bodies.iter().zip(&mut ws.qdd).enumerate() {
-        *qdd = (body.u - body.u_row.dot(&a)) * body.inv_d;
+        *qdd = (body.u - dot6(&body.u_row.into(), &a.into())) * body.inv_d;
         a += body.s * *qdd;
         if i == ee_body {
             a_ee = a;
@@ -580,7 +652,7 @@ fn solve_dense<const N: usize>(
         }
         let s: [f64; 6] = body.s.into();
         let f = composite_times(&composite, &s);
-        rhs[i] = tau[i] - body.s.dot(&pa);
+        rhs[i] = tau[i] - dot6(&s, &pa.into());
         // H_ij = S_j . f for j <= i (the lower triangle is all LDL^T reads).
         for (hij, bj) in h[i].iter_mut().zip(&bodies[..=i]) {
             let sj: [f64; 6] = bj.s.into();
@@ -697,15 +769,20 @@ fn times(m: &[f64; 36], s: &[f64; 6]) -> [f64; 6] {
 #[inline]
 fn tr_times(m: &[f64; 36], s: &[f64; 6]) -> [f64; 6] {
     let mut out = [0.0; 6];
-    for (o, col) in out.iter_mut().zip(m.chunks_exact(6)) {
-        *o = col.iter().zip(s).map(|(x, y)| x * y).sum();
+    for (o, col) in out.iter_mut().zip(m.as_chunks::<6>().0) {
+        *o = dot6(col, s);
     }
     out
 }
 
+/// The dot product of two 6-vectors, summed as even and odd halves so that
+/// the two run side by side in one SSE2 register (a sum in index order needs
+/// a shuffle and a scalar add per element).
 #[inline]
 fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let even = a[0] * b[0] + a[2] * b[2] + a[4] * b[4];
+    let odd = a[1] * b[1] + a[3] * b[3] + a[5] * b[5];
+    even + odd
 }
 
 /// Adds a point mass `m` at `p` with rotational inertia `rot` about every
@@ -737,5 +814,48 @@ fn add_point_mass(ia: &mut [f64; 36], m: f64, p: &Vec3, rot: f64) {
     for (r, c, v) in [(3, 4, mp.x * p.y), (3, 5, mp.x * p.z), (4, 5, mp.y * p.z)] {
         ia[at(r, c)] -= v;
         ia[at(c, r)] -= v;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial::rpy_to_matrix;
+
+    fn rot_x((s, c): (f64, f64)) -> Mat3 {
+        Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+    }
+
+    /// Every constant joint rotation splits into Z(a) X(b) Z(g), to rounding,
+    /// also next to the gimbal cases (z axis kept or flipped) where `a` is
+    /// ill-conditioned; signed permutations split exactly.
+    #[test]
+    fn a_rotation_splits_into_turns_about_z_x_z() {
+        let mut cases = vec![Mat3::identity(), rot_x((0.0, -1.0))];
+        for (r, p, y) in [
+            (0.3, -1.2, 2.9),
+            (1e-13, 2e-14, 0.7),
+            (std::f64::consts::PI - 1e-12, 1e-13, -2.0),
+            (std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+            (0.0, std::f64::consts::FRAC_PI_2, 0.0),
+            (-2.2, 0.4, 1.1),
+        ] {
+            cases.push(rpy_to_matrix(&Vec3::new(r, p, y)));
+        }
+        let permutation = Mat3::new(0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 0.0, -1.0, 0.0);
+        cases.push(permutation);
+        for f in &cases {
+            let a = leading_turn(f);
+            let g = rot_z(a).transpose() * f;
+            let (twist, turn) = twist_and_turn(&g);
+            let back = rot_z(a) * rot_x(twist) * rot_z(turn);
+            for (x, y) in back.iter().zip(f.iter()) {
+                assert!((x - y).abs() < 1e-15, "{f} split into {back}");
+            }
+        }
+        let a = leading_turn(&permutation);
+        let g = rot_z(a).transpose() * permutation;
+        let (twist, turn) = twist_and_turn(&g);
+        assert_eq!(rot_z(a) * rot_x(twist) * rot_z(turn), permutation);
     }
 }

@@ -43,17 +43,24 @@ const COS: [f64; 6] = [
 /// `(sin x, cos x)`.
 #[inline]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    if x.is_nan() || x.abs() > REDUCED_RANGE {
+    // One comparison, which NaN fails as well.
+    let reduced = x.abs() <= REDUCED_RANGE;
+    if !reduced {
         return x.sin_cos();
     }
-    let k = (x * std::f64::consts::FRAC_2_PI + ROUND) - ROUND;
+    // t = 1.5 2^52 + k has the unit in its last place, so k's low bits are
+    // the low bits of t's mantissa (2^51 is a multiple of 4): the quadrant
+    // without a float-to-integer conversion.
+    let t = x * std::f64::consts::FRAC_2_PI + ROUND;
+    let quadrant = t.to_bits() & 3;
+    let k = t - ROUND;
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let z = r * r;
     let horner = |c: &[f64; 6]| c.iter().rev().fold(0.0, |acc, ci| acc * z + ci);
     let s = r + r * z * horner(&SIN);
     let c = 1.0 - 0.5 * z + z * z * horner(&COS);
     // The quadrant: x = k pi/2 + r.
-    match (k as i64) & 3 {
+    match quadrant {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),

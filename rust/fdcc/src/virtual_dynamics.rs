@@ -44,8 +44,8 @@ use crate::trig::sin_cos;
 #[derive(Clone, Debug, PartialEq)]
 struct AlignedJoint {
     kind: JointKind,
-    /// Sine and cosine of the twist about x.
-    twist: (f64, f64),
+    /// The twist about x.
+    twist: Twist,
     /// The turn about z at zero joint position: the angle a revolute joint
     /// adds to its position, and its sine and cosine (a prismatic joint turns
     /// by them).
@@ -53,6 +53,45 @@ struct AlignedJoint {
     offset_sin_cos: (f64, f64),
     /// Origin of the joint frame in the parent body's frame.
     pos: Vec3,
+}
+
+/// A joint's twist about x, with the two cases robots are mostly built of
+/// (parallel and perpendicular axes) apart: their turns need no sums. All
+/// three give the same numbers for the same angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Twist {
+    /// No twist: the joint axis is parallel to the parent's.
+    Parallel,
+    /// A quarter turn, the sign of its sine (its cosine is 0).
+    Quarter(f64),
+    /// Any other angle: its sine and cosine.
+    General(f64, f64),
+}
+
+impl Twist {
+    fn new((s, c): (f64, f64)) -> Self {
+        #[allow(clippy::float_cmp)] // exactly those values, from exact inputs
+        if s == 0.0 && c == 1.0 {
+            Twist::Parallel
+        } else if c == 0.0 && s.abs() == 1.0 {
+            Twist::Quarter(s)
+        } else {
+            Twist::General(s, c)
+        }
+    }
+
+    /// `m X(sign twist)` for `sign` +-1: the joint's turn or its inverse.
+    #[inline]
+    fn turn(&self, m: &Mat3, sign: f64) -> Mat3 {
+        match *self {
+            Twist::Parallel => *m,
+            Twist::Quarter(s) => {
+                let s = s * sign;
+                Mat3::from_columns(&[m.column(0).into_owned(), m.column(2) * s, m.column(1) * -s])
+            }
+            Twist::General(s, c) => turn_about_x(m, s * sign, c),
+        }
+    }
 }
 
 /// The constant part of the fast path for one chain and one reference
@@ -184,7 +223,7 @@ impl AlignedChain {
                     twist_and_turn(&(pt * joint.placement.rot * frame[i]));
                 AlignedJoint {
                     kind: joint.kind,
-                    twist,
+                    twist: Twist::new(twist),
                     offset: offset_sin_cos.0.atan2(offset_sin_cos.1),
                     offset_sin_cos,
                     pos: pt * joint.placement.pos,
@@ -237,8 +276,7 @@ impl AlignedChain {
                     joint.offset_sin_cos
                 }
             };
-            let (ts, tc) = joint.twist;
-            rot = turn_about_x(&turn_about_z(&rot, -s, c), -ts, tc);
+            rot = joint.twist.turn(&turn_about_z(&rot, -s, c), -1.0);
             pos -= rot * joint.pos;
         }
         let (s, c) = self.base_turn;
@@ -249,7 +287,7 @@ impl AlignedChain {
         let outer = self.joints[b + 1..].iter().zip(&q[b + 1..]);
         for ((joint, q), body) in outer.zip(&mut ws.bodies[b + 1..]) {
             pos += rot * joint.pos;
-            let m = turn_about_x(&rot, joint.twist.0, joint.twist.1);
+            let m = joint.twist.turn(&rot, 1.0);
             let (s, c) = match joint.kind {
                 JointKind::Revolute => sin_cos(*q + joint.offset),
                 JointKind::Prismatic => {
@@ -824,6 +862,25 @@ mod tests {
 
     fn rot_x((s, c): (f64, f64)) -> Mat3 {
         Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+    }
+
+    /// The parallel and perpendicular twists are told apart exactly, and
+    /// all three forms turn as the general one does, both ways.
+    #[test]
+    fn every_twist_turns_as_the_general_one() {
+        let m = rpy_to_matrix(&Vec3::new(0.4, -0.9, 2.1));
+        let quarter = (-1.0, 0.0);
+        let general = (0.6, 0.8);
+        assert_eq!(Twist::new((0.0, 1.0)), Twist::Parallel);
+        assert_eq!(Twist::new(quarter), Twist::Quarter(-1.0));
+        assert_eq!(Twist::new(general), Twist::General(0.6, 0.8));
+        assert_eq!(Twist::new((1e-17, 1.0)), Twist::General(1e-17, 1.0));
+        for (s, c) in [(0.0, 1.0), quarter, (1.0, 0.0), general] {
+            for sign in [1.0, -1.0] {
+                let expected = turn_about_x(&m, sign * s, c);
+                assert_eq!(Twist::new((s, c)).turn(&m, sign), expected);
+            }
+        }
     }
 
     /// Every constant joint rotation splits into Z(a) X(b) Z(g), to rounding,

@@ -52,7 +52,40 @@ struct AlignedJoint {
     offset: f64,
     offset_sin_cos: (f64, f64),
     /// Origin of the joint frame in the parent body's frame.
-    pos: Vec3,
+    pos: Offset,
+}
+
+/// A joint's origin in its parent's frame, with the offsets along one axis
+/// (most of a robot's) apart: they need one column, not three.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Offset {
+    X(f64),
+    Y(f64),
+    Z(f64),
+    General(Vec3),
+}
+
+impl Offset {
+    fn new(p: Vec3) -> Self {
+        match (p.x != 0.0, p.y != 0.0, p.z != 0.0) {
+            (_, false, false) => Offset::X(p.x),
+            (false, true, false) => Offset::Y(p.y),
+            (false, false, true) => Offset::Z(p.z),
+            _ => Offset::General(p),
+        }
+    }
+
+    /// `rot p`: the same numbers as the full product (up to the sign of a
+    /// zero).
+    #[inline]
+    fn rotated(&self, rot: &Mat3) -> Vec3 {
+        match *self {
+            Offset::X(v) => rot.column(0) * v,
+            Offset::Y(v) => rot.column(1) * v,
+            Offset::Z(v) => rot.column(2) * v,
+            Offset::General(p) => rot * p,
+        }
+    }
 }
 
 /// A joint's twist about x, with the two cases robots are mostly built of
@@ -226,7 +259,7 @@ impl AlignedChain {
                     twist: Twist::new(twist),
                     offset: offset_sin_cos.0.atan2(offset_sin_cos.1),
                     offset_sin_cos,
-                    pos: pt * joint.placement.pos,
+                    pos: Offset::new(pt * joint.placement.pos),
                 }
             })
             .collect();
@@ -277,7 +310,7 @@ impl AlignedChain {
                 }
             };
             rot = joint.twist.turn(&turn_about_z(&rot, -s, c), -1.0);
-            pos -= rot * joint.pos;
+            pos -= joint.pos.rotated(&rot);
         }
         let (s, c) = self.base_turn;
         ws.base_in_reference = Transform::new(turn_about_z(&rot, -s, c), pos);
@@ -286,7 +319,7 @@ impl AlignedChain {
         let mut pos = ws.bodies[b].pos;
         let outer = self.joints[b + 1..].iter().zip(&q[b + 1..]);
         for ((joint, q), body) in outer.zip(&mut ws.bodies[b + 1..]) {
-            pos += rot * joint.pos;
+            pos += joint.pos.rotated(&rot);
             let m = joint.twist.turn(&rot, 1.0);
             let (s, c) = match joint.kind {
                 JointKind::Revolute => sin_cos(*q + joint.offset),
@@ -881,6 +914,26 @@ mod tests {
                 assert_eq!(Twist::new((s, c)).turn(&m, sign), expected);
             }
         }
+    }
+
+    /// An offset along one axis is told apart exactly and rotates as the
+    /// full product does.
+    #[test]
+    fn every_offset_rotates_as_the_full_product() {
+        let rot = rpy_to_matrix(&Vec3::new(-1.3, 0.2, 0.8));
+        let cases = [
+            (Vec3::new(0.3, 0.0, 0.0), Offset::X(0.3)),
+            (Vec3::new(0.0, -0.2, 0.0), Offset::Y(-0.2)),
+            (Vec3::new(0.0, 0.0, 0.6), Offset::Z(0.6)),
+            (Vec3::zeros(), Offset::X(0.0)),
+        ];
+        for (p, expected) in cases {
+            assert_eq!(Offset::new(p), expected);
+            assert_eq!(Offset::new(p).rotated(&rot), rot * p);
+        }
+        let p = Vec3::new(0.0, 1e-300, 0.4);
+        assert_eq!(Offset::new(p), Offset::General(p));
+        assert_eq!(Offset::new(p).rotated(&rot), rot * p);
     }
 
     /// Every constant joint rotation splits into Z(a) X(b) Z(g), to rounding,

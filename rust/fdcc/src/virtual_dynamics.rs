@@ -576,7 +576,7 @@ impl Method {
     /// on the UR10: 6.2k instructions per step against 6.6k with the ABA; on
     /// a 7-joint arm the two are level, so 7 and more use the ABA).
     pub(crate) fn dense_for(dof: usize) -> bool {
-        (1..=6).contains(&dof)
+        (1..=DENSE_MAX).contains(&dof)
     }
 }
 
@@ -707,7 +707,11 @@ fn solve_dense<const N: usize>(
         unreachable_dense()
     };
     let ee_body = ws.reference_body;
-    let mut h = [[0.0; N]; N];
+    const { assert!(N <= DENSE_MAX, "the packed triangle holds six joints") };
+    // The lower triangle of H, packed by rows (row i starts at i (i + 1) / 2):
+    // small enough to be cleared by a few stores instead of a memset call.
+    let mut h = [0.0; DENSE_TRIANGLE];
+    let at = |i: usize, j: usize| i * (i + 1) / 2 + j;
     let mut rhs = [0.0; N];
     let mut composite = [0.0; 12];
     let mut pa = Vec6::zeros();
@@ -725,11 +729,11 @@ fn solve_dense<const N: usize>(
         let f = composite_times(&composite, &s);
         rhs[i] = tau[i] - dot6(&s, &pa.into());
         // H_ij = S_j . f for j <= i (the lower triangle is all LDL^T reads).
-        for (hij, bj) in h[i].iter_mut().zip(&bodies[..=i]) {
+        for (hij, bj) in h[at(i, 0)..=at(i, i)].iter_mut().zip(&bodies[..=i]) {
             let sj: [f64; 6] = bj.s.into();
             *hij = dot6(&sj, &f);
         }
-        h[i][i] += armature;
+        h[at(i, i)] += armature;
     }
     // LDL^T in place on the lower triangle: L below the diagonal, and the
     // reciprocals of D aside (one division per joint). Row by row, `u` holds
@@ -737,15 +741,15 @@ fn solve_dense<const N: usize>(
     let mut inv_d = [0.0; N];
     for i in 0..N {
         let mut u = [0.0; N];
-        let mut d = h[i][i];
+        let mut d = h[at(i, i)];
         for j in 0..i {
-            let mut uj = h[i][j];
+            let mut uj = h[at(i, j)];
             for k in 0..j {
-                uj -= u[k] * h[j][k];
+                uj -= u[k] * h[at(j, k)];
             }
             u[j] = uj;
             let l = uj * inv_d[j];
-            h[i][j] = l;
+            h[at(i, j)] = l;
             d -= uj * l;
         }
         inv_d[i] = 1.0 / d;
@@ -754,13 +758,13 @@ fn solve_dense<const N: usize>(
     let mut x = rhs;
     for i in 0..N {
         for k in 0..i {
-            x[i] -= h[i][k] * x[k];
+            x[i] -= h[at(i, k)] * x[k];
         }
     }
     for i in (0..N).rev() {
         x[i] *= inv_d[i];
         for k in i + 1..N {
-            x[i] -= h[k][i] * x[k];
+            x[i] -= h[at(k, i)] * x[k];
         }
     }
     ws.qdd.copy_from_slice(&x);
@@ -770,6 +774,11 @@ fn solve_dense<const N: usize>(
     }
     a_ee
 }
+
+/// The largest chain the dense method is made for, and the size of its
+/// packed triangle.
+const DENSE_MAX: usize = 6;
+const DENSE_TRIANGLE: usize = DENSE_MAX * (DENSE_MAX + 1) / 2;
 
 /// [`Method::for_chain`] picks the dense method only for the sizes
 /// [`solve_dense`] is instantiated for.

@@ -713,6 +713,7 @@ fn solve_dense<const N: usize>(
     let mut h = [0.0; DENSE_TRIANGLE];
     let at = |i: usize, j: usize| i * (i + 1) / 2 + j;
     let mut rhs = [0.0; N];
+    let mut forces = [[0.0; 6]; N];
     let mut composite = [0.0; 12];
     let mut pa = Vec6::zeros();
     for i in (0..N).rev() {
@@ -726,12 +727,15 @@ fn solve_dense<const N: usize>(
             }
         }
         let s: [f64; 6] = body.s.into();
-        let f = composite_times(&composite, &s);
+        forces[i] = composite_times(&composite, &s);
         rhs[i] = tau[i] - dot6(&s, &pa.into());
-        // H_ij = S_j . f for j <= i (the lower triangle is all LDL^T reads).
-        for (hij, bj) in h[at(i, 0)..=at(i, i)].iter_mut().zip(&bodies[..=i]) {
-            let sj: [f64; 6] = bj.s.into();
-            *hij = dot6(&sj, &f);
+    }
+    // H_ij = S_j . f_i for j <= i (the lower triangle is all LDL^T reads),
+    // apart from the pass above so that both loops have constant bounds and
+    // unroll completely.
+    for i in 0..N {
+        for j in 0..=i {
+            h[at(i, j)] = dot6(&bodies[j].s.into(), &forces[i]);
         }
         h[at(i, i)] += armature;
     }

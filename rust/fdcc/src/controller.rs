@@ -475,13 +475,17 @@ impl Controller {
             return (k, period / f64::from(k));
         }
         let rate = self.params.internal_rate;
+        let dt = 1.0 / rate;
         let total = self.time_carry + period;
         // The small epsilon keeps 1/rate-multiples from losing a step to rounding.
         // The count is >= 0, so truncating is its floor (and needs no libm
-        // call on SSE2).
-        let steps = ((total * rate + 1e-9) as u64) as f64;
-        self.time_carry = (total - steps / rate).max(0.0);
-        (steps as u32, 1.0 / rate)
+        // call on SSE2); as i64, not u64, which SSE2 converts in one
+        // instruction.
+        let count = (total * rate + 1e-9) as i64;
+        self.time_carry = (total - count as f64 * dt).max(0.0);
+        // At most max_period * internal_rate + 1 <= 100001 steps (bounds of
+        // Params::validate): far inside u32.
+        (count as u32, dt)
     }
 
     /// Virtual state to `q` at rest, filters cleared.

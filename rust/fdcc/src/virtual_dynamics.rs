@@ -19,8 +19,12 @@
 //! frame is not on the last body). Spatial vectors are about its origin.
 //!
 //! Why aligned joint frames: every body frame is turned by a constant
-//! rotation so that its joint moves about (or along) its z axis; a joint's
-//! rotation then only mixes two columns of a rotation matrix.
+//! rotation so that its joint moves about (or along) its z axis, and then
+//! about z so that the constant rotation to the next joint is one turn about
+//! x ([`AlignedJoint`]); a joint's step then only mixes columns of a
+//! rotation matrix, twice, and the parallel and perpendicular axes robots
+//! are built of need no sums at all. Turning a body frame about its joint
+//! axis moves no point mass and changes no isotropic inertia.
 //!
 //! Velocity terms: the kinematic pass carries, from the base, the angular
 //! velocity and the acceleration at zero `qdd` of every body, and the

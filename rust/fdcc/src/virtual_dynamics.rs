@@ -1,6 +1,6 @@
 //! The virtual model's forward dynamics on its fast path (DESIGN 8): one
 //! kinematic pass, then the articulated-body algorithm or, on chains of up
-//! to six joints, the joint-space inertia and LDL^T ([`Method`]), all in the
+//! to nine joints, the joint-space inertia and LDL^T ([`Method`]), all in the
 //! coordinates of the compliance frame and specialised to the virtual model
 //! of Section III (point-mass links with an isotropic rotational inertia, one
 //! end-effector inertia, no gravity).
@@ -92,9 +92,15 @@ impl Offset {
     }
 }
 
+/// How close (in sine or cosine) a twist must be to none or to a quarter
+/// turn to be taken as one: a few ulp of 1, far below anything a URDF means
+/// and above the rounding its angles leave.
+const TWIST_SNAP: f64 = 1e-15;
+
 /// A joint's twist about x, with the two cases robots are mostly built of
 /// (parallel and perpendicular axes) apart: their turns need no sums. All
-/// three give the same numbers for the same angle.
+/// three give the same numbers for the same angle (and to within 1e-15 for
+/// the angles [`Twist::new`] rounds to these cases).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Twist {
     /// No twist: the joint axis is parallel to the parent's.
@@ -106,12 +112,15 @@ enum Twist {
 }
 
 impl Twist {
+    /// The twist with sine `s` and cosine `c` (on the unit circle). Within
+    /// [`TWIST_SNAP`] of 0 or of a quarter turn it is taken as exactly that:
+    /// a URDF's `rpy` of pi/2 leaves a cosine of 6e-17, the rounding of pi/2
+    /// and not a twist anyone meant.
     fn new((s, c): (f64, f64)) -> Self {
-        #[allow(clippy::float_cmp)] // exactly those values, from exact inputs
-        if s == 0.0 && c == 1.0 {
+        if s.abs() <= TWIST_SNAP && c > 0.0 {
             Twist::Parallel
-        } else if c == 0.0 && s.abs() == 1.0 {
-            Twist::Quarter(s)
+        } else if c.abs() <= TWIST_SNAP {
+            Twist::Quarter(s.signum())
         } else {
             Twist::General(s, c)
         }
@@ -399,8 +408,10 @@ struct BodyState {
     /// Velocity of the origin `pos` and its acceleration at zero `qdd`.
     vel: Vec3,
     acc: Vec3,
-    /// `IA^T S` and `1 / D` of the ABA, and its `u` (at `a - a_vp`).
-    u_row: Vec6,
+    /// `IA^T S` of the ABA or `IC S` of the dense method (the articulated
+    /// or composite inertia on the joint axis), the ABA's `1 / D` and its
+    /// `u` (at `a - a_vp`).
+    inertia_s: Vec6,
     inv_d: f64,
     u: f64,
 }
@@ -576,9 +587,9 @@ impl Method {
     }
 
     /// Whether the dense method is made for chains of `dof` joints: up to
-    /// six, where it is the cheaper one (it is unrolled per size; callgrind
-    /// on the UR10: 6.2k instructions per step against 6.6k with the ABA; on
-    /// a 7-joint arm the two are level, so 7 and more use the ABA).
+    /// nine, where it is the cheaper one (it is unrolled per size; callgrind,
+    /// instructions per update against the ABA's: 5.7k / 6.6k on 7 joints,
+    /// 6.8k / 7.3k on 8, 8.0k / 8.1k on 9, 9.4k / 8.8k on 10).
     pub(crate) fn dense_for(dof: usize) -> bool {
         (1..=DENSE_MAX).contains(&dof)
     }
@@ -611,12 +622,15 @@ pub(crate) fn forward_dynamics(
     );
     if method == Method::Dense {
         let a_ee = match ws.bodies.len() {
-            1 => solve_dense::<1>(ws, links, ee, &bias, tau, armature),
-            2 => solve_dense::<2>(ws, links, ee, &bias, tau, armature),
-            3 => solve_dense::<3>(ws, links, ee, &bias, tau, armature),
-            4 => solve_dense::<4>(ws, links, ee, &bias, tau, armature),
-            5 => solve_dense::<5>(ws, links, ee, &bias, tau, armature),
-            6 => solve_dense::<6>(ws, links, ee, &bias, tau, armature),
+            1 => solve_dense::<1, 1>(ws, links, ee, &bias, tau, armature),
+            2 => solve_dense::<2, 3>(ws, links, ee, &bias, tau, armature),
+            3 => solve_dense::<3, 6>(ws, links, ee, &bias, tau, armature),
+            4 => solve_dense::<4, 10>(ws, links, ee, &bias, tau, armature),
+            5 => solve_dense::<5, 15>(ws, links, ee, &bias, tau, armature),
+            6 => solve_dense::<6, 21>(ws, links, ee, &bias, tau, armature),
+            7 => solve_dense::<7, 28>(ws, links, ee, &bias, tau, armature),
+            8 => solve_dense::<8, 36>(ws, links, ee, &bias, tau, armature),
+            9 => solve_dense::<9, 45>(ws, links, ee, &bias, tau, armature),
             _ => unreachable_dense(),
         };
         return a_ee + a_vp;
@@ -660,7 +674,7 @@ fn solve<const SYMMETRIC: bool>(
         let row = if SYMMETRIC { col } else { tr_times(ia, &s) };
         let inv_d = 1.0 / (dot6(&s, &col) + armature);
         let u = tau - dot6(&s, &pa.into());
-        body.u_row = row.into();
+        body.inertia_s = row.into();
         body.inv_d = inv_d;
         body.u = u;
         if i > 0 {
@@ -677,7 +691,7 @@ fn solve<const SYMMETRIC: bool>(
     let mut a = Vec6::zeros();
     let mut a_ee = Vec6::zeros();
     for (i, (body, qdd)) in ws.bodies.iter().zip(&mut ws.qdd).enumerate() {
-        *qdd = (body.u - dot6(&body.u_row.into(), &a.into())) * body.inv_d;
+        *qdd = (body.u - dot6(&body.inertia_s.into(), &a.into())) * body.inv_d;
         a += body.s * *qdd;
         if i == ee_body {
             a_ee = a;
@@ -694,12 +708,12 @@ fn solve<const SYMMETRIC: bool>(
 /// single transform); the bias is `S_i` on the summed RNEA forces at zero
 /// acceleration. Then `H qdd = rhs` by LDL^T (H is symmetric positive
 /// definite: every link has mass).
-// Kept out of line: inlined six times into the dispatch it made the
+// Kept out of line: inlined into the dispatch (once per size) it made the
 // surrounding code slower (callgrind, UR10: 6.33k against 6.24k).
 #[inline(never)]
 // A triangular factorisation reads as indices; iterators would hide it.
 #[allow(clippy::needless_range_loop)]
-fn solve_dense<const N: usize>(
+fn solve_dense<const N: usize, const TRIANGLE: usize>(
     ws: &mut Workspace,
     links: &PointMassLinks,
     ee: &EndEffector,
@@ -707,21 +721,25 @@ fn solve_dense<const N: usize>(
     tau: &[f64],
     armature: f64,
 ) -> Vec6 {
-    let Ok(bodies) = <&[BodyState; N]>::try_from(&ws.bodies[..]) else {
+    let ee_body = ws.reference_body;
+    let Ok(bodies) = <&mut [BodyState; N]>::try_from(&mut ws.bodies[..]) else {
         unreachable_dense()
     };
-    let ee_body = ws.reference_body;
-    const { assert!(N <= DENSE_MAX, "the packed triangle holds six joints") };
+    const {
+        assert!(
+            TRIANGLE == N * (N + 1) / 2,
+            "the size of the packed triangle"
+        )
+    };
     // The lower triangle of H, packed by rows (row i starts at i (i + 1) / 2):
     // small enough to be cleared by a few stores instead of a memset call.
-    let mut h = [0.0; DENSE_TRIANGLE];
+    let mut h = [0.0; TRIANGLE];
     let at = |i: usize, j: usize| i * (i + 1) / 2 + j;
     let mut rhs = [0.0; N];
-    let mut forces = [[0.0; 6]; N];
     let mut composite = [0.0; 12];
     let mut pa = Vec6::zeros();
     for i in (0..N).rev() {
-        let body = &bodies[i];
+        let body = &mut bodies[i];
         add_point_mass_composite(&mut composite, links.mass, &body.pos, links.rot);
         pa += link_bias(links, body);
         if i == ee_body {
@@ -731,15 +749,16 @@ fn solve_dense<const N: usize>(
             }
         }
         let s: [f64; 6] = body.s.into();
-        forces[i] = composite_times(&composite, &s);
+        body.inertia_s = composite_times(&composite, &s).into();
         rhs[i] = tau[i] - dot6(&s, &pa.into());
     }
-    // H_ij = S_j . f_i for j <= i (the lower triangle is all LDL^T reads),
-    // apart from the pass above so that both loops have constant bounds and
-    // unroll completely.
+    // H_ij = S_j . IC_i S_i for j <= i (the lower triangle is all LDL^T
+    // reads), apart from the pass above so that both loops have constant
+    // bounds and unroll completely.
     for i in 0..N {
+        let f: [f64; 6] = bodies[i].inertia_s.into();
         for j in 0..=i {
-            h[at(i, j)] = dot6(&bodies[j].s.into(), &forces[i]);
+            h[at(i, j)] = dot6(&bodies[j].s.into(), &f);
         }
         h[at(i, i)] += armature;
     }
@@ -783,10 +802,8 @@ fn solve_dense<const N: usize>(
     a_ee
 }
 
-/// The largest chain the dense method is made for, and the size of its
-/// packed triangle.
-const DENSE_MAX: usize = 6;
-const DENSE_TRIANGLE: usize = DENSE_MAX * (DENSE_MAX + 1) / 2;
+/// The largest chain the dense method is made for.
+const DENSE_MAX: usize = 9;
 
 /// [`Method::for_chain`] picks the dense method only for the sizes
 /// [`solve_dense`] is instantiated for.
@@ -924,7 +941,16 @@ mod tests {
         assert_eq!(Twist::new((0.0, 1.0)), Twist::Parallel);
         assert_eq!(Twist::new(quarter), Twist::Quarter(-1.0));
         assert_eq!(Twist::new(general), Twist::General(0.6, 0.8));
-        assert_eq!(Twist::new((1e-17, 1.0)), Twist::General(1e-17, 1.0));
+        // An rpy of pi/2 or 0 as a URDF has it is a quarter turn or none.
+        let (s, c) = std::f64::consts::FRAC_PI_2.sin_cos();
+        assert_eq!(Twist::new((s, c)), Twist::Quarter(1.0));
+        assert_eq!(Twist::new((-s, c)), Twist::Quarter(-1.0));
+        assert_eq!(Twist::new((1e-17, 1.0)), Twist::Parallel);
+        assert_eq!(Twist::new((1e-9, 1.0)), Twist::General(1e-9, 1.0));
+        let near = Twist::new((s, c)).turn(&m, 1.0);
+        for (a, b) in near.iter().zip(turn_about_x(&m, s, c).iter()) {
+            assert!((a - b).abs() <= 1e-15, "{a} vs {b}");
+        }
         for (s, c) in [(0.0, 1.0), quarter, (1.0, 0.0), general] {
             for sign in [1.0, -1.0] {
                 let expected = turn_about_x(&m, sign * s, c);

@@ -271,9 +271,41 @@ mod tests {
         }
     }
 
+    /// A serial chain of `n` joints with every kind of constant rotation the
+    /// fast path tells apart (none, quarter turns as a URDF rounds them,
+    /// skewed ones), offsets along one axis and general ones, a prismatic
+    /// joint every fourth, from `base_link` to `tcp` with a `sensor_link`.
+    fn synthetic_chain(n: usize) -> String {
+        let mut urdf = String::from("<robot name=\"synthetic\"><link name=\"l0\"/>");
+        for k in 1..=n {
+            let kind = if k % 4 == 3 { "prismatic" } else { "revolute" };
+            let (xyz, rpy, axis) = match k % 5 {
+                0 => ("0 0 0.1", "1.5707963267948966 0 0", "0 0 1"),
+                1 => ("0.2 0 0", "0 0 0", "0 1 0"),
+                2 => ("0.05 -0.03 0.12", "0.3 -0.7 1.1", "0.6 0 0.8"),
+                3 => ("0 0.15 0", "0 -1.5707963267948966 0", "1 0 0"),
+                _ => ("0.1 0.02 0.3", "0 0 0.4", "0 0 -1"),
+            };
+            urdf += &format!(
+                "<joint name=\"j{k}\" type=\"{kind}\"><parent link=\"l{}\"/>\
+                 <child link=\"l{k}\"/><origin xyz=\"{xyz}\" rpy=\"{rpy}\"/>\
+                 <axis xyz=\"{axis}\"/><limit lower=\"-3\" upper=\"3\" \
+                 velocity=\"2\" effort=\"10\"/></joint><link name=\"l{k}\"/>",
+                k - 1
+            );
+        }
+        urdf += &format!(
+            "<joint name=\"s\" type=\"fixed\"><parent link=\"l{n}\"/><child link=\"sensor_link\"/>\
+             <origin xyz=\"0 0 0.05\" rpy=\"0 0 0.3\"/></joint><link name=\"sensor_link\"/>\
+             <joint name=\"t\" type=\"fixed\"><parent link=\"sensor_link\"/><child link=\"tcp\"/>\
+             <origin xyz=\"0.01 0 0.1\"/></joint><link name=\"tcp\"/></robot>"
+        );
+        urdf
+    }
+
     /// The chains the fast path is checked on: revolute and prismatic joints,
-    /// skewed axes, a compliance frame on a body before the last, and 1 to 7
-    /// joints (every size the dense method is made for).
+    /// skewed axes, a compliance frame on a body before the last, and 1 to 10
+    /// joints (every size the dense method is made for, and beyond).
     fn chains() -> Vec<(Model, &'static str, &'static str)> {
         let ur10 = include_str!("../../../robots/ur10.urdf");
         let lwa4p = include_str!("../../../robots/lwa4p.urdf");
@@ -291,13 +323,18 @@ mod tests {
             (tricky, "world", "bracket_link", "bracket_link", "base_link"),
             (tricky, "world", "carriage", "carriage", "base_link"),
         ];
-        cases
+        let mut chains: Vec<_> = cases
             .into_iter()
             .map(|(urdf, base, tip, compliance, sensor)| {
                 let model = Model::from_urdf(urdf, base, tip).expect("test chain loads");
                 (model, compliance, sensor)
             })
-            .collect()
+            .collect();
+        for n in 8..=10 {
+            let model = Model::from_urdf(&synthetic_chain(n), "l0", "tcp").expect("loads");
+            chains.push((model, "tcp", "sensor_link"));
+        }
+        chains
     }
 
     fn close(what: &str, fast: &[f64], general: &[f64]) {
@@ -342,6 +379,7 @@ mod tests {
     #[test]
     fn the_fast_dynamics_are_the_general_aba() {
         let mut rng = Lcg(11);
+        let mut dense_sizes = std::collections::BTreeSet::new();
         for (model, compliance, _) in chains() {
             let frame = model.frame_id(compliance).expect("on the chain");
             let params = Params {
@@ -413,8 +451,20 @@ mod tests {
                     close(&format!("{method:?} qdd"), qdd, &data.qdd);
                     let what = format!("{method:?} end-effector acceleration");
                     close(&what, a.as_slice(), a_general.as_slice());
+                    if *method == Method::Dense {
+                        dense_sizes.insert(n);
+                    }
                 }
             }
         }
+        // The dense method was checked on the long chains it is made for,
+        // and only on those.
+        for n in [6, 7, 8, 9] {
+            assert!(
+                dense_sizes.contains(&n),
+                "dense method untested on {n} joints"
+            );
+        }
+        assert!(dense_sizes.iter().all(|&n| Method::dense_for(n)));
     }
 }

@@ -106,7 +106,9 @@ typedef struct {
    */
   int32_t hand_frame_control;
   /**
-   * Joint damping for chains with more than six joints (N m s/rad). Default 0.1.
+   * Joint damping of the virtual model, on every joint (N m s/rad): brings
+   * internal motions (a redundant chain's null space, a singularity) to
+   * rest. >= 0. Default 0.1.
    */
   double nullspace_damping;
   /**

@@ -76,7 +76,9 @@ pub struct fdcc_params {
     pub exact_force_control: i32,
     /// 1: target wrench in the compliance frame, 0: base frame. Default 1.
     pub hand_frame_control: i32,
-    /// Joint damping for chains with more than six joints (N m s/rad). Default 0.1.
+    /// Joint damping of the virtual model, on every joint (N m s/rad): brings
+    /// internal motions (a redundant chain's null space, a singularity) to
+    /// rest. >= 0. Default 0.1.
     pub nullspace_damping: f64,
     /// Internal simulation rate (Hz), (0, 100000]. Default 1000.
     pub internal_rate: f64,

@@ -116,14 +116,15 @@ pub fn log_rotation(r: &Mat3) -> Vec3 {
             r[(1, 0)] - r[(0, 1)],
         );
     let c = (0.5 * (r.trace() - 1.0)).clamp(-1.0, 1.0);
-    let sin = s.norm();
-    if c > 0.0 && sin < 0.125 {
+    let x2 = s.norm_squared();
+    if c > 0.0 && x2 < 0.125 * 0.125 {
         // Small angles (the usual pose error): angle / sin = asin(x) / x in
-        // powers of x^2, the omitted terms below 1e-18; no atan2 needed.
-        let x2 = sin * sin;
+        // powers of x^2, the omitted terms below 1e-18; no atan2 needed, and
+        // no square root either.
         let ratio = ASIN_OVER_X.iter().rev().fold(0.0, |acc, a| acc * x2 + a);
         return s * ratio;
     }
+    let sin = x2.sqrt();
     let angle = sin.atan2(c);
     if c > -0.9 {
         // Away from pi: the skew part is well conditioned (and exact to first

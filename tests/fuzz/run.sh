@@ -20,11 +20,13 @@ for target in fuzz_urdf fuzz_abi; do
   clang -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Iinclude \
     "tests/fuzz/$target.c" "$lib" -lpthread -ldl -lm -o "$out/$target"
 done
-# Seed corpora: our URDFs (with a two-byte link selector) and a few call sequences.
+# Seed corpora: our URDFs (with a two-byte link selector; 0 0 asks for a
+# chain from base_link to itself, a panic the fuzzer once found) and a few
+# call sequences.
 mkdir -p "$out/corpus_urdf" "$out/corpus_abi"
 i=0
 for f in robots/*.urdf tests/urdf/*.urdf; do
-  for sel in '\x00\x01' '\x00\x02' '\x03\x07' '\x08\x09'; do
+  for sel in '\x00\x01' '\x00\x02' '\x03\x07' '\x08\x09' '\x00\x00'; do
     printf "$sel" | cat - "$f" > "$out/corpus_urdf/seed_$i"
     i=$((i + 1))
   done

@@ -13,7 +13,7 @@ const MIN_AXIS_NORM: f64 = 1e-12;
 
 impl Model {
     /// Builds the chain from `base_link` down to `tip_link` of the URDF in
-    /// `urdf_xml`.
+    /// `urdf_xml` (the tip strictly below the base).
     ///
     /// Fixed joints on the chain are folded into the next moving joint's
     /// placement (or, after the last moving joint, into the frames of the
@@ -54,6 +54,14 @@ impl Model {
             }
         }
 
+        // A chain needs a tip strictly below its base: a link is not below
+        // itself (the walk below would give a chain without a tip).
+        if tip_link == base_link {
+            return Err(Error::TipNotBelowBase {
+                base: base_link.to_owned(),
+                tip: tip_link.to_owned(),
+            });
+        }
         // Walk up from the tip until the base; the joints come out tip first.
         let mut path = Vec::new();
         let mut link = tip_link;

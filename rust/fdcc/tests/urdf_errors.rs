@@ -74,6 +74,14 @@ fn tip_not_below_base_is_reported() {
             tip: "base_link".into()
         }
     );
+    // Nor is a link below itself (a chain without a tip).
+    assert_eq!(
+        err(&ok_chain(), "l1", "l1"),
+        Error::TipNotBelowBase {
+            base: "l1".into(),
+            tip: "l1".into()
+        }
+    );
     // A link on another branch is not below the base either.
     assert!(matches!(
         err(&ok_chain(), "l1", "elsewhere"),

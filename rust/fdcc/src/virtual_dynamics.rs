@@ -59,6 +59,18 @@ struct AlignedJoint {
     pos: Offset,
 }
 
+impl AlignedJoint {
+    /// Sine and cosine of the joint's turn about z at position `q`: the
+    /// joint angle plus the offset (revolute), the offset alone (prismatic).
+    #[inline]
+    fn turn(&self, q: f64) -> (f64, f64) {
+        match self.kind {
+            JointKind::Revolute => sin_cos(q + self.offset),
+            JointKind::Prismatic => self.offset_sin_cos,
+        }
+    }
+}
+
 /// A joint's origin in its parent's frame, with the offsets along one axis
 /// (most of a robot's) apart: they need one column, not three.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -315,13 +327,10 @@ impl AlignedChain {
         let inner = self.joints[..=b].iter().zip(&q[..=b]);
         for ((joint, q), body) in inner.zip(&mut ws.bodies[..=b]).rev() {
             body.store_pose(&rot, &pos, joint.kind);
-            let (s, c) = match joint.kind {
-                JointKind::Revolute => sin_cos(*q + joint.offset),
-                JointKind::Prismatic => {
-                    pos -= rot.column(2) * *q;
-                    joint.offset_sin_cos
-                }
-            };
+            if joint.kind == JointKind::Prismatic {
+                pos -= rot.column(2) * *q;
+            }
+            let (s, c) = joint.turn(*q);
             rot = joint.twist.turn(&turn_about_z(&rot, -s, c), -1.0);
             pos -= joint.pos.rotated(&rot);
         }
@@ -334,13 +343,10 @@ impl AlignedChain {
         for ((joint, q), body) in outer.zip(&mut ws.bodies[b + 1..]) {
             pos += joint.pos.rotated(&rot);
             let m = joint.twist.turn(&rot, 1.0);
-            let (s, c) = match joint.kind {
-                JointKind::Revolute => sin_cos(*q + joint.offset),
-                JointKind::Prismatic => {
-                    pos += m.column(2) * *q;
-                    joint.offset_sin_cos
-                }
-            };
+            if joint.kind == JointKind::Prismatic {
+                pos += m.column(2) * *q;
+            }
+            let (s, c) = joint.turn(*q);
             rot = turn_about_z(&m, s, c);
             body.store_pose(&rot, &pos, joint.kind);
         }

@@ -274,7 +274,7 @@ mod tests {
     /// A serial chain of `n` joints with every kind of constant rotation the
     /// fast path tells apart (none, quarter turns as a URDF rounds them,
     /// skewed ones), offsets along one axis and general ones, a prismatic
-    /// joint every fourth, from `base_link` to `tcp` with a `sensor_link`.
+    /// joint every fourth, from `l0` to `tcp` with a `sensor_link` before it.
     fn synthetic_chain(n: usize) -> String {
         let mut urdf = String::from("<robot name=\"synthetic\"><link name=\"l0\"/>");
         for k in 1..=n {

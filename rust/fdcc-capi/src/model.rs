@@ -4,8 +4,8 @@
 use std::ffi::{CStr, CString, c_char};
 
 use crate::status::{
-    FDCC_ERR_INDEX, FDCC_ERR_UNKNOWN_LINK, FDCC_ERR_UTF8, FDCC_OK, Failure, fail, fail_engine,
-    fdcc_status,
+    FDCC_ERR_INDEX, FDCC_ERR_INVALID_PARAM, FDCC_ERR_NON_FINITE, FDCC_ERR_UNKNOWN_LINK,
+    FDCC_ERR_UTF8, FDCC_OK, Failure, RtEngine, fail, fail_engine, fdcc_status,
 };
 use crate::types::{fdcc_params, fdcc_pose, fdcc_wrench};
 use crate::{expect_len, ffi_guard, input, non_null, output};
@@ -101,6 +101,96 @@ pub unsafe extern "C" fn fdcc_model_dof(
         // SAFETY: checked non-NULL.
         unsafe { *dof_out = (*model).model.dof() };
         FDCC_OK
+    })
+}
+
+/// The limits of joint `index` (chain order from the base) as the URDF
+/// gives them: position limits `lower`, `upper` (rad or m; -inf and +inf for
+/// a continuous joint), `velocity` (rad/s or m/s) and `acceleration`
+/// (rad/s^2 or m/s^2), +inf where the URDF has none. Any output may be NULL.
+/// The controller caps velocity and acceleration further by
+/// `max_joint_velocity` and `max_joint_acceleration`. Real-time safe.
+///
+/// # Safety
+/// `model` a live model; non-NULL outputs writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_joint_limits(
+    model: *const fdcc_model,
+    index: usize,
+    lower_out: *mut f64,
+    upper_out: *mut f64,
+    velocity_out: *mut f64,
+    acceleration_out: *mut f64,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_joint_limits", {
+        non_null!(model);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &*model };
+        let Some(j) = m.model.joints().get(index) else {
+            return fail(
+                FDCC_ERR_INDEX,
+                Failure::Static("joint index is not below the joint count"),
+            );
+        };
+        for (out, value) in [
+            (lower_out, j.lower),
+            (upper_out, j.upper),
+            (velocity_out, j.max_velocity),
+            (acceleration_out, j.max_acceleration),
+        ] {
+            if !out.is_null() {
+                // SAFETY: non-NULL, writable by contract.
+                unsafe { *out = value };
+            }
+        }
+        FDCC_OK
+    })
+}
+
+/// Checks joint positions `q` (n, chain order) against the joints' position
+/// limits widened by `tolerance` (rad or m, finite, >= 0): `FDCC_OK`, or
+/// `FDCC_ERR_MEASUREMENT` with a message naming the first joint outside, its
+/// value and its limits. It is the check `fdcc_controller_update`,
+/// `_reset` and `_set_state` make with `joint_limit_tolerance`, for callers
+/// that want to say which reading was wrong off the real-time thread.
+/// Real-time safe.
+///
+/// # Safety
+/// `model` a live model; `q` n readable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_check_positions(
+    model: *const fdcc_model,
+    q: *const f64,
+    n: usize,
+    tolerance: f64,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_check_positions", {
+        non_null!(model, q);
+        // SAFETY: checked non-NULL.
+        let m = unsafe { &(*model).model };
+        expect_len!("n", n, m.dof());
+        if !(tolerance.is_finite() && tolerance >= 0.0) {
+            return fail(
+                FDCC_ERR_INVALID_PARAM,
+                Failure::Engine(RtEngine::InvalidParameter {
+                    field: "tolerance",
+                    index: None,
+                    reason: "must be finite and >= 0",
+                }),
+            );
+        }
+        // SAFETY: checked non-NULL; n readable by contract.
+        let q = unsafe { input(q, n) };
+        if q.iter().any(|v| !v.is_finite()) {
+            return fail(
+                FDCC_ERR_NON_FINITE,
+                Failure::Engine(RtEngine::NonFinite("q")),
+            );
+        }
+        match m.check_positions("joint positions", q, tolerance) {
+            Ok(()) => FDCC_OK,
+            Err(e) => fail_engine(e),
+        }
     })
 }
 

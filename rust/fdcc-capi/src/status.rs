@@ -44,6 +44,12 @@ pub const FDCC_ERR_POISONED: fdcc_status = 12;
 pub const FDCC_ERR_UTF8: fdcc_status = 13;
 /// An index is out of range.
 pub const FDCC_ERR_INDEX: fdcc_status = 14;
+/// A joint state that cannot be true: a measured (or reset) joint position
+/// outside the joint's position limits by more than `joint_limit_tolerance`,
+/// or a state given to `fdcc_controller_set_state` that the joint limits do
+/// not allow. The message names the joint, its value and its limits; the
+/// last command holds.
+pub const FDCC_ERR_MEASUREMENT: fdcc_status = 15;
 
 /// The last error of this thread, without any heap data.
 #[derive(Clone, Copy, Debug)]
@@ -79,6 +85,91 @@ pub(crate) enum RtEngine {
         reason: &'static str,
     },
     Numerical(&'static str),
+    JointOutOfLimits {
+        what: &'static str,
+        joint: usize,
+        name: engine::JointName,
+        value: f64,
+        lower: f64,
+        upper: f64,
+        tolerance: f64,
+        kind: engine::JointKind,
+    },
+    JointVelocity {
+        what: &'static str,
+        joint: usize,
+        name: engine::JointName,
+        value: f64,
+        limit: f64,
+        reason: &'static str,
+        kind: engine::JointKind,
+    },
+}
+
+impl RtEngine {
+    /// The engine error it records (for its message).
+    fn to_engine(self) -> engine::Error {
+        use engine::Error as E;
+        match self {
+            Self::Dimension {
+                what,
+                expected,
+                got,
+            } => E::Dimension {
+                what,
+                expected,
+                got,
+            },
+            Self::NonFinite(what) => E::NonFinite { what },
+            Self::InvalidParameter {
+                field,
+                index,
+                reason,
+            } => E::InvalidParameter {
+                field,
+                index,
+                reason,
+            },
+            Self::InvalidPeriod { period, reason } => E::InvalidPeriod { period, reason },
+            Self::Numerical(what) => E::Numerical(what),
+            Self::JointOutOfLimits {
+                what,
+                joint,
+                name,
+                value,
+                lower,
+                upper,
+                tolerance,
+                kind,
+            } => E::JointOutOfLimits {
+                what,
+                joint,
+                name,
+                value,
+                lower,
+                upper,
+                tolerance,
+                kind,
+            },
+            Self::JointVelocity {
+                what,
+                joint,
+                name,
+                value,
+                limit,
+                reason,
+                kind,
+            } => E::JointVelocity {
+                what,
+                joint,
+                name,
+                value,
+                limit,
+                reason,
+                kind,
+            },
+        }
+    }
 }
 
 thread_local! {
@@ -126,6 +217,48 @@ pub(crate) fn fail_engine(e: engine::Error) -> fdcc_status {
             RtEngine::InvalidPeriod { period, reason },
         )),
         E::Numerical(what) => Some((FDCC_ERR_NUMERICAL, RtEngine::Numerical(what))),
+        E::JointOutOfLimits {
+            what,
+            joint,
+            name,
+            value,
+            lower,
+            upper,
+            tolerance,
+            kind,
+        } => Some((
+            FDCC_ERR_MEASUREMENT,
+            RtEngine::JointOutOfLimits {
+                what,
+                joint,
+                name,
+                value,
+                lower,
+                upper,
+                tolerance,
+                kind,
+            },
+        )),
+        E::JointVelocity {
+            what,
+            joint,
+            name,
+            value,
+            limit,
+            reason,
+            kind,
+        } => Some((
+            FDCC_ERR_MEASUREMENT,
+            RtEngine::JointVelocity {
+                what,
+                joint,
+                name,
+                value,
+                limit,
+                reason,
+                kind,
+            },
+        )),
         _ => None,
     };
     if let Some((status, rt)) = rt {
@@ -151,31 +284,7 @@ fn describe(failure: Failure) -> String {
     match failure {
         Failure::Null(arg) => format!("argument `{arg}` is NULL"),
         Failure::NotUtf8(arg) => format!("argument `{arg}` is not valid UTF-8"),
-        Failure::Engine(RtEngine::Dimension {
-            what,
-            expected,
-            got,
-        }) => engine::Error::Dimension {
-            what,
-            expected,
-            got,
-        }
-        .to_string(),
-        Failure::Engine(RtEngine::NonFinite(what)) => engine::Error::NonFinite { what }.to_string(),
-        Failure::Engine(RtEngine::InvalidParameter {
-            field,
-            index,
-            reason,
-        }) => engine::Error::InvalidParameter {
-            field,
-            index,
-            reason,
-        }
-        .to_string(),
-        Failure::Engine(RtEngine::InvalidPeriod { period, reason }) => {
-            engine::Error::InvalidPeriod { period, reason }.to_string()
-        }
-        Failure::Engine(RtEngine::Numerical(what)) => engine::Error::Numerical(what).to_string(),
+        Failure::Engine(rt) => rt.to_engine().to_string(),
         Failure::Panic(function) => {
             format!("panic inside {function} (a bug in libfdcc; please report it)")
         }

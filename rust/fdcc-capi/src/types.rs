@@ -104,6 +104,12 @@ pub struct fdcc_params {
     pub gravity: [f64; 3],
     /// 1: negate the sensor wrench (sensors with the opposite sign). Default 0.
     pub invert_sensor_wrench: i32,
+    /// How far beyond a joint's position limits (rad or m) a measured joint
+    /// is still taken as true; further out, `update`, `reset` and
+    /// `set_state` return `FDCC_ERR_MEASUREMENT` and the last command holds.
+    /// Finite, >= 0. Default 0.1. (Appended last: the fields before it keep
+    /// their offsets.)
+    pub joint_limit_tolerance: f64,
 }
 
 impl From<&Params> for fdcc_params {
@@ -132,6 +138,7 @@ impl From<&Params> for fdcc_params {
             tool_com: p.tool_com,
             gravity: p.gravity,
             invert_sensor_wrench: i32::from(p.invert_sensor_wrench),
+            joint_limit_tolerance: p.joint_limit_tolerance,
         }
     }
 }
@@ -178,6 +185,7 @@ impl fdcc_params {
             tool_com: self.tool_com,
             gravity: self.gravity,
             invert_sensor_wrench: flag("invert_sensor_wrench", self.invert_sensor_wrench)?,
+            joint_limit_tolerance: self.joint_limit_tolerance,
         };
         p.validate().map_err(crate::status::fail_engine)?;
         Ok(p)

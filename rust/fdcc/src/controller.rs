@@ -2,7 +2,7 @@
 //! control summed into one net wrench, a PD controller on it, and the
 //! virtual model's forward dynamics integrated into joint commands.
 
-use crate::error::{Error, Result, all_finite, check_finite, check_input};
+use crate::error::{Error, JointName, Result, all_finite, check_finite, check_input};
 use crate::model::{FrameId, Joint, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
@@ -70,6 +70,12 @@ pub struct Controller {
     qd: Vec<f64>,
     q_backup: Vec<f64>,
     qd_backup: Vec<f64>,
+    /// With `sync_to_measured`: measured minus commanded joints at the
+    /// update's start, the joints the steps' kinematics are taken at (the
+    /// command plus that offset), and whether they are.
+    measured_offset: Vec<f64>,
+    q_kinematics: Vec<f64>,
+    kinematics_at_measured: bool,
     tau: Vec<f64>,
     /// Per joint, the limits of step 8 (from the model and the parameters).
     limits: Vec<JointLimits>,
@@ -89,7 +95,6 @@ pub struct Controller {
     explicit_prev: Option<Vec6>,
     explicit_rate: Vec6,
     acc_prev: Vec6,
-    time_carry: f64,
     initialized: bool,
     /// What the last step formed, compliance axes (the wrenches of Fig. 4
     /// are derived and rotated into the base frame only when
@@ -108,6 +113,9 @@ pub struct Controller {
 #[derive(Clone, Copy, Debug)]
 struct JointLimits {
     acceleration: f64,
+    /// `1 / acceleration` and half of it; 0 for no acceleration limit.
+    inv_acceleration: f64,
+    half_inv_acceleration: f64,
     velocity: f64,
     lower: f64,
     upper: f64,
@@ -115,11 +123,60 @@ struct JointLimits {
 
 impl JointLimits {
     fn new(joint: &Joint, p: &Params) -> Self {
+        let acceleration = joint.max_acceleration.min(p.max_joint_acceleration);
         Self {
-            acceleration: joint.max_acceleration.min(p.max_joint_acceleration),
+            acceleration,
+            inv_acceleration: 1.0 / acceleration,
+            half_inv_acceleration: 0.5 / acceleration,
             velocity: joint.max_velocity.min(p.max_joint_velocity),
             lower: joint.lower,
             upper: joint.upper,
+        }
+    }
+
+    /// Whether a joint that is at `q` with velocity `v` at the end of a step
+    /// can still stop before the position limit ahead without braking
+    /// harder than its acceleration limit: `v^2 / (2 a) <= room`.
+    ///
+    /// Braking in semi-implicit Euler steps of any lengths (the velocity
+    /// first, then the position with the new velocity) covers a right
+    /// Riemann sum of the falling speed, never more than the continuous
+    /// `v^2 / (2 a)`. So a step that moves at `v` for `dt` may end where this
+    /// holds, `v^2 / (2 a) + v dt <= room` ([`JointLimits::braking_speed`]),
+    /// and from there braking at `a` satisfies it again for every next step
+    /// length: the set is invariant, the joint reaches its limit at rest and
+    /// never needs more than its acceleration limit to stop. Outside its
+    /// limits the room is zero: it may stand or move back in, never further
+    /// out.
+    #[inline]
+    fn can_stop(&self, q: f64, v: f64) -> bool {
+        let (room, speed) = self.room(q, v);
+        speed * speed * self.half_inv_acceleration <= room
+    }
+
+    /// The distance to the limit the joint moves towards (0 outside), and
+    /// its speed.
+    #[inline]
+    fn room(&self, q: f64, v: f64) -> (f64, f64) {
+        let (room, speed) = if v >= 0.0 {
+            (self.upper - q, v)
+        } else {
+            (q - self.lower, -v)
+        };
+        (if room > 0.0 { room } else { 0.0 }, speed)
+    }
+
+    /// The fastest speed a step of `dt` may move at with `room` left and
+    /// still end where the joint can stop ([`JointLimits::can_stop`]): the
+    /// root of `s dt + s^2 / (2 a) = room`, in the form without cancellation
+    /// (`room / dt` without an acceleration limit, `sqrt(2 a room)` for
+    /// `dt = 0`).
+    #[inline]
+    fn braking_speed(&self, room: f64, dt: f64) -> f64 {
+        if room > 0.0 {
+            2.0 * room / (dt + (dt * dt + 2.0 * room * self.inv_acceleration).sqrt())
+        } else {
+            0.0
         }
     }
 }
@@ -240,6 +297,9 @@ impl Controller {
             qd: vec![0.0; n],
             q_backup: vec![0.0; n],
             qd_backup: vec![0.0; n],
+            measured_offset: vec![0.0; n],
+            q_kinematics: vec![0.0; n],
+            kinematics_at_measured: false,
             tau: vec![0.0; n],
             limits: model
                 .joints()
@@ -254,7 +314,6 @@ impl Controller {
             explicit_prev: None,
             explicit_rate: Vec6::zeros(),
             acc_prev: Vec6::zeros(),
-            time_carry: 0.0,
             initialized: false,
             last_step: StepRecord::default(),
             consts: StepConstants::stale(),
@@ -281,9 +340,14 @@ impl Controller {
 
     /// Sets the virtual state to `q` at rest, the target pose to the pose
     /// there and the target wrench to zero, so the arm holds still. Keeps the
-    /// sensor bias. Real-time safe.
+    /// sensor bias. A joint further outside its position limits than
+    /// `joint_limit_tolerance` is rejected ([`Error::JointOutOfLimits`]);
+    /// one within it starts where it is and is never commanded further out.
+    /// Real-time safe.
     pub fn reset(&mut self, q: &[f64]) -> Result<()> {
         check_input("q", q, self.model.dof())?;
+        self.model
+            .check_positions("reset positions", q, self.params.joint_limit_tolerance)?;
         self.sync_to(q);
         self.target = self.pose();
         self.target_wrench = Vec6::zeros();
@@ -292,11 +356,43 @@ impl Controller {
     }
 
     /// Sets the virtual joint positions and velocities directly (e.g. to warm
-    /// start), keeping the targets. Real-time safe.
+    /// start), keeping the targets. The state must be one the joint limits
+    /// allow: positions within `joint_limit_tolerance` of the position limits
+    /// ([`Error::JointOutOfLimits`]), velocities within the velocity limits,
+    /// none further outwards outside the limits or too fast to stop at a
+    /// limit within the acceleration limit ([`Error::JointVelocity`]). The
+    /// commands of the following updates move from this state within the
+    /// limits. Real-time safe.
     pub fn set_virtual_state(&mut self, q: &[f64], qd: &[f64]) -> Result<()> {
         let n = self.model.dof();
         check_input("q", q, n)?;
         check_input("qd", qd, n)?;
+        self.model.check_positions(
+            "virtual joint positions",
+            q,
+            self.params.joint_limit_tolerance,
+        )?;
+        for (i, (lim, (&x, &v))) in self.limits.iter().zip(q.iter().zip(qd)).enumerate() {
+            let reason = if v.abs() > lim.velocity {
+                "above its velocity limit"
+            } else if lim.can_stop(x, v) {
+                continue;
+            } else if (v > 0.0 && x >= lim.upper) || (v < 0.0 && x <= lim.lower) {
+                "moving further out of its position limits"
+            } else {
+                "too fast to stop at its position limit within its acceleration limit"
+            };
+            let joint = &self.model.joints()[i];
+            return Err(Error::JointVelocity {
+                what: "virtual joint velocities",
+                joint: i,
+                name: JointName::new(&joint.name),
+                value: v,
+                limit: lim.velocity,
+                reason,
+                kind: joint.kind,
+            });
+        }
         self.sync_to(q);
         self.qd.copy_from_slice(qd);
         self.initialized = true;
@@ -305,7 +401,11 @@ impl Controller {
     }
 
     /// Replaces the parameters. Only dynamics change; the virtual state is
-    /// kept, so the command does not jump. Invalid parameters are rejected and
+    /// kept, so the command does not jump. Lowered joint limits hold from
+    /// the next update on: a velocity limit below a joint's speed cuts it at
+    /// once (harder than the acceleration limit, if need be), and an
+    /// acceleration limit too low to stop before a position limit brakes as
+    /// hard as it takes to stop there. Invalid parameters are rejected and
     /// the old ones kept. Real-time safe.
     pub fn set_params(&mut self, params: &Params) -> Result<()> {
         params.validate()?;
@@ -402,8 +502,21 @@ impl Controller {
     /// One control cycle: takes the measured joint positions (length n), the
     /// sensor wrench `[f; m]` in the sensor frame (N, N m; the wrench the
     /// environment exerts on the end effector) and the time since the last
-    /// update, and advances the virtual model by as many internal steps as
-    /// fit (DESIGN 4.3). On error nothing changes and the last command holds.
+    /// update, and advances the virtual model by the period in internal
+    /// steps of about `1 / internal_rate` (DESIGN 4.3). On error nothing
+    /// changes and the last command holds.
+    ///
+    /// The command never jumps: between two accepted updates each joint's
+    /// position command moves at most its velocity limit times the period,
+    /// its velocity command changes at most by its acceleration limit times
+    /// the period, and no command moves further outside a position limit
+    /// than it already was. The one exception is a re-sync (a measured joint
+    /// further than `resync_tolerance` from the virtual one): that update's
+    /// command is the measured position itself, at rest.
+    ///
+    /// A measured joint further outside its position limits than
+    /// `joint_limit_tolerance` cannot be true and is rejected
+    /// ([`Error::JointOutOfLimits`] names it).
     pub fn update(
         &mut self,
         q_measured: &[f64],
@@ -412,6 +525,11 @@ impl Controller {
     ) -> Result<()> {
         let n = self.model.dof();
         check_input("measured joint positions", q_measured, n)?;
+        self.model.check_positions(
+            "measured joint positions",
+            q_measured,
+            self.params.joint_limit_tolerance,
+        )?;
         check_finite("sensor wrench", sensor_wrench)?;
         if !period.is_finite() || period <= 0.0 {
             return Err(Error::InvalidPeriod {
@@ -432,34 +550,46 @@ impl Controller {
         if self.params.invert_sensor_wrench {
             self.sensor_raw = -self.sensor_raw;
         }
-        let (steps, dt) = self.steps_for(period);
-
-        self.q_backup.copy_from_slice(&self.q);
-        self.qd_backup.copy_from_slice(&self.qd);
-        let carry_backup = self.time_carry;
         let drifted = self
             .q
             .iter()
             .zip(q_measured)
             .any(|(v, m)| (v - m).abs() > self.params.resync_tolerance);
-        if self.params.sync_to_measured {
-            self.q.copy_from_slice(q_measured);
-            self.kinematics_fresh = false;
-        } else if drifted {
+        if drifted {
             // The robot is not where the model is (a protective stop, a
             // manual jog): restart from it, holding still, as `reset` does.
-            self.reset(q_measured)?;
+            // This update's command is where the robot already is, so it
+            // cannot make it jump; the next one moves on from there.
+            return self.reset(q_measured);
+        }
+        let (steps, dt) = self.steps_for(period);
+
+        self.q_backup.copy_from_slice(&self.q);
+        self.qd_backup.copy_from_slice(&self.qd);
+        if self.params.sync_to_measured {
+            // The model is where the arm is: its kinematics, the spring, the
+            // damper and the sensor's transform are those of the measured
+            // joints, offset along with the command through the steps. The
+            // command itself moves on from the last one by the model's
+            // motion, within the limits of step 8: a robot that lags does
+            // not pull it back (which restarting the command from the
+            // measured joints did, a jump by the lag), and one that does
+            // not follow at all is re-synced by `resync_tolerance`.
+            for ((o, m), q) in self.measured_offset.iter_mut().zip(q_measured).zip(&self.q) {
+                *o = m - q;
+            }
+            self.kinematics_at_measured = true;
+            self.kinematics_fresh = false;
         }
         for _ in 0..steps {
             self.step(dt);
         }
+        self.kinematics_at_measured = false;
         // The positions are enough: step 8 makes q non-finite whenever qd
-        // is (q + v dt), unless a position limit stops the joint, which sets
-        // qd to a finite min/max with 0.
+        // is (q + v dt): its limits compare, and let NaN through.
         if !all_finite(&self.q) {
             self.q.copy_from_slice(&self.q_backup);
             self.qd.copy_from_slice(&self.qd_backup);
-            self.time_carry = carry_backup;
             self.clear_filters();
             self.refresh_kinematics();
             return Err(Error::Numerical("the virtual model's forward dynamics"));
@@ -468,24 +598,23 @@ impl Controller {
         Ok(())
     }
 
-    /// Number and length of the internal steps for one period.
-    fn steps_for(&mut self, period: f64) -> (u32, f64) {
+    /// Number and length of the internal steps for one period: the whole
+    /// number of steps nearest to `period * internal_rate` (at least one),
+    /// all of the same length, so the virtual model's time is the caller's.
+    /// (Carrying a remainder instead made one update in a few take a step
+    /// more than its period holds, which at a velocity limit moves the
+    /// command further than the limit allows.)
+    fn steps_for(&self, period: f64) -> (u32, f64) {
         if self.params.solver_iterations > 0 {
             let k = self.params.solver_iterations;
             return (k, period / f64::from(k));
         }
-        let rate = self.params.internal_rate;
-        let dt = 1.0 / rate;
-        let total = self.time_carry + period;
-        // The small epsilon keeps 1/rate-multiples from losing a step to rounding.
-        // The count is >= 0, so truncating is its floor (and needs no libm
-        // call on SSE2); as i64, not u64, which SSE2 converts in one
-        // instruction.
-        let count = (total * rate + 1e-9) as i64;
-        self.time_carry = (total - count as f64 * dt).max(0.0);
-        // At most max_period * internal_rate + 1 <= 100001 steps (bounds of
-        // Params::validate): far inside u32.
-        (count as u32, dt)
+        // As i64, which SSE2 converts in one instruction; rounding half up
+        // by truncation, as the value is >= 0. At most max_period *
+        // internal_rate + 1 <= 100001 steps (bounds of Params::validate):
+        // far inside u32.
+        let count = ((period * self.params.internal_rate + 0.5) as i64).max(1);
+        (count as u32, period / count as f64)
     }
 
     /// Virtual state to `q` at rest, filters cleared.
@@ -493,7 +622,6 @@ impl Controller {
         self.q.copy_from_slice(q);
         self.qd.fill(0.0);
         self.clear_filters();
-        self.time_carry = 0.0;
         self.refresh_kinematics();
     }
 
@@ -517,7 +645,20 @@ impl Controller {
 
     /// The kinematics of the virtual state.
     fn refresh_kinematics(&mut self) {
-        self.vm.kinematics(&mut self.ws, &self.q, &self.qd);
+        if self.kinematics_at_measured {
+            for ((k, q), o) in self
+                .q_kinematics
+                .iter_mut()
+                .zip(&self.q)
+                .zip(&self.measured_offset)
+            {
+                *k = q + o;
+            }
+            self.vm
+                .kinematics(&mut self.ws, &self.q_kinematics, &self.qd);
+        } else {
+            self.vm.kinematics(&mut self.ws, &self.q, &self.qd);
+        }
         self.kinematics_fresh = true;
     }
 
@@ -635,20 +776,24 @@ impl Controller {
             self.explicit_rate = Vec6::zeros();
         }
 
-        // 8. Semi-implicit Euler with the joint limits on the virtual state.
+        // 8. Semi-implicit Euler with the joint limits on the virtual state:
+        // acceleration, velocity, and the position limits as a braking curve
+        // (a joint slows down in time to reach its limit at rest; see
+        // `JointLimits::can_stop`).
         let joints = self.limits.iter().zip(&self.ws.qdd);
         for ((lim, qdd), (q, qd)) in joints.zip(self.q.iter_mut().zip(&mut self.qd)) {
             let qdd = within(*qdd, lim.acceleration);
             let mut v = within(*qd + qdd * dt, lim.velocity);
-            let mut x = *q + v * dt;
-            if x > lim.upper {
-                x = lim.upper;
-                v = v.min(0.0);
-            } else if x < lim.lower {
-                x = lim.lower;
-                v = v.max(0.0);
+            let (room, speed) = lim.room(*q, v);
+            if speed * (speed * lim.half_inv_acceleration + dt) > room {
+                let s = lim.braking_speed(room, dt);
+                v = if v >= 0.0 { s } else { -s };
             }
-            *q = x;
+            // Rounding aside the curve keeps x inside; outside the limits it
+            // never goes further out than q already is.
+            let lower = if *q < lim.lower { *q } else { lim.lower };
+            let upper = if *q > lim.upper { *q } else { lim.upper };
+            *q = between(*q + v * dt, lower, upper);
             *qd = v;
         }
         self.kinematics_fresh = false;
@@ -695,6 +840,18 @@ fn within(x: f64, limit: f64) -> f64 {
         limit
     } else if x < -limit {
         -limit
+    } else {
+        x
+    }
+}
+
+/// `x` limited to `[lo, hi]` (`lo <= hi`); NaN stays NaN, as in [`within`].
+#[inline]
+fn between(x: f64, lo: f64, hi: f64) -> f64 {
+    if x > hi {
+        hi
+    } else if x < lo {
+        lo
     } else {
         x
     }

@@ -2,6 +2,8 @@
 //! numbers, so creating one on the real-time path never allocates; text is
 //! produced only when the error is displayed.
 
+use crate::model::JointKind;
+
 /// Everything that can go wrong in the engine.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
@@ -106,6 +108,124 @@ pub enum Error {
     /// the state was rolled back.
     #[error("numerical failure in {0}; state kept")]
     Numerical(&'static str),
+    /// A joint position handed to the controller (measured, or given to
+    /// `reset` or `set_virtual_state`) is outside the joint's position limits
+    /// by more than `joint_limit_tolerance`: it cannot be true (a corrupted
+    /// encoder value, a wrong unit, a driver bug), so the call is rejected
+    /// and the last command holds.
+    #[error(
+        "{what} rejected: joint `{name}` (index {joint}) is at {} {unit}, outside its limits [{}, {}] {unit} by more than joint_limit_tolerance ({} {unit}); the last command holds",
+        Num(*value), Num(*lower), Num(*upper), Num(*tolerance), unit = kind.unit()
+    )]
+    JointOutOfLimits {
+        /// Which input, e.g. "measured joint positions".
+        what: &'static str,
+        /// Index of the joint in chain order.
+        joint: usize,
+        /// The joint's URDF name.
+        name: JointName,
+        /// The offending value (rad or m).
+        value: f64,
+        /// The joint's lower position limit.
+        lower: f64,
+        /// The joint's upper position limit.
+        upper: f64,
+        /// The tolerance in force.
+        tolerance: f64,
+        /// Revolute (rad) or prismatic (m).
+        kind: JointKind,
+    },
+    /// A joint velocity given to `set_virtual_state` that the joint's limits
+    /// could not have produced.
+    #[error(
+        "{what} rejected: joint `{name}` (index {joint}) has velocity {} {unit}/s, {reason} (velocity limit {} {unit}/s)",
+        Num(*value), Num(*limit), unit = kind.unit()
+    )]
+    JointVelocity {
+        /// Which input.
+        what: &'static str,
+        /// Index of the joint in chain order.
+        joint: usize,
+        /// The joint's URDF name.
+        name: JointName,
+        /// The offending velocity.
+        value: f64,
+        /// The joint's velocity limit in force.
+        limit: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+        /// Revolute (rad/s) or prismatic (m/s).
+        kind: JointKind,
+    },
+}
+
+/// A joint's name held inline, without the heap, so that an error raised on
+/// the real-time path can still name the joint. Names longer than
+/// [`JointName::CAPACITY`] bytes keep their beginning and end in "...".
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub struct JointName {
+    bytes: [u8; JointName::CAPACITY],
+    len: u8,
+    truncated: bool,
+}
+
+impl JointName {
+    /// The longest name kept whole, in bytes.
+    pub const CAPACITY: usize = 40;
+
+    /// Copies `name` (its first [`JointName::CAPACITY`] bytes at most, cut
+    /// at a character boundary). Never allocates.
+    pub fn new(name: &str) -> Self {
+        let mut len = name.len().min(Self::CAPACITY);
+        while !name.is_char_boundary(len) {
+            len -= 1;
+        }
+        let mut bytes = [0u8; Self::CAPACITY];
+        bytes[..len].copy_from_slice(&name.as_bytes()[..len]);
+        Self {
+            bytes,
+            // CAPACITY < 256.
+            len: len as u8,
+            truncated: len < name.len(),
+        }
+    }
+
+    /// The name as kept (without the "..." of a truncated one).
+    pub fn as_str(&self) -> &str {
+        // The bytes are a prefix of a str cut at a character boundary.
+        core::str::from_utf8(&self.bytes[..usize::from(self.len)]).unwrap_or("")
+    }
+}
+
+impl core::fmt::Display for JointName {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.as_str())?;
+        if self.truncated {
+            f.write_str("...")?;
+        }
+        Ok(())
+    }
+}
+
+impl core::fmt::Debug for JointName {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{:?}", self.to_string())
+    }
+}
+
+/// A number for a message: plain decimals where they read well, scientific
+/// notation for the huge and the tiny (Rust prints 1e308 with 309 digits).
+struct Num(f64);
+
+impl core::fmt::Display for Num {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e7).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
 }
 
 /// Result with the engine's [`Error`].

@@ -7,6 +7,7 @@
 
 use nalgebra::{DMatrix, Matrix6xX};
 
+use crate::error::{Error, JointName, Result};
 use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, axis_angle, join, skew};
 
 /// The motion a joint allows.
@@ -16,6 +17,16 @@ pub enum JointKind {
     Revolute,
     /// Translation along the axis (URDF `prismatic`), q in m.
     Prismatic,
+}
+
+impl JointKind {
+    /// The unit of a position: "rad" or "m".
+    pub fn unit(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "rad",
+            JointKind::Prismatic => "m",
+        }
+    }
 }
 
 /// One moving joint of the chain.
@@ -44,6 +55,11 @@ impl Joint {
     /// Whether the joint has position limits to enforce.
     pub fn has_position_limits(&self) -> bool {
         self.lower.is_finite() || self.upper.is_finite()
+    }
+
+    /// The unit of its position: "rad" or "m".
+    pub fn unit(&self) -> &'static str {
+        self.kind.unit()
     }
 
     /// Motion subspace `S` of the joint in its own frame.
@@ -207,6 +223,31 @@ impl Model {
     /// Name of the tip link.
     pub fn tip_name(&self) -> &str {
         &self.frames[self.frames.len() - 1].name
+    }
+
+    /// Checks that each joint position of `q` (chain order, one per joint)
+    /// is within the joint's position limits widened by `tolerance` on both
+    /// sides; joints without limits (continuous) accept any finite value.
+    /// The error names the first joint that is not, its value and limits
+    /// (`what` says which input it was). Never allocates.
+    pub fn check_positions(&self, what: &'static str, q: &[f64], tolerance: f64) -> Result<()> {
+        for (i, (joint, &value)) in self.joints.iter().zip(q).enumerate() {
+            // Written so that NaN fails as well.
+            let inside = value >= joint.lower - tolerance && value <= joint.upper + tolerance;
+            if !inside {
+                return Err(Error::JointOutOfLimits {
+                    what,
+                    joint: i,
+                    name: JointName::new(&joint.name),
+                    value,
+                    lower: joint.lower,
+                    upper: joint.upper,
+                    tolerance,
+                    kind: joint.kind,
+                });
+            }
+        }
+        Ok(())
     }
 }
 

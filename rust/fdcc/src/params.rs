@@ -66,6 +66,17 @@ pub struct Params {
     /// is, target wrench zero (e.g. after a protective stop), so it never
     /// yanks the arm back. `inf` disables it. Must be > 0. Default 0.1.
     pub resync_tolerance: f64,
+    /// How far beyond a joint's position limits (rad or m) a measured joint
+    /// may be and still be taken as true, in `update`, `reset` and
+    /// `set_virtual_state`: a robot parked just past a soft limit, or a URDF
+    /// whose limits are tighter than the robot's. Further out, the reading is
+    /// rejected (`Error::JointOutOfLimits`) and the last command holds. A
+    /// joint that starts outside its limits is never commanded further out;
+    /// it may come back inside within its velocity and acceleration limits.
+    /// Continuous joints have no limits. Must be finite and >= 0. Default
+    /// 0.1 (5.7 degrees; 100 mm on a prismatic joint, where a tighter value
+    /// suits better).
+    pub joint_limit_tolerance: f64,
     /// Longest period `update` accepts (s); a longer one is rejected and the
     /// command held, so a stalled caller never makes the arm jump. Must be in
     /// (0, 1]. Default 0.1.
@@ -109,6 +120,7 @@ impl Default for Params {
             error_scale: 1.0,
             sync_to_measured: false,
             resync_tolerance: 0.1,
+            joint_limit_tolerance: 0.1,
             max_period: 0.1,
             max_joint_velocity: f64::INFINITY,
             max_joint_acceleration: f64::INFINITY,
@@ -208,6 +220,12 @@ impl Params {
         }
         finite_at_least("error_scale", &[p.error_scale], 0.0, "must be >= 0")?;
         positive_or_inf("resync_tolerance", p.resync_tolerance)?;
+        finite_at_least(
+            "joint_limit_tolerance",
+            &[p.joint_limit_tolerance],
+            0.0,
+            "must be >= 0 (rad or m beyond a position limit)",
+        )?;
         if !(p.max_period > 0.0 && p.max_period <= 1.0) {
             return Err(invalid("max_period", None, "must be in (0, 1] s"));
         }
@@ -305,6 +323,20 @@ mod tests {
                     ..Default::default()
                 },
                 "resync_tolerance",
+            ),
+            (
+                Params {
+                    joint_limit_tolerance: -0.01,
+                    ..Default::default()
+                },
+                "joint_limit_tolerance",
+            ),
+            (
+                Params {
+                    joint_limit_tolerance: f64::INFINITY,
+                    ..Default::default()
+                },
+                "joint_limit_tolerance",
             ),
             (
                 Params {

@@ -302,26 +302,26 @@ fn the_motion_does_not_depend_on_the_callers_period() {
         q
     };
     let fast = run(0.001);
-    for period in [0.002, 0.008, 0.01, 0.0125] {
-        let slow = run(period);
-        let diff = max_diff(&fast, &slow);
+    // Multiples of the internal step run the very same steps.
+    for period in [0.002, 0.008, 0.01] {
+        let diff = max_diff(&fast, &run(period));
         assert!(diff < 1e-9, "period {period}: commands differ by {diff}");
     }
-    // Periods that are not multiples of the internal step carry the remainder.
+    // Other periods are split into equal steps near 1 ms (12.5 ms: 13 of
+    // 0.96 ms; 3.3 ms: 3 of 1.1 ms): the same motion to the discretisation.
+    for period in [0.0125, 0.0033, 0.0007] {
+        let diff = max_diff(&fast, &run(period));
+        assert!(
+            diff > 0.0 && diff < 1e-5,
+            "period {period}: commands differ by {diff}"
+        );
+    }
+    // A period shorter than the internal step is one step of its length:
+    // every update moves the command (no update holds it for lack of time).
     let mut c = ur10_towards(&Params::default(), Vec3::new(0.0, 0.05, 0.02));
     let q0 = c.q_command().to_vec();
     c.update(&q0, &[0.0; 6], 0.0004).unwrap();
-    assert_eq!(
-        c.q_command(),
-        &q0[..],
-        "less than one internal step: nothing to do yet"
-    );
-    c.update(&q0, &[0.0; 6], 0.0007).unwrap();
-    assert_ne!(
-        c.q_command(),
-        &q0[..],
-        "the carried remainder completes a step"
-    );
+    assert_ne!(c.q_command(), &q0[..], "a short period still moves");
 }
 
 #[test]
@@ -377,17 +377,49 @@ fn a_robot_far_from_the_virtual_model_is_resynced() {
 }
 
 #[test]
-fn sync_to_measured_follows_the_joints() {
-    let p = Params {
-        sync_to_measured: true,
-        ..Params::default()
+fn sync_to_measured_closes_the_loop_through_the_measured_joints() {
+    // The arm sags: it reports joint 4 0.02 rad off whatever it is
+    // commanded. With sync_to_measured the model sees the arm where it is
+    // and moves the command until the measured tool is on the target; the
+    // pure virtual model (the default) ignores the measurements.
+    let sag = |cmd: &[f64]| {
+        let mut m = cmd.to_vec();
+        m[3] += 0.02;
+        m
     };
-    let mut c = UR10.controller(&p);
-    let mut measured = UR10.q0.to_vec();
-    measured[3] += 0.02;
-    c.update(&measured, &[0.0; 6], 0.008).unwrap();
-    let diff = max_diff(c.q_command(), &measured);
-    assert!(diff < 1e-3, "{diff}");
+    for sync in [true, false] {
+        let p = Params {
+            sync_to_measured: sync,
+            ..Params::default()
+        };
+        let mut c = UR10.controller(&p);
+        let target = *c.target_pose();
+        let mut measured = sag(c.q_command());
+        // 12 s: the rotational spring's time constant is k_r / c_r = 2.5 s.
+        for _ in 0..1500 {
+            c.update(&measured, &[0.0; 6], 0.008).unwrap();
+            measured = sag(c.q_command());
+        }
+        let model = c.model();
+        let mut data = fdcc::Data::new(model);
+        fdcc::forward_kinematics(model, &mut data, &measured).unwrap();
+        let tool = fdcc::frame_pose(model, &data, model.frame_id("tcp").unwrap());
+        let off = (tool.pos - target.pos).norm();
+        let moved = max_diff(c.q_command(), UR10.q0);
+        if sync {
+            assert!(
+                off < 1e-4,
+                "the measured tool reaches the target ({off} m off)"
+            );
+            let joints = max_diff(&measured, UR10.q0);
+            assert!(
+                joints < 1e-3,
+                "the measured joints are back where they started ({joints})"
+            );
+        } else {
+            assert!(moved < 1e-12, "the pure virtual model holds ({moved})");
+        }
+    }
 }
 
 #[test]
@@ -600,10 +632,10 @@ fn the_wrenches_of_fig_4_have_their_closed_forms() {
 fn a_numerical_failure_keeps_the_last_command() {
     let mut c = UR10.controller(&Params::default());
     let q = c.q_command().to_vec();
-    // Velocity products overflow: the forward dynamics give NaN.
-    c.set_virtual_state(&q, &vec![1e200; q.len()]).unwrap();
+    // Wrench products overflow: the forward dynamics give NaN.
+    let huge = [1e308, -1e308, 1e308, 1e308, -1e308, 1e308];
     let (q_before, qd_before) = (c.q_command().to_vec(), c.qd_command().to_vec());
-    let result = c.update(&q, &[0.0; 6], 0.001);
+    let result = c.update(&q, &huge, 0.001);
     assert!(matches!(result, Err(Error::Numerical(_))), "{result:?}");
     assert_eq!(c.q_command(), &q_before[..]);
     assert_eq!(c.qd_command(), &qd_before[..]);

@@ -1,12 +1,13 @@
-//! Property tests: for any finite input the controller's command is finite,
-//! respects every joint limit, and moves each joint per update no further
-//! than its velocity limit allows; rejected inputs change nothing.
+//! Property tests: for any finite input the controller's command is finite
+//! and keeps the no-jump rule on every accepted update (`common::NoJump`:
+//! velocity, acceleration and position limits, re-syncs aside); measured
+//! joints that cannot be true and other rejected inputs change nothing.
 
 #![allow(clippy::unwrap_used)] // tests fail loudly on purpose
 
 mod common;
 
-use common::{ARM7, KR16, LWA4P, Robot, UR10};
+use common::{ARM7, KR16, LWA4P, NoJump, Robot, UR10};
 use fdcc::spatial::{Vec3, axis_angle};
 use fdcc::{Params, Transform};
 use proptest::prelude::*;
@@ -32,6 +33,29 @@ struct Cycle {
     period: f64,
     stiffness: Option<f64>,
     exact: bool,
+    measured: Measured,
+    sync: Option<bool>,
+}
+
+/// What the robot reports: the last command, the last command a bit off
+/// (lag, noise), a jump past the re-sync tolerance (a protective stop), or a
+/// joint value that cannot be true.
+#[derive(Clone, Debug)]
+enum Measured {
+    Ideal,
+    Off(f64),
+    Jump(usize),
+    Absurd(usize, f64),
+}
+
+fn measured() -> impl Strategy<Value = Measured> {
+    prop_oneof![
+        6 => Just(Measured::Ideal),
+        2 => (-0.05..0.05f64).prop_map(Measured::Off),
+        1 => (0usize..7).prop_map(Measured::Jump),
+        2 => (0usize..7, prop_oneof![Just(7.0), Just(-7.0), Just(1e308), Just(-1e308), Just(f64::MAX), 3.5..50.0f64])
+            .prop_map(|(j, v)| Measured::Absurd(j, v)),
+    ]
 }
 
 fn cycle() -> impl Strategy<Value = Cycle> {
@@ -43,9 +67,21 @@ fn cycle() -> impl Strategy<Value = Cycle> {
         prop_oneof![Just(0.008), Just(0.012), 1e-5..0.1f64],
         prop::option::of(0.0..5000.0f64),
         any::<bool>(),
+        measured(),
+        prop::option::weighted(0.1, any::<bool>()),
     )
         .prop_map(
-            |(wrench, target_offset, target_rotation, target_wrench, period, stiffness, exact)| {
+            |(
+                wrench,
+                target_offset,
+                target_rotation,
+                target_wrench,
+                period,
+                stiffness,
+                exact,
+                measured,
+                sync,
+            )| {
                 Cycle {
                     wrench,
                     target_offset,
@@ -54,6 +90,8 @@ fn cycle() -> impl Strategy<Value = Cycle> {
                     period,
                     stiffness,
                     exact,
+                    measured,
+                    sync,
                 }
             },
         )
@@ -63,41 +101,69 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
 
     #[test]
-    fn commands_stay_finite_limited_and_smooth(
+    fn commands_never_jump(
         robot in 0..ROBOTS.len(),
-        start in prop::collection::vec(0.05..0.95f64, 7),
-        cycles in prop::collection::vec(cycle(), 1..30),
+        start in prop::collection::vec(-0.02..1.02f64, 7),
+        amax in prop_oneof![Just(f64::INFINITY), Just(5.0), 0.5..100.0f64],
+        cycles in prop::collection::vec(cycle(), 1..40),
     ) {
         let robot = ROBOTS[robot];
         let model = robot.model();
+        // Starts anywhere within the limits, or up to 2 % of the range past
+        // them (inside the default joint_limit_tolerance on these arms).
         let q0: Vec<f64> = model.joints().iter().zip(&start).map(|(j, s)| {
             let (lo, hi) = if j.has_position_limits() { (j.lower, j.upper) } else { (-3.0, 3.0) };
-            lo + (hi - lo) * s
+            let x = lo + (hi - lo) * s;
+            x.clamp(lo - 0.09, hi + 0.09)
         }).collect();
-        let mut ctrl = fdcc::Controller::new(&model, "tcp", "sensor_link", &Params::default()).unwrap();
+        let base = Params { max_joint_acceleration: amax, ..Params::default() };
+        let mut ctrl = fdcc::Controller::new(&model, "tcp", "sensor_link", &base).unwrap();
         ctrl.reset(&q0).unwrap();
+        let mut rule = NoJump::new(&ctrl);
         let start_pose = ctrl.state().pose;
-        let mut q = q0.clone();
+        let mut params = base;
         for c in &cycles {
             let axis = Vec3::from(c.target_rotation);
             let rot = if axis.norm() > 0.0 { axis_angle(&axis.normalize(), axis.norm()) } else { start_pose.rot };
             ctrl.set_target_pose(&Transform::new(rot * start_pose.rot, start_pose.pos + Vec3::from(c.target_offset))).unwrap();
             ctrl.set_target_wrench(&c.target_wrench).unwrap();
             if let Some(k) = c.stiffness {
-                let p = Params { stiffness: [k, k, k, k / 20.0, k / 20.0, k / 20.0], exact_force_control: c.exact, ..Params::default() };
-                ctrl.set_params(&p).unwrap();
+                params.stiffness = [k, k, k, k / 20.0, k / 20.0, k / 20.0];
+                params.exact_force_control = c.exact;
             }
-            ctrl.update(&q, &c.wrench, c.period).unwrap();
-            for (i, joint) in model.joints().iter().enumerate() {
-                let (qn, qdn) = (ctrl.q_command()[i], ctrl.qd_command()[i]);
-                prop_assert!(qn.is_finite() && qdn.is_finite());
-                prop_assert!(qn >= joint.lower && qn <= joint.upper, "joint {} at {} outside [{}, {}]", i, qn, joint.lower, joint.upper);
-                prop_assert!(qdn.abs() <= joint.max_velocity * (1.0 + 1e-12));
-                // The internal steps of one update cover at most the period plus one step.
-                let reach = joint.max_velocity * (c.period + 1e-3) + 1e-12;
-                prop_assert!((qn - q[i]).abs() <= reach, "joint {} moved {} in {} s", i, (qn - q[i]).abs(), c.period);
+            if let Some(sync) = c.sync {
+                params.sync_to_measured = sync;
             }
-            q.copy_from_slice(ctrl.q_command());
+            ctrl.set_params(&params).unwrap();
+            let mut measured = ctrl.q_command().to_vec();
+            let before = (measured.clone(), ctrl.qd_command().to_vec());
+            let n = measured.len();
+            match c.measured {
+                Measured::Ideal => {}
+                Measured::Off(e) => measured.iter_mut().for_each(|m| *m += e),
+                Measured::Jump(j) => measured[j % n] += 0.3,
+                Measured::Absurd(j, v) => {
+                    let joint = &model.joints()[j % n];
+                    // Beyond any limit by more than the tolerance.
+                    measured[j % n] = if joint.has_position_limits() { v.clamp(joint.upper + 0.1 + 1e-9, f64::MAX) } else { f64::INFINITY };
+                }
+            }
+            // A jump or an offset may push a joint past what is accepted.
+            let plausible = model.check_positions("m", &measured, params.joint_limit_tolerance).is_ok()
+                && measured.iter().all(|v| v.is_finite());
+            let result = ctrl.update(&measured, &c.wrench, c.period);
+            if plausible {
+                prop_assert!(result.is_ok(), "{:?}", result);
+                for (qn, qdn) in ctrl.q_command().iter().zip(ctrl.qd_command()) {
+                    prop_assert!(qn.is_finite() && qdn.is_finite());
+                }
+                if let Err(e) = rule.check(&ctrl, &measured, c.period) {
+                    return Err(TestCaseError::fail(e));
+                }
+            } else {
+                prop_assert!(matches!(result, Err(fdcc::Error::JointOutOfLimits { .. }) | Err(fdcc::Error::NonFinite { .. })), "{:?}", result);
+                prop_assert_eq!((ctrl.q_command().to_vec(), ctrl.qd_command().to_vec()), before);
+            }
         }
     }
 

@@ -172,3 +172,122 @@ pub fn in_sensor_frame(c: &Controller, f_base: Vec3) -> [f64; 6] {
     let f = fdcc::frame_pose(model, &data, sensor).rot.transpose() * f_base;
     [f.x, f.y, f.z, 0.0, 0.0, 0.0]
 }
+
+/// The no-jump rule of `Controller::update`, checked on every accepted
+/// update against the command before it (an independent restatement, from
+/// the joint limits and the parameters in force):
+/// - each position command moves at most its velocity limit times the period;
+/// - the velocity command stays within the velocity limit and changes at
+///   most by the acceleration limit times the period;
+/// - the position command's rate (its change over the period) changes at
+///   most by the acceleration limit times the time between the two updates'
+///   midpoints plus half an internal step (the rate is the mean of the
+///   steps' velocities, which fall at the steps' ends);
+/// - no command moves further outside a position limit than it was;
+/// - unless the update is a re-sync: the command is the measured position
+///   itself, at rest.
+///
+/// A velocity limit lowered below a joint's speed may cut that speed at once:
+/// by the excess over the new limit, and no more.
+pub struct NoJump {
+    command: Vec<f64>,
+    velocity: Vec<f64>,
+    rate: Vec<f64>,
+    last_period: f64,
+    pub checked: usize,
+    pub resyncs: usize,
+}
+
+impl NoJump {
+    /// Starts from the controller's command (after a reset or a set state:
+    /// its velocity command is the rate the next update is measured from).
+    pub fn new(c: &Controller) -> Self {
+        Self {
+            command: c.q_command().to_vec(),
+            velocity: c.qd_command().to_vec(),
+            rate: c.qd_command().to_vec(),
+            last_period: 0.0,
+            checked: 0,
+            resyncs: 0,
+        }
+    }
+
+    /// After `reset` or `set_virtual_state`.
+    pub fn restart(&mut self, c: &Controller) {
+        let (checked, resyncs) = (self.checked, self.resyncs);
+        *self = Self::new(c);
+        self.checked = checked;
+        self.resyncs = resyncs;
+    }
+
+    /// Checks the update that just returned Ok with `measured` and `period`.
+    pub fn check(&mut self, c: &Controller, measured: &[f64], period: f64) -> Result<(), String> {
+        let p = c.params();
+        let (q, qd) = (c.q_command(), c.qd_command());
+        if q == measured && qd.iter().all(|v| *v == 0.0) {
+            self.resyncs += 1;
+            self.restart(c);
+            return Ok(());
+        }
+        let step = if p.solver_iterations > 0 {
+            period / f64::from(p.solver_iterations)
+        } else {
+            period / (period * p.internal_rate).round().max(1.0)
+        };
+        for (i, joint) in c.model().joints().iter().enumerate() {
+            let vmax = joint.max_velocity.min(p.max_joint_velocity);
+            let amax = joint.max_acceleration.min(p.max_joint_acceleration);
+            let moved = q[i] - self.command[i];
+            let ctx = || {
+                format!(
+                    "joint {i} ({}): command {} -> {}, velocity {} -> {}, period {period}",
+                    joint.name, self.command[i], q[i], self.velocity[i], qd[i]
+                )
+            };
+            if moved.abs() > vmax * period * (1.0 + 1e-9) + 1e-12 {
+                return Err(format!("moved {moved} > {} ({})", vmax * period, ctx()));
+            }
+            if qd[i].abs() > vmax * (1.0 + 1e-12) {
+                return Err(format!("velocity above {vmax} ({})", ctx()));
+            }
+            // A velocity derived from positions (sync_to_measured) carries
+            // their rounding divided by the period.
+            let rounding = 8.0 * f64::EPSILON * (q[i].abs() + 1.0) / period;
+            let cut = (self.velocity[i].abs() - vmax).max(0.0);
+            let dv = (qd[i] - self.velocity[i]).abs();
+            if dv > amax * period * (1.0 + 1e-9) + 1e-12 + rounding + cut {
+                return Err(format!(
+                    "velocity changed by {dv} > {} ({})",
+                    amax * period,
+                    ctx()
+                ));
+            }
+            let rate = moved / period;
+            let cut = (self.rate[i].abs() - vmax).max(0.0);
+            let span = 0.5 * (period + self.last_period + step);
+            let du = (rate - self.rate[i]).abs();
+            if du > amax * span * (1.0 + 1e-9) + 1e-12 + 2.0 * rounding + cut {
+                return Err(format!(
+                    "command rate {} -> {rate}: changed by {du} > {} ({})",
+                    self.rate[i],
+                    amax * span,
+                    ctx()
+                ));
+            }
+            if q[i] > joint.upper.max(self.command[i]) || q[i] < joint.lower.min(self.command[i]) {
+                return Err(format!(
+                    "further out of [{}, {}] ({})",
+                    joint.lower,
+                    joint.upper,
+                    ctx()
+                ));
+            }
+            self.rate[i] = rate;
+        }
+        self.command.copy_from_slice(q);
+        self.velocity.copy_from_slice(qd);
+        self.last_period = period;
+        self.checked += 1;
+        Ok(())
+    }
+}

@@ -10,6 +10,16 @@ target_link_libraries(capi_contract_test PRIVATE fdcc::fdcc_static GTest::gtest_
 fdcc_sanitize(capi_contract_test)
 add_test(NAME capi_contract COMMAND capi_contract_test)
 
+# The no-jump rule over random C ABI call sequences (200,000 calls).
+add_executable(capi_no_jump_test capi/no_jump_test.cpp)
+set_target_properties(capi_no_jump_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(capi_no_jump_test PRIVATE -Wall -Wextra -Werror)
+target_compile_definitions(capi_no_jump_test PRIVATE FDCC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
+  FDCC_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(capi_no_jump_test PRIVATE fdcc::fdcc_static GTest::gtest_main Threads::Threads)
+fdcc_sanitize(capi_no_jump_test)
+add_test(NAME capi_no_jump COMMAND capi_no_jump_test)
+
 add_executable(capi_c99_header capi/c99_header.c)
 set_target_properties(capi_c99_header PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(capi_c99_header PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
@@ -30,7 +40,7 @@ if(FDCC_SANITIZE)
   add_test(NAME sanitizer_ubsan_is_linked COMMAND ubsan_canary)
   set_tests_properties(sanitizer_ubsan_is_linked PROPERTIES PASS_REGULAR_EXPRESSION "runtime error: signed integer overflow")
   # The real tests fail on any sanitizer report.
-  set_tests_properties(capi_contract capi_c99_header PROPERTIES ENVIRONMENT "${FDCC_TEST_ENV}")
+  set_tests_properties(capi_contract capi_c99_header capi_no_jump PROPERTIES ENVIRONMENT "${FDCC_TEST_ENV}")
 endif()
 
 if(FDCC_VALGRIND)

@@ -22,8 +22,10 @@
 /**
  * Version of the binary interface; changes whenever a signature, struct
  * layout or status code meaning changes. Compare `fdcc_abi_version()`.
+ * 2: `fdcc_params` gained `joint_limit_tolerance` (appended), statuses
+ * `FDCC_ERR_MEASUREMENT` and `FDCC_ERR_NO_COMMAND`.
  */
-#define FDCC_ABI_VERSION 1
+#define FDCC_ABI_VERSION 2
 
 /**
  * Crate major version (Cargo.toml; a test checks it).
@@ -159,6 +161,14 @@ typedef struct {
    * 1: negate the sensor wrench (sensors with the opposite sign). Default 0.
    */
   int32_t invert_sensor_wrench;
+  /**
+   * How far beyond a joint's position limits (rad or m) a measured joint
+   * is still taken as true; further out, `update`, `reset` and
+   * `set_state` return `FDCC_ERR_MEASUREMENT` and the last command holds.
+   * Finite, >= 0. Default 0.1. (Appended last: the fields before it keep
+   * their offsets.)
+   */
+  double joint_limit_tolerance;
 } fdcc_params;
 
 /**
@@ -301,6 +311,22 @@ typedef struct {
  */
 #define FDCC_ERR_INDEX 14
 
+/**
+ * A joint state that cannot be true: a measured (or reset) joint position
+ * outside the joint's position limits by more than `joint_limit_tolerance`,
+ * or a state given to `fdcc_controller_set_state` that the joint limits do
+ * not allow. The message names the joint, its value and its limits; the
+ * last command holds.
+ */
+#define FDCC_ERR_MEASUREMENT 15
+
+/**
+ * There is no command yet: the controller was neither reset nor set to a
+ * state, and no update was accepted (the first one was rejected). Send
+ * nothing; the robot should hold where it is.
+ */
+#define FDCC_ERR_NO_COMMAND 16
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -372,7 +398,9 @@ fdcc_status fdcc_controller_dof(fdcc_controller *ctrl, size_t *dof_out);
  * Sets the virtual state to the joint positions `q` (length n) at rest,
  * the target pose to the pose there and the target wrench to zero, so the
  * arm holds still; keeps the sensor bias. Clears a poisoned controller.
- * Real-time safe.
+ * A joint further outside its position limits than `joint_limit_tolerance`
+ * is `FDCC_ERR_MEASUREMENT`; one within it starts where it is and is never
+ * commanded further out. Real-time safe.
  *
  * # Safety
  * `ctrl` live; `q` n readable doubles.
@@ -382,7 +410,11 @@ fdcc_status fdcc_controller_reset(fdcc_controller *ctrl, const double *q, size_t
 /**
  * Sets the virtual joint positions `q` and velocities `qd` (n each)
  * directly, e.g. to warm start, keeping the targets; the wrench filters
- * restart. Real-time safe.
+ * restart. The state must be one the joint limits allow, else
+ * `FDCC_ERR_MEASUREMENT`: positions within `joint_limit_tolerance` of the
+ * position limits, velocities within the velocity limits and slow enough
+ * to stop at a position limit within the acceleration limit (and none
+ * further outwards outside a limit). Real-time safe.
  *
  * # Safety
  * `ctrl` live; `q`, `qd` n readable doubles.
@@ -449,6 +481,18 @@ fdcc_status fdcc_controller_tare(fdcc_controller *ctrl);
  * On any error nothing is written and the controller is unchanged: keep
  * sending the last command. Real-time safe.
  *
+ * The command never jumps: between two accepted updates each joint's
+ * position command moves at most its velocity limit times the period, the
+ * velocity command changes at most by the acceleration limit times the
+ * period, a joint reaches a position limit at rest, and no command moves
+ * further outside a position limit than it already was. The exception is
+ * a re-sync (a measured joint further than `resync_tolerance` from the
+ * virtual one, e.g. after a protective stop): that update's command is the
+ * measured position itself, at rest. A measured joint further outside its
+ * position limits than `joint_limit_tolerance` cannot be true:
+ * `FDCC_ERR_MEASUREMENT`, and the message names the joint, its value and
+ * its limits.
+ *
  * # Safety
  * `ctrl` live; arrays of n doubles; `sensor_wrench` readable.
  */
@@ -463,7 +507,9 @@ fdcc_status fdcc_controller_update(fdcc_controller *ctrl,
 /**
  * The last good command (joint positions and, unless NULL, velocities;
  * n each). Works on a poisoned controller too: that is the command to keep
- * sending. Real-time safe.
+ * sending. `FDCC_ERR_NO_COMMAND` (outputs untouched) before the first
+ * reset, set state or accepted update: then there is nothing to send.
+ * Real-time safe.
  *
  * # Safety
  * `ctrl` live; arrays of n doubles.
@@ -524,6 +570,41 @@ void fdcc_model_free(fdcc_model *model);
  * `model` a live model; `dof_out` writable.
  */
 fdcc_status fdcc_model_dof(const fdcc_model *model, size_t *dof_out);
+
+/**
+ * The limits of joint `index` (chain order from the base) as the URDF
+ * gives them: position limits `lower`, `upper` (rad or m; -inf and +inf for
+ * a continuous joint), `velocity` (rad/s or m/s) and `acceleration`
+ * (rad/s^2 or m/s^2), +inf where the URDF has none. Any output may be NULL.
+ * The controller caps velocity and acceleration further by
+ * `max_joint_velocity` and `max_joint_acceleration`. Real-time safe.
+ *
+ * # Safety
+ * `model` a live model; non-NULL outputs writable.
+ */
+fdcc_status fdcc_model_joint_limits(const fdcc_model *model,
+                                    size_t index,
+                                    double *lower_out,
+                                    double *upper_out,
+                                    double *velocity_out,
+                                    double *acceleration_out);
+
+/**
+ * Checks joint positions `q` (n, chain order) against the joints' position
+ * limits widened by `tolerance` (rad or m, finite, >= 0): `FDCC_OK`, or
+ * `FDCC_ERR_MEASUREMENT` with a message naming the first joint outside, its
+ * value and its limits. It is the check `fdcc_controller_update`,
+ * `_reset` and `_set_state` make with `joint_limit_tolerance`, for callers
+ * that want to say which reading was wrong off the real-time thread.
+ * Real-time safe.
+ *
+ * # Safety
+ * `model` a live model; `q` n readable doubles.
+ */
+fdcc_status fdcc_model_check_positions(const fdcc_model *model,
+                                       const double *q,
+                                       size_t n,
+                                       double tolerance);
 
 /**
  * Name of joint `index` (chain order from the base) as a NUL-terminated

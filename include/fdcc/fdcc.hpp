@@ -154,6 +154,25 @@ class Model {
     return qdd;
   }
 
+  /// The limits of joint index as the URDF gives them (inf where none).
+  struct JointLimits {
+    double lower, upper, velocity, acceleration;
+  };
+  JointLimits joint_limits(std::size_t index) const {
+    JointLimits l{};
+    detail::check(fdcc_model_joint_limits(get(), index, &l.lower, &l.upper, &l.velocity, &l.acceleration));
+    return l;
+  }
+
+  /// FDCC_OK if every joint of q (dof values) is within its position limits
+  /// widened by tolerance, else FDCC_ERR_MEASUREMENT (fdcc_last_error()
+  /// names the joint, its value and limits). Real-time safe.
+  fdcc_status check_positions(const double* q, double tolerance) const noexcept {
+    std::size_t n = 0;
+    const fdcc_status s = fdcc_model_dof(get(), &n);
+    return s != FDCC_OK ? s : fdcc_model_check_positions(get(), q, n, tolerance);
+  }
+
   /// The C handle, owned by this object.
   const fdcc_model* get() const noexcept { return model_.get(); }
 
@@ -213,7 +232,8 @@ class Controller {
   /// Store the current sensor reading as bias. Real-time safe.
   fdcc_status tare() noexcept { return fdcc_controller_tare(ctrl_.get()); }
 
-  /// The last good command. Real-time safe.
+  /// The last good command; FDCC_ERR_NO_COMMAND (nothing written) if there
+  /// is none yet. Real-time safe.
   fdcc_status command(double* q_cmd, double* qd_cmd = nullptr) const noexcept {
     return fdcc_controller_command(ctrl_.get(), q_cmd, qd_cmd, dof_);
   }

@@ -696,6 +696,67 @@ TEST(Faults, EachHasItsDocumentedReaction) {
   EXPECT_TRUE(wait_for([] { return !g_log->find("reconfiguration rejected").empty(); }, 2.0));
 }
 
+TEST(Faults, AMeasuredJointFarOutOfItsLimitsHoldsTheCommandAndNamesTheJoint) {
+  // An encoder glitch: shoulder_lift_joint reads 7 rad (its limits are
+  // +-2 pi, the tolerance 0.1 rad). The old controller re-synced to it and
+  // clamped: a jump of radians in one cycle.
+  copy_params(kExampleNs, "/glitch");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/glitch");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 5);
+  ASSERT_TRUE(wait_for([&] { return target.getNumSubscribers() > 0; }, 5.0));
+  cell.start();
+  fdcc_pose goal = cell.tip();
+  goal.position[2] += 0.05;
+  target.publish(pose_msg(goal, "base_link"));
+  cell.run(0.5);  // moving towards the goal
+  g_log->clear();
+  const std::vector<double> held = cell.hw().position_cmd;
+  const double truth = cell.hw().q[1];
+  for (double glitch : {7.0, 1e308, -20.0}) {
+    cell.run(0.3, [&] { cell.hw().q[1] = glitch; });
+    EXPECT_EQ(cell.hw().position_cmd, held) << "the command holds while joint 1 reads " << glitch;
+  }
+  cell.hw().q[1] = truth;
+  EXPECT_TRUE(wait_for([] { return !g_log->find("joint `shoulder_lift_joint`").empty(); }, 3.0)) << g_log->all();
+  const std::string warning = g_log->find("joint `shoulder_lift_joint`");
+  EXPECT_NE(warning.find("is at 7 rad"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("outside its limits"), std::string::npos) << warning;
+  // Sane again: control carries on from the held command, within the speed
+  // limits, and reaches the goal.
+  const std::vector<double> vmax = {2.0944, 2.0944, 3.1416, 3.1416, 3.1416, 3.1416};  // robots/ur10.urdf
+  std::vector<double> last = cell.hw().position_cmd;
+  double worst = 0.0;
+  cell.run(4.0, [&] {
+    for (std::size_t j = 0; j < vmax.size(); ++j) {
+      worst = std::max(worst, std::abs(cell.hw().position_cmd[j] - last[j]) / (vmax[j] * kDt));
+    }
+    last = cell.hw().position_cmd;
+  });
+  EXPECT_LE(worst, 1.0 + 1e-9);
+  EXPECT_LT(norm(sub(position(cell.tip()), position(goal))), 2e-3);
+  EXPECT_TRUE(wait_for([] { return !g_log->find("within their limits again", ros::console::levels::Info).empty(); },
+                       3.0))
+      << g_log->all();
+  EXPECT_EQ(g_log->find("control cycles failed"), "") << "measurement rejections are reported by joint only";
+}
+
+TEST(Faults, AJointOutOfItsLimitsAtStartWritesNoCommandUntilItIsSane) {
+  copy_params(kExampleNs, "/glitch_at_start");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/glitch_at_start");
+  ASSERT_TRUE(cell.init());
+  const std::vector<double> before = cell.hw().position_cmd;
+  const double truth = cell.hw().q[2];
+  cell.hw().q[2] = 9.0;  // elbow_joint, limits +-pi
+  cell.start();
+  cell.run(0.3, [&] { cell.hw().q[2] = 9.0; });
+  EXPECT_EQ(cell.hw().position_cmd, before) << "nothing written: the hardware holds";
+  cell.hw().q[2] = truth;
+  cell.run(0.3);
+  EXPECT_LT(max_joint_change(cell.hw().position_cmd, before), 1e-3) << "it starts where the arm is";
+  EXPECT_NE(g_log->find("joint `elbow_joint`"), "") << g_log->all();
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "controller_host_test");

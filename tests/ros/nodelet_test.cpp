@@ -190,6 +190,28 @@ TEST(Nodelet, AJumpOfTheMeasuredJointsReSyncsInsteadOfYankingBack) {
   EXPECT_TRUE(g_obs->said("re-syncing")) << g_obs->logs();
 }
 
+TEST(Nodelet, AJointReadingFarOutOfItsLimitsHoldsTheCommandAndNamesTheJoint) {
+  std_srvs::SetBool glitch;
+  glitch.request.data = true;
+  ASSERT_TRUE(ros::service::call("/sim_robot/glitch", glitch));
+  sleep_s(0.3);
+  const int during = g_obs->commands();
+  const std::vector<double> held = g_obs->last_command();
+  sleep_s(1.0);
+  EXPECT_GT(g_obs->commands(), during + 50) << "it keeps publishing";
+  EXPECT_EQ(g_obs->last_command(), held) << "the held command";
+  EXPECT_TRUE(wait_for([] { return g_obs->said("joint `shoulder_lift_joint`"); }, 3.0)) << g_obs->logs();
+  EXPECT_TRUE(g_obs->said("is at 7 rad, outside its limits")) << g_obs->logs();
+  EXPECT_EQ(g_obs->times_said("joint `shoulder_lift_joint`"), 1) << "once per episode: " << g_obs->logs();
+  glitch.request.data = false;
+  ASSERT_TRUE(ros::service::call("/sim_robot/glitch", glitch));
+  EXPECT_TRUE(wait_for([] { return g_obs->said("within their limits again"); }, 3.0)) << g_obs->logs();
+  // Control carries on from where the arm is: the tool stays put.
+  const fdcc_pose before = g_obs->tip_at(held);
+  sleep_s(0.5);
+  EXPECT_LT(norm(sub(position(g_obs->tip()), position(before))), 1e-3);
+}
+
 TEST(Nodelet, PublishesItsPoseAndTares) {
   ros::NodeHandle nh;
   std::mutex m;

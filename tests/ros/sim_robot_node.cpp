@@ -5,7 +5,8 @@
 // not know. ~pause (std_srvs/SetBool) silences joint_states; ~jump
 // (std_srvs/Trigger) displaces the first joint by 0.3 rad at once, as a
 // protective stop with a manual move would (commands are ignored for 0.1 s
-// around it, as a stopped robot does).
+// around it, as a stopped robot does); ~glitch (std_srvs/SetBool) makes the
+// encoder of the second joint read 7 rad while the arm stays where it is.
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
@@ -41,6 +42,7 @@ class SimRobot {
     }
     pause_ = pnh.advertiseService("pause", &SimRobot::on_pause, this);
     jump_ = pnh.advertiseService("jump", &SimRobot::on_jump, this);
+    glitch_ = pnh.advertiseService("glitch", &SimRobot::on_glitch, this);
     timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate_), &SimRobot::on_timer, this);
   }
 
@@ -78,6 +80,13 @@ class SimRobot {
     return true;
   }
 
+  bool on_glitch(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    glitch_on_ = req.data;
+    res.success = true;
+    return true;
+  }
+
   void on_timer(const ros::WallTimerEvent&) {
     sensor_msgs::JointState msg;
     {
@@ -87,7 +96,7 @@ class SimRobot {
       if (paused_) return;
       for (std::size_t j = q_.size(); j-- > 0;) {
         msg.name.push_back(joints_[j]);
-        msg.position.push_back(q_[j]);
+        msg.position.push_back(glitch_on_ && j == 1 ? 7.0 : q_[j]);
       }
     }
     msg.name.push_back("gripper_finger_joint");
@@ -100,11 +109,12 @@ class SimRobot {
   std::vector<double> q_, cmd_;
   double rate_ = 125.0, tau_ = 0.01;
   bool paused_ = false;
+  bool glitch_on_ = false;
   ros::WallTime ignore_until_;
   std::mutex mutex_;
   ros::Publisher state_pub_;
   ros::Subscriber cmd_sub_;
-  ros::ServiceServer pause_, jump_;
+  ros::ServiceServer pause_, jump_, glitch_;
   ros::WallTimer timer_;
 };
 

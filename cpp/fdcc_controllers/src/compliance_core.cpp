@@ -62,6 +62,8 @@ const char* status_name(fdcc_status s) {
       return "engine poisoned; restart the controller";
     case FDCC_ERR_SIZE:
       return "wrong size";
+    case FDCC_ERR_MEASUREMENT:
+      return "a measured joint outside its limits";
     default:
       return "error";
   }
@@ -170,6 +172,7 @@ void ComplianceCore::build_engine() {
   q_.assign(n, 0.0);
   q_cmd_.assign(n, 0.0);
   qd_cmd_.assign(n, 0.0);
+  fault_q_.assign(n, 0.0);
   live_params_ = c.params;
 }
 
@@ -328,8 +331,33 @@ bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Tr
   return true;
 }
 
+void ComplianceCore::report_measurements() {
+  // One warning per episode, naming the joint; a reminder while it lasts;
+  // a note when the readings are sane again.
+  const bool bad = measurement_bad_.load();
+  if (fault_ready_.load(std::memory_order_acquire) && !measurement_reported_) {
+    // The engine's own check on this thread gives its message.
+    if (model_->check_positions(fault_q_.data(), fault_tolerance_) == FDCC_ERR_MEASUREMENT) {
+      ROS_WARN("%s: %s (ignoring the readings until they are sane)", ns_.c_str(), fdcc_last_error());
+    } else {
+      ROS_WARN("%s: a measured joint was outside its limits; holding the last command", ns_.c_str());
+    }
+    measurement_reported_ = true;
+  } else if (bad && measurement_reported_) {
+    ROS_WARN_THROTTLE(10.0, "%s: measured joints still outside their limits; holding the last command",
+                      ns_.c_str());
+  } else if (!bad && measurement_reported_) {
+    ROS_INFO("%s: measured joints are within their limits again; control resumes", ns_.c_str());
+    measurement_reported_ = false;
+    fault_ready_.store(false, std::memory_order_release);
+  }
+}
+
 void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
-  const std::uint64_t failures = failed_updates_.load();
+  report_measurements();
+  // Measurement rejections are reported above, by joint; the rest here.
+  const std::uint64_t measurement = measurement_rejections_.load();
+  const std::uint64_t failures = failed_updates_.load() - measurement;
   if (failures != failures_reported_) {
     ROS_WARN_THROTTLE(2.0, "%s: %llu control cycles failed (last status %d: %s); holding the last good command",
                       ns_.c_str(), static_cast<unsigned long long>(failures - failures_reported_),
@@ -389,7 +417,26 @@ fdcc_status ComplianceCore::start(const double* q) noexcept {
   if (params_in_.read(p)) ctrl_->set_params(p);
   const fdcc_status status = ctrl_->reset(q_.data());
   running_.store(status == FDCC_OK);
+  if (status == FDCC_OK) has_command_ = true;
+  note_measurement(status);
   return status;
+}
+
+void ComplianceCore::note_measurement(fdcc_status status) noexcept {
+  if (status == FDCC_OK) {
+    measurement_bad_.store(false, std::memory_order_relaxed);
+    return;
+  }
+  if (status != FDCC_ERR_MEASUREMENT) return;
+  measurement_bad_.store(true, std::memory_order_relaxed);
+  // Hand the readings over once per episode (the timer clears the flag when
+  // the episode ends); wait-free, no allocation.
+  if (!fault_ready_.load(std::memory_order_acquire)) {
+    std::copy(q_.begin(), q_.end(), fault_q_.begin());
+    fdcc_params p;
+    fault_tolerance_ = fdcc_controller_get_params(ctrl_->get(), &p) == FDCC_OK ? p.joint_limit_tolerance : 0.0;
+    fault_ready_.store(true, std::memory_order_release);
+  }
 }
 
 fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double period_s, double* q_cmd,
@@ -410,11 +457,17 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
   }
   for (std::size_t k = 0; k < chain_index_.size(); ++k) q_[chain_index_[k]] = q[k];
   const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
+  note_measurement(status);
   if (status != FDCC_OK) {
-    last_failure_.store(status, std::memory_order_relaxed);
+    if (status == FDCC_ERR_MEASUREMENT) {
+      measurement_rejections_.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      last_failure_.store(status, std::memory_order_relaxed);
+    }
     failed_updates_.fetch_add(1, std::memory_order_relaxed);
     ctrl_->command(q_cmd_.data(), qd_cmd_.data());
   } else {
+    has_command_ = true;
     if (requested != tares_done_.load(std::memory_order_relaxed)) {
       // The reading just used is the new zero.
       if (ctrl_->tare() == FDCC_OK) tares_done_.store(requested, std::memory_order_release);

@@ -155,11 +155,13 @@ class ComplianceNodelet : public nodelet::Nodelet {
       return;
     }
     const double jump = max_step(q_, q_cmd_);
-    if (jump > core_.config().params.resync_tolerance) {
+    const fdcc_status status =
+        core_.update(now, q_.data(), (now - last_update_).toSec(), q_cmd_.data(), qd_cmd_.data());
+    // (A reading that cannot be true is rejected and reported by the core.)
+    if (status == FDCC_OK && jump > core_.config().params.resync_tolerance) {
       NODELET_WARN("measured joints are %.3f from the command (resync_tolerance %.3f): re-syncing to them", jump,
                    core_.config().params.resync_tolerance);
     }
-    core_.update(now, q_.data(), (now - last_update_).toSec(), q_cmd_.data(), qd_cmd_.data());
     last_update_ = now;
     publish(now);
   }

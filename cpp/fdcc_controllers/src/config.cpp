@@ -24,7 +24,7 @@ const std::set<std::string> kKnownKeys = {
     "type", "joints", "robot_base_link", "end_effector_link", "compliance_ref_link", "ft_sensor_ref_link",
     "target_frame_topic", "publish_rate", "ft_sensor_timeout", "stiffness", "damping", "pd_gains", "solver",
     "end_effector", "gravity", "tool", "link_mass", "exact_force_control", "hand_frame_control",
-    "nullspace_damping", "internal_rate", "sync_to_measured", "resync_tolerance", "max_period",
+    "nullspace_damping", "internal_rate", "sync_to_measured", "resync_tolerance", "joint_limit_tolerance", "max_period",
     "max_joint_velocity", "max_joint_acceleration", "invert_sensor_wrench", "pd_d_filter_time"};
 
 /// Typed access to one namespace; every getter leaves the value unchanged
@@ -171,6 +171,7 @@ void read_engine_params(const Reader& r, Config& c) {
   r.number("pd_d_filter_time", p.pd_d_filter_time);
   r.number("max_period", p.max_period);
   r.number_or_inf("resync_tolerance", p.resync_tolerance);
+  r.number("joint_limit_tolerance", p.joint_limit_tolerance);
   r.number_or_inf("max_joint_velocity", p.max_joint_velocity);
   r.number_or_inf("max_joint_acceleration", p.max_joint_acceleration);
 }

@@ -6,7 +6,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::model::{fdcc_model, text};
 use crate::status::{
-    FDCC_ERR_PANIC, FDCC_ERR_POISONED, FDCC_OK, Failure, fail, fail_engine, fdcc_status,
+    FDCC_ERR_NO_COMMAND, FDCC_ERR_PANIC, FDCC_ERR_POISONED, FDCC_OK, Failure, fail, fail_engine,
+    fdcc_status,
 };
 use crate::types::{fdcc_params, fdcc_pose, fdcc_state, fdcc_wrench};
 use crate::{expect_len, ffi_guard, input, non_null, output};
@@ -162,7 +163,9 @@ pub unsafe extern "C" fn fdcc_controller_dof(
 /// Sets the virtual state to the joint positions `q` (length n) at rest,
 /// the target pose to the pose there and the target wrench to zero, so the
 /// arm holds still; keeps the sensor bias. Clears a poisoned controller.
-/// Real-time safe.
+/// A joint further outside its position limits than `joint_limit_tolerance`
+/// is `FDCC_ERR_MEASUREMENT`; one within it starts where it is and is never
+/// commanded further out. Real-time safe.
 ///
 /// # Safety
 /// `ctrl` live; `q` n readable doubles.
@@ -190,7 +193,11 @@ pub unsafe extern "C" fn fdcc_controller_reset(
 
 /// Sets the virtual joint positions `q` and velocities `qd` (n each)
 /// directly, e.g. to warm start, keeping the targets; the wrench filters
-/// restart. Real-time safe.
+/// restart. The state must be one the joint limits allow, else
+/// `FDCC_ERR_MEASUREMENT`: positions within `joint_limit_tolerance` of the
+/// position limits, velocities within the velocity limits and slow enough
+/// to stop at a position limit within the acceleration limit (and none
+/// further outwards outside a limit). Real-time safe.
 ///
 /// # Safety
 /// `ctrl` live; `q`, `qd` n readable doubles.
@@ -337,6 +344,18 @@ pub unsafe extern "C" fn fdcc_controller_tare(ctrl: *mut fdcc_controller) -> fdc
 /// On any error nothing is written and the controller is unchanged: keep
 /// sending the last command. Real-time safe.
 ///
+/// The command never jumps: between two accepted updates each joint's
+/// position command moves at most its velocity limit times the period, the
+/// velocity command changes at most by the acceleration limit times the
+/// period, a joint reaches a position limit at rest, and no command moves
+/// further outside a position limit than it already was. The exception is
+/// a re-sync (a measured joint further than `resync_tolerance` from the
+/// virtual one, e.g. after a protective stop): that update's command is the
+/// measured position itself, at rest. A measured joint further outside its
+/// position limits than `joint_limit_tolerance` cannot be true:
+/// `FDCC_ERR_MEASUREMENT`, and the message names the joint, its value and
+/// its limits.
+///
 /// # Safety
 /// `ctrl` live; arrays of n doubles; `sensor_wrench` readable.
 #[unsafe(no_mangle)]
@@ -377,7 +396,9 @@ pub unsafe extern "C" fn fdcc_controller_update(
 
 /// The last good command (joint positions and, unless NULL, velocities;
 /// n each). Works on a poisoned controller too: that is the command to keep
-/// sending. Real-time safe.
+/// sending. `FDCC_ERR_NO_COMMAND` (outputs untouched) before the first
+/// reset, set state or accepted update: then there is nothing to send.
+/// Real-time safe.
 ///
 /// # Safety
 /// `ctrl` live; arrays of n doubles.
@@ -393,6 +414,14 @@ pub unsafe extern "C" fn fdcc_controller_command(
     unsafe {
         with_controller(ctrl, "fdcc_controller_command", true, |c| {
             expect_len!("n", n, c.inner.model().dof());
+            if !c.inner.has_command() {
+                return fail(
+                    FDCC_ERR_NO_COMMAND,
+                    Failure::Static(
+                        "no command yet: the controller was neither reset nor updated successfully",
+                    ),
+                );
+            }
             output(c.inner.q_command(), q_cmd_out);
             if !qd_cmd_out.is_null() {
                 output(c.inner.qd_command(), qd_cmd_out);

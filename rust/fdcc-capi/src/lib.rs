@@ -31,8 +31,8 @@ pub use types::*;
 
 /// Version of the binary interface; changes whenever a signature, struct
 /// layout or status code meaning changes. Compare `fdcc_abi_version()`.
-/// 2: `fdcc_params` gained `joint_limit_tolerance` (appended), status
-/// `FDCC_ERR_MEASUREMENT`.
+/// 2: `fdcc_params` gained `joint_limit_tolerance` (appended), statuses
+/// `FDCC_ERR_MEASUREMENT` and `FDCC_ERR_NO_COMMAND`.
 pub const FDCC_ABI_VERSION: u32 = 2;
 /// Crate major version (Cargo.toml; a test checks it).
 pub const FDCC_VERSION_MAJOR: u32 = 0;

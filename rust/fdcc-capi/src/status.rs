@@ -50,6 +50,10 @@ pub const FDCC_ERR_INDEX: fdcc_status = 14;
 /// not allow. The message names the joint, its value and its limits; the
 /// last command holds.
 pub const FDCC_ERR_MEASUREMENT: fdcc_status = 15;
+/// There is no command yet: the controller was neither reset nor set to a
+/// state, and no update was accepted (the first one was rejected). Send
+/// nothing; the robot should hold where it is.
+pub const FDCC_ERR_NO_COMMAND: fdcc_status = 16;
 
 /// The last error of this thread, without any heap data.
 #[derive(Clone, Copy, Debug)]

@@ -460,6 +460,13 @@ impl Controller {
             - self.tool_weight(&(sensor_rot.transpose() * Vec3::from(self.params.gravity)));
     }
 
+    /// Whether there is a command: after a `reset`, a `set_virtual_state`
+    /// or an accepted `update`. Before, [`Controller::q_command`] is a
+    /// vector of zeros that must not be sent to a robot.
+    pub fn has_command(&self) -> bool {
+        self.initialized
+    }
+
     /// Joint position command (the virtual `q`), rad or m.
     pub fn q_command(&self) -> &[f64] {
         &self.q

@@ -47,6 +47,9 @@ class CartesianController : public controller_interface::Controller<Interface> {
   void starting(const ros::Time& /*time*/) override {
     read_positions();
     core_.start(q_.data());
+    // A measured joint that cannot be true: no command yet, so none is
+    // written and the hardware holds; update() starts once they are sane.
+    if (!core_.has_command()) return;
     core_.hold(q_cmd_.data(), qd_cmd_.data());
     write(/*still=*/true);
   }
@@ -55,7 +58,7 @@ class CartesianController : public controller_interface::Controller<Interface> {
     read_positions();
     // On failure the core has written the last good command: hold it.
     core_.update(time, q_.data(), period.toSec(), q_cmd_.data(), qd_cmd_.data());
-    write(/*still=*/false);
+    if (core_.has_command()) write(/*still=*/false);
   }
 
   void stopping(const ros::Time& /*time*/) override {

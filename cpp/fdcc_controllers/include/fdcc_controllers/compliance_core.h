@@ -59,6 +59,11 @@ class ComplianceCore {
   /// The last good command. Real-time safe.
   void hold(double* q_cmd, double* qd_cmd) noexcept;
 
+  /// Whether there is a command to send: false until a start or an update
+  /// is accepted (a measured joint that cannot be true keeps it false); then
+  /// send nothing, so the robot holds where it is. Real-time safe.
+  bool has_command() const noexcept { return has_command_; }
+
  private:
   struct SensorSample {
     fdcc_wrench wrench;
@@ -102,6 +107,14 @@ class ComplianceCore {
   std::atomic<fdcc_status> last_failure_{FDCC_OK};
   std::atomic<bool> sensor_stale_{false};
   std::atomic<bool> running_{false};
+  bool has_command_ = false;
+  // A measured joint outside its limits (FDCC_ERR_MEASUREMENT): update()
+  // copies the readings once per episode for the timer to name the joint.
+  void note_measurement(fdcc_status status) noexcept;
+  std::atomic<bool> measurement_bad_{false};
+  std::atomic<bool> fault_ready_{false};
+  std::vector<double> fault_q_;
+  double fault_tolerance_ = 0.0;
 
   // dynamic_reconfigure: the live copy its callbacks edit.
   std::mutex live_mutex_;
@@ -115,7 +128,10 @@ class ComplianceCore {
   ros::Publisher pose_pub_, twist_pub_;
   ros::Timer publish_timer_;
   std::uint64_t failures_reported_ = 0;
+  std::atomic<std::uint64_t> measurement_rejections_{0};
   bool sensor_reported_stale_ = false;
+  bool measurement_reported_ = false;
+  void report_measurements();
 };
 
 }  // namespace fdcc_controllers

@@ -1,7 +1,10 @@
 /* libFuzzer target: arbitrary sequences of controller calls with arbitrary
  * numbers (the input's bytes read as doubles: NaN, Inf, denormals, huge and
  * negative periods, targets at infinity, parameter changes mid-motion).
- * Invariants: no panic; a successful update writes finite commands; a
+ * Invariants: no panic; a successful update writes finite commands that
+ * keep the no-jump rule's position part (each joint within its velocity
+ * limit times the period of the last command, never further outside a
+ * position limit; or exactly the measured joints at rest, a re-sync); a
  * rejected call leaves the command untouched. Set FDCC_FUZZ_URDF to the
  * UR10 URDF. */
 #include <fdcc/fdcc.h>
@@ -15,6 +18,7 @@
 #define DOF 6
 
 static fdcc_model *g_model = NULL;
+static double g_lower[DOF], g_upper[DOF], g_velocity[DOF];
 
 int LLVMFuzzerInitialize(int *argc, char ***argv) {
   (void)argc;
@@ -34,6 +38,9 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
   fclose(f);
   if (fdcc_model_from_urdf(xml, "base_link", "tcp", &g_model) != FDCC_OK) abort();
   free(xml);
+  for (size_t i = 0; i < DOF; ++i) {
+    if (fdcc_model_joint_limits(g_model, i, &g_lower[i], &g_upper[i], &g_velocity[i], NULL) != FDCC_OK) abort();
+  }
   return 0;
 }
 
@@ -68,6 +75,29 @@ static void command(fdcc_controller *c, double q[DOF], double qd[DOF]) {
   if (fdcc_controller_command(c, q, qd, DOF) != FDCC_OK) abort();
 }
 
+/* The position part of the no-jump rule for an accepted update. */
+static void check_rule(fdcc_controller *c, const double before[DOF], const double measured[DOF], double period,
+                       const double q[DOF], const double qd[DOF]) {
+  int resync = 1;
+  for (int i = 0; i < DOF; ++i) resync = resync && q[i] == measured[i] && qd[i] == 0.0;
+  if (resync) return;
+  fdcc_params p;
+  if (fdcc_controller_get_params(c, &p) != FDCC_OK) abort();
+  for (int i = 0; i < DOF; ++i) {
+    const double vmax = fmin(g_velocity[i], p.max_joint_velocity);
+    const double moved = fabs(q[i] - before[i]);
+    if (moved > vmax * period * (1.0 + 1e-9) + 1e-12 || fabs(qd[i]) > vmax * (1.0 + 1e-12)) {
+      fprintf(stderr, "joint %d moved %.17g in %.17g s (velocity %.17g, limit %.17g)\n", i, moved, period, qd[i],
+              vmax);
+      abort();
+    }
+    if (q[i] > fmax(g_upper[i], before[i]) || q[i] < fmin(g_lower[i], before[i])) {
+      fprintf(stderr, "joint %d went further outside its limits: %.17g -> %.17g\n", i, before[i], q[i]);
+      abort();
+    }
+  }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   struct Reader r = {data, size, 0};
   fdcc_params params = fdcc_params_default();
@@ -91,6 +121,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         if (s == FDCC_OK) {
           for (int i = 0; i < DOF; ++i)
             if (!isfinite(q[i]) || !isfinite(qd[i])) abort();
+          check_rule(ctrl, before, measured, period, q, qd);
         }
         break;
       }

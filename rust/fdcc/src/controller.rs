@@ -588,8 +588,9 @@ impl Controller {
             self.kinematics_at_measured = true;
             self.kinematics_fresh = false;
         }
+        let near_limits = self.near_limits(period, dt);
         for _ in 0..steps {
-            self.step(dt);
+            self.step(dt, near_limits);
         }
         self.kinematics_at_measured = false;
         // The positions are enough: step 8 makes q non-finite whenever qd
@@ -622,6 +623,21 @@ impl Controller {
         // far inside u32.
         let count = ((period * self.params.internal_rate + 0.5) as i64).max(1);
         (count as u32, period / count as f64)
+    }
+
+    /// Whether a joint is outside its position limits or could come within
+    /// braking distance of one in an update of `period` (moving at most at
+    /// its velocity limit): only then does step 8 need its braking curve.
+    /// (From further away the joint ends the update still further from the
+    /// limit than it needs to stop from its velocity limit, so the curve
+    /// holds without being checked.)
+    fn near_limits(&self, period: f64, dt: f64) -> bool {
+        self.limits.iter().zip(&self.q).any(|(lim, &q)| {
+            let v = lim.velocity;
+            let reach = v * (period + dt) + v * v * lim.half_inv_acceleration;
+            // Written so that NaN and infinite reaches count as near.
+            !(q - lim.lower > reach && lim.upper - q > reach)
+        })
     }
 
     /// Virtual state to `q` at rest, filters cleared.
@@ -674,7 +690,7 @@ impl Controller {
     /// The diagonal gains act along the compliance frame's axes, so the
     /// wrenches are formed there (suffix `_c`) and rotated into the base
     /// frame once for the state.
-    fn step(&mut self, dt: f64) {
+    fn step(&mut self, dt: f64, near_limits: bool) {
         // 1. Pose and twist of the compliance frame from the virtual state
         // (the ones the last update ended with, if q and qd did not change).
         if !self.kinematics_fresh {
@@ -783,12 +799,36 @@ impl Controller {
             self.explicit_rate = Vec6::zeros();
         }
 
+        let record = StepRecord {
+            to_compliance: rt,
+            acceleration: acc_c,
+            spatial: a_c,
+            spring: spring_c,
+            damper_explicit: damper_explicit_c,
+            sensor: sensor_c,
+            target: target_c,
+            control: control_c,
+        };
+
         // 8. Semi-implicit Euler with the joint limits on the virtual state:
         // acceleration, velocity, and the position limits as a braking curve
         // (a joint slows down in time to reach its limit at rest; see
         // `JointLimits::can_stop`).
         let joints = self.limits.iter().zip(&self.ws.qdd);
-        for ((lim, qdd), (q, qd)) in joints.zip(self.q.iter_mut().zip(&mut self.qd)) {
+        let state = self.q.iter_mut().zip(&mut self.qd);
+        if !near_limits {
+            // No joint can come near its braking curve in this update.
+            for ((lim, qdd), (q, qd)) in joints.zip(state) {
+                let qdd = within(*qdd, lim.acceleration);
+                let v = within(*qd + qdd * dt, lim.velocity);
+                *q += v * dt;
+                *qd = v;
+            }
+            self.kinematics_fresh = false;
+            self.last_step = record;
+            return;
+        }
+        for ((lim, qdd), (q, qd)) in joints.zip(state) {
             let qdd = within(*qdd, lim.acceleration);
             let mut v = within(*qd + qdd * dt, lim.velocity);
             let (room, speed) = lim.room(*q, v);
@@ -805,16 +845,7 @@ impl Controller {
         }
         self.kinematics_fresh = false;
 
-        self.last_step = StepRecord {
-            to_compliance: rt,
-            acceleration: acc_c,
-            spatial: a_c,
-            spring: spring_c,
-            damper_explicit: damper_explicit_c,
-            sensor: sensor_c,
-            target: target_c,
-            control: control_c,
-        };
+        self.last_step = record;
     }
 }
 

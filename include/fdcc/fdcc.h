@@ -126,7 +126,8 @@ typedef struct {
    */
   double error_scale;
   /**
-   * 1: copy the measured joints into the virtual model every update. Default 0.
+   * 1: place the virtual model at the measured joints every update (the
+   * command moves on from the last one, within the limits). Default 0.
    */
   int32_t sync_to_measured;
   /**

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -132,6 +133,9 @@ TEST_F(Contract, EveryPointerNullInTurn) {
       {"tip_link", [&] { return fdcc_model_from_urdf(x.c_str(), "base_link", nullptr, &m); }},
       {"model_out", [&] { return fdcc_model_from_urdf(x.c_str(), "base_link", "tcp", nullptr); }},
       {"model", [&] { return fdcc_model_dof(nullptr, &n); }},
+      {"model", [&] { return fdcc_model_joint_limits(nullptr, 0, out, out, out, out); }},
+      {"model", [&] { return fdcc_model_check_positions(nullptr, q, 6, 0.1); }},
+      {"q", [&] { return fdcc_model_check_positions(model, nullptr, 6, 0.1); }},
       {"dof_out", [&] { return fdcc_model_dof(model, nullptr); }},
       {"model", [&] { return fdcc_model_joint_name(nullptr, 0, &name); }},
       {"name_out", [&] { return fdcc_model_joint_name(model, 0, nullptr); }},
@@ -291,6 +295,7 @@ std::vector<Field> fields_of(fdcc_params& p) {
                                {"internal_rate", &p.internal_rate},
                                {"error_scale", &p.error_scale},
                                {"resync_tolerance", &p.resync_tolerance},
+                               {"joint_limit_tolerance", &p.joint_limit_tolerance},
                                {"max_period", &p.max_period},
                                {"max_joint_velocity", &p.max_joint_velocity},
                                {"max_joint_acceleration", &p.max_joint_acceleration},
@@ -324,7 +329,7 @@ TEST_F(Contract, EveryParameterIsValidated) {
   const fdcc_params good = fdcc_params_default();
   fdcc_params p = good;
   const std::vector<Field> fields = fields_of(p);
-  ASSERT_EQ(fields.size(), 11u + 30u + 6u);
+  ASSERT_EQ(fields.size(), 12u + 30u + 6u);
   for (const Field& f : fields) {
     p = good;
     *f.value = kNaN;
@@ -457,6 +462,133 @@ TEST_F(Contract, VirtualForwardDynamicsChecksItsInputs) {
   EXPECT_EQ(fdcc_model_virtual_forward_dynamics(model, "nowhere", &params, q, zeros, zeros, &push, 6, out), FDCC_ERR_UNKNOWN_LINK);
   EXPECT_EQ(fdcc_model_virtual_forward_dynamics(model, "tcp", &params, q, zeros, zeros, &push, 5, out), FDCC_ERR_SIZE);
   for (double o : out) EXPECT_EQ(o, kSentinel);
+}
+
+// The two KR16 cases through the C ABI (joint a1: +-3.2289 rad,
+// 3.49 rad/s; a 12 ms cycle, ideal position tracking).
+struct Kr16 : ::testing::Test {
+  void SetUp() override {
+    ASSERT_EQ(fdcc_model_from_urdf(read("kr16.urdf").c_str(), "base_link", "tcp", &model), FDCC_OK);
+    const fdcc_params p = fdcc_params_default();
+    ASSERT_EQ(fdcc_controller_new(model, "tcp", "sensor_link", &p, &ctrl), FDCC_OK);
+    ASSERT_EQ(fdcc_model_joint_limits(model, 0, &lower, &upper, &velocity, nullptr), FDCC_OK);
+  }
+  void TearDown() override {
+    fdcc_controller_free(ctrl);
+    fdcc_model_free(model);
+  }
+  fdcc_model* model = nullptr;
+  fdcc_controller* ctrl = nullptr;
+  double lower = 0, upper = 0, velocity = 0;
+  double q[6] = {3.30, 0.3, -0.3, 0.1, 0.8, 0.1};
+  fdcc_wrench zero{};
+  const double period = 0.012;
+};
+
+TEST_F(Kr16, StartingBeyondALimitNeitherJumpsNorGoesFurtherOut) {
+  EXPECT_DOUBLE_EQ(upper, 3.2288591161895095);
+  EXPECT_DOUBLE_EQ(velocity, 3.490658503988659);
+  ASSERT_EQ(fdcc_controller_reset(ctrl, q, 6), FDCC_OK) << last_error();
+  // Pull a1 further out: the spring's target is where a1 = 3.45.
+  double out[6] = {3.45, 0.3, -0.3, 0.1, 0.8, 0.1};
+  fdcc_pose target{};
+  ASSERT_EQ(fdcc_model_forward_kinematics(model, out, 6, &target), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_set_target_pose(ctrl, &target), FDCC_OK);
+  double last = q[0];
+  for (int k = 0; k < 200; ++k) {
+    double cmd[6];
+    ASSERT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, period, cmd, nullptr), FDCC_OK) << last_error();
+    ASSERT_LE(std::abs(cmd[0] - last), velocity * period + 1e-12) << "update " << k;
+    ASSERT_LE(cmd[0], 3.30) << "further out at update " << k;
+    last = cmd[0];
+    std::copy(cmd, cmd + 6, q);
+  }
+  // Pulled back inside: it returns within the velocity limit.
+  double in[6] = {3.0, 0.3, -0.3, 0.1, 0.8, 0.1};
+  ASSERT_EQ(fdcc_model_forward_kinematics(model, in, 6, &target), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_set_target_pose(ctrl, &target), FDCC_OK);
+  for (int k = 0; k < 300; ++k) {
+    double cmd[6];
+    ASSERT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, period, cmd, nullptr), FDCC_OK);
+    ASSERT_LE(std::abs(cmd[0] - last), velocity * period + 1e-12);
+    last = cmd[0];
+    std::copy(cmd, cmd + 6, q);
+  }
+  EXPECT_LT(q[0], upper);
+}
+
+TEST_F(Kr16, MeasurementsThatCannotBeTrueAreRejectedAndTheCommandHolds) {
+  q[0] = 1.0;
+  ASSERT_EQ(fdcc_controller_reset(ctrl, q, 6), FDCC_OK);
+  for (double bad : {7.0, 1e308, -1e308, upper + 0.1 + 1e-9}) {
+    double held[6], held_qd[6];
+    ASSERT_EQ(fdcc_controller_command(ctrl, held, held_qd, 6), FDCC_OK);
+    double measured[6];
+    std::copy(q, q + 6, measured);
+    measured[0] = bad;
+    double cmd[6] = {kSentinel, kSentinel, kSentinel, kSentinel, kSentinel, kSentinel};
+    EXPECT_EQ(fdcc_controller_update(ctrl, measured, 6, &zero, period, cmd, nullptr), FDCC_ERR_MEASUREMENT);
+    EXPECT_EQ(fdcc_last_status(), FDCC_ERR_MEASUREMENT);
+    const std::string text = last_error();
+    EXPECT_NE(text.find("joint `joint_a1` (index 0)"), std::string::npos) << text;
+    EXPECT_NE(text.find("[-3.2288591161895095, 3.2288591161895095] rad"), std::string::npos) << text;
+    EXPECT_EQ(cmd[0], kSentinel) << "outputs untouched";
+    double now[6], now_qd[6];
+    ASSERT_EQ(fdcc_controller_command(ctrl, now, now_qd, 6), FDCC_OK);
+    EXPECT_TRUE(std::equal(now, now + 6, held) && std::equal(now_qd, now_qd + 6, held_qd)) << bad;
+    EXPECT_EQ(fdcc_controller_reset(ctrl, measured, 6), FDCC_ERR_MEASUREMENT);
+    const double still[6] = {0, 0, 0, 0, 0, 0};
+    EXPECT_EQ(fdcc_controller_set_state(ctrl, measured, still, 6), FDCC_ERR_MEASUREMENT);
+    EXPECT_EQ(fdcc_model_check_positions(model, measured, 6, 0.1), FDCC_ERR_MEASUREMENT);
+    EXPECT_EQ(last_error(), text) << "the same check";
+  }
+  EXPECT_NE(last_error().find("at 3.3288591"), std::string::npos) << last_error();
+  double m[6];
+  std::copy(q, q + 6, m);
+  m[0] = 7.0;
+  EXPECT_EQ(fdcc_controller_update(ctrl, m, 6, &zero, period, m, nullptr), FDCC_ERR_MEASUREMENT);
+  EXPECT_NE(last_error().find("is at 7 rad"), std::string::npos) << last_error();
+  m[0] = 1e308;
+  EXPECT_EQ(fdcc_model_check_positions(model, m, 6, 0.1), FDCC_ERR_MEASUREMENT);
+  EXPECT_NE(last_error().find("is at 1e308 rad"), std::string::npos) << last_error();
+  // Within the tolerance is a measurement; a wider tolerance accepts more.
+  m[0] = upper + 0.09;
+  EXPECT_EQ(fdcc_model_check_positions(model, m, 6, 0.1), FDCC_OK);
+  m[0] = 7.0;
+  EXPECT_EQ(fdcc_model_check_positions(model, m, 6, 4.0), FDCC_OK);
+  EXPECT_EQ(fdcc_model_check_positions(model, m, 5, 0.1), FDCC_ERR_SIZE);
+  EXPECT_EQ(fdcc_model_check_positions(model, m, 6, kNaN), FDCC_ERR_INVALID_PARAM);
+  m[0] = kNaN;
+  EXPECT_EQ(fdcc_model_check_positions(model, m, 6, 0.1), FDCC_ERR_NON_FINITE);
+  EXPECT_EQ(fdcc_model_joint_limits(model, 6, nullptr, nullptr, nullptr, nullptr), FDCC_ERR_INDEX);
+  // Sane readings carry on from the held command.
+  double cmd[6];
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, period, cmd, nullptr), FDCC_OK);
+  EXPECT_LE(std::abs(cmd[0] - q[0]), velocity * period);
+}
+
+TEST(Command, ThereIsNoCommandBeforeTheFirstGoodOne) {
+  fdcc_model* model = nullptr;
+  ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &model), FDCC_OK);
+  const fdcc_params p = fdcc_params_default();
+  fdcc_controller* ctrl = nullptr;
+  ASSERT_EQ(fdcc_controller_new(model, "tcp", "sensor_link", &p, &ctrl), FDCC_OK);
+  double cmd[6] = {kSentinel, kSentinel, kSentinel, kSentinel, kSentinel, kSentinel};
+  EXPECT_EQ(fdcc_controller_command(ctrl, cmd, nullptr, 6), FDCC_ERR_NO_COMMAND);
+  EXPECT_NE(last_error().find("no command yet"), std::string::npos) << last_error();
+  EXPECT_EQ(cmd[0], kSentinel) << "not a vector of zeros";
+  // A first update with a reading that cannot be true: still none.
+  double q[6] = {0.3, -1.2, 9.0, -1.9, -1.57, 0.2};
+  const fdcc_wrench zero{};
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, cmd, nullptr), FDCC_ERR_MEASUREMENT);
+  EXPECT_NE(last_error().find("`elbow_joint`"), std::string::npos) << last_error();
+  EXPECT_EQ(fdcc_controller_command(ctrl, cmd, nullptr, 6), FDCC_ERR_NO_COMMAND);
+  q[2] = 1.5;
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(fdcc_controller_command(ctrl, cmd, nullptr, 6), FDCC_OK);
+  EXPECT_NEAR(cmd[2], 1.5, 1e-9) << "it starts where the arm is";
+  fdcc_controller_free(ctrl);
+  fdcc_model_free(model);
 }
 
 TEST(Threads, ManyControllersOnManyThreadsAgreeWithOneThread) {

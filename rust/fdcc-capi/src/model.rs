@@ -187,7 +187,7 @@ pub unsafe extern "C" fn fdcc_model_check_positions(
                 Failure::Engine(RtEngine::NonFinite("q")),
             );
         }
-        match m.check_positions("joint positions", q, tolerance) {
+        match m.check_positions("measured joint positions", q, tolerance) {
             Ok(()) => FDCC_OK,
             Err(e) => fail_engine(e),
         }

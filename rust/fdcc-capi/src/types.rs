@@ -86,7 +86,8 @@ pub struct fdcc_params {
     pub solver_iterations: u32,
     /// FZI solver/error_scale, >= 0. Default 1.
     pub error_scale: f64,
-    /// 1: copy the measured joints into the virtual model every update. Default 0.
+    /// 1: place the virtual model at the measured joints every update (the
+    /// command moves on from the last one, within the limits). Default 0.
     pub sync_to_measured: i32,
     /// Restart from the measured joints when this far off (rad or m), > 0, inf = off. Default 0.1.
     pub resync_tolerance: f64,

@@ -180,6 +180,7 @@ pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
             "internal_rate" => p.internal_rate = number(v, k)?,
             "sync_to_measured" => p.sync_to_measured = flag(v, k)?,
             "resync_tolerance" => p.resync_tolerance = number(v, k)?,
+            "joint_limit_tolerance" => p.joint_limit_tolerance = number(v, k)?,
             "max_period" => p.max_period = number(v, k)?,
             "max_joint_velocity" => p.max_joint_velocity = number(v, k)?,
             "max_joint_acceleration" => p.max_joint_acceleration = number(v, k)?,

@@ -56,15 +56,23 @@ pub struct Params {
     /// FZI `solver/error_scale`: scales the net wrench before the PD
     /// controller (same as scaling both gains). Must be >= 0. Default 1.
     pub error_scale: f64,
-    /// Set the virtual joint positions to the measured ones on every update
-    /// (closed loop through the joints) instead of the paper's pure virtual
-    /// impedance. Default false.
+    /// Close the loop through the measured joints instead of the paper's
+    /// pure virtual impedance: every update the virtual model is placed where
+    /// the arm is (its kinematics, and so the spring, the damper and the
+    /// sensor's transform, are those of the measured joints), and the command
+    /// moves on from the last command by the model's motion, within the
+    /// joint limits. A tool that sags or lags is brought onto the target as
+    /// measured; the command never jumps back to a lagging robot. Default
+    /// false.
     pub sync_to_measured: bool,
     /// If any measured joint differs from the virtual one by more than this
     /// (rad or m), the controller restarts from the measured joints as
     /// [`crate::Controller::reset`] does: at rest, target pose where the arm
     /// is, target wrench zero (e.g. after a protective stop), so it never
-    /// yanks the arm back. `inf` disables it. Must be > 0. Default 0.1.
+    /// yanks the arm back; that update commands the measured joints
+    /// themselves. With `sync_to_measured` it also bounds how far the command
+    /// may run ahead of an arm that does not follow. `inf` disables it. Must
+    /// be > 0. Default 0.1.
     pub resync_tolerance: f64,
     /// How far beyond a joint's position limits (rad or m) a measured joint
     /// may be and still be taken as true, in `update`, `reset` and

@@ -89,25 +89,8 @@ pub(crate) enum RtEngine {
         reason: &'static str,
     },
     Numerical(&'static str),
-    JointOutOfLimits {
-        what: &'static str,
-        joint: usize,
-        name: engine::JointName,
-        value: f64,
-        lower: f64,
-        upper: f64,
-        tolerance: f64,
-        kind: engine::JointKind,
-    },
-    JointVelocity {
-        what: &'static str,
-        joint: usize,
-        name: engine::JointName,
-        value: f64,
-        limit: f64,
-        reason: &'static str,
-        kind: engine::JointKind,
-    },
+    JointOutOfLimits(engine::PositionFault),
+    JointVelocity(engine::VelocityFault),
 }
 
 impl RtEngine {
@@ -136,42 +119,8 @@ impl RtEngine {
             },
             Self::InvalidPeriod { period, reason } => E::InvalidPeriod { period, reason },
             Self::Numerical(what) => E::Numerical(what),
-            Self::JointOutOfLimits {
-                what,
-                joint,
-                name,
-                value,
-                lower,
-                upper,
-                tolerance,
-                kind,
-            } => E::JointOutOfLimits {
-                what,
-                joint,
-                name,
-                value,
-                lower,
-                upper,
-                tolerance,
-                kind,
-            },
-            Self::JointVelocity {
-                what,
-                joint,
-                name,
-                value,
-                limit,
-                reason,
-                kind,
-            } => E::JointVelocity {
-                what,
-                joint,
-                name,
-                value,
-                limit,
-                reason,
-                kind,
-            },
+            Self::JointOutOfLimits(fault) => E::JointOutOfLimits(fault),
+            Self::JointVelocity(fault) => E::JointVelocity(fault),
         }
     }
 }
@@ -221,48 +170,10 @@ pub(crate) fn fail_engine(e: engine::Error) -> fdcc_status {
             RtEngine::InvalidPeriod { period, reason },
         )),
         E::Numerical(what) => Some((FDCC_ERR_NUMERICAL, RtEngine::Numerical(what))),
-        E::JointOutOfLimits {
-            what,
-            joint,
-            name,
-            value,
-            lower,
-            upper,
-            tolerance,
-            kind,
-        } => Some((
-            FDCC_ERR_MEASUREMENT,
-            RtEngine::JointOutOfLimits {
-                what,
-                joint,
-                name,
-                value,
-                lower,
-                upper,
-                tolerance,
-                kind,
-            },
-        )),
-        E::JointVelocity {
-            what,
-            joint,
-            name,
-            value,
-            limit,
-            reason,
-            kind,
-        } => Some((
-            FDCC_ERR_MEASUREMENT,
-            RtEngine::JointVelocity {
-                what,
-                joint,
-                name,
-                value,
-                limit,
-                reason,
-                kind,
-            },
-        )),
+        E::JointOutOfLimits(fault) => {
+            Some((FDCC_ERR_MEASUREMENT, RtEngine::JointOutOfLimits(fault)))
+        }
+        E::JointVelocity(fault) => Some((FDCC_ERR_MEASUREMENT, RtEngine::JointVelocity(fault))),
         _ => None,
     };
     if let Some((status, rt)) = rt {

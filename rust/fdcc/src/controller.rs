@@ -2,7 +2,9 @@
 //! control summed into one net wrench, a PD controller on it, and the
 //! virtual model's forward dynamics integrated into joint commands.
 
-use crate::error::{Error, JointName, Result, all_finite, check_finite, check_input};
+use crate::error::{
+    Error, JointName, Result, VelocityFault, all_finite, check_finite, check_input,
+};
 use crate::model::{FrameId, Joint, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
@@ -383,7 +385,7 @@ impl Controller {
                 "too fast to stop at its position limit within its acceleration limit"
             };
             let joint = &self.model.joints()[i];
-            return Err(Error::JointVelocity {
+            return Err(Error::JointVelocity(VelocityFault {
                 what: "virtual joint velocities",
                 joint: i,
                 name: JointName::new(&joint.name),
@@ -391,7 +393,7 @@ impl Controller {
                 limit: lim.velocity,
                 reason,
                 kind: joint.kind,
-            });
+            }));
         }
         self.sync_to(q);
         self.qd.copy_from_slice(qd);

@@ -113,50 +113,86 @@ pub enum Error {
     /// by more than `joint_limit_tolerance`: it cannot be true (a corrupted
     /// encoder value, a wrong unit, a driver bug), so the call is rejected
     /// and the last command holds.
-    #[error(
-        "{what} rejected: joint `{name}` (index {joint}) is at {} {unit}, outside its limits [{}, {}] {unit} by more than joint_limit_tolerance ({} {unit}); the last command holds",
-        Num(*value), Num(*lower), Num(*upper), Num(*tolerance), unit = kind.unit()
-    )]
-    JointOutOfLimits {
-        /// Which input, e.g. "measured joint positions".
-        what: &'static str,
-        /// Index of the joint in chain order.
-        joint: usize,
-        /// The joint's URDF name.
-        name: JointName,
-        /// The offending value (rad or m).
-        value: f64,
-        /// The joint's lower position limit.
-        lower: f64,
-        /// The joint's upper position limit.
-        upper: f64,
-        /// The tolerance in force.
-        tolerance: f64,
-        /// Revolute (rad) or prismatic (m).
-        kind: JointKind,
-    },
+    #[error("{0}")]
+    JointOutOfLimits(PositionFault),
     /// A joint velocity given to `set_virtual_state` that the joint's limits
     /// could not have produced.
-    #[error(
-        "{what} rejected: joint `{name}` (index {joint}) has velocity {} {unit}/s, {reason} (velocity limit {} {unit}/s)",
-        Num(*value), Num(*limit), unit = kind.unit()
-    )]
-    JointVelocity {
-        /// Which input.
-        what: &'static str,
-        /// Index of the joint in chain order.
-        joint: usize,
-        /// The joint's URDF name.
-        name: JointName,
-        /// The offending velocity.
-        value: f64,
-        /// The joint's velocity limit in force.
-        limit: f64,
-        /// What is wrong with it.
-        reason: &'static str,
-        /// Revolute (rad/s) or prismatic (m/s).
-        kind: JointKind,
-    },
+    #[error("{0}")]
+    JointVelocity(VelocityFault),
+}
+
+/// What [`Error::JointOutOfLimits`] reports: no heap data, so raising it on
+/// the real-time path never allocates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PositionFault {
+    /// Which input, e.g. "measured joint positions".
+    pub what: &'static str,
+    /// Index of the joint in chain order.
+    pub joint: usize,
+    /// The joint's URDF name.
+    pub name: JointName,
+    /// The offending value (rad or m).
+    pub value: f64,
+    /// The joint's lower position limit.
+    pub lower: f64,
+    /// The joint's upper position limit.
+    pub upper: f64,
+    /// The tolerance in force.
+    pub tolerance: f64,
+    /// Revolute (rad) or prismatic (m).
+    pub kind: JointKind,
+}
+
+impl core::fmt::Display for PositionFault {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let unit = self.kind.unit();
+        write!(
+            f,
+            "{} rejected: joint `{}` (index {}) is at {} {unit}, outside its limits [{}, {}] {unit} by more than joint_limit_tolerance ({} {unit}); the last command holds",
+            self.what,
+            self.name,
+            self.joint,
+            Num(self.value),
+            Num(self.lower),
+            Num(self.upper),
+            Num(self.tolerance)
+        )
+    }
+}
+
+/// What [`Error::JointVelocity`] reports (no heap data).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VelocityFault {
+    /// Which input.
+    pub what: &'static str,
+    /// Index of the joint in chain order.
+    pub joint: usize,
+    /// The joint's URDF name.
+    pub name: JointName,
+    /// The offending velocity.
+    pub value: f64,
+    /// The joint's velocity limit in force.
+    pub limit: f64,
+    /// What is wrong with it.
+    pub reason: &'static str,
+    /// Revolute (rad/s) or prismatic (m/s).
+    pub kind: JointKind,
+}
+
+impl core::fmt::Display for VelocityFault {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let unit = self.kind.unit();
+        write!(
+            f,
+            "{} rejected: joint `{}` (index {}) has velocity {} {unit}/s, {} (velocity limit {} {unit}/s)",
+            self.what,
+            self.name,
+            self.joint,
+            Num(self.value),
+            self.reason,
+            Num(self.limit)
+        )
+    }
 }
 
 /// A joint's name held inline, without the heap, so that an error raised on

@@ -46,7 +46,7 @@ mod virtual_model;
 
 pub use controller::{Controller, ControllerState};
 pub use dynamics::{ExternalWrench, aba, crba, rnea};
-pub use error::{Error, JointName, Result};
+pub use error::{Error, JointName, PositionFault, Result, VelocityFault};
 pub use kinematics::{forward_kinematics, frame_pose, jacobian};
 pub use model::{Data, Frame, FrameId, Joint, JointKind, Model};
 pub use params::Params;

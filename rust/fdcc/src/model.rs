@@ -7,7 +7,7 @@
 
 use nalgebra::{DMatrix, Matrix6xX};
 
-use crate::error::{Error, JointName, Result};
+use crate::error::{Error, JointName, PositionFault, Result};
 use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, axis_angle, join, skew};
 
 /// The motion a joint allows.
@@ -235,7 +235,7 @@ impl Model {
             // Written so that NaN fails as well.
             let inside = value >= joint.lower - tolerance && value <= joint.upper + tolerance;
             if !inside {
-                return Err(Error::JointOutOfLimits {
+                return Err(Error::JointOutOfLimits(PositionFault {
                     what,
                     joint: i,
                     name: JointName::new(&joint.name),
@@ -244,7 +244,7 @@ impl Model {
                     upper: joint.upper,
                     tolerance,
                     kind: joint.kind,
-                });
+                }));
             }
         }
         Ok(())

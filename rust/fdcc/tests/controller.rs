@@ -6,8 +6,8 @@
 
 mod common;
 
-use common::{KR16, LWA4P, UR10, in_sensor_frame, max_diff, run_closed_loop};
-use fdcc::{Controller, Error, Model, Params, Transform, spatial::Vec3};
+use common::{KR16, LWA4P, UR10, in_sensor_frame, max_diff, planar_limited, run_closed_loop};
+use fdcc::{Controller, Error, Params, Transform, spatial::Vec3};
 
 fn snapshot(c: &Controller) -> (Vec<f64>, Vec<f64>, fdcc::ControllerState) {
     (c.q_command().to_vec(), c.qd_command().to_vec(), c.state())
@@ -226,21 +226,6 @@ fn inverted_sensors_are_handled_by_the_parameter() {
     );
     assert!((plain.x + 0.02).abs() < 2e-4, "{plain:?}");
     assert!((inverted.x - 0.02).abs() < 2e-4, "{inverted:?}");
-}
-
-fn planar_limited() -> Model {
-    let urdf = r#"<robot name="p">
-  <link name="base_link"/>
-  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/>
-    <limit lower="-0.1" upper="0.1" velocity="1" effort="1"/></joint>
-  <link name="l1"/>
-  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
-  <link name="l2"/>
-  <joint name="t" type="fixed"><parent link="l2"/><child link="tip"/><origin xyz="0.4 0 0"/></joint>
-  <link name="tip"/>
-</robot>"#;
-    Model::from_urdf(urdf, "base_link", "tip").unwrap()
 }
 
 #[test]

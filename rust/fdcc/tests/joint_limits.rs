@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{KR16, NoJump, UR10, max_diff};
+use common::{KR16, NoJump, UR10, max_diff, planar_limited};
 use fdcc::{Controller, Error, Model, Params, Transform};
 
 /// The pose of the compliance frame (`tcp`) at joint positions `q`.
@@ -109,10 +109,8 @@ fn kr16_measurements_that_cannot_be_true_are_rejected_and_the_command_holds() {
         measured[0] = bad;
         let err = c.update(&measured, &[0.0; 6], period).unwrap_err();
         match err {
-            Error::JointOutOfLimits {
-                joint, value, name, ..
-            } => {
-                assert_eq!((joint, value, name.as_str()), (0, bad, "joint_a1"));
+            Error::JointOutOfLimits(f) => {
+                assert_eq!((f.joint, f.value, f.name.as_str()), (0, bad, "joint_a1"));
             }
             other => panic!("{bad}: {other:?}"),
         }
@@ -125,12 +123,12 @@ fn kr16_measurements_that_cannot_be_true_are_rejected_and_the_command_holds() {
         // reset and set_virtual_state check the same way.
         assert!(matches!(
             c.reset(&measured),
-            Err(Error::JointOutOfLimits { .. })
+            Err(Error::JointOutOfLimits(_))
         ));
         let zero = vec![0.0; measured.len()];
         assert!(matches!(
             c.set_virtual_state(&measured, &zero),
-            Err(Error::JointOutOfLimits { .. })
+            Err(Error::JointOutOfLimits(_))
         ));
         assert_eq!(
             (c.q_command().to_vec(), c.qd_command().to_vec()),
@@ -195,23 +193,6 @@ fn a_prismatic_joint_starting_beyond_its_limit_neither_jumps_nor_goes_further_ou
         err.to_string().contains("`slide`") && err.to_string().contains(" m,"),
         "{err}"
     );
-}
-
-/// A two-joint planar arm whose first joint has tight limits (+-0.1 rad,
-/// 1 rad/s).
-fn planar_limited() -> Model {
-    let urdf = r#"<robot name="p">
-  <link name="base_link"/>
-  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/>
-    <limit lower="-0.1" upper="0.1" velocity="1" effort="1"/></joint>
-  <link name="l1"/>
-  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
-  <link name="l2"/>
-  <joint name="t" type="fixed"><parent link="l2"/><child link="tip"/><origin xyz="0.4 0 0"/></joint>
-  <link name="tip"/>
-</robot>"#;
-    Model::from_urdf(urdf, "base_link", "tip").unwrap()
 }
 
 #[test]
@@ -377,7 +358,7 @@ fn set_state_rejects_states_the_limits_do_not_allow() {
     ] {
         let err = c.set_virtual_state(&q, &qd).unwrap_err();
         assert!(
-            matches!(err, Error::JointVelocity { joint: 0, .. })
+            matches!(err, Error::JointVelocity(f) if f.joint == 0)
                 && err.to_string().contains(reason),
             "{q:?} {qd:?}: {err}"
         );

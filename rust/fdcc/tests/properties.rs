@@ -161,7 +161,7 @@ proptest! {
                     return Err(TestCaseError::fail(e));
                 }
             } else {
-                prop_assert!(matches!(result, Err(fdcc::Error::JointOutOfLimits { .. }) | Err(fdcc::Error::NonFinite { .. })), "{:?}", result);
+                prop_assert!(matches!(result, Err(fdcc::Error::JointOutOfLimits(_)) | Err(fdcc::Error::NonFinite { .. })), "{:?}", result);
                 prop_assert_eq!((ctrl.q_command().to_vec(), ctrl.qd_command().to_vec()), before);
             }
         }

@@ -291,3 +291,20 @@ impl NoJump {
         Ok(())
     }
 }
+
+/// A two-joint planar arm whose first joint has tight limits (+-0.1 rad,
+/// 1 rad/s).
+pub fn planar_limited() -> Model {
+    let urdf = r#"<robot name="p">
+  <link name="base_link"/>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-0.1" upper="0.1" velocity="1" effort="1"/></joint>
+  <link name="l1"/>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <link name="l2"/>
+  <joint name="t" type="fixed"><parent link="l2"/><child link="tip"/><origin xyz="0.4 0 0"/></joint>
+  <link name="tip"/>
+</robot>"#;
+    Model::from_urdf(urdf, "base_link", "tip").unwrap()
+}

@@ -44,6 +44,7 @@ cartesian_compliance_controller:
   hand_frame_control: true    # target_wrench in compliance_ref_link axes
   nullspace_damping: 0.1      # N m s/rad on every joint (implicit)
   resync_tolerance: 0.1       # rad: restart from the measured joints beyond this
+  joint_limit_tolerance: 0.1  # rad: a reading further past a joint limit is rejected (command held)
   publish_rate: 100           # Hz, current_pose / current_twist
 
   # Gravity compensation of the tool below the sensor.

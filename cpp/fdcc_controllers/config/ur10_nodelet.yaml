@@ -9,6 +9,7 @@ publish_rate: 125             # Hz: control cycle, commands, current_pose
 joint_states_timeout: 0.5     # s without joint_states: stop commanding
 ft_sensor_timeout: 0.1        # s without ft_sensor_wrench: use a zero wrench
 resync_tolerance: 0.1         # rad: measured joints this far off re-sync the engine
+joint_limit_tolerance: 0.1    # rad: a reading further past a joint limit is rejected (command held)
 
 end_effector_link: "tcp"
 robot_base_link: "base_link"

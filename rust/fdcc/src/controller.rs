@@ -72,6 +72,8 @@ pub struct Controller {
     qd: Vec<f64>,
     q_backup: Vec<f64>,
     qd_backup: Vec<f64>,
+    /// The span the limits' near bands were set for (NaN: not yet).
+    band_span: f64,
     /// With `sync_to_measured`: measured minus commanded joints at the
     /// update's start, the joints the steps' kinematics are taken at (the
     /// command plus that offset), and whether they are.
@@ -114,6 +116,17 @@ pub struct Controller {
 /// parameters.
 #[derive(Clone, Copy, Debug)]
 struct JointLimits {
+    /// Measured positions beyond these (the position limits widened by
+    /// `joint_limit_tolerance`) cannot be true.
+    accept_lower: f64,
+    accept_upper: f64,
+    /// The distance it takes to stop from the velocity limit at the
+    /// acceleration limit (infinite without a velocity limit).
+    stop_distance: f64,
+    /// Positions at or beyond these may need the braking curve within an
+    /// update (see [`JointLimits::set_band`]).
+    near_lower: f64,
+    near_upper: f64,
     acceleration: f64,
     /// `1 / acceleration` and half of it; 0 for no acceleration limit.
     inv_acceleration: f64,
@@ -126,14 +139,49 @@ struct JointLimits {
 impl JointLimits {
     fn new(joint: &Joint, p: &Params) -> Self {
         let acceleration = joint.max_acceleration.min(p.max_joint_acceleration);
+        let velocity = joint.max_velocity.min(p.max_joint_velocity);
+        let half_inv_acceleration = 0.5 / acceleration;
         Self {
+            // As Model::check_positions computes them.
+            accept_lower: joint.lower - p.joint_limit_tolerance,
+            accept_upper: joint.upper + p.joint_limit_tolerance,
+            stop_distance: if velocity.is_finite() {
+                velocity * velocity * half_inv_acceleration
+            } else {
+                f64::INFINITY
+            },
+            // Set for the update's span by `Controller::survey`.
+            near_lower: f64::INFINITY,
+            near_upper: f64::NEG_INFINITY,
             acceleration,
             inv_acceleration: 1.0 / acceleration,
-            half_inv_acceleration: 0.5 / acceleration,
-            velocity: joint.max_velocity.min(p.max_joint_velocity),
+            half_inv_acceleration,
+            velocity,
             lower: joint.lower,
             upper: joint.upper,
         }
+    }
+
+    /// The positions from which the joint can come within braking distance
+    /// of a limit in `span`: within `reach = velocity * span +
+    /// stop_distance` of it (everywhere with no velocity limit, nowhere
+    /// without a position limit).
+    fn set_band(&mut self, span: f64) {
+        let reach = self.velocity * span + self.stop_distance;
+        let (lower, upper) = (self.lower + reach, self.upper - reach);
+        // -inf + inf: no position limit, so never near it.
+        self.near_lower = if lower.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            lower
+        };
+        self.near_upper = if upper.is_nan() { f64::INFINITY } else { upper };
+    }
+
+    /// Whether a measured position can be true (NaN cannot).
+    #[inline]
+    fn accepts(&self, m: f64) -> bool {
+        m >= self.accept_lower && m <= self.accept_upper
     }
 
     /// Whether a joint that is at `q` with velocity `v` at the end of a step
@@ -299,6 +347,7 @@ impl Controller {
             qd: vec![0.0; n],
             q_backup: vec![0.0; n],
             qd_backup: vec![0.0; n],
+            band_span: f64::NAN,
             measured_offset: vec![0.0; n],
             q_kinematics: vec![0.0; n],
             kinematics_at_measured: false,
@@ -417,6 +466,7 @@ impl Controller {
         for (lim, joint) in self.limits.iter_mut().zip(self.model.joints()) {
             *lim = JointLimits::new(joint, params);
         }
+        self.band_span = f64::NAN;
         self.params_changed = true;
         Ok(())
     }
@@ -534,11 +584,19 @@ impl Controller {
     ) -> Result<()> {
         let n = self.model.dof();
         check_input("measured joint positions", q_measured, n)?;
-        self.model.check_positions(
-            "measured joint positions",
-            q_measured,
-            self.params.joint_limit_tolerance,
-        )?;
+        let plausible = self
+            .limits
+            .iter()
+            .zip(q_measured)
+            .fold(true, |ok, (lim, &m)| ok & lim.accepts(m));
+        if !plausible {
+            // The same check, to name the joint.
+            self.model.check_positions(
+                "measured joint positions",
+                q_measured,
+                self.params.joint_limit_tolerance,
+            )?;
+        }
         check_finite("sensor wrench", sensor_wrench)?;
         if !period.is_finite() || period <= 0.0 {
             return Err(Error::InvalidPeriod {
@@ -559,11 +617,8 @@ impl Controller {
         if self.params.invert_sensor_wrench {
             self.sensor_raw = -self.sensor_raw;
         }
-        let drifted = self
-            .q
-            .iter()
-            .zip(q_measured)
-            .any(|(v, m)| (v - m).abs() > self.params.resync_tolerance);
+        let (steps, dt) = self.steps_for(period);
+        let (drifted, near_limits) = self.survey(q_measured, period + dt);
         if drifted {
             // The robot is not where the model is (a protective stop, a
             // manual jog): restart from it, holding still, as `reset` does.
@@ -571,7 +626,6 @@ impl Controller {
             // cannot make it jump; the next one moves on from there.
             return self.reset(q_measured);
         }
-        let (steps, dt) = self.steps_for(period);
 
         self.q_backup.copy_from_slice(&self.q);
         self.qd_backup.copy_from_slice(&self.qd);
@@ -590,7 +644,6 @@ impl Controller {
             self.kinematics_at_measured = true;
             self.kinematics_fresh = false;
         }
-        let near_limits = self.near_limits(period, dt);
         for _ in 0..steps {
             self.step(dt, near_limits);
         }
@@ -627,19 +680,29 @@ impl Controller {
         (count as u32, period / count as f64)
     }
 
-    /// Whether a joint is outside its position limits or could come within
-    /// braking distance of one in an update of `period` (moving at most at
-    /// its velocity limit): only then does step 8 need its braking curve.
-    /// (From further away the joint ends the update still further from the
-    /// limit than it needs to stop from its velocity limit, so the curve
-    /// holds without being checked.)
-    fn near_limits(&self, period: f64, dt: f64) -> bool {
-        self.limits.iter().zip(&self.q).any(|(lim, &q)| {
-            let v = lim.velocity;
-            let reach = v * (period + dt) + v * v * lim.half_inv_acceleration;
-            // Written so that NaN and infinite reaches count as near.
-            !(q - lim.lower > reach && lim.upper - q > reach)
-        })
+    /// One pass over the joints before the steps: whether a measured joint
+    /// is further than `resync_tolerance` from the virtual one (a re-sync),
+    /// and whether a joint is outside its position limits or could come
+    /// within braking distance of one in `span` (the period and a step),
+    /// moving at most at its velocity limit: only then does step 8 need its
+    /// braking curve. (From further away the joint ends the update still
+    /// further from the limit than it needs to stop from its velocity limit,
+    /// so the curve holds without being checked.)
+    fn survey(&mut self, q_measured: &[f64], span: f64) -> (bool, bool) {
+        #[allow(clippy::float_cmp)] // exactly the span the bands were made for
+        if span != self.band_span {
+            for lim in &mut self.limits {
+                lim.set_band(span);
+            }
+            self.band_span = span;
+        }
+        let tolerance = self.params.resync_tolerance;
+        let (mut drifted, mut near) = (false, false);
+        for ((lim, &q), &m) in self.limits.iter().zip(&self.q).zip(q_measured) {
+            drifted |= (q - m).abs() > tolerance;
+            near |= (q <= lim.near_lower) | (q >= lim.near_upper);
+        }
+        (drifted, near)
     }
 
     /// Virtual state to `q` at rest, filters cleared.
@@ -801,7 +864,7 @@ impl Controller {
             self.explicit_rate = Vec6::zeros();
         }
 
-        let record = StepRecord {
+        self.last_step = StepRecord {
             to_compliance: rt,
             acceleration: acc_c,
             spatial: a_c,
@@ -827,7 +890,6 @@ impl Controller {
                 *qd = v;
             }
             self.kinematics_fresh = false;
-            self.last_step = record;
             return;
         }
         for ((lim, qdd), (q, qd)) in joints.zip(state) {
@@ -846,8 +908,6 @@ impl Controller {
             *qd = v;
         }
         self.kinematics_fresh = false;
-
-        self.last_step = record;
     }
 }
 

@@ -33,41 +33,67 @@ else()
 endif()
 set(FDCC_RUST_OUT "${FDCC_CARGO_TARGET_DIR}/release")
 set(FDCC_STATIC_LIB "${FDCC_RUST_OUT}/libfdcc.a")
-set(FDCC_SHARED_LIB "${FDCC_RUST_OUT}/libfdcc.so")
 file(GLOB_RECURSE FDCC_RUST_SOURCES CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/rust/*.rs" "${PROJECT_SOURCE_DIR}/rust/*/Cargo.toml")
 
 add_custom_command(
-  OUTPUT "${FDCC_STATIC_LIB}" "${FDCC_SHARED_LIB}"
+  OUTPUT "${FDCC_STATIC_LIB}"
   COMMAND ${CMAKE_COMMAND} -E env ${FDCC_CARGO_ENV}
           "${CARGO}" build --release --locked -p fdcc-capi --target-dir "${FDCC_CARGO_TARGET_DIR}"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
   DEPENDS ${FDCC_RUST_SOURCES} "${PROJECT_SOURCE_DIR}/Cargo.toml" "${PROJECT_SOURCE_DIR}/Cargo.lock"
-  COMMENT "cargo build -p fdcc-capi (libfdcc.a, libfdcc.so)"
+  COMMENT "cargo build -p fdcc-capi (libfdcc.a)"
   VERBATIM)
-add_custom_target(fdcc_cargo ALL DEPENDS "${FDCC_STATIC_LIB}" "${FDCC_SHARED_LIB}")
+add_custom_target(fdcc_cargo ALL DEPENDS "${FDCC_STATIC_LIB}")
 
 # Libraries the Rust standard library needs when linked statically.
 set(FDCC_STATIC_DEPS Threads::Threads ${CMAKE_DL_LIBS} m)
 
-add_library(fdcc_shared SHARED IMPORTED GLOBAL)
-set_target_properties(fdcc_shared PROPERTIES
-  IMPORTED_LOCATION "${FDCC_SHARED_LIB}"
-  IMPORTED_NO_SONAME ON
-  INTERFACE_INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/include")
-add_dependencies(fdcc_shared fdcc_cargo)
 add_library(fdcc_static STATIC IMPORTED GLOBAL)
 set_target_properties(fdcc_static PROPERTIES
   IMPORTED_LOCATION "${FDCC_STATIC_LIB}"
   INTERFACE_INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/include"
   INTERFACE_LINK_LIBRARIES "${FDCC_STATIC_DEPS}")
 add_dependencies(fdcc_static fdcc_cargo)
+
+# The shared library, linked here from the static one so that it carries
+# the ABI's SONAME, libfdcc.so.<FDCC_ABI_VERSION>, and exports nothing but
+# the fdcc_* functions, versioned FDCC_<FDCC_ABI_VERSION> (a linker version
+# script; rustc's cdylib would export every #[no_mangle] symbol of its
+# dependencies too, unversioned). The ABI version is the one of
+# rust/fdcc-capi/src/lib.rs, which the header carries as FDCC_ABI_VERSION.
+file(STRINGS "${PROJECT_SOURCE_DIR}/rust/fdcc-capi/src/lib.rs" _fdcc_abi_line
+  REGEX "^pub const FDCC_ABI_VERSION: u32 = [0-9]+;")
+string(REGEX REPLACE ".* = ([0-9]+).*" "\\1" FDCC_ABI_VERSION "${_fdcc_abi_line}")
+if(NOT FDCC_ABI_VERSION MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "FDCC_ABI_VERSION not found in rust/fdcc-capi/src/lib.rs")
+endif()
+set(FDCC_VERSION_SCRIPT "${PROJECT_BINARY_DIR}/libfdcc.map")
+file(WRITE "${FDCC_VERSION_SCRIPT}" "FDCC_${FDCC_ABI_VERSION} {\n  global: fdcc_*;\n  local: *;\n};\n")
+add_library(fdcc_shared SHARED cmake/libfdcc.c)
+set_target_properties(fdcc_shared PROPERTIES
+  OUTPUT_NAME fdcc
+  SOVERSION ${FDCC_ABI_VERSION}
+  VERSION ${FDCC_ABI_VERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
+  LINK_DEPENDS "${FDCC_VERSION_SCRIPT};${FDCC_STATIC_LIB}")
+target_link_options(fdcc_shared PRIVATE
+  "SHELL:-Wl,--whole-archive ${FDCC_STATIC_LIB} -Wl,--no-whole-archive"
+  "LINKER:--version-script=${FDCC_VERSION_SCRIPT}" "LINKER:--gc-sections" "LINKER:--no-undefined"
+  "LINKER:-z,relro" "LINKER:-z,now")
+target_link_libraries(fdcc_shared PRIVATE ${FDCC_STATIC_DEPS})
+target_include_directories(fdcc_shared INTERFACE
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+add_dependencies(fdcc_shared fdcc_cargo)
 add_library(fdcc::fdcc ALIAS fdcc_shared)
 add_library(fdcc::fdcc_static ALIAS fdcc_static)
 
-# Installation: libraries, headers, CMake package and pkg-config file.
-install(FILES "${FDCC_STATIC_LIB}" "${FDCC_SHARED_LIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-install(FILES include/fdcc/fdcc.h include/fdcc/fdcc.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/fdcc")
+# Installation, in two components that become the Debian packages
+# libfdcc<ABI> (runtime: the shared library) and libfdcc-dev (dev: the
+# SONAME-less link, the static library, headers, CMake package, pkg-config).
+install(TARGETS fdcc_shared
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime NAMELINK_COMPONENT dev)
+install(FILES "${FDCC_STATIC_LIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT dev)
+install(FILES include/fdcc/fdcc.h include/fdcc/fdcc.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/fdcc" COMPONENT dev)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/fdccConfig.cmake.in "${PROJECT_BINARY_DIR}/fdccConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/fdcc"
@@ -75,10 +101,10 @@ configure_package_config_file(cmake/fdccConfig.cmake.in "${PROJECT_BINARY_DIR}/f
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/fdccConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/fdccConfig.cmake" "${PROJECT_BINARY_DIR}/fdccConfigVersion.cmake"
-  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/fdcc")
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/fdcc" COMPONENT dev)
 file(RELATIVE_PATH FDCC_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(cmake/fdcc.pc.in "${PROJECT_BINARY_DIR}/fdcc.pc" @ONLY)
-install(FILES "${PROJECT_BINARY_DIR}/fdcc.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+install(FILES "${PROJECT_BINARY_DIR}/fdcc.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT dev)
 
 # FDCC_SANITIZE: instrument a C/C++ target with ASan + UBSan; tests then
 # fail on any report.

@@ -28,6 +28,13 @@ fdcc_sanitize(capi_c99_header)
 add_test(NAME capi_c99_header COMMAND capi_c99_header)
 set_tests_properties(capi_c99_header PROPERTIES PASS_REGULAR_EXPRESSION "c99 ok")
 
+if(NOT FDCC_SANITIZE)
+  # SONAME, exported symbols and their version node; the static library's
+  # needs in a C program.
+  add_test(NAME abi_exports COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/abi/exports.sh" "${PROJECT_BINARY_DIR}"
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_C_COMPILER}" "${FDCC_STATIC_LIB}")
+endif()
+
 if(FDCC_SANITIZE)
   add_executable(asan_canary capi/asan_canary.c)
   fdcc_sanitize(asan_canary)

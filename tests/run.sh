@@ -12,7 +12,8 @@
 #    find_package, KDL oracle), the C ABI tests under valgrind memcheck, and
 #    a second build of everything under AddressSanitizer +
 #    UndefinedBehaviorSanitizer;
-# 5. a bounded libFuzzer run of the URDF loader and of ABI call sequences
+# 5. the ABI check against abi/ (tests/abi/check.sh; abigail-tools);
+# 6. a bounded libFuzzer run of the URDF loader and of ABI call sequences
 #    (tests/fuzz/run.sh; clang, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,6 +21,8 @@ cd "$(dirname "$0")/.."
 APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libeigen3-dev libconsole-bridge-dev
   clang libclang-rt-14-dev
+  # ABI check and Debian packages
+  abigail-tools lintian dpkg-dev
   # ROS 1 (Debian's packages; no ros_control: tests/ros_control_api/ stands in)
   libroscpp-dev pluginlib-dev libclass-loader-dev libnodeletlib-dev libnodelet-dev libnodeletlib-tools
   liburdf-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev libstd-srvs-dev
@@ -65,6 +68,9 @@ ROS_PYTHON=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/p
 cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON -DFDCC_BUILD_ROS=ON "${ROS_PYTHON[@]}" > /dev/null
 cmake --build build/ci
 ctest --test-dir build/ci --output-on-failure
+
+echo "== ABI: libfdcc against the baseline in abi/ (libabigail)"
+bash tests/abi/check.sh build/ci
 
 echo "== fuzzing the C ABI (bounded: ${FDCC_FUZZ_SECONDS:-20} s per target)"
 bash tests/fuzz/run.sh

@@ -92,7 +92,8 @@ add_library(fdcc::fdcc_static ALIAS fdcc_static)
 # SONAME-less link, the static library, headers, CMake package, pkg-config).
 install(TARGETS fdcc_shared
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime NAMELINK_COMPONENT dev)
-install(FILES "${FDCC_STATIC_LIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT dev)
+# (Installed without its debug information: see the Debian packages below.)
+install(FILES "${PROJECT_BINARY_DIR}/deb/libfdcc.a" DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT dev)
 install(FILES include/fdcc/fdcc.h include/fdcc/fdcc.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/fdcc" COMPONENT dev)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/fdccConfig.cmake.in "${PROJECT_BINARY_DIR}/fdccConfig.cmake"
@@ -152,3 +153,70 @@ if(FDCC_BUILD_TESTS)
     add_subdirectory(tests/ros)
   endif()
 endif()
+
+# Debian packages (CPack): libfdcc<ABI> and libfdcc-dev, from one command,
+#   bash packaging/build-debs.sh
+# (configured with CMAKE_INSTALL_PREFIX=/usr; see the README).
+set(FDCC_DEB_RUNTIME "libfdcc${FDCC_ABI_VERSION}")
+set(FDCC_DEB_RELEASE 1)
+set(FDCC_DEB_VERSION "${PROJECT_VERSION}-${FDCC_DEB_RELEASE}")
+# Debian wants the static library without debug information, and a
+# changelog and copyright in each package's doc directory.
+set(FDCC_STATIC_STRIPPED "${PROJECT_BINARY_DIR}/deb/libfdcc.a")
+set(FDCC_DEB_CHANGELOG "${PROJECT_BINARY_DIR}/deb/changelog.Debian.gz")
+add_custom_command(OUTPUT "${FDCC_STATIC_STRIPPED}" "${FDCC_DEB_CHANGELOG}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${PROJECT_BINARY_DIR}/deb"
+  COMMAND ${CMAKE_OBJCOPY} --strip-debug "${FDCC_STATIC_LIB}" "${FDCC_STATIC_STRIPPED}"
+  COMMAND sh -c "gzip -9n < '${PROJECT_SOURCE_DIR}/packaging/changelog.Debian' > '${FDCC_DEB_CHANGELOG}'"
+  DEPENDS "${FDCC_STATIC_LIB}" "${PROJECT_SOURCE_DIR}/packaging/changelog.Debian"
+  VERBATIM)
+add_custom_target(fdcc_deb_files DEPENDS "${FDCC_STATIC_STRIPPED}" "${FDCC_DEB_CHANGELOG}")
+add_dependencies(fdcc_shared fdcc_deb_files)
+foreach(_component runtime dev)
+  if(_component STREQUAL runtime)
+    set(_doc "${CMAKE_INSTALL_DATADIR}/doc/${FDCC_DEB_RUNTIME}")
+  else()
+    set(_doc "${CMAKE_INSTALL_DATADIR}/doc/libfdcc-dev")
+  endif()
+  install(FILES packaging/copyright "${FDCC_DEB_CHANGELOG}" DESTINATION "${_doc}" COMPONENT ${_component}
+    EXCLUDE_FROM_ALL)
+endforeach()
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME fdcc)
+set(CPACK_PACKAGE_VENDOR "fdcc maintainers")
+set(CPACK_PACKAGE_CONTACT "fdcc maintainers <fdcc-maintainers@users.noreply.github.com>")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL runtime dev)
+set(CPACK_DEBIAN_PACKAGE_RELEASE ${FDCC_DEB_RELEASE})
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://github.com/fdcc-maintainers/fdcc")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME "${FDCC_DEB_RUNTIME}")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION libs)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+# The shlibs file (packages linking libfdcc.so.N depend on this version or
+# later: the ABI stays within one SONAME) and an ldconfig trigger, written
+# here: CPack's own GENERATE_SHLIBS adds maintainer scripts calling ldconfig,
+# which lintian rejects in favour of the trigger.
+file(WRITE "${PROJECT_BINARY_DIR}/deb/shlibs"
+  "libfdcc ${FDCC_ABI_VERSION} ${FDCC_DEB_RUNTIME} (>= ${FDCC_DEB_VERSION})\n")
+file(WRITE "${PROJECT_BINARY_DIR}/deb/triggers" "activate-noawait ldconfig\n")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${PROJECT_BINARY_DIR}/deb/shlibs;${PROJECT_BINARY_DIR}/deb/triggers")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "Forward Dynamics Compliance Control (shared library)
+libfdcc is a Cartesian compliance controller for position-controlled
+robot arms (Scherzinger et al., IROS 2017) behind a stable C ABI. This
+package holds the shared library, ABI version ${FDCC_ABI_VERSION}.")
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME libfdcc-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "${FDCC_DEB_RUNTIME} (= ${FDCC_DEB_VERSION})")
+set(CPACK_COMPONENT_DEV_DESCRIPTION "Forward Dynamics Compliance Control (development files)
+libfdcc is a Cartesian compliance controller for position-controlled
+robot arms (Scherzinger et al., IROS 2017) behind a stable C ABI. This
+package holds the C and C++ headers, the static library, the CMake
+package (find_package(fdcc)) and the pkg-config file.")
+include(CPack)

@@ -12,7 +12,10 @@
 #    find_package, KDL oracle), the C ABI tests under valgrind memcheck, and
 #    a second build of everything under AddressSanitizer +
 #    UndefinedBehaviorSanitizer;
-# 5. the ABI check against abi/ (tests/abi/check.sh; abigail-tools);
+# 5. the ABI check against abi/ (tests/abi/check.sh; abigail-tools), and
+#    the Debian packages built, checked with lintian, installed on this
+#    machine, used without cargo (examples, the catkin package) and removed
+#    (tests/packages/run.sh; lintian, dpkg-dev);
 # 6. a bounded libFuzzer run of the URDF loader and of ABI call sequences
 #    (tests/fuzz/run.sh; clang, libclang-rt-14-dev).
 set -euo pipefail
@@ -71,6 +74,9 @@ ctest --test-dir build/ci --output-on-failure
 
 echo "== ABI: libfdcc against the baseline in abi/ (libabigail)"
 bash tests/abi/check.sh build/ci
+
+echo "== Debian packages: build, lintian, install, use without cargo, remove"
+bash tests/packages/run.sh
 
 echo "== fuzzing the C ABI (bounded: ${FDCC_FUZZ_SECONDS:-20} s per target)"
 bash tests/fuzz/run.sh

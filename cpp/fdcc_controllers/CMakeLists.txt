@@ -44,7 +44,9 @@ list(REMOVE_DUPLICATES FDCC_ROS_INCLUDE_DIRS)
 
 if(NOT TARGET fdcc::fdcc_static)
   find_package(fdcc CONFIG QUIET)
-  if(NOT fdcc_FOUND)
+  if(fdcc_FOUND)
+    message(STATUS "fdcc_controllers: libfdcc from the installed fdcc ${fdcc_VERSION} in ${fdcc_DIR}")
+  else()
     # Build libfdcc from this repository (needs cargo).
     set(FDCC_BUILD_TESTS OFF CACHE BOOL "" FORCE)
     set(FDCC_BUILD_ROS OFF CACHE BOOL "" FORCE)

@@ -63,13 +63,16 @@ cc -std=c99 "$repo/examples/compliance_demo.c" $(pkg-config --cflags fdcc) \
   -Wl,-Bstatic $(pkg-config --libs-only-l fdcc) -Wl,-Bdynamic $(pkg-config --static --libs-only-l fdcc | sed 's/-lfdcc//') \
   -lm -o "$work/demo_pc_static"
 "$work/demo_pc_static" robots/ur10.urdf > /dev/null
-echo "packages: the C example builds with pkg-config (shared and static) and runs"
+c++ -std=c++17 "$repo/examples/compliance_demo.cpp" $(pkg-config --cflags --libs fdcc) -o "$work/demo_pc_cpp"
+"$work/demo_pc_cpp" robots/kr16.urdf > /dev/null
+echo "packages: the C and C++ examples build with pkg-config (shared and static) and run"
 
 # The catkin package against the installed library.
-bash tests/ros/catkin_workspace.sh "$repo" "$work/catkin" ""
+bash tests/ros/catkin_workspace.sh "$repo" "$work/catkin" "" "$repo/tests/packages/fdcc_plugin_probe"
 grep -q "fdcc_controllers: libfdcc from the installed fdcc" "$work/catkin/catkin_make.log" ||
   { echo "packages: the catkin build did not use the installed fdcc"; exit 1; }
-echo "packages: fdcc_controllers builds against the installed library"
+grep -q "plugins: 6 of 6 loaded" "$work/catkin/plugins.log" || { echo "packages: the controller plugins did not load"; exit 1; }
+echo "packages: fdcc_controllers builds against the installed library; its nodelet and its six controllers load through pluginlib"
 
 trap - EXIT
 remove

@@ -4,9 +4,11 @@
 # space loads in a real nodelet manager. ros_control is played by the
 # stand-in headers, wrapped as two catkin packages (a Noetic machine has the
 # real ones).
-# Usage: catkin_workspace.sh <repo> <scratch dir> <cargo target dir>
+# Usage: catkin_workspace.sh <repo> <scratch dir> <cargo target dir> [extra package dir]
+# (an extra package, e.g. tests/packages/fdcc_plugin_probe, is built in the
+# workspace too, and its load_plugins program run from the devel space).
 set -euo pipefail
-repo=$1 ws=$2 cargo_target=$3
+repo=$1 ws=$2 cargo_target=$3 extra=${4:-}
 export PATH=/usr/bin:$PATH   # Debian's Python for catkin and roslaunch
 rm -rf "$ws"
 mkdir -p "$ws/src/fdcc"
@@ -18,6 +20,7 @@ for p in controller_interface hardware_interface; do
   printf 'cmake_minimum_required(VERSION 3.16)\nproject(%s)\nfind_package(catkin REQUIRED COMPONENTS roscpp)\ncatkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp)\n' "$p" > "$d/CMakeLists.txt"
 done
 cp -r "$repo/tests/ros_control_api/include/." "$ws/src/standin_controller_interface/include/"
+[ -z "$extra" ] || cp -r "$extra" "$ws/src/"
 cd "$ws"
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
   -DFDCC_CARGO_TARGET_DIR="$cargo_target" > catkin_make.log 2>&1 || { tail -40 catkin_make.log; exit 1; }
@@ -40,4 +43,9 @@ if grep -q "FDCC compliance nodelet on 6 joints" launch.log; then
 else
   cat launch.log
   exit 1
+fi
+if [ -n "$extra" ]; then
+  probe="devel/lib/$(basename "$extra")/load_plugins"
+  "$probe" > plugins.log 2>&1 || { cat plugins.log; exit 1; }
+  cat plugins.log
 fi

@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.16)
+project(fdcc_plugin_probe CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(catkin REQUIRED COMPONENTS roscpp pluginlib controller_interface)
+catkin_package()
+include_directories(${catkin_INCLUDE_DIRS})
+add_executable(load_plugins load_plugins.cpp)
+target_link_libraries(load_plugins ${catkin_LIBRARIES})

@@ -72,7 +72,8 @@ pub struct Controller {
     qd: Vec<f64>,
     q_backup: Vec<f64>,
     qd_backup: Vec<f64>,
-    /// The span the limits' near bands were set for (NaN: not yet).
+    /// The span the limits' near bands were set for (NaN: not yet; see
+    /// `survey`).
     band_span: f64,
     /// With `sync_to_measured`: measured minus commanded joints at the
     /// update's start, the joints the steps' kinematics are taken at (the
@@ -230,6 +231,10 @@ impl JointLimits {
         }
     }
 }
+
+/// How far (relative) a step's length may differ from the one the step
+/// constants were made for before they are made again.
+const STEP_LENGTH_TOLERANCE: f64 = 0.01;
 
 /// A 6x6 matrix that is block diagonal with a diagonal linear block, the
 /// form of every inertia of step 6 in compliance axes.
@@ -689,12 +694,15 @@ impl Controller {
     /// further from the limit than it needs to stop from its velocity limit,
     /// so the curve holds without being checked.)
     fn survey(&mut self, q_measured: &[f64], span: f64) -> (bool, bool) {
-        #[allow(clippy::float_cmp)] // exactly the span the bands were made for
-        if span != self.band_span {
+        // Bands made for a longer span are wider, so still right: they are
+        // made again only when the span outgrows them or shrinks to half,
+        // with a tenth to spare for a jittering period. (NaN: not yet.)
+        if !(span <= self.band_span && 2.0 * span >= self.band_span) {
+            let wide = 1.1 * span;
             for lim in &mut self.limits {
-                lim.set_band(span);
+                lim.set_band(wide);
             }
-            self.band_span = span;
+            self.band_span = wide;
         }
         let tolerance = self.params.resync_tolerance;
         let (mut drifted, mut near) = (false, false);
@@ -761,8 +769,13 @@ impl Controller {
         if !self.kinematics_fresh {
             self.refresh_kinematics();
         }
-        #[allow(clippy::float_cmp)] // exactly the dt the constants were made for
-        if self.params_changed || self.consts.dt != dt {
+        // A host's period jitters, and with it the step length; the
+        // constants (about 600 instructions to make) are kept while the step
+        // stays within 1 % of the one they were made for: they carry dt only
+        // in the damper's implicit share and the D term, where that is a
+        // 1 % change of a small term. Written so that NaN (stale) rebuilds.
+        let same_dt = (dt - self.consts.dt).abs() <= STEP_LENGTH_TOLERANCE * self.consts.dt;
+        if self.params_changed || !same_dt {
             self.consts = StepConstants::new(&self.params, &self.vm, dt);
             self.params_changed = false;
         }

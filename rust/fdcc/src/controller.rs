@@ -234,7 +234,7 @@ impl JointLimits {
 
 /// How far (relative) a step's length may differ from the one the step
 /// constants were made for before they are made again.
-const STEP_LENGTH_TOLERANCE: f64 = 0.01;
+const STEP_LENGTH_TOLERANCE: f64 = 0.02;
 
 /// A 6x6 matrix that is block diagonal with a diagonal linear block, the
 /// form of every inertia of step 6 in compliance axes.
@@ -771,9 +771,9 @@ impl Controller {
         }
         // A host's period jitters, and with it the step length; the
         // constants (about 600 instructions to make) are kept while the step
-        // stays within 1 % of the one they were made for: they carry dt only
+        // stays within 2 % of the one they were made for: they carry dt only
         // in the damper's implicit share and the D term, where that is a
-        // 1 % change of a small term. Written so that NaN (stale) rebuilds.
+        // 2 % change of a small term. Written so that NaN (stale) rebuilds.
         let same_dt = (dt - self.consts.dt).abs() <= STEP_LENGTH_TOLERANCE * self.consts.dt;
         if self.params_changed || !same_dt {
             self.consts = StepConstants::new(&self.params, &self.vm, dt);

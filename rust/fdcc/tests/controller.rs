@@ -310,6 +310,32 @@ fn the_motion_does_not_depend_on_the_callers_period() {
 }
 
 #[test]
+fn a_jittering_period_moves_the_arm_as_a_steady_one() {
+    // Periods alternating 7.96 ms and 8.04 ms (a host's jitter) give steps of
+    // 0.995 and 1.005 ms, which reuse one set of step constants: the motion
+    // is the steady 8 ms one to the discretisation.
+    let run = |jitter: f64| {
+        let mut c = ur10_towards(&Params::default(), Vec3::new(0.0, 0.05, 0.02));
+        let mut q = c.q_command().to_vec();
+        for k in 0..250 {
+            let period = if k % 2 == 0 {
+                0.008 - jitter
+            } else {
+                0.008 + jitter
+            };
+            c.update(&q, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0], period)
+                .unwrap();
+            q.copy_from_slice(c.q_command());
+        }
+        c.state().pose.pos
+    };
+    let steady = run(0.0);
+    let jittering = run(0.00004);
+    let off = (steady - jittering).norm();
+    assert!(off > 0.0 && off < 1e-6, "{off} m apart");
+}
+
+#[test]
 fn solver_iterations_run_a_fixed_number_of_steps_per_update() {
     let p = Params {
         solver_iterations: 8,

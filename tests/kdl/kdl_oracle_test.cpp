@@ -88,18 +88,20 @@ std::vector<Robot> robots() {
 // Position limits (+-pi where none) and velocity limits (inf where none)
 // of the chain's moving joints, from urdfdom.
 void read_limits(const std::string& xml, const KDL::Chain& chain, std::vector<std::pair<double, double>>* lim,
-                 std::vector<double>* vmax) {
+                 std::vector<double>* vmax, std::vector<bool>* limited_out) {
   const auto model = urdf::parseURDF(xml);
   for (const auto& seg : chain.segments) {
     if (seg.getJoint().getType() == KDL::Joint::None) continue;
     const auto j = model->getJoint(seg.getJoint().getName());
     const bool limited = j && j->limits;
     double lo = -kPi, hi = kPi;
-    if (limited && j->type != urdf::Joint::CONTINUOUS && j->limits->lower < j->limits->upper) {
+    const bool positions = limited && j->type != urdf::Joint::CONTINUOUS && j->limits->lower < j->limits->upper;
+    if (positions) {
       lo = j->limits->lower;
       hi = j->limits->upper;
     }
     lim->emplace_back(lo, hi);
+    limited_out->push_back(positions);
     vmax->push_back(limited && j->limits->velocity > 0 ? j->limits->velocity
                                                        : std::numeric_limits<double>::infinity());
   }
@@ -111,6 +113,7 @@ struct Loaded {
   fdcc_model* model = nullptr;
   std::vector<std::pair<double, double>> lim;
   std::vector<double> vmax;
+  std::vector<bool> limited;  // has position limits
   ~Loaded() { fdcc_model_free(model); }
 };
 
@@ -132,7 +135,7 @@ bool load(const Robot& r, Loaded* out) {
   size_t n = 0;
   fdcc_model_dof(out->model, &n);
   EXPECT_EQ(n, out->chain.getNrOfJoints()) << r.name;
-  read_limits(out->xml, out->chain, &out->lim, &out->vmax);
+  read_limits(out->xml, out->chain, &out->lim, &out->vmax, &out->limited);
   return n == out->chain.getNrOfJoints();
 }
 
@@ -318,6 +321,9 @@ std::vector<Case> param_cases() {
   u.link_mass = 0.03;
   u.exact_force_control = 1;
   cases.push_back({"asymmetric_gains", u});
+  fdcc_params b = fdcc_params_default();
+  b.max_joint_acceleration = 8.0;  // the braking curve near the limits
+  cases.push_back({"acceleration_limit", b});
   return cases;
 }
 
@@ -403,6 +409,7 @@ Eigen::Vector3d without_parallel(const Eigen::Vector3d& v, const Eigen::Vector3d
 
 struct StepInput {
   std::vector<double> q, qd, vmax;
+  std::vector<std::pair<double, double>> lim;  // position limits (+-inf where none)
   KDL::Frame target;
   Vec6 sensor, target_wrench;  // sensor frame; compliance or base frame
 };
@@ -484,15 +491,26 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
       p.nullspace_damping * qd;
   const Eigen::VectorXd qdd = A.partialPivLu().solve(b);
   // Step 8: semi-implicit Euler with the velocity limits (URDF and the
-  // parameter cap); the states stay clear of position limits.
+  // parameter cap), and the position limits as a braking curve: a step may
+  // move at speed s towards a limit `room` away only while
+  // s dt + s^2 / (2 a_max) <= room, the joint then still stopping in time at
+  // a_max; faster, s is the root of that equation.
   q_out->resize(n);
   qd_out->resize(n);
   for (size_t i = 0; i < n; ++i) {
     const double a_max = p.max_joint_acceleration;
     const double v_max = std::min(in.vmax[i], p.max_joint_velocity);
     const double a = std::clamp(qdd(i), -a_max, a_max);
-    (*qd_out)[i] = std::clamp(in.qd[i] + a * dt, -v_max, v_max);
-    (*q_out)[i] = in.q[i] + (*qd_out)[i] * dt;
+    double v = std::clamp(in.qd[i] + a * dt, -v_max, v_max);
+    const double room = std::max(0.0, v >= 0 ? in.lim[i].second - in.q[i] : in.q[i] - in.lim[i].first);
+    const double s = std::abs(v);
+    if (s * dt + s * s / (2 * a_max) > room) {
+      // s^2 / (2 a) + s dt - room = 0
+      const double braked = a_max * (std::sqrt(dt * dt + 2 * room / a_max) - dt);
+      v = v >= 0 ? braked : -braked;
+    }
+    (*qd_out)[i] = v;
+    (*q_out)[i] = in.q[i] + v * dt;
   }
 }
 
@@ -513,12 +531,30 @@ TEST(KdlOracle, OneFullFdccStepMatchesAnIndependentImplementation) {
       const double dt = 1.0 / c.p.internal_rate;
       for (int k = 0; k < 40; ++k) {
         StepInput in;
-        // Stay inside the limits by a margin so no limit acts in one step.
+        // Inside the limits by a margin, so that no limit acts in one step;
+        // but every fourth state puts each joint with position limits close
+        // to one, moving towards it, where the braking curve acts (with an
+        // acceleration limit from the parameters).
         std::vector<std::pair<double, double>> inner;
         for (const auto& lim : l.lim) inner.emplace_back(lim.first + 0.1, lim.second - 0.1);
         in.q = s.joints(inner);
         in.qd = s.vec(n, 0.5);
         in.vmax = l.vmax;
+        for (size_t i = 0; i < n; ++i) {
+          const double inf = std::numeric_limits<double>::infinity();
+          in.lim.push_back(l.limited[i] ? l.lim[i] : std::make_pair(-inf, inf));
+        }
+        const bool near = k % 4 == 3 && std::isfinite(c.p.max_joint_acceleration);
+        for (size_t i = 0; near && i < n; ++i) {
+          if (!l.limited[i]) continue;
+          // As fast as a state that can still stop in time may be (what
+          // set_state accepts), or a little slower.
+          const double gap = s.uniform(1e-4, 0.02);
+          const double speed = s.uniform(0.6, 1.0) * std::sqrt(2 * c.p.max_joint_acceleration * gap);
+          const bool up = s.uniform(0, 1) < 0.5;
+          in.q[i] = up ? l.lim[i].second - gap : l.lim[i].first + gap;
+          in.qd[i] = up ? speed : -speed;
+        }
         fdcc_pose here{};
         ASSERT_EQ(fdcc_model_forward_kinematics(l.model, in.q.data(), n, &here), FDCC_OK);
         KDL::Rotation rot = KDL::Rotation::Quaternion(here.orientation[0], here.orientation[1], here.orientation[2],

@@ -14,7 +14,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use common::{ARM7, UR10};
+use common::{ARM7, UR10, planar_limited};
 use fdcc::{Params, Transform, spatial::Vec3};
 
 struct Counting;
@@ -67,11 +67,19 @@ fn ten_thousand_updates_allocate_nothing() {
             tool_mass: 1.0,
             ..base
         };
+        let limited = Params {
+            max_joint_acceleration: 2.0,
+            stiffness: [0.0; 6],
+            ..base
+        };
         let mut c = robot.controller(&base);
         let start = c.state().pose;
         let mut q = c.q_command().to_vec();
         let mut bad_q = q.clone();
         bad_q[0] = f64::NAN;
+        let (mut absurd, mut jumped) = (q.clone(), q.clone());
+        let too_fast = vec![1e3; q.len()];
+        let mut planar = fdcc::Controller::new(&planar_limited(), "tip", "tip", &limited).unwrap();
 
         // Check the counter works before trusting a zero.
         set_counting(true);
@@ -113,6 +121,25 @@ fn ten_thousand_updates_allocate_nothing() {
                     })
                     .is_err()
                 );
+                // A reading that cannot be true names its joint, a state
+                // the limits do not allow is refused, a jump re-syncs.
+                absurd.copy_from_slice(&q);
+                absurd[1] = 1e308;
+                assert!(matches!(
+                    c.update(&absurd, &[0.0; 6], 0.008),
+                    Err(fdcc::Error::JointOutOfLimits(_))
+                ));
+                assert!(c.set_virtual_state(&q, &too_fast).is_err());
+                jumped.copy_from_slice(&q);
+                jumped[0] += 0.3;
+                c.update(&jumped, &[0.0; 6], 0.008).expect("re-sync");
+                c.update(&q, &[0.0; 6], 0.008).expect("re-sync back");
+            }
+            if k % 3000 == 1500 {
+                let _ = c.set_params(&Params {
+                    sync_to_measured: true,
+                    ..base
+                });
             }
             let push = [2.0 * (t * 3.0).sin(), 1.0, 0.0, 0.0, 0.1, 0.0];
             c.update(&q, &push, 0.008).expect("update");
@@ -120,7 +147,22 @@ fn ten_thousand_updates_allocate_nothing() {
             std::hint::black_box(c.state());
         }
         c.reset(&q).expect("reset");
+        // The braking curve at a position limit, and a start beyond one.
+        planar
+            .reset(&[0.12, 1.0])
+            .expect("beyond a limit, within the tolerance");
+        let mut pq = [0.12, 1.0];
+        for _ in 0..300 {
+            planar
+                .update(&pq, &[-40.0, 40.0, 0.0, 0.0, 0.0, 0.0], 0.008)
+                .expect("update");
+            pq.copy_from_slice(planar.q_command());
+        }
         set_counting(false);
+        assert!(
+            (pq[0] + 0.1).abs() < 1e-6,
+            "it reached the other limit: {pq:?}"
+        );
         let n = ALLOCATIONS.swap(0, Ordering::SeqCst);
         assert_eq!(
             n, 0,

@@ -193,7 +193,7 @@ impl JointLimits {
     /// first, then the position with the new velocity) covers a right
     /// Riemann sum of the falling speed, never more than the continuous
     /// `v^2 / (2 a)`. So a step that moves at `v` for `dt` may end where this
-    /// holds, `v^2 / (2 a) + v dt <= room` ([`JointLimits::braking_speed`]),
+    /// holds, `v^2 / (2 a) + v dt <= room` ([`JointLimits::brake`]),
     /// and from there braking at `a` satisfies it again for every next step
     /// length: the set is invariant, the joint reaches its limit at rest and
     /// never needs more than its acceleration limit to stop. Outside its
@@ -217,17 +217,19 @@ impl JointLimits {
         (if room > 0.0 { room } else { 0.0 }, speed)
     }
 
-    /// The fastest speed a step of `dt` may move at with `room` left and
-    /// still end where the joint can stop ([`JointLimits::can_stop`]): the
-    /// root of `s dt + s^2 / (2 a) = room`, in the form without cancellation
-    /// (`room / dt` without an acceleration limit, `sqrt(2 a room)` for
-    /// `dt = 0`).
+    /// `v` limited to the fastest speed a step of `dt` may move at and still
+    /// end where the joint can stop ([`JointLimits::can_stop`]): while
+    /// `s dt + s^2 / (2 a) <= room` it is unchanged, else the speed is that
+    /// equation's root, in the form without cancellation (`room / dt`
+    /// without an acceleration limit). NaN stays NaN.
     #[inline]
-    fn braking_speed(&self, room: f64, dt: f64) -> f64 {
-        if room > 0.0 {
-            2.0 * room / (dt + (dt * dt + 2.0 * room * self.inv_acceleration).sqrt())
+    fn brake(&self, q: f64, v: f64, dt: f64) -> f64 {
+        let (room, speed) = self.room(q, v);
+        if speed * (speed * self.half_inv_acceleration + dt) > room {
+            let s = 2.0 * room / (dt + (dt * dt + 2.0 * room * self.inv_acceleration).sqrt());
+            if v >= 0.0 { s } else { -s }
         } else {
-            0.0
+            v
         }
     }
 }
@@ -404,11 +406,16 @@ impl Controller {
         check_input("q", q, self.model.dof())?;
         self.model
             .check_positions("reset positions", q, self.params.joint_limit_tolerance)?;
+        self.hold_at(q);
+        Ok(())
+    }
+
+    /// `reset` of checked joint positions.
+    fn hold_at(&mut self, q: &[f64]) {
         self.sync_to(q);
         self.target = self.pose();
         self.target_wrench = Vec6::zeros();
         self.initialized = true;
-        Ok(())
     }
 
     /// Sets the virtual joint positions and velocities directly (e.g. to warm
@@ -616,7 +623,7 @@ impl Controller {
             });
         }
         if !self.initialized {
-            self.reset(q_measured)?;
+            self.hold_at(q_measured);
         }
         self.sensor_raw = Vec6::from(*sensor_wrench);
         if self.params.invert_sensor_wrench {
@@ -629,7 +636,8 @@ impl Controller {
             // manual jog): restart from it, holding still, as `reset` does.
             // This update's command is where the robot already is, so it
             // cannot make it jump; the next one moves on from there.
-            return self.reset(q_measured);
+            self.hold_at(q_measured);
+            return Ok(());
         }
 
         self.q_backup.copy_from_slice(&self.q);
@@ -907,12 +915,7 @@ impl Controller {
         }
         for ((lim, qdd), (q, qd)) in joints.zip(state) {
             let qdd = within(*qdd, lim.acceleration);
-            let mut v = within(*qd + qdd * dt, lim.velocity);
-            let (room, speed) = lim.room(*q, v);
-            if speed * (speed * lim.half_inv_acceleration + dt) > room {
-                let s = lim.braking_speed(room, dt);
-                v = if v >= 0.0 { s } else { -s };
-            }
+            let v = lim.brake(*q, within(*qd + qdd * dt, lim.velocity), dt);
             // Rounding aside the curve keeps x inside; outside the limits it
             // never goes further out than q already is.
             let lower = if *q < lim.lower { *q } else { lim.lower };

@@ -24,7 +24,9 @@ set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(cd "$1" && pwd)
 mode=${2:-check}
-abi=$(sed -n 's/^#define FDCC_ABI_VERSION \([0-9]*\)$/\1/p' "$repo/include/fdcc/fdcc.h")
+# shellcheck source=tests/abi/header.sh
+source "$repo/tests/abi/header.sh"
+abi=$(header_abi_version "$repo/include/fdcc/fdcc.h")
 lib="$build/libfdcc.so.$abi"
 [ -f "$lib" ] || { echo "abi: $lib not found (FDCC_ABI_VERSION $abi)"; exit 1; }
 work="$build/abi"
@@ -39,7 +41,7 @@ probe() {
   local inc=$1 name=$2
   {
     echo '#include <fdcc/fdcc.h>'
-    grep -oE '\bfdcc_[a-z0-9_]+\(' "$inc/fdcc/fdcc.h" | tr -d '(' | sort -u |
+    header_functions "$inc/fdcc/fdcc.h" |
       sed 's/.*/__typeof__(&) *const fdcc_probe_& = \&&;/'
   } > "$work/$name.c"
   cc -g -O0 -fPIC -shared -I"$inc" "$work/$name.c" -o "$work/$name.so"

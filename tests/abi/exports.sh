@@ -6,7 +6,9 @@
 # Usage: exports.sh <build dir> <repo> <C compiler> <libfdcc.a>
 set -euo pipefail
 build=$1 repo=$2 cc=$3 static=$4
-abi=$(sed -n 's/^#define FDCC_ABI_VERSION \([0-9]*\)$/\1/p' "$repo/include/fdcc/fdcc.h")
+# shellcheck source=tests/abi/header.sh
+source "$repo/tests/abi/header.sh"
+abi=$(header_abi_version "$repo/include/fdcc/fdcc.h")
 fail() { echo "exports: $*"; exit 1; }
 so="$build/libfdcc.so.$abi"
 [ -f "$so" ] || fail "$so is missing"
@@ -19,7 +21,7 @@ bad=$(echo "$exported" | grep -vE "^fdcc_[a-z0-9_]+@@FDCC_${abi}\$|^FDCC_${abi}(
 [ -z "$bad" ] && echo "exports: only fdcc_* in FDCC_$abi" || fail "exported beyond fdcc_*@@FDCC_$abi:
 $bad"
 functions=$(echo "$exported" | grep '^fdcc_' | sed 's/@@.*//' | sort)
-declared=$(grep -oE '\bfdcc_[a-z0-9_]+\(' "$repo/include/fdcc/fdcc.h" | tr -d '(' | sort -u)
+declared=$(header_functions "$repo/include/fdcc/fdcc.h")
 [ "$functions" = "$declared" ] || fail "exported and declared functions differ:
 $(diff <(echo "$declared") <(echo "$functions") || true)"
 echo "exports: the $(echo "$functions" | wc -l) functions of fdcc.h, nothing else; SONAME $soname"

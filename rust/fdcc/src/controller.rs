@@ -2,11 +2,13 @@
 //! control summed into one net wrench, a PD controller on it, and the
 //! virtual model's forward dynamics integrated into joint commands.
 
+use crate::cartesian_limits::CartesianLimits;
 use crate::error::{
     Error, JointName, Result, VelocityFault, all_finite, check_finite, check_input,
 };
-use crate::model::{FrameId, Joint, Model};
-use crate::params::Params;
+use crate::model::{FrameId, Joint, JointKind, Model};
+use crate::params::{Params, limit_value};
+use crate::posture::NullSpace;
 use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
 use crate::virtual_dynamics::{EndEffector, Workspace};
 use crate::virtual_model::VirtualModel;
@@ -111,6 +113,18 @@ pub struct Controller {
     consts: StepConstants,
     /// Whether the parameters changed since `consts` were made.
     params_changed: bool,
+    /// The rest posture of the null-space spring, whether the caller set
+    /// it (else each reset and re-sync sets it to where the arm is), the
+    /// spring's buffers and its error.
+    posture: Vec<f64>,
+    posture_is_set: bool,
+    null_space: NullSpace,
+    posture_error: Vec<f64>,
+    /// The Cartesian limits, the joint velocities of a step before the
+    /// speed limit, and the slowest ones the joint limits allow.
+    cartesian: CartesianLimits,
+    v_next: Vec<f64>,
+    v_braked: Vec<f64>,
 }
 
 /// The limits step 8 applies to one joint: the URDF's, capped by the
@@ -135,6 +149,9 @@ struct JointLimits {
     velocity: f64,
     lower: f64,
     upper: f64,
+    /// A revolute joint without position limits: its angle is taken modulo
+    /// a turn where that matters (the posture spring).
+    wraps: bool,
 }
 
 impl JointLimits {
@@ -160,6 +177,19 @@ impl JointLimits {
             velocity,
             lower: joint.lower,
             upper: joint.upper,
+            wraps: joint.kind == JointKind::Revolute && !joint.has_position_limits(),
+        }
+    }
+
+    /// `q - rest`, the shorter way round on a joint that [`wraps`](Self).
+    #[inline]
+    fn posture_error(&self, q: f64, rest: f64) -> f64 {
+        let e = q - rest;
+        if self.wraps {
+            let turn = std::f64::consts::TAU;
+            e - turn * (e / turn).round()
+        } else {
+            e
         }
     }
 
@@ -376,6 +406,13 @@ impl Controller {
             last_step: StepRecord::default(),
             consts: StepConstants::stale(),
             params_changed: false,
+            posture: vec![0.0; n],
+            posture_is_set: false,
+            null_space: NullSpace::new(n),
+            posture_error: vec![0.0; n],
+            cartesian: CartesianLimits::new(params),
+            v_next: vec![0.0; n],
+            v_braked: vec![0.0; n],
         };
         c.refresh_kinematics();
         Ok(c)
@@ -413,6 +450,9 @@ impl Controller {
     /// `reset` of checked joint positions.
     fn hold_at(&mut self, q: &[f64]) {
         self.sync_to(q);
+        if !self.posture_is_set {
+            self.posture.copy_from_slice(q);
+        }
         self.target = self.pose();
         self.target_wrench = Vec6::zeros();
         self.initialized = true;
@@ -480,7 +520,34 @@ impl Controller {
         }
         self.band_span = f64::NAN;
         self.params_changed = true;
+        self.cartesian = CartesianLimits::new(params);
         Ok(())
+    }
+
+    /// Sets the rest posture of the null-space spring (`nullspace_stiffness`)
+    /// to `q_rest`, kept through resets and re-syncs; `None` returns to the
+    /// default, the posture of the last reset or re-sync (from now on: the
+    /// current virtual posture, so nothing moves). The posture must be
+    /// within the joints' position limits. Real-time safe.
+    pub fn set_posture(&mut self, q_rest: Option<&[f64]>) -> Result<()> {
+        match q_rest {
+            Some(q) => {
+                check_input("posture", q, self.model.dof())?;
+                self.model.check_positions("posture", q, 0.0)?;
+                self.posture.copy_from_slice(q);
+                self.posture_is_set = true;
+            }
+            None => {
+                self.posture.copy_from_slice(&self.q);
+                self.posture_is_set = false;
+            }
+        }
+        Ok(())
+    }
+
+    /// The rest posture of the null-space spring.
+    pub fn posture(&self) -> &[f64] {
+        &self.posture
     }
 
     /// Sets the target pose `x_d` of the compliance frame in the base frame.
@@ -803,7 +870,7 @@ impl Controller {
             &(rt * self.target.pos + base.pos),
             &log_rotation(&(rt * self.target.rot)),
         );
-        let mut spring_c = scaled(&p.stiffness, &error_c);
+        let mut spring_c = cap_wrench(scaled(&p.stiffness, &error_c), &p.max_spring_wrench);
         let damper_explicit_c = -scaled(&p.damping, &twist_c);
 
         // 3. Admittance: sensor wrench without bias and tool weight, moved to
@@ -857,13 +924,68 @@ impl Controller {
         // internal motions of the nearly massless links (the null space of a
         // redundant chain, or of any chain at a singularity) die out without
         // the explicit form's step limit dt < 2 I / d.
-        for (t, v) in self.tau.iter_mut().zip(&self.qd) {
-            *t = -p.nullspace_damping * v;
+        // With the posture spring the joint damping of the null-space
+        // velocity is left to it (projected there, it does not push the
+        // tool): here only the rest of the velocity is damped.
+        let posture = p.nullspace_stiffness > 0.0
+            && self.q.len() > 6
+            && self.null_space.prepare(&self.ws) > 0;
+        if posture {
+            let null = self.null_space.null_velocity(&self.qd);
+            for ((t, v), vn) in self.tau.iter_mut().zip(&self.qd).zip(null) {
+                *t = -p.nullspace_damping * (v - vn);
+            }
+        } else {
+            for (t, v) in self.tau.iter_mut().zip(&self.qd) {
+                *t = -p.nullspace_damping * v;
+            }
         }
         let armature = p.nullspace_damping * dt;
         let a_c = self
             .vm
             .solve(&mut self.ws, &k.ee, &self.tau, armature, &control_c);
+        // The posture spring, in the null space of the compliance frame's
+        // Jacobian: it adds nothing to a_c.
+        if posture {
+            let q = if self.kinematics_at_measured {
+                &self.q_kinematics
+            } else {
+                &self.q
+            };
+            for (((e, q), rest), lim) in self
+                .posture_error
+                .iter_mut()
+                .zip(q)
+                .zip(&self.posture)
+                .zip(&self.limits)
+            {
+                *e = lim.posture_error(*q, *rest);
+            }
+            if let Some(posture) = self.null_space.posture_acceleration(
+                &self.ws,
+                self.vm.links(),
+                p.nullspace_stiffness,
+                p.nullspace_damping,
+                armature,
+                dt,
+                &self.posture_error,
+                &self.qd,
+            ) {
+                // Scaled down where it would take a joint past its velocity
+                // or acceleration limit: step 8 would cut that joint alone,
+                // which moves the tool; a scaled null-space motion does not.
+                let mut share = 1.0_f64;
+                let joints = self.limits.iter().zip(&self.qd);
+                for ((lim, qd), (qdd, extra)) in joints.zip(self.ws.qdd.iter().zip(posture)) {
+                    share = share
+                        .min(room_for(qd + qdd * dt, extra * dt, lim.velocity))
+                        .min(room_for(*qdd, *extra, lim.acceleration));
+                }
+                for (qdd, extra) in self.ws.qdd.iter_mut().zip(posture) {
+                    *qdd += share * extra;
+                }
+            }
+        }
 
         // The classical acceleration of the compliance frame this step
         // produced: its spatial acceleration plus [w x v; 0].
@@ -900,6 +1022,10 @@ impl Controller {
         // acceleration, velocity, and the position limits as a braking curve
         // (a joint slows down in time to reach its limit at rest; see
         // `JointLimits::can_stop`).
+        if self.cartesian.active() {
+            self.integrate_within_cartesian_limits(dt, near_limits);
+            return;
+        }
         let joints = self.limits.iter().zip(&self.ws.qdd);
         let state = self.q.iter_mut().zip(&mut self.qd);
         if !near_limits {
@@ -925,6 +1051,94 @@ impl Controller {
         }
         self.kinematics_fresh = false;
     }
+}
+
+impl Controller {
+    /// Step 8 with the Cartesian limits: the step's joint velocities kept
+    /// inside the workspace box, then the joint limits as without them, then
+    /// the speed limit, then the positions. The joint limits come after the
+    /// box (the no-jump rule wins: with finite acceleration limits the
+    /// compliance frame stops at a wall as fast as they allow); the speed
+    /// limit moves the velocities from the joint limits' towards the most
+    /// braked ones they allow, so it keeps them (and the box: both ends of
+    /// that segment move the frame no further out of it).
+    fn integrate_within_cartesian_limits(&mut self, dt: f64, near_limits: bool) {
+        for ((v, qd), qdd) in self.v_next.iter_mut().zip(&self.qd).zip(&self.ws.qdd) {
+            *v = qd + qdd * dt;
+        }
+        if self.cartesian.workspace.is_some() {
+            let pose = self.pose();
+            self.cartesian
+                .hold_in_workspace(&self.ws, &pose, &mut self.v_next, dt);
+        }
+        let joints = self.limits.iter().zip(self.q.iter().zip(&self.qd));
+        for ((lim, (q, qd)), v) in joints.zip(&mut self.v_next) {
+            let a = within((*v - qd) / dt, lim.acceleration);
+            let x = within(qd + a * dt, lim.velocity);
+            *v = if near_limits { lim.brake(*q, x, dt) } else { x };
+        }
+        // The speed limit: from the velocities above (twist `from`) towards
+        // the slowest ones the joints allow in this step (`braked`: the
+        // velocity nearest zero within the acceleration limit, then the
+        // velocity limit and the braking curve), as far as it takes. With no
+        // acceleration limit `braked` is zero and this scales the joint
+        // velocities, so the path keeps its direction.
+        let from = self.ws.reference_twist_of(&self.v_next);
+        let mut t = 0.0;
+        if self.cartesian.too_fast(&from) {
+            let joints = self.limits.iter().zip(self.q.iter().zip(&self.qd));
+            for ((lim, (q, qd)), b) in joints.zip(&mut self.v_braked) {
+                let reach = lim.acceleration * dt;
+                let x = within(between(0.0, qd - reach, qd + reach), lim.velocity);
+                *b = if near_limits { lim.brake(*q, x, dt) } else { x };
+            }
+            let to = self.ws.reference_twist_of(&self.v_braked);
+            t = self.cartesian.speed_fraction(&from, &to);
+        }
+        let joints = self.limits.iter().zip(self.q.iter_mut().zip(&mut self.qd));
+        for ((lim, (q, qd)), (v, b)) in joints.zip(self.v_next.iter().zip(&self.v_braked)) {
+            let v = if t > 0.0 { v + t * (b - v) } else { *v };
+            if near_limits {
+                let lower = if *q < lim.lower { *q } else { lim.lower };
+                let upper = if *q > lim.upper { *q } else { lim.upper };
+                *q = between(*q + v * dt, lower, upper);
+            } else {
+                *q += v * dt;
+            }
+            *qd = v;
+        }
+        self.kinematics_fresh = false;
+    }
+}
+
+/// The largest share `s` in [0, 1] of `extra` with `|base + s extra| <=
+/// limit` (0 if `base` alone is beyond it).
+#[inline]
+fn room_for(base: f64, extra: f64, limit: f64) -> f64 {
+    let room = if extra > 0.0 {
+        (limit - base) / extra
+    } else if extra < 0.0 {
+        (limit + base) / -extra
+    } else {
+        1.0
+    };
+    between(room, 0.0, 1.0)
+}
+
+/// A spring wrench with its force and torque each no larger than
+/// `limits` (0 or `inf`: no limit), directions kept.
+#[inline]
+fn cap_wrench(w: Vec6, limits: &[f64; 2]) -> Vec6 {
+    let cap = |v: Vec3, limit: f64| {
+        let limit = limit_value(limit);
+        let n2 = v.norm_squared();
+        if n2 > limit * limit {
+            v * (limit / n2.sqrt())
+        } else {
+            v
+        }
+    };
+    join(&cap(lin(&w), limits[0]), &cap(ang(&w), limits[1]))
 }
 
 /// What one step formed, in compliance axes, and the rotation into them

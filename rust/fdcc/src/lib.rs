@@ -32,12 +32,14 @@
 //! ```
 #![forbid(unsafe_code)]
 
+mod cartesian_limits;
 mod controller;
 mod dynamics;
 mod error;
 mod kinematics;
 mod model;
 mod params;
+mod posture;
 pub mod spatial;
 mod trig;
 mod urdf;

@@ -107,6 +107,35 @@ pub struct Params {
     /// effector exerts on the environment rather than the one it receives
     /// (DESIGN 3). Default false.
     pub invert_sensor_wrench: bool,
+    /// Stiffness of the null-space posture spring (N m/rad or N/m, the same
+    /// on every joint): a joint-space spring towards the rest posture
+    /// ([`crate::Controller::set_posture`]; by default the posture at the
+    /// last `reset`), projected onto the null space of the compliance
+    /// frame's Jacobian in the virtual model's own dynamics, so it moves the
+    /// joints of a redundant arm (the elbow) and never the tool. It is
+    /// damped by `nullspace_damping`. A chain of six joints or fewer has no
+    /// null space and ignores it. Must be finite and >= 0. Default 0 (off).
+    pub nullspace_stiffness: f64,
+    /// The compliance frame's speed limit `[linear, angular]` (m/s, rad/s),
+    /// enforced on the virtual model: a faster step has its joint velocities
+    /// scaled down, so the tool keeps its path direction. 0 or `inf`: no
+    /// limit (default). Must not be negative or NaN.
+    pub max_cartesian_velocity: [f64; 2],
+    /// The largest spring wrench `[force, torque]` (N, N m): a spring force
+    /// or torque beyond it is scaled down to it, keeping its direction (a
+    /// target 1 m away pulls no harder than this). 0 or `inf`: no limit
+    /// (default). Must not be negative or NaN.
+    pub max_spring_wrench: [f64; 2],
+    /// With `workspace_enabled`, the box in the base frame (m) that the
+    /// compliance frame's origin cannot leave: it stops at a wall and may
+    /// slide along it, whatever the target, the sensor or the gains ask.
+    /// Finite, and `workspace_min < workspace_max` on every axis. Defaults
+    /// `[-1e3; 3]` and `[1e3; 3]`.
+    pub workspace_min: [f64; 3],
+    /// See `workspace_min`.
+    pub workspace_max: [f64; 3],
+    /// Whether the workspace box holds. Default false.
+    pub workspace_enabled: bool,
 }
 
 impl Default for Params {
@@ -136,6 +165,12 @@ impl Default for Params {
             tool_com: [0.0; 3],
             gravity: [0.0, 0.0, -9.81],
             invert_sensor_wrench: false,
+            nullspace_stiffness: 0.0,
+            max_cartesian_velocity: [f64::INFINITY; 2],
+            max_spring_wrench: [f64::INFINITY; 2],
+            workspace_min: [-1e3; 3],
+            workspace_max: [1e3; 3],
+            workspace_enabled: false,
         }
     }
 }
@@ -159,6 +194,23 @@ fn finite_at_least(field: &'static str, v: &[f64], min: f64, reason: &'static st
         }
     }
     Ok(())
+}
+
+/// A limit where 0 and `inf` mean none: NaN and negative values are errors.
+fn limit_or_off(field: &'static str, v: &[f64]) -> Result<()> {
+    match v.iter().position(|x| !(*x >= 0.0)) {
+        Some(i) => Err(invalid(
+            field,
+            Some(i),
+            "must be >= 0 (0 or inf for no limit)",
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A limit of `[f64; N]` as the controller applies it: 0 is none (`inf`).
+pub(crate) fn limit_value(v: f64) -> f64 {
+    if v > 0.0 { v } else { f64::INFINITY }
 }
 
 fn positive_or_inf(field: &'static str, v: f64) -> Result<()> {
@@ -242,6 +294,23 @@ impl Params {
         finite_at_least("tool_mass", &[p.tool_mass], 0.0, "must be >= 0")?;
         finite_at_least("tool_com", &p.tool_com, f64::MIN, "")?;
         finite_at_least("gravity", &p.gravity, f64::MIN, "")?;
+        finite_at_least(
+            "nullspace_stiffness",
+            &[p.nullspace_stiffness],
+            0.0,
+            "must be >= 0",
+        )?;
+        limit_or_off("max_cartesian_velocity", &p.max_cartesian_velocity)?;
+        limit_or_off("max_spring_wrench", &p.max_spring_wrench)?;
+        finite_at_least("workspace_min", &p.workspace_min, f64::MIN, "")?;
+        finite_at_least("workspace_max", &p.workspace_max, f64::MIN, "")?;
+        if let Some(i) = (0..3).find(|&i| !(p.workspace_min[i] < p.workspace_max[i])) {
+            return Err(invalid(
+                "workspace_max",
+                Some(i),
+                "must be greater than workspace_min on every axis",
+            ));
+        }
         Ok(())
     }
 
@@ -359,6 +428,42 @@ mod tests {
                     ..Default::default()
                 },
                 "gravity[1]",
+            ),
+            (
+                Params {
+                    nullspace_stiffness: -1.0,
+                    ..Default::default()
+                },
+                "nullspace_stiffness",
+            ),
+            (
+                Params {
+                    max_cartesian_velocity: [0.25, f64::NAN],
+                    ..Default::default()
+                },
+                "max_cartesian_velocity[1]",
+            ),
+            (
+                Params {
+                    max_spring_wrench: [-5.0, 1.0],
+                    ..Default::default()
+                },
+                "max_spring_wrench[0]",
+            ),
+            (
+                Params {
+                    workspace_min: [0.0, f64::NEG_INFINITY, 0.0],
+                    ..Default::default()
+                },
+                "workspace_min[1]",
+            ),
+            (
+                Params {
+                    workspace_min: [0.0, 0.0, 0.5],
+                    workspace_max: [1.0, 1.0, 0.5],
+                    ..Default::default()
+                },
+                "workspace_max[2]",
             ),
         ];
         for (p, field) in cases {

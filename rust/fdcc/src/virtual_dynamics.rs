@@ -496,6 +496,33 @@ impl Workspace {
     pub(crate) fn reference_velocity(&self) -> &Vec6 {
         &self.reference_velocity
     }
+
+    /// The body carrying the reference frame: the joints up to it move the
+    /// reference frame, the ones after it do not.
+    pub(crate) fn reference_body(&self) -> usize {
+        self.reference_body
+    }
+
+    /// Joint `i`'s motion subspace (reference coordinates, about the
+    /// reference origin) and its body's origin, after the kinematics. Up to
+    /// the reference body the subspaces are the columns of the reference
+    /// frame's Jacobian.
+    pub(crate) fn joint_motion(&self, i: usize) -> (&Vec6, &Vec3) {
+        let body = &self.bodies[i];
+        (&body.s, &body.pos)
+    }
+
+    /// The reference frame's twist (reference coordinates, about its
+    /// origin) for the joint velocities `v`: its Jacobian times `v`.
+    #[inline]
+    pub(crate) fn reference_twist_of(&self, v: &[f64]) -> Vec6 {
+        let b = self.reference_body;
+        let mut t = Vec6::zeros();
+        for (body, v) in self.bodies[..=b].iter().zip(v) {
+            t += body.s * *v;
+        }
+        t
+    }
 }
 
 /// The end effector of the virtual model as the dynamics see it, on the

@@ -130,6 +130,11 @@ impl VirtualModel {
         self.chain.kinematics(ws, q, qd);
     }
 
+    /// The links' point masses.
+    pub(crate) fn links(&self) -> &PointMassLinks {
+        &self.links
+    }
+
     /// Pose of the compliance frame in the base frame after [`Self::kinematics`].
     pub(crate) fn compliance_pose(&self, ws: &Workspace) -> Transform {
         ws.base_in_reference().inverse()

@@ -1,0 +1,318 @@
+//! The null-space posture spring: a joint-space spring towards a rest
+//! posture that moves a redundant arm's self-motion (its elbow) and never
+//! the compliance frame. Section III-B of the paper notes that on redundant
+//! chains the virtual model resolves the redundancy by its own inertia; this
+//! gives that self-motion a place to return to.
+//!
+//! Dynamically consistent: the spring's torque `tau_p` acts through the
+//! virtual model's dynamics with the compliance frame held, so its joint
+//! accelerations `qdd_p` lie in the null space of the frame's Jacobian `J`
+//! and the tool's acceleration is the one it has without the spring. With
+//! `Z` a basis of that null space (`J Z = 0`), `qdd_p = Z beta` and
+//! `Z^T H Z beta = Z^T tau_p`: this is `H^-1 N^T tau_p` for the dynamically
+//! consistent projector `N^T = 1 - J^T (J H^-1 J^T)^-1 J H^-1`, computed
+//! without inverting `H`. `J Z = 0` means the compliance body does not move
+//! along `Z`, so the end effector's inertia and the controller's implicit
+//! inertia (all on that body) drop out of `Z^T H Z`: only the links and the
+//! joints' armature remain, which makes it cheap.
+//!
+//! The spring is implicit (backward Euler, as the joint damping):
+//! `tau_p = -K (e + dt qd + dt^2 qdd)` with `e = q - q_rest`, so a stiff
+//! spring on the nearly massless links cannot make a step unstable.
+
+use crate::spatial::Vec3;
+use crate::virtual_dynamics::{PointMassLinks, Workspace};
+
+/// Below this fraction of the largest entry of the (scaled) Jacobian a pivot
+/// counts as zero: the chain is exactly singular there, and the lost
+/// direction joins the null space.
+const RANK_TOLERANCE: f64 = 1e-9;
+
+/// The buffers of the posture spring for a chain of `n` joints, allocated
+/// once.
+#[derive(Clone, Debug)]
+pub(crate) struct NullSpace {
+    n: usize,
+    /// The compliance frame's Jacobian (6 x n, row major, linear rows scaled
+    /// by the chain's reach), reduced in place to row echelon form.
+    a: Vec<f64>,
+    /// The column order of the elimination (pivot columns first).
+    cols: Vec<usize>,
+    /// The basis of the null space, one column of n after the other.
+    z: Vec<f64>,
+    /// Per basis vector and body: the velocity of the body's origin (where
+    /// its point mass is) and the body's angular velocity.
+    point_velocity: Vec<Vec3>,
+    angular_velocity: Vec<Vec3>,
+    /// `Z^T H Z` (m x m, row major), factorised in place; the right-hand
+    /// side, then the solution.
+    g: Vec<f64>,
+    beta: Vec<f64>,
+    /// The spring's joint accelerations (or the null-space velocity).
+    qdd: Vec<f64>,
+    /// The null space's dimension at the last `prepare`.
+    m: usize,
+}
+
+impl NullSpace {
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            n,
+            a: vec![0.0; 6 * n],
+            cols: (0..n).collect(),
+            z: vec![0.0; n * n],
+            point_velocity: vec![Vec3::zeros(); n * n],
+            angular_velocity: vec![Vec3::zeros(); n * n],
+            g: vec![0.0; n * n],
+            beta: vec![0.0; n],
+            qdd: vec![0.0; n],
+            m: 0,
+        }
+    }
+
+    /// Finds the null space of the compliance frame's Jacobian at the
+    /// kinematics in `ws`; returns its dimension (0: none, the spring has
+    /// nothing to act in). The other methods use it.
+    pub(crate) fn prepare(&mut self, ws: &Workspace) -> usize {
+        self.m = self.null_basis(ws);
+        self.m
+    }
+
+    /// The part of the joint velocities `qd` in the null space (the
+    /// orthogonal projection onto it), which the posture spring's damping
+    /// acts on: the joint damping's torque on it is applied, projected, by
+    /// [`NullSpace::posture_acceleration`] (unprojected it would push the
+    /// tool).
+    pub(crate) fn null_velocity(&mut self, qd: &[f64]) -> &[f64] {
+        let (n, m) = (self.n, self.m);
+        for k in 0..m {
+            let zk = &self.z[k * n..(k + 1) * n];
+            self.beta[k] = dot(zk, qd);
+            for l in 0..=k {
+                self.g[k * m + l] = dot(zk, &self.z[l * n..(l + 1) * n]);
+            }
+        }
+        self.qdd.fill(0.0);
+        if cholesky_solve(&mut self.g[..m * m], &mut self.beta[..m], m) {
+            self.combine();
+        }
+        &self.qdd
+    }
+
+    /// The posture spring's joint accelerations (in the null space found by
+    /// [`NullSpace::prepare`]) for a step whose accelerations without it are
+    /// `ws.qdd` (after the forward dynamics in `ws`), or `None`. `error` is
+    /// `q - q_rest` per joint, `qd` the velocities, `damping` the joint
+    /// damping `d` and `armature` its implicit share `d dt`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn posture_acceleration(
+        &mut self,
+        ws: &Workspace,
+        links: &PointMassLinks,
+        stiffness: f64,
+        damping: f64,
+        armature: f64,
+        dt: f64,
+        error: &[f64],
+        qd: &[f64],
+    ) -> Option<&[f64]> {
+        let m = self.m;
+        if m == 0 {
+            return None;
+        }
+        let n = self.n;
+        self.body_motions(ws, m);
+        let qdd = &ws.qdd;
+        // G = Z^T (H_links + (armature + K dt^2) 1) Z, and the right-hand side
+        // -K Z^T (e + dt qd + dt^2 qdd) - d Z^T qd: the spring and the
+        // explicit part of the damping of the null-space velocity (Z^T qd =
+        // Z^T qd_null).
+        let diagonal = armature + stiffness * dt * dt;
+        for k in 0..m {
+            let zk = &self.z[k * n..(k + 1) * n];
+            let mut r = 0.0;
+            for i in 0..n {
+                r += zk[i] * (error[i] + dt * qd[i] + dt * dt * qdd[i]);
+            }
+            self.beta[k] = -stiffness * r - damping * dot(zk, qd);
+            for l in 0..=k {
+                let zl = &self.z[l * n..(l + 1) * n];
+                let (uk, ul) = (
+                    &self.point_velocity[k * n..(k + 1) * n],
+                    &self.point_velocity[l * n..(l + 1) * n],
+                );
+                let (wk, wl) = (
+                    &self.angular_velocity[k * n..(k + 1) * n],
+                    &self.angular_velocity[l * n..(l + 1) * n],
+                );
+                let mut h = 0.0;
+                for i in 0..n {
+                    h += links.mass * uk[i].dot(&ul[i])
+                        + links.rot * wk[i].dot(&wl[i])
+                        + diagonal * zk[i] * zl[i];
+                }
+                self.g[k * m + l] = h;
+            }
+        }
+        if !cholesky_solve(&mut self.g[..m * m], &mut self.beta[..m], m) {
+            // Not positive definite: only NaN in the state gets here, and
+            // the update's finiteness check deals with that.
+            return None;
+        }
+        self.qdd.fill(0.0);
+        self.combine();
+        Some(&self.qdd)
+    }
+
+    /// `qdd += Z beta`.
+    fn combine(&mut self) {
+        let n = self.n;
+        for k in 0..self.m {
+            let b = self.beta[k];
+            for (a, z) in self.qdd.iter_mut().zip(&self.z[k * n..(k + 1) * n]) {
+                *a += z * b;
+            }
+        }
+    }
+
+    /// A basis of the null space of the compliance frame's Jacobian in `z`
+    /// by Gauss-Jordan elimination with complete pivoting; returns its
+    /// dimension. The joints after the compliance body have zero columns,
+    /// so each is a basis vector of its own.
+    fn null_basis(&mut self, ws: &Workspace) -> usize {
+        let n = self.n;
+        let b = ws.reference_body();
+        // Metres and radians side by side: the linear rows are divided by
+        // the chain's reach so that both kinds of entries are about 1.
+        let reach = (0..=b)
+            .map(|i| ws.joint_motion(i).1.norm())
+            .fold(0.0, f64::max);
+        let scale = if reach > 0.0 { 1.0 / reach } else { 1.0 };
+        for c in 0..n {
+            let s = ws.joint_motion(c).0;
+            for r in 0..6 {
+                let v = if c > b {
+                    0.0
+                } else if r < 3 {
+                    s[r] * scale
+                } else {
+                    s[r]
+                };
+                self.a[r * n + c] = v;
+            }
+            self.cols[c] = c;
+        }
+        let a = &mut self.a;
+        let cols = &mut self.cols;
+        let mut tolerance = 0.0;
+        let mut rank = 0;
+        while rank < 6 && rank < n {
+            let (mut best, mut pr, mut pc) = (0.0, rank, rank);
+            for r in rank..6 {
+                for (j, &c) in cols.iter().enumerate().skip(rank) {
+                    let v = a[r * n + c].abs();
+                    if v > best {
+                        (best, pr, pc) = (v, r, j);
+                    }
+                }
+            }
+            if rank == 0 {
+                tolerance = RANK_TOLERANCE * best;
+            }
+            // `!(>)`: NaN ends it too.
+            if !(best > tolerance) {
+                break;
+            }
+            if pr != rank {
+                for c in 0..n {
+                    a.swap(rank * n + c, pr * n + c);
+                }
+            }
+            cols.swap(rank, pc);
+            let pivot_col = cols[rank];
+            let inv = 1.0 / a[rank * n + pivot_col];
+            for c in 0..n {
+                a[rank * n + c] *= inv;
+            }
+            for r in 0..6 {
+                let f = a[r * n + pivot_col];
+                if r != rank && f != 0.0 {
+                    for c in 0..n {
+                        a[r * n + c] -= f * a[rank * n + c];
+                    }
+                }
+            }
+            rank += 1;
+        }
+        // Each free column f: z_f = 1, and the pivot columns' entries that
+        // cancel it, -a[r][f].
+        let m = n - rank;
+        for k in 0..m {
+            let free = cols[rank + k];
+            let zk = &mut self.z[k * n..(k + 1) * n];
+            zk.fill(0.0);
+            zk[free] = 1.0;
+            for r in 0..rank {
+                zk[cols[r]] = -a[r * n + free];
+            }
+        }
+        m
+    }
+
+    /// The bodies' motion along each basis vector: spatial velocities summed
+    /// from the base, then the velocity of each body's origin.
+    fn body_motions(&mut self, ws: &Workspace, m: usize) {
+        let n = self.n;
+        for k in 0..m {
+            let zk = &self.z[k * n..(k + 1) * n];
+            let (mut v, mut w) = (Vec3::zeros(), Vec3::zeros());
+            for i in 0..n {
+                let (s, p) = ws.joint_motion(i);
+                v += Vec3::new(s[0], s[1], s[2]) * zk[i];
+                w += Vec3::new(s[3], s[4], s[5]) * zk[i];
+                self.point_velocity[k * n + i] = v + w.cross(p);
+                self.angular_velocity[k * n + i] = w;
+            }
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Solves `G x = rhs` in place for a symmetric positive definite `G` (m x m,
+/// row major, lower triangle read) by Cholesky; false if it is not.
+pub(crate) fn cholesky_solve(g: &mut [f64], rhs: &mut [f64], m: usize) -> bool {
+    for i in 0..m {
+        for j in 0..=i {
+            let mut s = g[i * m + j];
+            for k in 0..j {
+                s -= g[i * m + k] * g[j * m + k];
+            }
+            if i == j {
+                if !(s > 0.0) {
+                    return false;
+                }
+                g[i * m + i] = s.sqrt();
+            } else {
+                g[i * m + j] = s / g[j * m + j];
+            }
+        }
+    }
+    for i in 0..m {
+        let mut s = rhs[i];
+        for k in 0..i {
+            s -= g[i * m + k] * rhs[k];
+        }
+        rhs[i] = s / g[i * m + i];
+    }
+    for i in (0..m).rev() {
+        let mut s = rhs[i];
+        for k in i + 1..m {
+            s -= g[k * m + i] * rhs[k];
+        }
+        rhs[i] = s / g[i * m + i];
+    }
+    true
+}

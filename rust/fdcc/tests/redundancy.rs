@@ -1,0 +1,296 @@
+//! The null-space posture spring on seven-joint arms (`nullspace_stiffness`,
+//! `Controller::set_posture`): the elbow, pushed along the arm's self-motion,
+//! returns to the rest posture while the tool stays on its target; the tool's
+//! dynamics do not change; a six-joint arm does not notice it.
+#![allow(clippy::unwrap_used)]
+
+mod common;
+
+use common::{ARM7, NoJump, UR10};
+use fdcc::spatial::{Vec3, log_rotation};
+use fdcc::{Controller, Data, Error, FrameId, Model, Params, Transform};
+use fdcc::{forward_kinematics, frame_pose, jacobian};
+use nalgebra::{DVector, Vector6};
+use std::path::PathBuf;
+
+/// A seven-joint chain, its tool link and a start away from singularities
+/// and limits.
+struct Arm {
+    name: &'static str,
+    model: Model,
+    tool: &'static str,
+    q0: Vec<f64>,
+}
+
+/// example-robot-data's robots (tests/kdl/fetch_robot_data.sh caches the
+/// PyPI package; tests/run.sh exports the directory as FDCC_ROBOT_DATA).
+fn robot_data() -> PathBuf {
+    if let Ok(dir) = std::env::var("FDCC_ROBOT_DATA") {
+        return PathBuf::from(dir);
+    }
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/kdl/fetch_robot_data.sh"
+    );
+    let out = std::process::Command::new("bash")
+        .arg(script)
+        .output()
+        .expect("run fetch_robot_data.sh");
+    assert!(out.status.success(), "fetch_robot_data.sh failed: {out:?}");
+    PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
+}
+
+fn arms() -> Vec<Arm> {
+    let data = robot_data();
+    let load = |file: &str, base: &str, tip: &str| {
+        let urdf = std::fs::read_to_string(data.join(file)).expect("example-robot-data URDF");
+        Model::from_urdf(&urdf, base, tip).expect("chain")
+    };
+    vec![
+        Arm {
+            name: "arm7",
+            model: ARM7.model(),
+            tool: "tcp",
+            q0: ARM7.q0.to_vec(),
+        },
+        Arm {
+            name: "panda",
+            model: load(
+                "panda_description/urdf/panda.urdf",
+                "panda_link0",
+                "panda_hand_tcp",
+            ),
+            tool: "panda_hand_tcp",
+            q0: vec![0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.8],
+        },
+        Arm {
+            name: "xarm7",
+            model: load("xarm_description/urdf/xarm7.urdf", "world", "link_eef"),
+            tool: "link_eef",
+            q0: vec![0.1, -0.3, 0.2, 1.0, 0.1, 1.2, 0.2],
+        },
+    ]
+}
+
+fn tool_pose(model: &Model, tool: FrameId, q: &[f64]) -> Transform {
+    let mut data = Data::new(model);
+    forward_kinematics(model, &mut data, q).unwrap();
+    frame_pose(model, &data, tool)
+}
+
+/// Position and orientation error of `pose` from `target` (m, rad).
+fn pose_error(pose: &Transform, target: &Transform) -> (f64, f64) {
+    (
+        (pose.pos - target.pos).norm(),
+        log_rotation(&(target.rot * pose.rot.transpose())).norm(),
+    )
+}
+
+/// `q0` moved along the arm's self-motion (the tool pose held, by Newton
+/// steps onto it) until the joints have travelled `distance` (rad): the
+/// elbow pushed away.
+fn self_motion(model: &Model, tool: FrameId, q0: &[f64], distance: f64) -> Vec<f64> {
+    let target = tool_pose(model, tool, q0);
+    let mut data = Data::new(model);
+    let mut q = DVector::from_column_slice(q0);
+    let mut previous: Option<DVector<f64>> = None;
+    let steps = 200;
+    for _ in 0..steps {
+        forward_kinematics(model, &mut data, q.as_slice()).unwrap();
+        let j = jacobian(model, &mut data, tool).clone();
+        let eig = (j.transpose() * &j).symmetric_eigen();
+        let (k, _) = eig
+            .eigenvalues
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .unwrap();
+        let mut dir = eig.eigenvectors.column(k).into_owned();
+        if previous.as_ref().is_some_and(|p| p.dot(&dir) < 0.0) {
+            dir = -dir;
+        }
+        q += &dir * (distance / steps as f64);
+        previous = Some(dir);
+        for _ in 0..3 {
+            forward_kinematics(model, &mut data, q.as_slice()).unwrap();
+            let pose = frame_pose(model, &data, tool);
+            let e = Vector6::from_iterator(
+                (target.pos - pose.pos).iter().copied().chain(
+                    log_rotation(&(target.rot * pose.rot.transpose()))
+                        .iter()
+                        .copied(),
+                ),
+            );
+            let j = jacobian(model, &mut data, tool).clone();
+            q += j.pseudo_inverse(1e-12).unwrap() * e;
+        }
+    }
+    let (dp, dr) = pose_error(&tool_pose(model, tool, q.as_slice()), &target);
+    assert!(
+        dp < 1e-10 && dr < 1e-10,
+        "self-motion left the pose: {dp} m {dr} rad"
+    );
+    q.as_slice().to_vec()
+}
+
+fn params(stiffness: f64) -> Params {
+    Params {
+        nullspace_stiffness: stiffness,
+        internal_rate: std::env::var("RATE")
+            .map(|r| r.parse().unwrap())
+            .unwrap_or(1000.0),
+        link_mass: std::env::var("LM")
+            .map(|r| r.parse().unwrap())
+            .unwrap_or(0.01),
+        ..Params::default()
+    }
+}
+
+/// The elbow pushed along the self-motion returns to the rest posture with
+/// the spring (0.5 N m/rad: a time constant of nullspace_damping / K = 0.2 s),
+/// and stays pushed without it; the tool stays within 0.1 mm and 0.1 mrad of
+/// its target all along; the no-jump rule holds.
+#[test]
+fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
+    for arm in arms() {
+        let tool = arm.model.frame_id(arm.tool).unwrap();
+        let pushed = self_motion(&arm.model, tool, &arm.q0, 0.4);
+        let away = common::max_diff(&pushed, &arm.q0);
+        assert!(
+            away > 0.05,
+            "{}: the push moved a joint {away} rad",
+            arm.name
+        );
+        for stiffness in [0.0, 0.5] {
+            let mut c =
+                Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
+            c.reset(&arm.q0).unwrap();
+            let target = *c.target_pose();
+            assert_eq!(
+                c.posture(),
+                &arm.q0[..],
+                "the default rest posture is reset's"
+            );
+            c.set_virtual_state(&pushed, &vec![0.0; 7]).unwrap();
+            let mut rule = NoJump::new(&c);
+            let (mut worst_p, mut worst_r) = (0.0_f64, 0.0_f64);
+            let period = 0.008;
+            for _ in 0..750 {
+                let q = c.q_command().to_vec();
+                c.update(&q, &[0.0; 6], period).unwrap();
+                rule.check(&c, &q, period).unwrap();
+                let (dp, dr) = pose_error(&tool_pose(&arm.model, tool, c.q_command()), &target);
+                worst_p = worst_p.max(dp);
+                worst_r = worst_r.max(dr);
+            }
+            let left = common::max_diff(c.q_command(), &arm.q0);
+            let name = arm.name;
+            println!(
+                "{name} K={stiffness}: posture error {left:.2e} rad after 6 s, tool within {worst_p:.2e} m {worst_r:.2e} rad"
+            );
+            assert!(worst_p < 1e-4 && worst_r < 1e-4, "{name} K={stiffness}: tool moved");
+            if stiffness > 0.0 {
+                assert!(left < 1e-3, "{name}: the elbow did not return ({left} rad)");
+            } else {
+                assert!(left > 0.5 * away, "{name}: the elbow came back by itself");
+            }
+        }
+    }
+}
+
+/// Dynamic consistency: from a posture away from the rest one, a step with
+/// the spring accelerates the compliance frame exactly as one without it,
+/// while the joints accelerate differently (the spring does act).
+#[test]
+fn the_spring_does_not_change_the_tools_acceleration() {
+    for arm in arms() {
+        let tool = arm.model.frame_id(arm.tool).unwrap();
+        let pushed = self_motion(&arm.model, tool, &arm.q0, 0.3);
+        let run = |stiffness: f64| {
+            let mut c =
+                Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
+            c.reset(&pushed).unwrap();
+            c.set_posture(Some(&arm.q0)).unwrap();
+            // A target off the pose and a push: the tool accelerates.
+            let mut target = *c.target_pose();
+            target.pos += Vec3::new(0.01, -0.02, 0.005);
+            c.set_target_pose(&target).unwrap();
+            let q = c.q_command().to_vec();
+            c.update(&q, &[3.0, 1.0, -2.0, 0.1, 0.0, 0.2], 0.001)
+                .unwrap();
+            (c.state().acceleration, c.qd_command().to_vec())
+        };
+        let (a0, qd0) = run(0.0);
+        let (a1, qd1) = run(20.0);
+        let scale = a0.norm();
+        assert!(scale > 1.0, "{}: the tool should accelerate", arm.name);
+        assert!(
+            (a1 - a0).norm() <= 1e-9 * scale,
+            "{}: tool acceleration {a0} vs {a1}",
+            arm.name
+        );
+        let joints = common::max_diff(&qd0, &qd1);
+        assert!(
+            joints > 1e-4,
+            "{}: the spring did nothing ({joints})",
+            arm.name
+        );
+    }
+}
+
+/// On a six-joint arm there is no null space: the spring and a rest posture
+/// elsewhere change no command.
+#[test]
+fn a_six_joint_arm_ignores_the_posture_spring() {
+    let mut plain = UR10.controller(&Params::default());
+    let mut sprung = UR10.controller(&params(50.0));
+    sprung
+        .set_posture(Some(&[0.0, -1.0, 1.0, -1.0, -1.0, 0.0]))
+        .unwrap();
+    for c in [&mut plain, &mut sprung] {
+        let mut target = *c.target_pose();
+        target.pos += Vec3::new(0.05, 0.02, -0.03);
+        c.set_target_pose(&target).unwrap();
+    }
+    for k in 0..250 {
+        let w = [5.0 * (k as f64 * 0.1).sin(), 0.0, 2.0, 0.0, 0.1, 0.0];
+        let q = plain.q_command().to_vec();
+        plain.update(&q, &w, 0.008).unwrap();
+        sprung.update(&q, &w, 0.008).unwrap();
+        assert_eq!(plain.q_command(), sprung.q_command(), "update {k}");
+    }
+}
+
+/// The rest posture: sizes, NaN and positions outside the limits are
+/// rejected and change nothing; `None` returns to the default (the posture
+/// now, then each reset's).
+#[test]
+fn set_posture_checks_its_input() {
+    let mut c = Controller::new(&ARM7.model(), "tcp", "sensor_link", &params(5.0)).unwrap();
+    c.reset(ARM7.q0).unwrap();
+    let q0 = ARM7.q0.to_vec();
+    assert!(matches!(
+        c.set_posture(Some(&[0.0; 6])),
+        Err(Error::Dimension { .. })
+    ));
+    let mut nan = q0.clone();
+    nan[2] = f64::NAN;
+    assert!(c.set_posture(Some(&nan)).is_err());
+    let upper = c.model().joints()[3].upper;
+    let mut out = q0.clone();
+    out[3] = upper + 0.01;
+    let err = c.set_posture(Some(&out)).unwrap_err().to_string();
+    assert!(err.contains(&c.model().joints()[3].name), "{err}");
+    assert_eq!(c.posture(), &q0[..], "a rejected posture changes nothing");
+    let mut rest = q0.clone();
+    rest[0] += 0.2;
+    c.set_posture(Some(&rest)).unwrap();
+    c.reset(&q0).unwrap();
+    assert_eq!(c.posture(), &rest[..], "a set posture survives a reset");
+    c.set_posture(None).unwrap();
+    assert_eq!(c.posture(), c.q_command());
+    let mut other = q0.clone();
+    other[1] += 0.1;
+    c.reset(&other).unwrap();
+    assert_eq!(c.posture(), &other[..], "the default follows reset again");
+}

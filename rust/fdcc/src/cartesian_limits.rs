@@ -1,11 +1,12 @@
 //! Cartesian limits on the virtual model's motion: a speed limit on the
-//! compliance frame and a workspace box its origin cannot leave. Both act on
-//! the joint velocities of a step, so the command respects them whatever the
-//! target, the sensor or the gains do; the joint limits of step 8 stay in
-//! force (the no-jump rule wins where the two disagree, see the functions).
+//! compliance frame and a workspace box its origin cannot leave, so the
+//! command respects them whatever the target, the sensor or the gains do.
+//! The box is a wall the virtual end effector meets (a contact force in the
+//! controller's step); the speed limit acts on the step's joint velocities.
+//! The joint limits of step 8 stay in force: the no-jump rule wins where the
+//! two disagree (see `Controller::integrate_within_cartesian_limits`).
 
 use crate::params::{Params, limit_value};
-use crate::posture::cholesky_solve;
 use crate::spatial::{Transform, Vec3, Vec6, ang, lin};
 use crate::virtual_dynamics::Workspace;
 
@@ -13,7 +14,7 @@ use crate::virtual_dynamics::Workspace;
 /// the joints' acceleration limits could not stop it at the wall) is
 /// brought back, at most (m/s); also what takes up the rounding and the
 /// curvature of a step that slides along a wall.
-pub(crate) const WORKSPACE_RETURN_SPEED: f64 = 1e-3;
+pub(crate) const WORKSPACE_RETURN_SPEED: f64 = 0.01;
 
 /// The limits as a step applies them (from [`Params`]).
 #[derive(Clone, Copy, Debug)]
@@ -71,66 +72,41 @@ impl CartesianLimits {
         t_lin.max(t_ang)
     }
 
-    /// Changes the joint velocities `v` of a step of `dt` so that the
-    /// compliance frame (at `pose` in the base frame) does not leave the
-    /// box: the velocity of its origin along each wall it would cross is cut
-    /// to what reaches the wall, by the least change of the joint velocities
-    /// that leaves every other component of its twist as it is (it slides
-    /// along the wall and turns as before). Returns whether it changed `v`.
-    pub(crate) fn hold_in_workspace(
+    /// How the velocity of the compliance frame's origin (base axes) must
+    /// change along each axis for a step of `dt` from `pose` with the joint
+    /// velocities `v` to stay inside the box, and 0 where it need not (and
+    /// everywhere without a box). Towards a wall the speed `u` is held to a
+    /// braking curve: the joints brought to rest together, in `stop_time`
+    /// at their acceleration limits (0 without), stop the frame within `u
+    /// stop_time / 2`, so a step may move at `u` only if `u (dt + stop_time /
+    /// 2)` is within the distance to the wall. Outside the box (it started
+    /// there, or the curve did not hold because the kinematics changed on
+    /// the way) it may not go further out, and comes back at
+    /// [`WORKSPACE_RETURN_SPEED`].
+    pub(crate) fn wall_change(
         &self,
         ws: &Workspace,
         pose: &Transform,
-        v: &mut [f64],
+        v: &[f64],
         dt: f64,
-    ) -> bool {
+        stop_time: f64,
+    ) -> Vec3 {
         let Some((lo, hi)) = self.workspace else {
-            return false;
+            return Vec3::zeros();
         };
-        let twist = ws.reference_twist_of(v);
-        let velocity = pose.rot * lin(&twist);
+        let velocity = pose.rot * lin(&ws.reference_twist_of(v));
         let mut change = Vec3::zeros();
         for k in 0..3 {
             let p = pose.pos[k];
-            // Inside, a step may end on the wall; outside, it may not go
-            // further out and comes back at the return speed.
-            let up = ((hi[k] - p) / dt).max(-WORKSPACE_RETURN_SPEED);
-            let down = ((lo[k] - p) / dt).min(WORKSPACE_RETURN_SPEED);
+            let span = dt + 0.5 * stop_time;
+            let up = ((hi[k] - p) / span).max(-WORKSPACE_RETURN_SPEED);
+            let down = ((lo[k] - p) / span).min(WORKSPACE_RETURN_SPEED);
             if velocity[k] > up {
                 change[k] = up - velocity[k];
             } else if velocity[k] < down {
                 change[k] = down - velocity[k];
             }
         }
-        if change == Vec3::zeros() {
-            return false;
-        }
-        // The least-norm joint velocity change with J dv = [R^T change; 0]:
-        // dv = J^T y, (J J^T) y = [R^T change; 0], regularised a little so a
-        // singular chain still gets an answer.
-        let target = pose.rot.transpose() * change;
-        let mut y = [target.x, target.y, target.z, 0.0, 0.0, 0.0];
-        let b = ws.reference_body();
-        let mut jjt = [0.0; 36];
-        for i in 0..=b {
-            let s = ws.joint_motion(i).0;
-            for r in 0..6 {
-                for c in 0..=r {
-                    jjt[r * 6 + c] += s[r] * s[c];
-                }
-            }
-        }
-        let trace: f64 = (0..6).map(|i| jjt[i * 7]).sum();
-        for i in 0..6 {
-            jjt[i * 7] += 1e-12 * trace;
-        }
-        if !cholesky_solve(&mut jjt, &mut y, 6) {
-            return false;
-        }
-        let y = Vec6::from(y);
-        for (i, v) in v.iter_mut().enumerate().take(b + 1) {
-            *v += ws.joint_motion(i).0.dot(&y);
-        }
-        true
+        change
     }
 }

@@ -125,6 +125,12 @@ pub struct Controller {
     cartesian: CartesianLimits,
     v_next: Vec<f64>,
     v_braked: Vec<f64>,
+    /// The workspace walls' buffers: the accelerations of the step's forward
+    /// dynamics, the step's accelerations before the contacts, and per wall
+    /// the accelerations of a unit contact force.
+    qdd_solved: Vec<f64>,
+    qdd_total: Vec<f64>,
+    wall_units: Vec<f64>,
 }
 
 /// The limits step 8 applies to one joint: the URDF's, capped by the
@@ -413,6 +419,9 @@ impl Controller {
             cartesian: CartesianLimits::new(params),
             v_next: vec![0.0; n],
             v_braked: vec![0.0; n],
+            qdd_solved: vec![0.0; n],
+            qdd_total: vec![0.0; n],
+            wall_units: vec![0.0; 3 * n],
         };
         c.refresh_kinematics();
         Ok(c)
@@ -941,9 +950,13 @@ impl Controller {
             }
         }
         let armature = p.nullspace_damping * dt;
+        let ee = k.ee;
         let a_c = self
             .vm
-            .solve(&mut self.ws, &k.ee, &self.tau, armature, &control_c);
+            .solve(&mut self.ws, &ee, &self.tau, armature, &control_c);
+        if self.cartesian.workspace.is_some() {
+            self.qdd_solved.copy_from_slice(&self.ws.qdd);
+        }
         // The posture spring, in the null space of the compliance frame's
         // Jacobian: it adds nothing to a_c.
         if posture {
@@ -986,6 +999,13 @@ impl Controller {
                 }
             }
         }
+
+        let a_c = if self.cartesian.workspace.is_some() {
+            a_c + self.hold_in_workspace(&ee, armature, &control_c, &a_c, dt)
+        } else {
+            a_c
+        };
+        let (p, k) = (&self.params, &self.consts);
 
         // The classical acceleration of the compliance frame this step
         // produced: its spatial acceleration plus [w x v; 0].
@@ -1054,22 +1074,111 @@ impl Controller {
 }
 
 impl Controller {
-    /// Step 8 with the Cartesian limits: the step's joint velocities kept
-    /// inside the workspace box, then the joint limits as without them, then
-    /// the speed limit, then the positions. The joint limits come after the
-    /// box (the no-jump rule wins: with finite acceleration limits the
-    /// compliance frame stops at a wall as fast as they allow); the speed
+    /// The workspace box's walls as contacts of the virtual end effector
+    /// (step 7): where the step would take the compliance frame's origin
+    /// through a wall, a force along the wall's normal on the end effector,
+    /// the one that makes its velocity along the normal just reach the wall,
+    /// found from the model's response to a unit force there (one more
+    /// forward dynamics per wall). A contact force acts through the
+    /// model's own dynamics, so the end effector slides along the wall as
+    /// the other forces on it say (a pure velocity correction would let the
+    /// force into the wall leak sideways through the links' inertia).
+    /// Adds the contact's joint accelerations to `ws.qdd` and returns its
+    /// acceleration of the compliance frame (spatial, compliance axes).
+    fn hold_in_workspace(
+        &mut self,
+        ee: &EndEffector,
+        armature: f64,
+        control_c: &Vec6,
+        a_c: &Vec6,
+        dt: f64,
+    ) -> Vec6 {
+        for ((v, qd), qdd) in self.v_next.iter_mut().zip(&self.qd).zip(&self.ws.qdd) {
+            *v = qd + qdd * dt;
+        }
+        let pose = self.pose();
+        let stop_time = self
+            .limits
+            .iter()
+            .zip(&self.v_next)
+            .fold(0.0, |t: f64, (lim, v)| {
+                t.max(v.abs() * lim.inv_acceleration)
+            });
+        let change = self
+            .cartesian
+            .wall_change(&self.ws, &pose, &self.v_next, dt, stop_time);
+        let walls: [usize; 3] = [0, 1, 2];
+        let mut active = [false; 3];
+        for k in walls {
+            active[k] = change[k] != 0.0;
+        }
+        if !active.iter().any(|a| *a) {
+            return Vec6::zeros();
+        }
+        // The step's accelerations so far (with the posture spring's).
+        self.qdd_total.copy_from_slice(&self.ws.qdd);
+        let n = self.q.len();
+        // Per wall: the joint accelerations and the compliance frame's
+        // acceleration a unit force along its base axis adds, and the base
+        // velocity change of the frame's origin it makes in one step.
+        let mut unit_a = [Vec6::zeros(); 3];
+        let mut response = [[0.0; 3]; 3];
+        for k in walls.into_iter().filter(|k| active[*k]) {
+            let dir = pose.rot.transpose() * Vec3::ith(k, 1.0);
+            let wrench = control_c + join(&dir, &Vec3::zeros());
+            let a = self
+                .vm
+                .solve(&mut self.ws, ee, &self.tau, armature, &wrench);
+            unit_a[k] = a - a_c;
+            let unit = &mut self.wall_units[k * n..(k + 1) * n];
+            for ((u, q), q0) in unit.iter_mut().zip(&self.ws.qdd).zip(&self.qdd_solved) {
+                *u = q - q0;
+            }
+            let dv = pose.rot * lin(&unit_a[k]) * dt;
+            for (r, row) in response.iter_mut().enumerate() {
+                row[k] = dv[r];
+            }
+        }
+        // The forces, pushing only (a wall cannot pull): solved for the
+        // walls together, a wall whose force would pull is let go and the
+        // rest solved again.
+        let mut force = [0.0; 3];
+        for _ in 0..3 {
+            force = solve_contacts(&response, &change, &active);
+            let mut pulling = false;
+            for k in walls {
+                if active[k] && force[k] * change[k] < 0.0 {
+                    active[k] = false;
+                    pulling = true;
+                }
+            }
+            if !pulling {
+                break;
+            }
+        }
+        self.ws.qdd.copy_from_slice(&self.qdd_total);
+        let mut extra = Vec6::zeros();
+        for k in walls.into_iter().filter(|k| active[*k]) {
+            let unit = &self.wall_units[k * n..(k + 1) * n];
+            for (q, u) in self.ws.qdd.iter_mut().zip(unit) {
+                *q += force[k] * u;
+            }
+            extra += unit_a[k] * force[k];
+        }
+        extra
+    }
+
+    /// Step 8 with the Cartesian limits: the joint limits as without them
+    /// (after the workspace's walls acted in the dynamics, step 7: the
+    /// no-jump rule wins, so with finite acceleration limits the compliance
+    /// frame stops at a wall as fast as they allow), then the speed limit,
+    /// then the positions. The speed
     /// limit moves the velocities from the joint limits' towards the most
     /// braked ones they allow, so it keeps them (and the box: both ends of
     /// that segment move the frame no further out of it).
     fn integrate_within_cartesian_limits(&mut self, dt: f64, near_limits: bool) {
         for ((v, qd), qdd) in self.v_next.iter_mut().zip(&self.qd).zip(&self.ws.qdd) {
             *v = qd + qdd * dt;
-        }
-        if self.cartesian.workspace.is_some() {
-            let pose = self.pose();
-            self.cartesian
-                .hold_in_workspace(&self.ws, &pose, &mut self.v_next, dt);
         }
         let joints = self.limits.iter().zip(self.q.iter().zip(&self.qd));
         for ((lim, (q, qd)), v) in joints.zip(&mut self.v_next) {
@@ -1109,6 +1218,51 @@ impl Controller {
         }
         self.kinematics_fresh = false;
     }
+}
+
+/// The contact forces `f` on the `active` walls with `response f = change`
+/// there (Gaussian elimination with partial pivoting on at most 3 x 3);
+/// 0 on the others, and where the walls' responses are degenerate.
+// An elimination reads as indices.
+#[allow(clippy::needless_range_loop)]
+fn solve_contacts(response: &[[f64; 3]; 3], change: &Vec3, active: &[bool; 3]) -> [f64; 3] {
+    let mut map = [0usize; 3];
+    let mut m = 0;
+    for k in 0..3 {
+        if active[k] {
+            map[m] = k;
+            m += 1;
+        }
+    }
+    let mut a = [[0.0; 4]; 3];
+    for i in 0..m {
+        for j in 0..m {
+            a[i][j] = response[map[i]][map[j]];
+        }
+        a[i][3] = change[map[i]];
+    }
+    for col in 0..m {
+        let pivot = (col..m)
+            .max_by(|x, y| a[*x][col].abs().total_cmp(&a[*y][col].abs()))
+            .unwrap_or(col);
+        a.swap(col, pivot);
+        if a[col][col] == 0.0 || a[col][col].is_nan() {
+            return [0.0; 3];
+        }
+        for r in 0..m {
+            if r != col {
+                let f = a[r][col] / a[col][col];
+                for c in col..4 {
+                    a[r][c] -= f * a[col][c];
+                }
+            }
+        }
+    }
+    let mut force = [0.0; 3];
+    for i in 0..m {
+        force[map[i]] = a[i][3] / a[i][i];
+    }
+    force
 }
 
 /// The largest share `s` in [0, 1] of `extra` with `|base + s extra| <=

@@ -198,7 +198,7 @@ fn finite_at_least(field: &'static str, v: &[f64], min: f64, reason: &'static st
 
 /// A limit where 0 and `inf` mean none: NaN and negative values are errors.
 fn limit_or_off(field: &'static str, v: &[f64]) -> Result<()> {
-    match v.iter().position(|x| !(*x >= 0.0)) {
+    match v.iter().position(|x| x.is_nan() || *x < 0.0) {
         Some(i) => Err(invalid(
             field,
             Some(i),
@@ -304,7 +304,7 @@ impl Params {
         limit_or_off("max_spring_wrench", &p.max_spring_wrench)?;
         finite_at_least("workspace_min", &p.workspace_min, f64::MIN, "")?;
         finite_at_least("workspace_max", &p.workspace_max, f64::MIN, "")?;
-        if let Some(i) = (0..3).find(|&i| !(p.workspace_min[i] < p.workspace_max[i])) {
+        if let Some(i) = (0..3).find(|&i| p.workspace_min[i] >= p.workspace_max[i]) {
             return Err(invalid(
                 "workspace_max",
                 Some(i),

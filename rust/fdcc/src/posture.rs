@@ -20,6 +20,9 @@
 //! `tau_p = -K (e + dt qd + dt^2 qdd)` with `e = q - q_rest`, so a stiff
 //! spring on the nearly massless links cannot make a step unstable.
 
+// Eliminations and factorisations read as indices; iterators would hide them.
+#![allow(clippy::needless_range_loop)]
+
 use crate::spatial::Vec3;
 use crate::virtual_dynamics::{PointMassLinks, Workspace};
 
@@ -219,8 +222,8 @@ impl NullSpace {
             if rank == 0 {
                 tolerance = RANK_TOLERANCE * best;
             }
-            // `!(>)`: NaN ends it too.
-            if !(best > tolerance) {
+            // All-NaN entries leave `best` at 0, which ends it too.
+            if best <= tolerance {
                 break;
             }
             if pr != rank {
@@ -291,7 +294,7 @@ pub(crate) fn cholesky_solve(g: &mut [f64], rhs: &mut [f64], m: usize) -> bool {
                 s -= g[i * m + k] * g[j * m + k];
             }
             if i == j {
-                if !(s > 0.0) {
+                if s.is_nan() || s <= 0.0 {
                     return false;
                 }
                 g[i * m + i] = s.sqrt();

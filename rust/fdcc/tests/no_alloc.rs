@@ -74,6 +74,19 @@ fn ten_thousand_updates_allocate_nothing() {
         };
         let mut c = robot.controller(&base);
         let start = c.state().pose;
+        // The Cartesian limits (a box the moving target leaves) and the
+        // posture spring.
+        let p = start.pos;
+        let cartesian = Params {
+            nullspace_stiffness: 0.5,
+            max_cartesian_velocity: [0.02, 0.1],
+            max_spring_wrench: [10.0, 1.0],
+            workspace_enabled: true,
+            workspace_min: (p - Vec3::repeat(0.02)).into(),
+            workspace_max: (p + Vec3::repeat(0.02)).into(),
+            max_joint_acceleration: 50.0,
+            ..base
+        };
         let mut q = c.q_command().to_vec();
         let mut bad_q = q.clone();
         bad_q[0] = f64::NAN;
@@ -105,7 +118,11 @@ fn ten_thousand_updates_allocate_nothing() {
                 0.0,
             ]);
             if k % 500 == 0 {
-                let _ = c.set_params(if k % 1000 == 0 { &stiff } else { &base });
+                let _ = c.set_params(match k % 1500 {
+                    0 => &stiff,
+                    500 => &cartesian,
+                    _ => &base,
+                });
             }
             if k % 777 == 0 {
                 c.tare();
@@ -130,6 +147,9 @@ fn ten_thousand_updates_allocate_nothing() {
                     Err(fdcc::Error::JointOutOfLimits(_))
                 ));
                 assert!(c.set_virtual_state(&q, &too_fast).is_err());
+                assert!(c.set_posture(Some(&bad_q)).is_err());
+                c.set_posture(if k % 2468 == 0 { Some(&q) } else { None })
+                    .expect("posture");
                 jumped.copy_from_slice(&q);
                 jumped[0] += 0.3;
                 c.update(&jumped, &[0.0; 6], 0.008).expect("re-sync");

@@ -106,6 +106,9 @@ proptest! {
         start in prop::collection::vec(-0.02..1.02f64, 7),
         amax in prop_oneof![Just(f64::INFINITY), Just(5.0), 0.5..100.0f64],
         cycles in prop::collection::vec(cycle(), 1..40),
+        speed_limit in prop::option::of((0.05..1.0f64, 0.1..2.0f64)),
+        workspace in prop::option::of(0.0..0.3f64),
+        posture in prop_oneof![Just(0.0), 0.01..20.0f64],
     ) {
         let robot = ROBOTS[robot];
         let model = robot.model();
@@ -116,9 +119,20 @@ proptest! {
             let x = lo + (hi - lo) * s;
             x.clamp(lo - 0.09, hi + 0.09)
         }).collect();
-        let base = Params { max_joint_acceleration: amax, ..Params::default() };
+        let mut base = Params { max_joint_acceleration: amax, nullspace_stiffness: posture, ..Params::default() };
+        if let Some((v, w)) = speed_limit {
+            base.max_cartesian_velocity = [v, w];
+        }
         let mut ctrl = fdcc::Controller::new(&model, "tcp", "sensor_link", &base).unwrap();
         ctrl.reset(&q0).unwrap();
+        if let Some(size) = workspace {
+            // A box around the start, sometimes with the start outside it.
+            let p = ctrl.state().pose.pos;
+            base.workspace_enabled = true;
+            base.workspace_min = (p - Vec3::new(size, 0.1, 0.2)).into();
+            base.workspace_max = (p + Vec3::new(0.05, size + 0.01, 0.1)).into();
+            ctrl.set_params(&base).unwrap();
+        }
         let mut rule = NoJump::new(&ctrl);
         let start_pose = ctrl.state().pose;
         let mut params = base;

@@ -171,7 +171,7 @@ fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
                 &arm.q0[..],
                 "the default rest posture is reset's"
             );
-            c.set_virtual_state(&pushed, &vec![0.0; 7]).unwrap();
+            c.set_virtual_state(&pushed, &[0.0; 7]).unwrap();
             let mut rule = NoJump::new(&c);
             let (mut worst_p, mut worst_r) = (0.0_f64, 0.0_f64);
             let period = 0.008;
@@ -185,10 +185,13 @@ fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
             }
             let left = common::max_diff(c.q_command(), &arm.q0);
             let name = arm.name;
-            println!(
+            eprintln!(
                 "{name} K={stiffness}: posture error {left:.2e} rad after 6 s, tool within {worst_p:.2e} m {worst_r:.2e} rad"
             );
-            assert!(worst_p < 1e-4 && worst_r < 1e-4, "{name} K={stiffness}: tool moved");
+            assert!(
+                worst_p < 1e-4 && worst_r < 1e-4,
+                "{name} K={stiffness}: tool moved"
+            );
             if stiffness > 0.0 {
                 assert!(left < 1e-3, "{name}: the elbow did not return ({left} rad)");
             } else {

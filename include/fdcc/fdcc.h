@@ -24,8 +24,11 @@
  * layout or status code meaning changes. Compare `fdcc_abi_version()`.
  * 2: `fdcc_params` gained `joint_limit_tolerance` (appended), statuses
  * `FDCC_ERR_MEASUREMENT` and `FDCC_ERR_NO_COMMAND`.
+ * 3: `fdcc_params` gained the posture spring and the Cartesian limits
+ * (`nullspace_stiffness` to `workspace_enabled`, appended), and
+ * `fdcc_controller_set_posture`.
  */
-#define FDCC_ABI_VERSION 2
+#define FDCC_ABI_VERSION 3
 
 /**
  * Crate major version (Cargo.toml; a test checks it).
@@ -166,10 +169,44 @@ typedef struct {
    * How far beyond a joint's position limits (rad or m) a measured joint
    * is still taken as true; further out, `update`, `reset` and
    * `set_state` return `FDCC_ERR_MEASUREMENT` and the last command holds.
-   * Finite, >= 0. Default 0.1. (Appended last: the fields before it keep
-   * their offsets.)
+   * Finite, >= 0. Default 0.1. (Appended in ABI 2.)
    */
   double joint_limit_tolerance;
+  /**
+   * Stiffness of the null-space posture spring (N m/rad or N/m, every
+   * joint): pulls a redundant arm's self-motion towards the rest posture
+   * (`fdcc_controller_set_posture`; default the posture at reset) without
+   * moving the tool; damped by `nullspace_damping`. Chains of six joints
+   * or fewer ignore it. Finite, >= 0. Default 0 (off). (This and the
+   * fields below: ABI 3.)
+   */
+  double nullspace_stiffness;
+  /**
+   * Speed limit of the compliance frame `[linear, angular]` (m/s, rad/s):
+   * faster steps are scaled down, keeping the path direction. 0 or inf:
+   * none (default). >= 0.
+   */
+  double max_cartesian_velocity[2];
+  /**
+   * Largest spring wrench `[force, torque]` (N, N m); beyond it the
+   * spring is scaled down to it, keeping its direction. 0 or inf: none
+   * (default). >= 0.
+   */
+  double max_spring_wrench[2];
+  /**
+   * With `workspace_enabled`, the box in the base frame (m) the
+   * compliance frame's origin cannot leave; finite, min < max on every
+   * axis. Defaults -1000 and 1000.
+   */
+  double workspace_min[3];
+  /**
+   * See `workspace_min`.
+   */
+  double workspace_max[3];
+  /**
+   * 1: the workspace box holds. Default 0.
+   */
+  int32_t workspace_enabled;
 } fdcc_params;
 
 /**
@@ -424,6 +461,19 @@ fdcc_status fdcc_controller_set_state(fdcc_controller *ctrl,
                                       const double *q,
                                       const double *qd,
                                       size_t n);
+
+/**
+ * Sets the rest posture of the null-space posture spring
+ * (`nullspace_stiffness`) to `q_rest` (n joint positions, within the
+ * position limits, else `FDCC_ERR_MEASUREMENT`), kept through resets and
+ * re-syncs. `q_rest` NULL with `n` 0 returns to the default: the posture of
+ * the last reset or re-sync (from now on, the current virtual posture, so
+ * nothing moves). Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `q_rest` NULL or n readable doubles.
+ */
+fdcc_status fdcc_controller_set_posture(fdcc_controller *ctrl, const double *q_rest, size_t n);
 
 /**
  * Replaces the parameters; only the dynamics change, the command does not

@@ -229,6 +229,14 @@ class Controller {
     return fdcc_controller_set_params(ctrl_.get(), &params);
   }
 
+  /// Rest posture of the null-space spring (dof values). Real-time safe.
+  fdcc_status set_posture(const double* q_rest) noexcept {
+    return fdcc_controller_set_posture(ctrl_.get(), q_rest, dof_);
+  }
+
+  /// Back to the default rest posture (the last reset's). Real-time safe.
+  fdcc_status clear_posture() noexcept { return fdcc_controller_set_posture(ctrl_.get(), nullptr, 0); }
+
   /// Store the current sensor reading as bias. Real-time safe.
   fdcc_status tare() noexcept { return fdcc_controller_tare(ctrl_.get()); }
 

@@ -177,6 +177,8 @@ TEST_F(Contract, EveryPointerNullInTurn) {
       {"ctrl", [&] { return fdcc_controller_state(nullptr, &st); }},
       {"dof_out", [&] { return fdcc_controller_dof(ctrl, nullptr); }},
       {"ctrl", [&] { return fdcc_testing_panic_next_update(nullptr); }},
+      {"q_rest", [&] { return fdcc_controller_set_posture(ctrl, nullptr, 6); }},
+      {"ctrl", [&] { return fdcc_controller_set_posture(nullptr, q, 6); }},
   };
   const std::vector<double> before = command();
   for (const auto& c_ : cases) {
@@ -299,7 +301,8 @@ std::vector<Field> fields_of(fdcc_params& p) {
                                {"max_period", &p.max_period},
                                {"max_joint_velocity", &p.max_joint_velocity},
                                {"max_joint_acceleration", &p.max_joint_acceleration},
-                               {"tool_mass", &p.tool_mass}};
+                               {"tool_mass", &p.tool_mass},
+                               {"nullspace_stiffness", &p.nullspace_stiffness}};
   for (int i = 0; i < 6; ++i) {
     fields.push_back({"end_effector_inertia", &p.end_effector_inertia[i]});
     fields.push_back({"stiffness", &p.stiffness[i]});
@@ -310,6 +313,12 @@ std::vector<Field> fields_of(fdcc_params& p) {
   for (int i = 0; i < 3; ++i) {
     fields.push_back({"tool_com", &p.tool_com[i]});
     fields.push_back({"gravity", &p.gravity[i]});
+    fields.push_back({"workspace_min", &p.workspace_min[i]});
+    fields.push_back({"workspace_max", &p.workspace_max[i]});
+  }
+  for (int i = 0; i < 2; ++i) {
+    fields.push_back({"max_cartesian_velocity", &p.max_cartesian_velocity[i]});
+    fields.push_back({"max_spring_wrench", &p.max_spring_wrench[i]});
   }
   return fields;
 }
@@ -321,7 +330,7 @@ bool same_params(fdcc_params a, fdcc_params b) {
     if (*fa[i].value != *fb[i].value) return false;
   return a.exact_force_control == b.exact_force_control && a.hand_frame_control == b.hand_frame_control &&
          a.sync_to_measured == b.sync_to_measured && a.invert_sensor_wrench == b.invert_sensor_wrench &&
-         a.solver_iterations == b.solver_iterations;
+         a.solver_iterations == b.solver_iterations && a.workspace_enabled == b.workspace_enabled;
 }
 
 TEST_F(Contract, EveryParameterIsValidated) {
@@ -329,7 +338,7 @@ TEST_F(Contract, EveryParameterIsValidated) {
   const fdcc_params good = fdcc_params_default();
   fdcc_params p = good;
   const std::vector<Field> fields = fields_of(p);
-  ASSERT_EQ(fields.size(), 12u + 30u + 6u);
+  ASSERT_EQ(fields.size(), 13u + 30u + 12u + 4u);
   for (const Field& f : fields) {
     p = good;
     *f.value = kNaN;
@@ -360,6 +369,84 @@ TEST_F(Contract, EveryParameterIsValidated) {
   ASSERT_EQ(fdcc_controller_get_params(ctrl, &now), FDCC_OK);
   EXPECT_EQ(now.stiffness[0], 800.0);
   EXPECT_EQ(now.exact_force_control, 1);
+}
+
+TEST_F(Contract, TheNewParametersRoundTripAndAreChecked) {
+  fdcc_params p = fdcc_params_default();
+  EXPECT_EQ(p.nullspace_stiffness, 0.0);
+  EXPECT_EQ(p.workspace_enabled, 0);
+  EXPECT_TRUE(std::isinf(p.max_cartesian_velocity[0]) && std::isinf(p.max_spring_wrench[1]));
+  p.nullspace_stiffness = 2.5;
+  p.max_cartesian_velocity[0] = 0.25;
+  p.max_cartesian_velocity[1] = 0.5;
+  p.max_spring_wrench[0] = 40.0;
+  p.max_spring_wrench[1] = 4.0;
+  p.workspace_enabled = 1;
+  for (int i = 0; i < 3; ++i) {
+    p.workspace_min[i] = -2.0 - i;
+    p.workspace_max[i] = 2.0 + i;
+  }
+  ASSERT_EQ(fdcc_controller_set_params(ctrl, &p), FDCC_OK) << last_error();
+  fdcc_params now{};
+  ASSERT_EQ(fdcc_controller_get_params(ctrl, &now), FDCC_OK);
+  EXPECT_TRUE(same_params(now, p));
+  // Negative limits, an empty box and a flag other than 0 or 1.
+  fdcc_params bad = p;
+  bad.max_spring_wrench[1] = -1.0;
+  EXPECT_EQ(fdcc_controller_set_params(ctrl, &bad), FDCC_ERR_INVALID_PARAM);
+  EXPECT_NE(last_error().find("max_spring_wrench[1]"), std::string::npos) << last_error();
+  bad = p;
+  bad.workspace_max[2] = bad.workspace_min[2];
+  EXPECT_EQ(fdcc_controller_set_params(ctrl, &bad), FDCC_ERR_INVALID_PARAM);
+  EXPECT_NE(last_error().find("workspace_max[2]"), std::string::npos) << last_error();
+  bad = p;
+  bad.workspace_enabled = 2;
+  EXPECT_EQ(fdcc_controller_set_params(ctrl, &bad), FDCC_ERR_INVALID_PARAM);
+  EXPECT_NE(last_error().find("workspace_enabled"), std::string::npos) << last_error();
+  ASSERT_EQ(fdcc_controller_get_params(ctrl, &now), FDCC_OK);
+  EXPECT_TRUE(same_params(now, p)) << "rejected parameters must not be applied";
+}
+
+TEST_F(Contract, TheWorkspaceBoxHoldsThroughTheCAbi) {
+  // A box whose +x wall is 20 mm ahead of the tool, a target 100 mm beyond it.
+  fdcc_state s{};
+  ASSERT_EQ(fdcc_controller_reset(ctrl, q, 6), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_state(ctrl, &s), FDCC_OK);
+  fdcc_params p = fdcc_params_default();
+  p.workspace_enabled = 1;
+  for (int i = 0; i < 3; ++i) {
+    p.workspace_min[i] = s.pose.position[i] - 0.2;
+    p.workspace_max[i] = s.pose.position[i] + (i == 0 ? 0.02 : 0.2);
+  }
+  ASSERT_EQ(fdcc_controller_set_params(ctrl, &p), FDCC_OK) << last_error();
+  fdcc_pose target = s.pose;
+  target.position[0] += 0.1;
+  ASSERT_EQ(fdcc_controller_set_target_pose(ctrl, &target), FDCC_OK);
+  double cmd[6];
+  std::copy(std::begin(q), std::end(q), cmd);
+  double furthest = -kInf;
+  for (int k = 0; k < 500; ++k) {
+    ASSERT_EQ(fdcc_controller_update(ctrl, cmd, 6, &zero, 0.008, cmd, nullptr), FDCC_OK);
+    fdcc_pose at{};
+    ASSERT_EQ(fdcc_model_forward_kinematics(model, cmd, 6, &at), FDCC_OK);
+    furthest = std::max(furthest, at.position[0]);
+  }
+  EXPECT_LE(furthest, p.workspace_max[0] + 1e-6);
+  EXPECT_GE(furthest, p.workspace_max[0] - 1e-4) << "the tool should reach the wall";
+}
+
+TEST_F(Contract, ThePostureIsCheckedAndCanReturnToTheDefault) {
+  const std::vector<double> before = command();
+  double rest[6] = {0.1, -1.0, 1.2, -1.5, -1.5, 0.0};
+  EXPECT_EQ(fdcc_controller_set_posture(ctrl, rest, 6), FDCC_OK) << last_error();
+  EXPECT_EQ(fdcc_controller_set_posture(ctrl, rest, 5), FDCC_ERR_SIZE);
+  rest[2] = kNaN;
+  EXPECT_EQ(fdcc_controller_set_posture(ctrl, rest, 6), FDCC_ERR_NON_FINITE);
+  rest[2] = 100.0;
+  EXPECT_EQ(fdcc_controller_set_posture(ctrl, rest, 6), FDCC_ERR_MEASUREMENT);
+  EXPECT_NE(last_error().find("posture"), std::string::npos) << last_error();
+  EXPECT_EQ(fdcc_controller_set_posture(ctrl, nullptr, 0), FDCC_OK) << "NULL, 0: back to the default";
+  EXPECT_EQ(command(), before);
 }
 
 TEST_F(Contract, BadPeriodsAreRejectedAndTheCommandHolds) {

@@ -10,6 +10,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
+#include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
@@ -429,6 +430,20 @@ TEST(BadConfigurations, EachFailsInitWithItsParameterNamed) {
       {"negative PD gain", set("pd_gains/rot_y/p", XmlRpc::XmlRpcValue(-1.0)), "pd_gains/rot_y/p"},
       {"malformed URDF", set("robot_description", XmlRpc::XmlRpcValue("<robot name='x'><link name=")),
        "robot_description"},
+      {"negative speed limit", set("limits/linear_velocity", XmlRpc::XmlRpcValue(-0.25)), "limits/linear_velocity"},
+      {"negative torque limit", set("limits/spring_torque", XmlRpc::XmlRpcValue(-1.0)), "limits/spring_torque"},
+      {"misspelt limit", set("limits/linear_speed", XmlRpc::XmlRpcValue(0.25)), "limits/linear_speed"},
+      {"an empty workspace box", set("workspace/max_y", XmlRpc::XmlRpcValue(-2000.0)), "workspace/max_y"},
+      {"workspace flag as a number", set("workspace/enabled", XmlRpc::XmlRpcValue(1)), "workspace/enabled"},
+      {"negative posture stiffness", set("nullspace/stiffness", XmlRpc::XmlRpcValue(-1.0)), "nullspace/stiffness"},
+      {"a posture of the wrong length",
+       [](const std::string& ns) { ros::param::set(ns + "/nullspace/posture", std::vector<double>{0.1, 0.2, 0.3}); },
+       "nullspace/posture"},
+      {"a posture outside the joint limits",
+       [](const std::string& ns) {
+         ros::param::set(ns + "/nullspace/posture", std::vector<double>{0.0, -1.0, 1.0, -1.0, -1.5, 100.0});
+       },
+       "nullspace/posture"},
   };
   int index = 0;
   for (const Case& c : cases) {
@@ -487,6 +502,98 @@ TEST(BadMessages, NanInfUnknownFramesAndBadQuaternionsChangeNothing) {
   target.publish(pose_msg(p, "base_link"));
   cell.run(1.5);
   EXPECT_GT(max_joint_change(cell.hw().q, q0), 1e-3);
+}
+
+TEST(Limits, TheSpeedLimitAndTheWorkspaceBoxHoldInTheCellAndChangeLive) {
+  copy_params(kExampleNs, "/limits");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/limits");
+  std::string compliance;
+  ASSERT_TRUE(ros::param::get("/limits/compliance_ref_link", compliance));
+  const fdcc_pose start = cell.link(compliance);
+  // A wall 30 mm ahead of the compliance frame in +x (base frame), from the
+  // parameter server.
+  ros::param::set("/limits/workspace/enabled", true);
+  const char* const names[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    ros::param::set(std::string("/limits/workspace/min_") + names[i], start.position[i] - 0.5);
+    ros::param::set(std::string("/limits/workspace/max_") + names[i], start.position[i] + (i == 0 ? 0.03 : 0.5));
+  }
+  ASSERT_TRUE(cell.init());
+  // The speed limit arrives live, through dynamic_reconfigure.
+  ros::ServiceClient set = cell.nh().serviceClient<dynamic_reconfigure::Reconfigure>("limits/set_parameters");
+  ASSERT_TRUE(set.waitForExistence(ros::Duration(5.0)));
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::DoubleParameter speed;
+  speed.name = "linear_velocity";
+  speed.value = 0.02;
+  srv.request.config.doubles.push_back(speed);
+  ASSERT_TRUE(set.call(srv));
+  double echoed = 0.0;
+  ASSERT_TRUE(ros::param::get("/limits/limits/linear_velocity", echoed));
+  EXPECT_EQ(echoed, 0.02);
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 5);
+  cell.start();
+  // 100 mm through the wall and 20 mm sideways along it (target_frame is
+  // the end effector's pose).
+  std::string ee;
+  ASSERT_TRUE(ros::param::get("/limits/end_effector_link", ee));
+  fdcc_pose goal = cell.link(ee);
+  goal.position[0] += 0.1;
+  goal.position[1] += 0.02;
+  publish_when_connected(target, pose_msg(goal, "base_link"));
+  double fastest = 0.0, furthest = -1e9;
+  Vec3 before = position(start);
+  cell.on_step = [&](const fdcc_pose&) {
+    const Vec3 now = position(cell.link(compliance));
+    fastest = std::max(fastest, norm(sub(now, before)) / kDt);
+    furthest = std::max(furthest, now[0]);
+    before = now;
+  };
+  cell.run(4.0);
+  const double wall = start.position[0] + 0.03;
+  EXPECT_LE(fastest, 0.02 * 1.01) << "tool speed (m/s)";
+  EXPECT_GT(fastest, 0.015) << "the tool should move at about the limit";
+  EXPECT_LE(furthest, wall + 1e-6) << "beyond the wall (m)";
+  EXPECT_GT(furthest, wall - 1e-3) << "the tool should reach the wall";
+  EXPECT_NEAR(cell.link(compliance).position[1], start.position[1] + 0.02, 2e-3) << "slides along the wall";
+}
+
+TEST(Posture, BadPostureMessagesAreRejectedWithAReason) {
+  copy_params(kExampleNs, "/posture");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/posture");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher posture = cell.nh().advertise<std_msgs::Float64MultiArray>("posture", 5);
+  cell.start();
+  const std::vector<double> q0 = cell.hw().q;
+  g_log->clear();
+  std_msgs::Float64MultiArray three;
+  three.data = {0.1, 0.2, 0.3};
+  // Apart, so that the subscriber's queue of 3 drops none.
+  publish_when_connected(posture, three);
+  ros::Duration(0.1).sleep();
+  std_msgs::Float64MultiArray outside;
+  outside.data = q0;
+  outside.data[2] = 100.0;
+  posture.publish(outside);
+  ros::Duration(0.1).sleep();
+  std_msgs::Float64MultiArray good;
+  good.data = q0;
+  posture.publish(good);
+  ros::Duration(0.1).sleep();
+  std_msgs::Float64MultiArray clear;
+  posture.publish(clear);
+  cell.run(1.5);
+  EXPECT_NE(g_log->find("posture with 3 values rejected", ros::console::levels::Warn), "") << g_log->all();
+  EXPECT_NE(g_log->find("elbow_joint", ros::console::levels::Warn), "") << "names the joint\n" << g_log->all();
+  // After the warnings' 1 s throttle: NaN.
+  g_log->clear();
+  std_msgs::Float64MultiArray nan;
+  nan.data = q0;
+  nan.data[0] = std::nan("");
+  posture.publish(nan);
+  cell.run(0.5);
+  EXPECT_NE(g_log->find("posture rejected", ros::console::levels::Warn), "") << g_log->all();
+  EXPECT_LT(max_joint_change(cell.hw().q, q0), 1e-9) << "a posture on a six-joint arm moves nothing";
 }
 
 TEST(Compatibility, AnFziYamlWorksWithOnlyTheTypeChanged) {

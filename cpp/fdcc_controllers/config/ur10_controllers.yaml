@@ -47,6 +47,28 @@ cartesian_compliance_controller:
   joint_limit_tolerance: 0.1  # rad: a reading further past a joint limit is rejected (command held)
   publish_rate: 100           # Hz, current_pose / current_twist
 
+  # Safety limits on the commanded tool motion (0 or .inf: none; live in
+  # dynamic_reconfigure).
+  limits:
+    linear_velocity: 0.0      # m/s of the compliance frame, e.g. 0.25 for a reduced-speed mode
+    angular_velocity: 0.0     # rad/s
+    spring_force: 0.0         # N: a far target pulls no harder than this
+    spring_torque: 0.0        # N m
+  workspace:                  # a box in robot_base_link the compliance frame cannot leave
+    enabled: false
+    min_x: -1.5
+    min_y: -1.5
+    min_z: -0.2
+    max_x: 1.5
+    max_y: 1.5
+    max_z: 1.5
+
+  # Seven-joint arms: a spring in the null space towards a rest posture
+  # (none on six joints). Time constant about nullspace_damping / stiffness.
+  nullspace:
+    stiffness: 0.0            # N m/rad, 0 = off
+    # posture: [...]          # one per joint, in the order of 'joints'; default: the posture at start
+
   # Gravity compensation of the tool below the sensor.
   gravity: {x: 0.0, y: 0.0, z: -9.81}
   tool: {mass: 0.0, com_x: 0.0, com_y: 0.0, com_z: 0.0}

@@ -169,11 +169,21 @@ void ComplianceCore::build_engine() {
     throw ConfigError("compliance_ref_link", "'" + c.compliance_ref_link + "' moves relative to end_effector_link '" +
                                                  c.end_effector_link + "'; it must be rigidly attached to it");
   }
+  if (!c.posture.empty()) {
+    // nullspace/posture is in the order of joints; the engine's is the chain's.
+    std::vector<double> rest(n, 0.0);
+    for (std::size_t k = 0; k < chain_index_.size(); ++k) rest[chain_index_[k]] = c.posture[k];
+    if (ctrl_->set_posture(rest.data()) != FDCC_OK) throw ConfigError("nullspace/posture", fdcc_last_error());
+  }
+  if (n > kMaxPostureJoints) {
+    ROS_WARN("%s: %zu joints: the posture topic takes at most %zu", ns_.c_str(), n, kMaxPostureJoints);
+  }
   q_.assign(n, 0.0);
   q_cmd_.assign(n, 0.0);
   qd_cmd_.assign(n, 0.0);
   fault_q_.assign(n, 0.0);
   live_params_ = c.params;
+  workspace_enabled_live_ = c.params.workspace_enabled;
 }
 
 void ComplianceCore::start_ros(ros::NodeHandle& nh) {
@@ -188,6 +198,7 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
     subscribers_.push_back(nh.subscribe("ft_sensor_wrench", 3, &ComplianceCore::on_sensor_wrench, this));
     taring_ = nh.advertiseService("signal_taring", &ComplianceCore::on_taring, this);
   }
+  subscribers_.push_back(nh.subscribe("posture", 3, &ComplianceCore::on_posture, this));
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("current_pose", 3);
   twist_pub_ = nh.advertise<geometry_msgs::TwistStamped>("current_twist", 3);
   add_reconfigure(nh);
@@ -224,10 +235,39 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
   }
   reconfigure_.push_back(
       std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, "end_effector/inertia"), inertia, live_mutex_, apply));
+  reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
+      ros::NodeHandle(nh, "nullspace"),
+      std::vector<ReconfigureGroup::Entry>{
+          {"stiffness", "null-space posture spring (N m/rad), 0 = off", 0.0, 1e4, &p.nullspace_stiffness}},
+      live_mutex_, apply));
+  // Cartesian limits: 0 is no limit (and .inf from the YAML, shown as the maximum).
+  reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
+      ros::NodeHandle(nh, "limits"),
+      std::vector<ReconfigureGroup::Entry>{
+          {"linear_velocity", "compliance frame speed limit (m/s), 0 = none", 0.0, 1e3, &p.max_cartesian_velocity[0]},
+          {"angular_velocity", "compliance frame turn rate limit (rad/s), 0 = none", 0.0, 1e3,
+           &p.max_cartesian_velocity[1]},
+          {"spring_force", "largest spring force (N), 0 = none", 0.0, 1e6, &p.max_spring_wrench[0]},
+          {"spring_torque", "largest spring torque (N m), 0 = none", 0.0, 1e6, &p.max_spring_wrench[1]}},
+      live_mutex_, apply));
+  std::vector<ReconfigureGroup::Entry> box = {
+      {"enabled", "1: the compliance frame stays in the box, 0: no box", 0.0, 1.0, &workspace_enabled_live_}};
+  const char* const axis[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    box.push_back({std::string("min_") + axis[i], "workspace box, base frame (m)", -1e3, 1e3, &p.workspace_min[i]});
+    box.push_back({std::string("max_") + axis[i], "workspace box, base frame (m)", -1e3, 1e3, &p.workspace_max[i]});
+  }
+  reconfigure_.push_back(
+      std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, "workspace"), box, live_mutex_, apply));
 }
 
 bool ComplianceCore::apply_live_params(std::string& why) {
   // live_mutex_ is held by the caller.
+  if (workspace_enabled_live_ != 0.0 && workspace_enabled_live_ != 1.0) {
+    why = "workspace/enabled must be 0 or 1";
+    return false;
+  }
+  live_params_.workspace_enabled = workspace_enabled_live_ == 1.0 ? 1 : 0;
   if (fdcc::validate(live_params_) != FDCC_OK) {
     why = fdcc_last_error();
     return false;
@@ -307,6 +347,28 @@ void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstP
   }
   std::lock_guard<std::mutex> lock(callback_mutex_);
   sensor_in_.write(SensorSample{to_fdcc(msg->wrench), ros::Time::now().toSec()});
+}
+
+void ComplianceCore::on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg) {
+  const std::size_t n = chain_index_.size();
+  PostureRequest request{};
+  if (msg->data.empty()) {
+    request.n = 0;  // back to the default: the posture at start
+  } else if (msg->data.size() != n || n > kMaxPostureJoints) {
+    ROS_WARN_THROTTLE(1.0, "%s: posture with %zu values rejected: it needs one per joint (%zu), in the order of 'joints'",
+                      ns_.c_str(), msg->data.size(), n);
+    return;
+  } else {
+    for (std::size_t k = 0; k < n; ++k) request.q[chain_index_[k]] = msg->data[k];
+    request.n = n;
+    // Checked here, where a message may be formatted: finite and within the limits.
+    if (model_->check_positions(request.q.data(), 0.0) != FDCC_OK) {
+      ROS_WARN_THROTTLE(1.0, "%s: posture rejected: %s", ns_.c_str(), fdcc_last_error());
+      return;
+    }
+  }
+  std::lock_guard<std::mutex> lock(callback_mutex_);
+  posture_in_.write(request);
 }
 
 bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Trigger::Response& res) {
@@ -447,6 +509,15 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
   if (target_pose_.read(pose)) ctrl_->set_target_pose(pose);
   fdcc_wrench wrench;
   if (target_wrench_.read(wrench)) ctrl_->set_target_wrench(wrench);
+  PostureRequest posture;
+  if (posture_in_.read(posture)) {
+    // Checked by the callback.
+    if (posture.n == 0) {
+      ctrl_->clear_posture();
+    } else {
+      ctrl_->set_posture(posture.q.data());
+    }
+  }
   sensor_in_.read(sensor_);
   const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
   fdcc_wrench measured{};

@@ -25,7 +25,12 @@ const std::set<std::string> kKnownKeys = {
     "target_frame_topic", "publish_rate", "ft_sensor_timeout", "stiffness", "damping", "pd_gains", "solver",
     "end_effector", "gravity", "tool", "link_mass", "exact_force_control", "hand_frame_control",
     "nullspace_damping", "internal_rate", "sync_to_measured", "resync_tolerance", "joint_limit_tolerance", "max_period",
-    "max_joint_velocity", "max_joint_acceleration", "invert_sensor_wrench", "pd_d_filter_time"};
+    "max_joint_velocity", "max_joint_acceleration", "invert_sensor_wrench", "pd_d_filter_time", "nullspace", "limits",
+    "workspace"};
+
+const char* const kLimits[4] = {"linear_velocity", "angular_velocity", "spring_force", "spring_torque"};
+const char* const kMin[3] = {"min_x", "min_y", "min_z"};
+const char* const kMax[3] = {"max_x", "max_y", "max_z"};
 
 /// Typed access to one namespace; every getter leaves the value unchanged
 /// when the parameter is absent and throws ConfigError on a wrong type.
@@ -174,6 +179,46 @@ void read_engine_params(const Reader& r, Config& c) {
   r.number("joint_limit_tolerance", p.joint_limit_tolerance);
   r.number_or_inf("max_joint_velocity", p.max_joint_velocity);
   r.number_or_inf("max_joint_acceleration", p.max_joint_acceleration);
+  // The posture spring (its rest posture is read by read_posture).
+  r.only("nullspace", {"stiffness", "posture"});
+  r.number("nullspace/stiffness", p.nullspace_stiffness);
+  // Cartesian limits: 0 or .inf is no limit.
+  r.only("limits", std::vector<std::string>(kLimits, kLimits + 4));
+  r.number_or_inf("limits/linear_velocity", p.max_cartesian_velocity[0]);
+  r.number_or_inf("limits/angular_velocity", p.max_cartesian_velocity[1]);
+  r.number_or_inf("limits/spring_force", p.max_spring_wrench[0]);
+  r.number_or_inf("limits/spring_torque", p.max_spring_wrench[1]);
+  std::vector<std::string> box = {"enabled"};
+  box.insert(box.end(), kMin, kMin + 3);
+  box.insert(box.end(), kMax, kMax + 3);
+  r.only("workspace", box);
+  r.flag("workspace/enabled", p.workspace_enabled);
+  for (int i = 0; i < 3; ++i) {
+    r.number(std::string("workspace/") + kMin[i], p.workspace_min[i]);
+    r.number(std::string("workspace/") + kMax[i], p.workspace_max[i]);
+  }
+}
+
+/// nullspace/posture: one position per entry of `joints`, in that order.
+void read_posture(const Reader& r, Config& c) {
+  XmlRpc::XmlRpcValue v;
+  if (!r.nh().getParam("nullspace/posture", v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != static_cast<int>(c.joints.size())) {
+    throw ConfigError("nullspace/posture", "must be a list of " + std::to_string(c.joints.size()) +
+                                               " joint positions, in the order of 'joints'");
+  }
+  for (int i = 0; i < v.size(); ++i) {
+    double x = 0.0;
+    if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      x = static_cast<int>(v[i]);
+    } else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      x = static_cast<double>(v[i]);
+    } else {
+      throw ConfigError("nullspace/posture", "must contain only numbers");
+    }
+    if (!std::isfinite(x)) throw ConfigError("nullspace/posture", "must contain only finite numbers");
+    c.posture.push_back(x);
+  }
 }
 
 void warn_about_unknown_keys(const ros::NodeHandle& nh, const std::vector<std::string>& extra) {
@@ -229,6 +274,7 @@ Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::
     throw ConfigError("ft_sensor_timeout", "must be > 0 s");
   }
   read_engine_params(r, c);
+  read_posture(r, c);
   if (mode == Mode::kForce) {
     // The force controller has no spring (FZI's ForceController has no stiffness).
     for (double& s : c.params.stiffness) s = 0.0;
@@ -269,6 +315,12 @@ std::string ros_parameter_of(const std::string& engine_message) {
   if (field == "tool_mass") return "tool/mass";
   if (field == "tool_com") return index >= 0 && index < 3 ? std::string("tool/com_") + kXyz[index] : "tool";
   if (field == "gravity") return pick("gravity", kXyz, 3);
+  if (field == "nullspace_stiffness") return "nullspace/stiffness";
+  if (field == "max_cartesian_velocity") return index == 1 ? "limits/angular_velocity" : "limits/linear_velocity";
+  if (field == "max_spring_wrench") return index == 1 ? "limits/spring_torque" : "limits/spring_force";
+  if (field == "workspace_min") return pick("workspace", kMin, 3);
+  if (field == "workspace_max") return pick("workspace", kMax, 3);
+  if (field == "workspace_enabled") return "workspace/enabled";
   return field;
 }
 

@@ -220,6 +220,43 @@ pub unsafe extern "C" fn fdcc_controller_set_state(
     }
 }
 
+/// Sets the rest posture of the null-space posture spring
+/// (`nullspace_stiffness`) to `q_rest` (n joint positions, within the
+/// position limits, else `FDCC_ERR_MEASUREMENT`), kept through resets and
+/// re-syncs. `q_rest` NULL with `n` 0 returns to the default: the posture of
+/// the last reset or re-sync (from now on, the current virtual posture, so
+/// nothing moves). Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `q_rest` NULL or n readable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_set_posture(
+    ctrl: *mut fdcc_controller,
+    q_rest: *const f64,
+    n: usize,
+) -> fdcc_status {
+    if q_rest.is_null() && n == 0 {
+        // SAFETY: forwarded contract.
+        return unsafe {
+            with_controller(ctrl, "fdcc_controller_set_posture", false, |c| {
+                c.inner
+                    .set_posture(None)
+                    .map_or_else(fail_engine, |()| FDCC_OK)
+            })
+        };
+    }
+    non_null!(q_rest);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_set_posture", false, |c| {
+            expect_len!("n", n, c.inner.model().dof());
+            c.inner
+                .set_posture(Some(input(q_rest, n)))
+                .map_or_else(fail_engine, |()| FDCC_OK)
+        })
+    }
+}
+
 /// Replaces the parameters; only the dynamics change, the command does not
 /// jump. Invalid parameters are rejected (the message names the field) and
 /// the old ones kept. Real-time safe.

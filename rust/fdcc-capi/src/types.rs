@@ -108,9 +108,31 @@ pub struct fdcc_params {
     /// How far beyond a joint's position limits (rad or m) a measured joint
     /// is still taken as true; further out, `update`, `reset` and
     /// `set_state` return `FDCC_ERR_MEASUREMENT` and the last command holds.
-    /// Finite, >= 0. Default 0.1. (Appended last: the fields before it keep
-    /// their offsets.)
+    /// Finite, >= 0. Default 0.1. (Appended in ABI 2.)
     pub joint_limit_tolerance: f64,
+    /// Stiffness of the null-space posture spring (N m/rad or N/m, every
+    /// joint): pulls a redundant arm's self-motion towards the rest posture
+    /// (`fdcc_controller_set_posture`; default the posture at reset) without
+    /// moving the tool; damped by `nullspace_damping`. Chains of six joints
+    /// or fewer ignore it. Finite, >= 0. Default 0 (off). (This and the
+    /// fields below: ABI 3.)
+    pub nullspace_stiffness: f64,
+    /// Speed limit of the compliance frame `[linear, angular]` (m/s, rad/s):
+    /// faster steps are scaled down, keeping the path direction. 0 or inf:
+    /// none (default). >= 0.
+    pub max_cartesian_velocity: [f64; 2],
+    /// Largest spring wrench `[force, torque]` (N, N m); beyond it the
+    /// spring is scaled down to it, keeping its direction. 0 or inf: none
+    /// (default). >= 0.
+    pub max_spring_wrench: [f64; 2],
+    /// With `workspace_enabled`, the box in the base frame (m) the
+    /// compliance frame's origin cannot leave; finite, min < max on every
+    /// axis. Defaults -1000 and 1000.
+    pub workspace_min: [f64; 3],
+    /// See `workspace_min`.
+    pub workspace_max: [f64; 3],
+    /// 1: the workspace box holds. Default 0.
+    pub workspace_enabled: i32,
 }
 
 impl From<&Params> for fdcc_params {
@@ -140,6 +162,12 @@ impl From<&Params> for fdcc_params {
             gravity: p.gravity,
             invert_sensor_wrench: i32::from(p.invert_sensor_wrench),
             joint_limit_tolerance: p.joint_limit_tolerance,
+            nullspace_stiffness: p.nullspace_stiffness,
+            max_cartesian_velocity: p.max_cartesian_velocity,
+            max_spring_wrench: p.max_spring_wrench,
+            workspace_min: p.workspace_min,
+            workspace_max: p.workspace_max,
+            workspace_enabled: i32::from(p.workspace_enabled),
         }
     }
 }
@@ -187,6 +215,12 @@ impl fdcc_params {
             gravity: self.gravity,
             invert_sensor_wrench: flag("invert_sensor_wrench", self.invert_sensor_wrench)?,
             joint_limit_tolerance: self.joint_limit_tolerance,
+            nullspace_stiffness: self.nullspace_stiffness,
+            max_cartesian_velocity: self.max_cartesian_velocity,
+            max_spring_wrench: self.max_spring_wrench,
+            workspace_min: self.workspace_min,
+            workspace_max: self.workspace_max,
+            workspace_enabled: flag("workspace_enabled", self.workspace_enabled)?,
         };
         p.validate().map_err(crate::status::fail_engine)?;
         Ok(p)

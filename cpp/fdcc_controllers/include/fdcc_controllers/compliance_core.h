@@ -10,11 +10,13 @@
 #include <ros/node_handle.h>
 #include <ros/time.h>
 #include <ros/timer.h>
+#include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/Trigger.h>
 #include <tf2/LinearMath/Transform.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -69,6 +71,13 @@ class ComplianceCore {
     fdcc_wrench wrench;
     double received;  // ros::Time seconds
   };
+  /// A rest posture for the null-space spring, in chain order; n == 0: back
+  /// to the default (the posture at start).
+  static constexpr std::size_t kMaxPostureJoints = 32;
+  struct PostureRequest {
+    std::array<double, kMaxPostureJoints> q;
+    std::size_t n;
+  };
 
   void build_engine();
   void start_ros(ros::NodeHandle& nh);
@@ -77,6 +86,7 @@ class ComplianceCore {
   void on_target_frame(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
   void on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
+  void on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg);
   bool on_taring(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void on_publish_timer(const ros::TimerEvent& event);
   std::optional<tf2::Transform> base_from(const std::string& frame, std::string& why);
@@ -99,6 +109,7 @@ class ComplianceCore {
   LatestValue<fdcc_wrench> target_wrench_;
   LatestValue<SensorSample> sensor_in_;
   LatestValue<fdcc_params> params_in_;
+  LatestValue<PostureRequest> posture_in_;
   std::atomic<std::uint32_t> tare_requests_{0};
   std::atomic<std::uint32_t> tares_done_{0};
   // update() -> non-real-time.
@@ -119,6 +130,7 @@ class ComplianceCore {
   // dynamic_reconfigure: the live copy its callbacks edit.
   std::mutex live_mutex_;
   fdcc_params live_params_{};
+  double workspace_enabled_live_ = 0.0;  // workspace/enabled as dynamic_reconfigure's double (0 or 1)
   std::vector<std::unique_ptr<ReconfigureGroup>> reconfigure_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

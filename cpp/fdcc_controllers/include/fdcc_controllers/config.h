@@ -47,6 +47,7 @@ struct Config {
   double publish_rate = 100.0;      ///< Hz, current_pose/current_twist (and the nodelet's commands)
   double ft_sensor_timeout = 0.1;   ///< s without a sensor message before it counts as zero
   fdcc_params params{};             ///< engine parameters (validated)
+  std::vector<double> posture;      ///< nullspace/posture in the order of joints; empty: the posture at start
 };
 
 /// Reads and validates the configuration under nh (the controller's

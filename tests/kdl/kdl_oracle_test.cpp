@@ -324,6 +324,10 @@ std::vector<Case> param_cases() {
   fdcc_params b = fdcc_params_default();
   b.max_joint_acceleration = 8.0;  // the braking curve near the limits
   cases.push_back({"acceleration_limit", b});
+  fdcc_params n = fdcc_params_default();
+  n.nullspace_stiffness = 2.0;  // the posture spring (acts on chains of more than six joints)
+  n.nullspace_damping = 0.3;
+  cases.push_back({"posture", n});
   return cases;
 }
 
@@ -409,6 +413,7 @@ Eigen::Vector3d without_parallel(const Eigen::Vector3d& v, const Eigen::Vector3d
 
 struct StepInput {
   std::vector<double> q, qd, vmax;
+  std::vector<double> rest;  // the posture spring's rest posture
   std::vector<std::pair<double, double>> lim;  // position limits (+-inf where none)
   KDL::Frame target;
   Vec6 sensor, target_wrench;  // sensor frame; compliance or base frame
@@ -484,12 +489,33 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
   }
   const Mat6 K = R6 * kimp.asDiagonal() * M * R6.transpose();
   // Joint damping tau = -d (qd + dt qdd) on every joint (Section III-B).
-  const Eigen::MatrixXd A =
-      H.data + J.transpose() * K * J + p.nullspace_damping * dt * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd A = H.data + J.transpose() * K * J + p.nullspace_damping * dt * I;
+  // The posture spring (chains of more than six joints): the joint damping
+  // then acts on the velocity outside the null space here, and on the
+  // null-space velocity through the posture term below.
+  const bool posture = p.nullspace_stiffness > 0 && n > 6;
+  const Eigen::MatrixXd Jpinv = J.completeOrthogonalDecomposition().pseudoInverse();
+  const Eigen::MatrixXd null_projector = I - Jpinv * J;  // orthogonal, onto null(J)
+  const Eigen::VectorXd damped = posture ? Eigen::VectorXd(qd - null_projector * qd) : Eigen::VectorXd(qd);
   const Eigen::VectorXd b =
       J.transpose() * (R6 * kp.asDiagonal() * R6.transpose() * explicit_part - K * jdot_qd) - C.data -
-      p.nullspace_damping * qd;
-  const Eigen::VectorXd qdd = A.partialPivLu().solve(b);
+      p.nullspace_damping * damped;
+  Eigen::VectorXd qdd = A.partialPivLu().solve(b);
+  if (posture) {
+    // tau_p = -K (e + dt qd + dt^2 qdd) - d qd through Khatib's dynamically
+    // consistent null-space projector N^T = 1 - J^T (J H^-1 J^T)^-1 J H^-1,
+    // with H the step's whole implicit system matrix plus the spring's
+    // implicit share K dt^2: the tool does not feel it.
+    const double k = p.nullspace_stiffness;
+    Eigen::VectorXd e(n);
+    for (size_t i = 0; i < n; ++i) e(i) = in.q[i] - in.rest[i];
+    const Eigen::VectorXd tau_p = -k * (e + dt * qd + dt * dt * qdd) - p.nullspace_damping * qd;
+    const Eigen::MatrixXd Hp_inv = (A + k * dt * dt * I).inverse();
+    const Eigen::MatrixXd lambda = (J * Hp_inv * J.transpose()).inverse();
+    const Eigen::MatrixXd Nt = I - J.transpose() * lambda * J * Hp_inv;
+    qdd += Hp_inv * Nt * tau_p;
+  }
   // Step 8: semi-implicit Euler with the velocity limits (URDF and the
   // parameter cap), and the position limits as a braking curve: a step may
   // move at speed s towards a limit `room` away only while
@@ -575,6 +601,12 @@ TEST(KdlOracle, OneFullFdccStepMatchesAnIndependentImplementation) {
         const fdcc_wrench fd = {{in.target_wrench(0), in.target_wrench(1), in.target_wrench(2)},
                                 {in.target_wrench(3), in.target_wrench(4), in.target_wrench(5)}};
         ASSERT_EQ(fdcc_controller_set_state(ctrl, in.q.data(), in.qd.data(), n), FDCC_OK) << fdcc_last_error();
+        // A rest posture up to 0.1 rad away (within the margin these states keep).
+        in.rest = in.q;
+        if (c.p.nullspace_stiffness > 0) {
+          for (double& r : in.rest) r += s.uniform(-0.1, 0.1);
+          ASSERT_EQ(fdcc_controller_set_posture(ctrl, in.rest.data(), n), FDCC_OK) << fdcc_last_error();
+        }
         ASSERT_EQ(fdcc_controller_set_target_pose(ctrl, &target), FDCC_OK);
         ASSERT_EQ(fdcc_controller_set_target_wrench(ctrl, &fd), FDCC_OK);
         std::vector<double> q_cmd(n), qd_cmd(n);

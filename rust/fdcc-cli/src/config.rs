@@ -186,6 +186,47 @@ pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
             "max_joint_acceleration" => p.max_joint_acceleration = number(v, k)?,
             "invert_sensor_wrench" => p.invert_sensor_wrench = flag(v, k)?,
             "pd_d_filter_time" => p.pd_d_filter_time = number(v, k)?,
+            "nullspace" => {
+                for (s, value) in entries(v, k)? {
+                    match s.as_str() {
+                        "stiffness" => {
+                            p.nullspace_stiffness = number(value, "nullspace/stiffness")?;
+                        }
+                        // The rest posture is the start posture here.
+                        "posture" => {}
+                        _ => return Err(format!("unknown key `nullspace/{s}`")),
+                    }
+                }
+            }
+            "limits" => {
+                for (s, value) in entries(v, k)? {
+                    let path = format!("limits/{s}");
+                    let x = number(value, &path)?;
+                    match s.as_str() {
+                        "linear_velocity" => p.max_cartesian_velocity[0] = x,
+                        "angular_velocity" => p.max_cartesian_velocity[1] = x,
+                        "spring_force" => p.max_spring_wrench[0] = x,
+                        "spring_torque" => p.max_spring_wrench[1] = x,
+                        _ => return Err(format!("unknown key `{path}`")),
+                    }
+                }
+            }
+            "workspace" => {
+                for (s, value) in entries(v, k)? {
+                    let path = format!("workspace/{s}");
+                    let axis = |c: char| ["x", "y", "z"].iter().position(|n| n.starts_with(c));
+                    match (s.as_str(), s.chars().last().and_then(axis)) {
+                        ("enabled", _) => p.workspace_enabled = flag(value, &path)?,
+                        (m, Some(i)) if m.len() == 5 && m.starts_with("min_") => {
+                            p.workspace_min[i] = number(value, &path)?;
+                        }
+                        (m, Some(i)) if m.len() == 5 && m.starts_with("max_") => {
+                            p.workspace_max[i] = number(value, &path)?;
+                        }
+                        _ => return Err(format!("unknown key `{path}`")),
+                    }
+                }
+            }
             _ if ROS_ONLY.contains(&k) => {}
             _ => return Err(format!("unknown parameter `{k}`")),
         }
@@ -219,8 +260,19 @@ my_cartesian_compliance_controller:
   damping: {trans_x: 900}
   end_effector: {mass: 2.0, inertia: {xx: 0.05, yy: 0.05, zz: 0.05}}
   exact_force_control: true
+  nullspace: {stiffness: 0.5}
+  limits: {linear_velocity: 0.25, angular_velocity: 0.5, spring_force: 40, spring_torque: 4}
+  workspace: {enabled: true, min_x: -1, min_y: -2, min_z: 0.1, max_x: 1, max_y: 2, max_z: 1.5}
 "#;
         let (p, links) = parse(yaml).unwrap();
+        assert_eq!(p.nullspace_stiffness, 0.5);
+        assert_eq!(p.max_cartesian_velocity, [0.25, 0.5]);
+        assert_eq!(p.max_spring_wrench, [40.0, 4.0]);
+        assert!(p.workspace_enabled);
+        assert_eq!(
+            (p.workspace_min, p.workspace_max),
+            ([-1.0, -2.0, 0.1], [1.0, 2.0, 1.5])
+        );
         assert_eq!(p.stiffness, [700.0, 600.0, 500.0, 20.0, 21.0, 22.0]);
         assert_eq!((p.error_scale, p.solver_iterations), (0.5, 10));
         assert_eq!((p.pd_p[0], p.pd_p[5], p.pd_d[5]), (0.9, 1.5, 0.01));
@@ -246,6 +298,12 @@ my_cartesian_compliance_controller:
             ("exact_force_control: 3", "exact_force_control"),
             ("solver: {iterations: 2.5}", "solver/iterations"),
             ("end_effector: {mass: 0}", "end_effector_mass"),
+            ("limits: {linear_speed: 1}", "limits/linear_speed"),
+            ("workspace: {min_w: 1}", "workspace/min_w"),
+            (
+                "workspace: {enabled: true, max_z: -2000}",
+                "workspace_max[2]",
+            ),
             (": : :", "YAML"),
         ] {
             let e = parse(yaml).unwrap_err();

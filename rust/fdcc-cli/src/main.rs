@@ -64,6 +64,9 @@ enum Command {
     Shaking,
     /// Fig. 10: pulled into singularity (LWA4P).
     Singularity,
+    /// Section III-B: a seven-joint arm's elbow pushed and released, with
+    /// and without the null-space posture spring.
+    Redundancy,
     /// Print the chain, joints, limits and frames the engine reads from a URDF.
     CheckUrdf {
         /// The URDF file.
@@ -155,6 +158,7 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
         Some(Command::Force) => vec![Experiment::Force],
         Some(Command::Shaking) => vec![Experiment::Shaking],
         Some(Command::Singularity) => vec![Experiment::Singularity],
+        Some(Command::Redundancy) => vec![Experiment::Redundancy],
         Some(Command::CheckUrdf { .. }) => Vec::new(),
     };
     let robots = match custom_robot(cli, &links)? {

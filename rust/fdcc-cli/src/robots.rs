@@ -79,6 +79,18 @@ pub fn kr16() -> Robot {
 }
 
 /// The three robots of the paper.
+/// A generic seven-joint arm (the test suite's `tests/urdf/arm7.urdf`) at
+/// 125 Hz, for the redundancy experiment.
+pub fn arm7() -> Robot {
+    embedded(
+        "7-joint arm",
+        include_str!("../../../tests/urdf/arm7.urdf"),
+        125.0,
+        &[0.3, 0.5, 0.2, -1.2, 0.3, 0.8, 0.1],
+    )
+}
+
+/// The robots of the position-step experiment.
 pub fn all() -> Vec<Robot> {
     vec![ur10(), lwa4p(), kr16()]
 }

@@ -21,15 +21,18 @@ pub enum Experiment {
     Shaking,
     /// Fig. 10 singularity.
     Singularity,
+    /// Section III-B: a redundant arm's elbow pushed and released.
+    Redundancy,
 }
 
 impl Experiment {
     /// All of them, in the order they run.
-    pub const ALL: [Experiment; 4] = [
+    pub const ALL: [Experiment; 5] = [
         Experiment::Steps,
         Experiment::Force,
         Experiment::Shaking,
         Experiment::Singularity,
+        Experiment::Redundancy,
     ];
 }
 
@@ -63,6 +66,7 @@ pub fn run(
             Experiment::Force => experiments::force(params, opts, &numbered)?,
             Experiment::Shaking => experiments::shaking(params, opts, &numbered)?,
             Experiment::Singularity => experiments::singularity(params, opts, &numbered)?,
+            Experiment::Redundancy => experiments::redundancy(params, opts, &numbered)?,
         };
         for (name, table) in &outcome.tables {
             let path = out_dir.join(format!("{name}.csv"));

@@ -167,6 +167,36 @@ fn singularity_keeps_joint_velocities_bounded_and_the_arm_unflipped() {
 }
 
 #[test]
+fn a_pushed_elbow_stays_without_the_posture_spring_and_returns_with_it() {
+    let t = table("redundancy_posture");
+    let free = t.column("posture error free [rad]");
+    let sprung = t.column("posture error spring [rad]");
+    let push_end = window(t, "posture error spring [rad]", 1.4, 1.5);
+    assert!(
+        push_end.iter().all(|e| *e > 0.2),
+        "the hand pushed the elbow away"
+    );
+    assert!(
+        *free.last().unwrap() > 0.25,
+        "without the spring the elbow stays pushed"
+    );
+    assert!(*sprung.last().unwrap() < 1e-3, "with it the elbow returns");
+    // Mostly within a second of the release (time constant 0.2 s).
+    assert!(
+        window(t, "posture error spring [rad]", 2.6, 2.7)
+            .iter()
+            .all(|e| *e < 0.01)
+    );
+    for column in [
+        "tool error spring [mm]",
+        "tool rotation error spring [mrad]",
+    ] {
+        let worst = t.column(column).iter().fold(0.0_f64, |m, v| m.max(*v));
+        assert!(worst < 0.1, "{column}: {worst}");
+    }
+}
+
+#[test]
 fn report_files_exist_have_size_and_are_not_blank() {
     let rep = report();
     let dir = out_dir();
@@ -175,6 +205,7 @@ fn report_files_exist_have_size_and_are_not_blank() {
         "fig8_force",
         "fig7_shaking",
         "fig10_singularity",
+        "redundancy_posture",
     ] {
         let png = dir.join(format!("{stem}.png"));
         let img = image::open(&png).unwrap().to_rgb8();

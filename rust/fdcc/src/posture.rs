@@ -26,9 +26,9 @@
 use crate::spatial::Vec3;
 use crate::virtual_dynamics::{PointMassLinks, Workspace};
 
-/// Below this fraction of the largest entry of the (scaled) Jacobian a pivot
-/// counts as zero: the chain is exactly singular there, and the lost
-/// direction joins the null space.
+/// A row of the (scaled) Jacobian whose part orthogonal to the rows before
+/// it is below this fraction of its length counts as dependent: the chain is
+/// singular there, and the lost direction joins the null space.
 const RANK_TOLERANCE: f64 = 1e-9;
 
 /// The buffers of the posture spring for a chain of `n` joints, allocated
@@ -37,11 +37,10 @@ const RANK_TOLERANCE: f64 = 1e-9;
 pub(crate) struct NullSpace {
     n: usize,
     /// The compliance frame's Jacobian (6 x n, row major, linear rows scaled
-    /// by the chain's reach), reduced in place to row echelon form.
+    /// by the chain's reach), its rows made orthonormal in place.
     a: Vec<f64>,
-    /// The column order of the elimination (pivot columns first).
-    cols: Vec<usize>,
-    /// The basis of the null space, one column of n after the other.
+    /// The orthonormal basis of the null space, one column of n after the
+    /// other.
     z: Vec<f64>,
     /// Per basis vector and body: the velocity of the body's origin (where
     /// its point mass is) and the body's angular velocity.
@@ -62,7 +61,6 @@ impl NullSpace {
         Self {
             n,
             a: vec![0.0; 6 * n],
-            cols: (0..n).collect(),
             z: vec![0.0; n * n],
             point_velocity: vec![Vec3::zeros(); n * n],
             angular_velocity: vec![Vec3::zeros(); n * n],
@@ -87,18 +85,13 @@ impl NullSpace {
     /// [`NullSpace::posture_acceleration`] (unprojected it would push the
     /// tool).
     pub(crate) fn null_velocity(&mut self, qd: &[f64]) -> &[f64] {
-        let (n, m) = (self.n, self.m);
-        for k in 0..m {
-            let zk = &self.z[k * n..(k + 1) * n];
-            self.beta[k] = dot(zk, qd);
-            for l in 0..=k {
-                self.g[k * m + l] = dot(zk, &self.z[l * n..(l + 1) * n]);
-            }
+        // Z is orthonormal: the projection is Z Z^T qd.
+        let n = self.n;
+        for k in 0..self.m {
+            self.beta[k] = dot(&self.z[k * n..(k + 1) * n], qd);
         }
         self.qdd.fill(0.0);
-        if cholesky_solve(&mut self.g[..m * m], &mut self.beta[..m], m) {
-            self.combine();
-        }
+        self.combine();
         &self.qdd
     }
 
@@ -178,10 +171,15 @@ impl NullSpace {
         }
     }
 
-    /// A basis of the null space of the compliance frame's Jacobian in `z`
-    /// by Gauss-Jordan elimination with complete pivoting; returns its
-    /// dimension. The joints after the compliance body have zero columns,
-    /// so each is a basis vector of its own.
+    /// An orthonormal basis of the null space of the compliance frame's
+    /// Jacobian in `z`; returns its dimension. The Jacobian's rows are made
+    /// orthonormal by modified Gram-Schmidt (a row that all but vanishes
+    /// against the others is a direction the chain lost: it is singular
+    /// there, and that direction joins the null space); the null space is
+    /// then the range of the projector `1 - U^T U`, whose columns (the
+    /// images of the joint axes) are orthonormalised in turn, the longest
+    /// first. The joints after the compliance body have zero columns, so
+    /// each is a direction of its own.
     fn null_basis(&mut self, ws: &Workspace) -> usize {
         let n = self.n;
         let b = ws.reference_body();
@@ -191,72 +189,84 @@ impl NullSpace {
             .map(|i| ws.joint_motion(i).1.norm())
             .fold(0.0, f64::max);
         let scale = if reach > 0.0 { 1.0 / reach } else { 1.0 };
+        let a = &mut self.a[..6 * n];
         for c in 0..n {
             let s = ws.joint_motion(c).0;
             for r in 0..6 {
-                let v = if c > b {
+                a[r * n + c] = if c > b {
                     0.0
                 } else if r < 3 {
                     s[r] * scale
                 } else {
                     s[r]
                 };
-                self.a[r * n + c] = v;
             }
-            self.cols[c] = c;
         }
-        let a = &mut self.a;
-        let cols = &mut self.cols;
-        let mut tolerance = 0.0;
+        // The rows, orthonormal, packed at the top.
         let mut rank = 0;
-        while rank < 6 && rank < n {
-            let (mut best, mut pr, mut pc) = (0.0, rank, rank);
-            for r in rank..6 {
-                for (j, &c) in cols.iter().enumerate().skip(rank) {
-                    let v = a[r * n + c].abs();
-                    if v > best {
-                        (best, pr, pc) = (v, r, j);
-                    }
+        for r in 0..6 {
+            let (done, rest) = a.split_at_mut(r * n);
+            let row = &mut rest[..n];
+            let before = dot(row, row);
+            for k in 0..rank {
+                let u = &done[k * n..(k + 1) * n];
+                let along = dot(u, row);
+                for (x, u) in row.iter_mut().zip(u) {
+                    *x -= along * u;
                 }
             }
-            if rank == 0 {
-                tolerance = RANK_TOLERANCE * best;
-            }
-            // All-NaN entries leave `best` at 0, which ends it too.
-            if best <= tolerance {
-                break;
-            }
-            if pr != rank {
+            let left = dot(row, row);
+            // What is left of a row within the rank tolerance of what it
+            // was is rounding (NaN never counts).
+            if left > RANK_TOLERANCE * RANK_TOLERANCE * before && left > 0.0 {
+                let inv = 1.0 / left.sqrt();
+                let target = rank * n;
                 for c in 0..n {
-                    a.swap(rank * n + c, pr * n + c);
+                    done_or_row(done, row, target, c, inv);
                 }
+                rank += 1;
             }
-            cols.swap(rank, pc);
-            let pivot_col = cols[rank];
-            let inv = 1.0 / a[rank * n + pivot_col];
-            for c in 0..n {
-                a[rank * n + c] *= inv;
-            }
-            for r in 0..6 {
-                let f = a[r * n + pivot_col];
-                if r != rank && f != 0.0 {
-                    for c in 0..n {
-                        a[r * n + c] -= f * a[rank * n + c];
-                    }
-                }
-            }
-            rank += 1;
         }
-        // Each free column f: z_f = 1, and the pivot columns' entries that
-        // cancel it, -a[r][f].
         let m = n - rank;
+        // z_k: the longest remaining image of a joint axis under 1 - U^T U,
+        // orthogonal to the z's before it.
+        let (u, _) = a.split_at(rank * n);
         for k in 0..m {
-            let free = cols[rank + k];
-            let zk = &mut self.z[k * n..(k + 1) * n];
+            let (chosen, rest) = self.z.split_at_mut(k * n);
+            let zk = &mut rest[..n];
+            let mut best = (-1.0, 0);
+            for j in 0..n {
+                // |P e_j - sum z_l (z_l . P e_j)|^2 = P_jj - sum z_lj^2, as
+                // P e_j is orthogonal to U and z_l = P z_l.
+                let mut norm2 = 1.0;
+                for r in 0..rank {
+                    norm2 -= u[r * n + j] * u[r * n + j];
+                }
+                for l in 0..k {
+                    norm2 -= chosen[l * n + j] * chosen[l * n + j];
+                }
+                if norm2 > best.0 {
+                    best = (norm2, j);
+                }
+            }
+            let j = best.1;
             zk.fill(0.0);
-            zk[free] = 1.0;
+            zk[j] = 1.0;
             for r in 0..rank {
-                zk[cols[r]] = -a[r * n + free];
+                let w = u[r * n + j];
+                for (z, x) in zk.iter_mut().zip(&u[r * n..(r + 1) * n]) {
+                    *z -= w * x;
+                }
+            }
+            for l in 0..k {
+                let w = chosen[l * n + j];
+                for (z, x) in zk.iter_mut().zip(&chosen[l * n..(l + 1) * n]) {
+                    *z -= w * x;
+                }
+            }
+            let norm = dot(zk, zk).sqrt();
+            for z in zk.iter_mut() {
+                *z /= norm;
             }
         }
         m
@@ -277,6 +287,18 @@ impl NullSpace {
                 self.angular_velocity[k * n + i] = w;
             }
         }
+    }
+}
+
+/// Writes entry `c` of `row` scaled by `inv` to the packed row starting at
+/// `target` (`target` is at most the row's own place: `done` ends there).
+#[inline]
+fn done_or_row(done: &mut [f64], row: &mut [f64], target: usize, c: usize, inv: f64) {
+    let v = row[c] * inv;
+    if target < done.len() {
+        done[target + c] = v;
+    } else {
+        row[c] = v;
     }
 }
 

@@ -23,21 +23,38 @@ pub(crate) struct CartesianLimits {
     pub(crate) speed: [f64; 2],
     /// The box in the base frame, if enabled.
     pub(crate) workspace: Option<(Vec3, Vec3)>,
+    /// Whether the spring wrench has a limit.
+    pub(crate) spring_capped: bool,
+    /// Whether the speed limit or the box is on (step 8 has work to do).
+    active: bool,
+    /// Whether a step has anything of these or of the posture spring to do.
+    pub(crate) any: bool,
 }
 
 impl CartesianLimits {
     pub(crate) fn new(p: &Params) -> Self {
+        let speed = p.max_cartesian_velocity.map(limit_value);
+        let spring_capped = p
+            .max_spring_wrench
+            .map(limit_value)
+            .iter()
+            .any(|l| l.is_finite());
+        let active = p.workspace_enabled || speed.iter().any(|s| s.is_finite());
         Self {
-            speed: p.max_cartesian_velocity.map(limit_value),
+            speed,
             workspace: p
                 .workspace_enabled
                 .then(|| (Vec3::from(p.workspace_min), Vec3::from(p.workspace_max))),
+            spring_capped,
+            active,
+            any: active || spring_capped || p.nullspace_stiffness > 0.0,
         }
     }
 
-    /// Whether a step has anything to do.
+    /// Whether step 8 has anything to do.
+    #[inline]
     pub(crate) fn active(&self) -> bool {
-        self.workspace.is_some() || self.speed.iter().any(|s| s.is_finite())
+        self.active
     }
 
     /// Whether the twist `t` (compliance coordinates) is faster than the

@@ -734,7 +734,13 @@ impl Controller {
             self.kinematics_fresh = false;
         }
         for _ in 0..steps {
-            self.step(dt, near_limits);
+            // The posture spring and the Cartesian limits in a step of their
+            // own: the plain one pays not one branch for them.
+            if self.cartesian.any {
+                self.step::<true>(dt, near_limits);
+            } else {
+                self.step::<false>(dt, near_limits);
+            }
         }
         self.kinematics_at_measured = false;
         // The positions are enough: step 8 makes q non-finite whenever qd
@@ -847,7 +853,7 @@ impl Controller {
     /// The diagonal gains act along the compliance frame's axes, so the
     /// wrenches are formed there (suffix `_c`) and rotated into the base
     /// frame once for the state.
-    fn step(&mut self, dt: f64, near_limits: bool) {
+    fn step<const EXTRAS: bool>(&mut self, dt: f64, near_limits: bool) {
         // 1. Pose and twist of the compliance frame from the virtual state
         // (the ones the last update ended with, if q and qd did not change).
         if !self.kinematics_fresh {
@@ -879,7 +885,10 @@ impl Controller {
             &(rt * self.target.pos + base.pos),
             &log_rotation(&(rt * self.target.rot)),
         );
-        let mut spring_c = cap_wrench(scaled(&p.stiffness, &error_c), &p.max_spring_wrench);
+        let mut spring_c = scaled(&p.stiffness, &error_c);
+        if EXTRAS && self.cartesian.spring_capped {
+            spring_c = cap_wrench(spring_c, &p.max_spring_wrench);
+        }
         let damper_explicit_c = -scaled(&p.damping, &twist_c);
 
         // 3. Admittance: sensor wrench without bias and tool weight, moved to
@@ -936,7 +945,8 @@ impl Controller {
         // With the posture spring the joint damping of the null-space
         // velocity is left to it (projected there, it does not push the
         // tool): here only the rest of the velocity is damped.
-        let posture = p.nullspace_stiffness > 0.0
+        let posture = EXTRAS
+            && p.nullspace_stiffness > 0.0
             && self.q.len() > 6
             && self.null_space.prepare(&self.ws) > 0;
         if posture {
@@ -950,11 +960,10 @@ impl Controller {
             }
         }
         let armature = p.nullspace_damping * dt;
-        let ee = k.ee;
         let a_c = self
             .vm
-            .solve(&mut self.ws, &ee, &self.tau, armature, &control_c);
-        if self.cartesian.workspace.is_some() {
+            .solve(&mut self.ws, &k.ee, &self.tau, armature, &control_c);
+        if EXTRAS && self.cartesian.workspace.is_some() {
             self.qdd_solved.copy_from_slice(&self.ws.qdd);
         }
         // The posture spring, in the null space of the compliance frame's
@@ -1000,7 +1009,9 @@ impl Controller {
             }
         }
 
-        let a_c = if self.cartesian.workspace.is_some() {
+        let a_c = if EXTRAS && self.cartesian.workspace.is_some() {
+            // A copy: the contact solves need `self` mutably.
+            let ee = self.consts.ee;
             a_c + self.hold_in_workspace(&ee, armature, &control_c, &a_c, dt)
         } else {
             a_c
@@ -1042,7 +1053,7 @@ impl Controller {
         // acceleration, velocity, and the position limits as a braking curve
         // (a joint slows down in time to reach its limit at rest; see
         // `JointLimits::can_stop`).
-        if self.cartesian.active() {
+        if EXTRAS && self.cartesian.active() {
             self.integrate_within_cartesian_limits(dt, near_limits);
             return;
         }

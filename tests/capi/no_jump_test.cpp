@@ -239,6 +239,17 @@ TEST(NoJump, RandomCallSequencesKeepTheRuleOnEveryAcceptedUpdate) {
         q.sync_to_measured = chance(0.3) ? 1 : 0;
         q.exact_force_control = chance(0.5) ? 1 : 0;
         q.damping[0] = chance(0.1) ? -1.0 : q.damping[0];  // invalid: rejected
+        // The posture spring and the Cartesian limits, switched at random.
+        q.nullspace_stiffness = chance(0.5) ? uniform(0.0, 20.0) : 0.0;
+        q.max_cartesian_velocity[0] = chance(0.3) ? uniform(0.02, 1.0) : kInf;
+        q.max_cartesian_velocity[1] = chance(0.3) ? uniform(0.05, 2.0) : 0.0;
+        q.max_spring_wrench[0] = chance(0.3) ? uniform(1.0, 100.0) : kInf;
+        q.workspace_enabled = chance(0.3) ? 1 : 0;
+        for (int i = 0; i < 3; ++i) {
+          // A box around the start; the tool may be outside it.
+          q.workspace_min[i] = start.pose.position[i] - uniform(0.0, 0.3);
+          q.workspace_max[i] = start.pose.position[i] + uniform(0.01, 0.3);
+        }
         status = fdcc_controller_set_params(ctrl, &q);
         if (status == FDCC_OK) p = q;
       } else if (pick < 0.94) {

@@ -143,10 +143,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         fdcc_params p = fdcc_params_default();
         double *fields[] = {&p.link_mass, &p.end_effector_mass, &p.stiffness[0], &p.stiffness[4],
                             &p.damping[1], &p.damping[5], &p.pd_p[2], &p.pd_d[3], &p.internal_rate,
-                            &p.max_period, &p.max_joint_velocity, &p.end_effector_inertia[3]};
-        uint8_t which = next_byte(&r) % 12;
+                            &p.max_period, &p.max_joint_velocity, &p.end_effector_inertia[3],
+                            &p.nullspace_stiffness, &p.max_cartesian_velocity[0], &p.max_cartesian_velocity[1],
+                            &p.max_spring_wrench[0], &p.workspace_min[0], &p.workspace_max[2]};
+        uint8_t which = next_byte(&r) % 18;
         *fields[which] = next_value(&r, 1000.0);
         p.exact_force_control = next_byte(&r) % 2;
+        p.workspace_enabled = next_byte(&r) % 2;
         s = fdcc_controller_set_params(ctrl, &p);
         break;
       }
@@ -162,6 +165,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       case 6: {
         fdcc_state st;
         s = fdcc_controller_state(ctrl, &st);
+        if (next_byte(&r) % 2) {
+          double rest[DOF];
+          for (int i = 0; i < DOF; ++i) rest[i] = next_value(&r, 3.0);
+          s = fdcc_controller_set_posture(ctrl, next_byte(&r) % 4 ? rest : NULL, next_byte(&r) % 4 ? DOF : 0);
+        }
         break;
       }
       default: {

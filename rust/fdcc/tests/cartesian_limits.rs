@@ -53,6 +53,10 @@ fn run(c: &mut Controller, rate: f64, duration: f64, sensor: impl Fn(&Controller
     out
 }
 
+/// A case of the speed test: its name, how long it runs, what it does to
+/// the controller first, and the push on the tool (base frame).
+type Case<'a> = (&'static str, f64, &'a dyn Fn(&mut Controller), Vec3);
+
 fn limited(speed: [f64; 2], max_joint_acceleration: f64) -> Params {
     Params {
         max_cartesian_velocity: speed,
@@ -99,48 +103,34 @@ fn the_tool_never_moves_faster_than_the_speed_limit() {
             // (J changes under a fast self-motion) faster than the joints may
             // brake, by 0.7 % here: the joint limits win.
             let over = if amax.is_finite() { 1.01 } else { 1.002 };
-            let mut c = robot.controller(&limited(cap, amax));
-            jump(&mut c);
-            let r = run(&mut c, robot.rate, 3.0, no_push);
+            let push = |_: &mut Controller| {};
+            let cases: [Case; 3] = [
+                ("jump", 3.0, &jump, Vec3::zeros()),
+                ("turn", 4.0, &turn, Vec3::zeros()),
+                ("push", 1.0, &push, Vec3::new(0.0, 500.0, 0.0)),
+            ];
             let name = robot.name;
-            eprintln!(
-                "{name} amax {amax}: jump {} m/s {} rad/s",
-                r.linear, r.angular
-            );
-            assert!(r.linear <= cap[0] * over, "{name}: {} m/s", r.linear);
-            assert!(r.angular <= cap[1] * over, "{name}: {} rad/s", r.angular);
-            // The jump turns the tool as well: one of the limits holds it.
-            assert!(
-                r.linear >= 0.95 * cap[0] || r.angular >= 0.95 * cap[1],
-                "{name}: the limits were never reached"
-            );
-
-            let mut c = robot.controller(&limited(cap, amax));
-            turn(&mut c);
-            let r = run(&mut c, robot.rate, 4.0, no_push);
-            eprintln!(
-                "{name} amax {amax}: turn {} m/s {} rad/s",
-                r.linear, r.angular
-            );
-            assert!(r.angular <= cap[1] * over, "{name}: {} rad/s", r.angular);
-            assert!(
-                r.angular >= 0.95 * cap[1],
-                "{name}: the limit was never reached"
-            );
-
-            let mut c = robot.controller(&limited(cap, amax));
-            let r = run(&mut c, robot.rate, 1.0, |_| Vec3::new(0.0, 500.0, 0.0));
-            eprintln!(
-                "{name} amax {amax}: push {} m/s {} rad/s",
-                r.linear, r.angular
-            );
-            assert!(r.linear <= cap[0] * over, "{name}: {} m/s", r.linear);
-            assert!(r.angular <= cap[1] * over, "{name}: {} rad/s", r.angular);
-            // The push turns the tool too: one of the limits holds it.
-            assert!(
-                r.linear >= 0.95 * cap[0] || r.angular >= 0.95 * cap[1],
-                "{name}: the limits were never reached"
-            );
+            for (what, duration, setup, force) in cases {
+                let mut c = robot.controller(&limited(cap, amax));
+                setup(&mut c);
+                let r = run(&mut c, robot.rate, duration, |_| force);
+                eprintln!(
+                    "{name} amax {amax}: {what} {} m/s {} rad/s",
+                    r.linear, r.angular
+                );
+                assert!(r.linear <= cap[0] * over, "{name} {what}: {} m/s", r.linear);
+                assert!(
+                    r.angular <= cap[1] * over,
+                    "{name} {what}: {} rad/s",
+                    r.angular
+                );
+                // Each case also turns (or moves) the tool: one of the
+                // limits is what holds it.
+                assert!(
+                    r.linear >= 0.95 * cap[0] || r.angular >= 0.95 * cap[1],
+                    "{name} {what}: the limits were never reached"
+                );
+            }
         }
     }
 }

@@ -11,6 +11,7 @@
     <elf-symbol name='fdcc_probe_fdcc_controller_set_posture' size='8' type='object-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fdcc_probe_fdcc_controller_set_state' size='8' type='object-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fdcc_probe_fdcc_controller_set_target_pose' size='8' type='object-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='fdcc_probe_fdcc_controller_set_target_twist' size='8' type='object-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fdcc_probe_fdcc_controller_set_target_wrench' size='8' type='object-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fdcc_probe_fdcc_controller_state' size='8' type='object-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fdcc_probe_fdcc_controller_tare' size='8' type='object-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -51,7 +52,7 @@
       <subrange length='6' type-id='type-id-4' id='type-id-11'/>
     </array-type-def>
     <type-decl name='int' size-in-bits='32' id='type-id-12'/>
-    <class-decl name='fdcc_params' size-in-bits='4096' is-struct='yes' naming-typedef-id='type-id-13' visibility='default' id='type-id-14'>
+    <class-decl name='fdcc_params' size-in-bits='4608' is-struct='yes' naming-typedef-id='type-id-13' visibility='default' id='type-id-14'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='link_mass' type-id='type-id-2' visibility='default'/>
       </data-member>
@@ -141,6 +142,12 @@
       </data-member>
       <data-member access='public' layout-offset-in-bits='4032'>
         <var-decl name='workspace_enabled' type-id='type-id-15' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='4096'>
+        <var-decl name='twist_timeout' type-id='type-id-2' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='4160'>
+        <var-decl name='tcp_offset' type-id='type-id-17' visibility='default'/>
       </data-member>
     </class-decl>
     <class-decl name='fdcc_pose' size-in-bits='448' is-struct='yes' naming-typedef-id='type-id-17' visibility='default' id='type-id-18'>
@@ -273,31 +280,34 @@
     <qualified-type-def type-id='type-id-136' const='yes' id='type-id-137'/>
     <pointer-type-def type-id='type-id-138' size-in-bits='64' id='type-id-139'/>
     <qualified-type-def type-id='type-id-139' const='yes' id='type-id-140'/>
+    <pointer-type-def type-id='type-id-141' size-in-bits='64' id='type-id-142'/>
+    <qualified-type-def type-id='type-id-142' const='yes' id='type-id-143'/>
     <class-decl name='fdcc_controller' is-struct='yes' visibility='default' is-declaration-only='yes' id='type-id-26'/>
     <class-decl name='fdcc_model' is-struct='yes' visibility='default' is-declaration-only='yes' id='type-id-28'/>
-    <type-decl name='void' id='type-id-141'/>
-    <var-decl name='fdcc_probe_fdcc_abi_version' type-id='type-id-134' mangled-name='fdcc_probe_fdcc_abi_version' visibility='default' elf-symbol-id='fdcc_probe_fdcc_abi_version'/>
-    <var-decl name='fdcc_probe_fdcc_controller_command' type-id='type-id-122' mangled-name='fdcc_probe_fdcc_controller_command' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_command'/>
-    <var-decl name='fdcc_probe_fdcc_controller_dof' type-id='type-id-131' mangled-name='fdcc_probe_fdcc_controller_dof' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_dof'/>
-    <var-decl name='fdcc_probe_fdcc_controller_free' type-id='type-id-137' mangled-name='fdcc_probe_fdcc_controller_free' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_free'/>
-    <var-decl name='fdcc_probe_fdcc_controller_get_params' type-id='type-id-125' mangled-name='fdcc_probe_fdcc_controller_get_params' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_get_params'/>
+    <type-decl name='void' id='type-id-144'/>
+    <var-decl name='fdcc_probe_fdcc_abi_version' type-id='type-id-137' mangled-name='fdcc_probe_fdcc_abi_version' visibility='default' elf-symbol-id='fdcc_probe_fdcc_abi_version'/>
+    <var-decl name='fdcc_probe_fdcc_controller_command' type-id='type-id-125' mangled-name='fdcc_probe_fdcc_controller_command' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_command'/>
+    <var-decl name='fdcc_probe_fdcc_controller_dof' type-id='type-id-134' mangled-name='fdcc_probe_fdcc_controller_dof' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_dof'/>
+    <var-decl name='fdcc_probe_fdcc_controller_free' type-id='type-id-140' mangled-name='fdcc_probe_fdcc_controller_free' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_free'/>
+    <var-decl name='fdcc_probe_fdcc_controller_get_params' type-id='type-id-128' mangled-name='fdcc_probe_fdcc_controller_get_params' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_get_params'/>
     <var-decl name='fdcc_probe_fdcc_controller_new' type-id='type-id-68' mangled-name='fdcc_probe_fdcc_controller_new' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_new'/>
-    <var-decl name='fdcc_probe_fdcc_controller_reset' type-id='type-id-107' mangled-name='fdcc_probe_fdcc_controller_reset' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_reset'/>
-    <var-decl name='fdcc_probe_fdcc_controller_set_params' type-id='type-id-113' mangled-name='fdcc_probe_fdcc_controller_set_params' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_params'/>
-    <var-decl name='fdcc_probe_fdcc_controller_set_posture' type-id='type-id-107' mangled-name='fdcc_probe_fdcc_controller_set_posture' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_posture'/>
+    <var-decl name='fdcc_probe_fdcc_controller_reset' type-id='type-id-110' mangled-name='fdcc_probe_fdcc_controller_reset' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_reset'/>
+    <var-decl name='fdcc_probe_fdcc_controller_set_params' type-id='type-id-116' mangled-name='fdcc_probe_fdcc_controller_set_params' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_params'/>
+    <var-decl name='fdcc_probe_fdcc_controller_set_posture' type-id='type-id-110' mangled-name='fdcc_probe_fdcc_controller_set_posture' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_posture'/>
     <var-decl name='fdcc_probe_fdcc_controller_set_state' type-id='type-id-104' mangled-name='fdcc_probe_fdcc_controller_set_state' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_state'/>
-    <var-decl name='fdcc_probe_fdcc_controller_set_target_pose' type-id='type-id-116' mangled-name='fdcc_probe_fdcc_controller_set_target_pose' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_target_pose'/>
-    <var-decl name='fdcc_probe_fdcc_controller_set_target_wrench' type-id='type-id-119' mangled-name='fdcc_probe_fdcc_controller_set_target_wrench' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_target_wrench'/>
-    <var-decl name='fdcc_probe_fdcc_controller_state' type-id='type-id-128' mangled-name='fdcc_probe_fdcc_controller_state' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_state'/>
+    <var-decl name='fdcc_probe_fdcc_controller_set_target_pose' type-id='type-id-119' mangled-name='fdcc_probe_fdcc_controller_set_target_pose' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_target_pose'/>
+    <var-decl name='fdcc_probe_fdcc_controller_set_target_twist' type-id='type-id-107' mangled-name='fdcc_probe_fdcc_controller_set_target_twist' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_target_twist'/>
+    <var-decl name='fdcc_probe_fdcc_controller_set_target_wrench' type-id='type-id-122' mangled-name='fdcc_probe_fdcc_controller_set_target_wrench' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_set_target_wrench'/>
+    <var-decl name='fdcc_probe_fdcc_controller_state' type-id='type-id-131' mangled-name='fdcc_probe_fdcc_controller_state' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_state'/>
     <var-decl name='fdcc_probe_fdcc_controller_tare' type-id='type-id-101' mangled-name='fdcc_probe_fdcc_controller_tare' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_tare'/>
-    <var-decl name='fdcc_probe_fdcc_controller_update' type-id='type-id-110' mangled-name='fdcc_probe_fdcc_controller_update' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_update'/>
+    <var-decl name='fdcc_probe_fdcc_controller_update' type-id='type-id-113' mangled-name='fdcc_probe_fdcc_controller_update' visibility='default' elf-symbol-id='fdcc_probe_fdcc_controller_update'/>
     <var-decl name='fdcc_probe_fdcc_last_error' type-id='type-id-36' mangled-name='fdcc_probe_fdcc_last_error' visibility='default' elf-symbol-id='fdcc_probe_fdcc_last_error'/>
     <var-decl name='fdcc_probe_fdcc_last_status' type-id='type-id-62' mangled-name='fdcc_probe_fdcc_last_status' visibility='default' elf-symbol-id='fdcc_probe_fdcc_last_status'/>
     <var-decl name='fdcc_probe_fdcc_model_check_positions' type-id='type-id-80' mangled-name='fdcc_probe_fdcc_model_check_positions' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_check_positions'/>
     <var-decl name='fdcc_probe_fdcc_model_dof' type-id='type-id-89' mangled-name='fdcc_probe_fdcc_model_dof' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_dof'/>
     <var-decl name='fdcc_probe_fdcc_model_forward_dynamics' type-id='type-id-77' mangled-name='fdcc_probe_fdcc_model_forward_dynamics' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_forward_dynamics'/>
     <var-decl name='fdcc_probe_fdcc_model_forward_kinematics' type-id='type-id-86' mangled-name='fdcc_probe_fdcc_model_forward_kinematics' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_forward_kinematics'/>
-    <var-decl name='fdcc_probe_fdcc_model_free' type-id='type-id-140' mangled-name='fdcc_probe_fdcc_model_free' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_free'/>
+    <var-decl name='fdcc_probe_fdcc_model_free' type-id='type-id-143' mangled-name='fdcc_probe_fdcc_model_free' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_free'/>
     <var-decl name='fdcc_probe_fdcc_model_from_urdf' type-id='type-id-65' mangled-name='fdcc_probe_fdcc_model_from_urdf' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_from_urdf'/>
     <var-decl name='fdcc_probe_fdcc_model_inverse_dynamics' type-id='type-id-77' mangled-name='fdcc_probe_fdcc_model_inverse_dynamics' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_inverse_dynamics'/>
     <var-decl name='fdcc_probe_fdcc_model_jacobian' type-id='type-id-83' mangled-name='fdcc_probe_fdcc_model_jacobian' visibility='default' elf-symbol-id='fdcc_probe_fdcc_model_jacobian'/>
@@ -333,7 +343,7 @@
     </function-decl>
     <function-decl name='fdcc_controller_free' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-49'/>
-      <return type-id='type-id-141'/>
+      <return type-id='type-id-144'/>
     </function-decl>
     <function-decl name='fdcc_controller_dof' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-49'/>
@@ -379,6 +389,12 @@
       <parameter type-id='type-id-47'/>
       <return type-id='type-id-30'/>
     </function-decl>
+    <function-decl name='fdcc_controller_set_target_twist' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-49'/>
+      <parameter type-id='type-id-39'/>
+      <parameter type-id='type-id-15'/>
+      <return type-id='type-id-30'/>
+    </function-decl>
     <function-decl name='fdcc_controller_tare' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-49'/>
       <return type-id='type-id-30'/>
@@ -418,7 +434,7 @@
     </function-decl>
     <function-decl name='fdcc_model_free' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-51'/>
-      <return type-id='type-id-141'/>
+      <return type-id='type-id-144'/>
     </function-decl>
     <function-decl name='fdcc_model_dof' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-41'/>
@@ -627,10 +643,16 @@
     <function-type size-in-bits='64' id='type-id-105'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-39'/>
-      <parameter type-id='type-id-31'/>
+      <parameter type-id='type-id-15'/>
       <return type-id='type-id-30'/>
     </function-type>
     <function-type size-in-bits='64' id='type-id-108'>
+      <parameter type-id='type-id-49'/>
+      <parameter type-id='type-id-39'/>
+      <parameter type-id='type-id-31'/>
+      <return type-id='type-id-30'/>
+    </function-type>
+    <function-type size-in-bits='64' id='type-id-111'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-39'/>
       <parameter type-id='type-id-31'/>
@@ -640,53 +662,53 @@
       <parameter type-id='type-id-48'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-111'>
+    <function-type size-in-bits='64' id='type-id-114'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-43'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-114'>
+    <function-type size-in-bits='64' id='type-id-117'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-45'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-117'>
+    <function-type size-in-bits='64' id='type-id-120'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-47'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-120'>
+    <function-type size-in-bits='64' id='type-id-123'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-48'/>
       <parameter type-id='type-id-48'/>
       <parameter type-id='type-id-31'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-123'>
+    <function-type size-in-bits='64' id='type-id-126'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-53'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-126'>
+    <function-type size-in-bits='64' id='type-id-129'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-55'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-129'>
+    <function-type size-in-bits='64' id='type-id-132'>
       <parameter type-id='type-id-49'/>
       <parameter type-id='type-id-56'/>
       <return type-id='type-id-30'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-132'>
+    <function-type size-in-bits='64' id='type-id-135'>
       <return type-id='type-id-16'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-135'>
-      <parameter type-id='type-id-49'/>
-      <return type-id='type-id-141'/>
-    </function-type>
     <function-type size-in-bits='64' id='type-id-138'>
+      <parameter type-id='type-id-49'/>
+      <return type-id='type-id-144'/>
+    </function-type>
+    <function-type size-in-bits='64' id='type-id-141'>
       <parameter type-id='type-id-51'/>
-      <return type-id='type-id-141'/>
+      <return type-id='type-id-144'/>
     </function-type>
   </abi-instr>
 </abi-corpus>

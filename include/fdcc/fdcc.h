@@ -24,9 +24,10 @@
  * layout or status code meaning changes. Compare `fdcc_abi_version()`.
  * 2: `fdcc_params` gained `joint_limit_tolerance` (appended), statuses
  * `FDCC_ERR_MEASUREMENT` and `FDCC_ERR_NO_COMMAND`.
- * 3: `fdcc_params` gained the posture spring and the Cartesian limits
- * (`nullspace_stiffness` to `workspace_enabled`, appended), and
- * `fdcc_controller_set_posture`.
+ * 3: `fdcc_params` gained the posture spring, the Cartesian limits, the
+ * twist dead-man and the tool offset (`nullspace_stiffness` to
+ * `tcp_offset`, appended); `fdcc_controller_set_posture` and
+ * `fdcc_controller_set_target_twist`.
  */
 #define FDCC_ABI_VERSION 3
 
@@ -61,6 +62,20 @@ typedef struct fdcc_controller fdcc_controller;
  * threads for the read-only calls below.
  */
 typedef struct fdcc_model fdcc_model;
+
+/**
+ * A pose in the base frame: position (m) and unit quaternion, order x, y, z, w.
+ */
+typedef struct {
+  /**
+   * Position `[x, y, z]` (m).
+   */
+  double position[3];
+  /**
+   * Orientation as a unit quaternion `[x, y, z, w]`.
+   */
+  double orientation[4];
+} fdcc_pose;
 
 /**
  * Every controller parameter, by the engine's names; units, ranges and
@@ -207,6 +222,19 @@ typedef struct {
    * 1: the workspace box holds. Default 0.
    */
   int32_t workspace_enabled;
+  /**
+   * The dead-man of `fdcc_controller_set_target_twist` (s): a twist moves
+   * the target for this long of the updates' time after the call. Finite,
+   * > 0. Default 0.1.
+   */
+  double twist_timeout;
+  /**
+   * The compliance point in the compliance link's frame (a tool point
+   * without editing the URDF; quaternion x, y, z, w). Fixed when the
+   * controller is made: `fdcc_controller_set_params` rejects a change.
+   * Default: identity (position 0, orientation `[0, 0, 0, 1]`).
+   */
+  fdcc_pose tcp_offset;
 } fdcc_params;
 
 /**
@@ -214,20 +242,6 @@ typedef struct {
  * never renumbered.
  */
 typedef int32_t fdcc_status;
-
-/**
- * A pose in the base frame: position (m) and unit quaternion, order x, y, z, w.
- */
-typedef struct {
-  /**
-   * Position `[x, y, z]` (m).
-   */
-  double position[3];
-  /**
-   * Orientation as a unit quaternion `[x, y, z, w]`.
-   */
-  double orientation[4];
-} fdcc_pose;
 
 /**
  * A wrench: force (N) and torque (N m).
@@ -512,6 +526,23 @@ fdcc_status fdcc_controller_set_target_pose(fdcc_controller *ctrl, const fdcc_po
  * `ctrl` live; `wrench` readable.
  */
 fdcc_status fdcc_controller_set_target_wrench(fdcc_controller *ctrl, const fdcc_wrench *wrench);
+
+/**
+ * Moves the target pose at `twist` `[vx, vy, vz, wx, wy, wz]` (m/s, rad/s),
+ * in the base frame's axes (`frame_is_compliance` 0) or in the target's own
+ * (1: a tool-frame jog), integrated in the internal steps. A dead-man: the
+ * target moves for at most `twist_timeout` of the updates' time after this
+ * call; call it every cycle to keep going, with zeros to stop at once.
+ * NaN/Inf is `FDCC_ERR_NON_FINITE`; faster than 10 m/s or 10 rad/s, or a flag
+ * other than 0 or 1, `FDCC_ERR_INVALID_PARAM`; the last good twist holds.
+ * A reset or re-sync stops it. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `twist` 6 readable doubles.
+ */
+fdcc_status fdcc_controller_set_target_twist(fdcc_controller *ctrl,
+                                             const double *twist,
+                                             int32_t frame_is_compliance);
 
 /**
  * Stores the last sensor reading (tool weight removed) as the bias to

@@ -237,6 +237,13 @@ class Controller {
   /// Back to the default rest posture (the last reset's). Real-time safe.
   fdcc_status clear_posture() noexcept { return fdcc_controller_set_posture(ctrl_.get(), nullptr, 0); }
 
+  /// Move the target at twist [vx vy vz wx wy wz] (base axes, or the
+  /// target's own); a dead-man stops it twist_timeout after the last call.
+  /// Real-time safe.
+  fdcc_status set_target_twist(const double twist[6], bool in_target_frame = false) noexcept {
+    return fdcc_controller_set_target_twist(ctrl_.get(), twist, in_target_frame ? 1 : 0);
+  }
+
   /// Store the current sensor reading as bias. Real-time safe.
   fdcc_status tare() noexcept { return fdcc_controller_tare(ctrl_.get()); }
 

@@ -178,6 +178,8 @@ TEST_F(Contract, EveryPointerNullInTurn) {
       {"dof_out", [&] { return fdcc_controller_dof(ctrl, nullptr); }},
       {"ctrl", [&] { return fdcc_testing_panic_next_update(nullptr); }},
       {"q_rest", [&] { return fdcc_controller_set_posture(ctrl, nullptr, 6); }},
+      {"twist", [&] { return fdcc_controller_set_target_twist(ctrl, nullptr, 0); }},
+      {"ctrl", [&] { return fdcc_controller_set_target_twist(nullptr, q, 0); }},
       {"ctrl", [&] { return fdcc_controller_set_posture(nullptr, q, 6); }},
   };
   const std::vector<double> before = command();
@@ -302,7 +304,8 @@ std::vector<Field> fields_of(fdcc_params& p) {
                                {"max_joint_velocity", &p.max_joint_velocity},
                                {"max_joint_acceleration", &p.max_joint_acceleration},
                                {"tool_mass", &p.tool_mass},
-                               {"nullspace_stiffness", &p.nullspace_stiffness}};
+                               {"nullspace_stiffness", &p.nullspace_stiffness},
+                               {"twist_timeout", &p.twist_timeout}};
   for (int i = 0; i < 6; ++i) {
     fields.push_back({"end_effector_inertia", &p.end_effector_inertia[i]});
     fields.push_back({"stiffness", &p.stiffness[i]});
@@ -320,6 +323,8 @@ std::vector<Field> fields_of(fdcc_params& p) {
     fields.push_back({"max_cartesian_velocity", &p.max_cartesian_velocity[i]});
     fields.push_back({"max_spring_wrench", &p.max_spring_wrench[i]});
   }
+  for (int i = 0; i < 3; ++i) fields.push_back({"tcp_offset", &p.tcp_offset.position[i]});
+  for (int i = 0; i < 4; ++i) fields.push_back({"tcp_offset", &p.tcp_offset.orientation[i]});
   return fields;
 }
 
@@ -338,7 +343,7 @@ TEST_F(Contract, EveryParameterIsValidated) {
   const fdcc_params good = fdcc_params_default();
   fdcc_params p = good;
   const std::vector<Field> fields = fields_of(p);
-  ASSERT_EQ(fields.size(), 13u + 30u + 12u + 4u);
+  ASSERT_EQ(fields.size(), 14u + 30u + 12u + 4u + 7u);
   for (const Field& f : fields) {
     p = good;
     *f.value = kNaN;
@@ -407,6 +412,36 @@ TEST_F(Contract, TheNewParametersRoundTripAndAreChecked) {
   EXPECT_TRUE(same_params(now, p)) << "rejected parameters must not be applied";
 }
 
+TEST_F(Contract, ATcpOffsetIsTheCompliancePointAndFixedAfterConstruction) {
+  fdcc_params p = fdcc_params_default();
+  EXPECT_EQ(p.tcp_offset.orientation[3], 1.0);
+  p.tcp_offset.position[2] = 0.1;  // 100 mm along the tcp's z axis
+  fdcc_controller* c = nullptr;
+  ASSERT_EQ(fdcc_controller_new(model, "tcp", "sensor_link", &p, &c), FDCC_OK) << fdcc_last_error();
+  ASSERT_EQ(fdcc_controller_reset(c, q, 6), FDCC_OK);
+  fdcc_state s{};
+  ASSERT_EQ(fdcc_controller_state(c, &s), FDCC_OK);
+  fdcc_pose tcp{};
+  ASSERT_EQ(fdcc_model_forward_kinematics(model, q, 6, &tcp), FDCC_OK);
+  // tcp + R_tcp (0, 0, 0.1): the third column of the tcp's rotation.
+  const double* o = tcp.orientation;
+  const double z[3] = {2 * (o[0] * o[2] + o[1] * o[3]), 2 * (o[1] * o[2] - o[0] * o[3]),
+                       1 - 2 * (o[0] * o[0] + o[1] * o[1])};
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.pose.position[i], tcp.position[i] + 0.1 * z[i], 1e-12) << i;
+  // The same offset again (a get/set round trip) is fine; another is not.
+  fdcc_params now{};
+  ASSERT_EQ(fdcc_controller_get_params(c, &now), FDCC_OK);
+  now.stiffness[0] = 700;
+  EXPECT_EQ(fdcc_controller_set_params(c, &now), FDCC_OK) << last_error();
+  now.tcp_offset.position[2] = 0.2;
+  EXPECT_EQ(fdcc_controller_set_params(c, &now), FDCC_ERR_INVALID_PARAM);
+  EXPECT_NE(last_error().find("tcp_offset"), std::string::npos) << last_error();
+  now.tcp_offset.position[2] = 0.1;
+  now.tcp_offset.orientation[3] = 2.0;  // not a unit quaternion
+  EXPECT_EQ(fdcc_controller_set_params(c, &now), FDCC_ERR_INVALID_PARAM);
+  fdcc_controller_free(c);
+}
+
 TEST_F(Contract, TheWorkspaceBoxHoldsThroughTheCAbi) {
   // A box whose +x wall is 20 mm ahead of the tool, a target 100 mm beyond it.
   fdcc_state s{};
@@ -447,6 +482,34 @@ TEST_F(Contract, ThePostureIsCheckedAndCanReturnToTheDefault) {
   EXPECT_NE(last_error().find("posture"), std::string::npos) << last_error();
   EXPECT_EQ(fdcc_controller_set_posture(ctrl, nullptr, 0), FDCC_OK) << "NULL, 0: back to the default";
   EXPECT_EQ(command(), before);
+}
+
+TEST_F(Contract, ATargetTwistMovesTheTargetUntilItsDeadManStopsIt) {
+  ASSERT_EQ(fdcc_controller_reset(ctrl, q, 6), FDCC_OK);
+  fdcc_state s{};
+  ASSERT_EQ(fdcc_controller_state(ctrl, &s), FDCC_OK);
+  const double start_x = s.pose.position[0];
+  const double bad[][6] = {{kNaN, 0, 0, 0, 0, 0}, {0, 0, 0, kInf, 0, 0}, {11, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 11}};
+  EXPECT_EQ(fdcc_controller_set_target_twist(ctrl, bad[0], 0), FDCC_ERR_NON_FINITE);
+  EXPECT_EQ(fdcc_controller_set_target_twist(ctrl, bad[1], 0), FDCC_ERR_NON_FINITE);
+  EXPECT_EQ(fdcc_controller_set_target_twist(ctrl, bad[2], 0), FDCC_ERR_INVALID_PARAM);
+  EXPECT_EQ(fdcc_controller_set_target_twist(ctrl, bad[3], 0), FDCC_ERR_INVALID_PARAM);
+  EXPECT_NE(last_error().find("twist"), std::string::npos) << last_error();
+  const double twist[6] = {0.05, 0, 0, 0, 0, 0};
+  EXPECT_EQ(fdcc_controller_set_target_twist(ctrl, twist, 2), FDCC_ERR_INVALID_PARAM);
+  EXPECT_NE(last_error().find("frame_is_compliance"), std::string::npos) << last_error();
+  // 2 s of a 50 mm/s stream in base axes, then nothing: the dead-man (0.1 s).
+  double cmd[6];
+  std::copy(std::begin(q), std::end(q), cmd);
+  for (int k = 0; k < 250; ++k) {
+    ASSERT_EQ(fdcc_controller_set_target_twist(ctrl, twist, 0), FDCC_OK);
+    ASSERT_EQ(fdcc_controller_update(ctrl, cmd, 6, &zero, 0.008, cmd, nullptr), FDCC_OK);
+  }
+  for (int k = 0; k < 500; ++k) ASSERT_EQ(fdcc_controller_update(ctrl, cmd, 6, &zero, 0.008, cmd, nullptr), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_state(ctrl, &s), FDCC_OK);
+  // The target went 0.05 m/s for 2 s plus the dead-man's 0.1 s less the last
+  // streamed period; the tool settled there.
+  EXPECT_NEAR(s.pose.position[0] - start_x, 0.05 * (2.0 + 0.1 - 0.008), 0.2e-3);
 }
 
 TEST_F(Contract, BadPeriodsAreRejectedAndTheCommandHolds) {

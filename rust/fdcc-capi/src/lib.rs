@@ -33,9 +33,10 @@ pub use types::*;
 /// layout or status code meaning changes. Compare `fdcc_abi_version()`.
 /// 2: `fdcc_params` gained `joint_limit_tolerance` (appended), statuses
 /// `FDCC_ERR_MEASUREMENT` and `FDCC_ERR_NO_COMMAND`.
-/// 3: `fdcc_params` gained the posture spring and the Cartesian limits
-/// (`nullspace_stiffness` to `workspace_enabled`, appended), and
-/// `fdcc_controller_set_posture`.
+/// 3: `fdcc_params` gained the posture spring, the Cartesian limits, the
+/// twist dead-man and the tool offset (`nullspace_stiffness` to
+/// `tcp_offset`, appended); `fdcc_controller_set_posture` and
+/// `fdcc_controller_set_target_twist`.
 pub const FDCC_ABI_VERSION: u32 = 3;
 /// Crate major version (Cargo.toml; a test checks it).
 pub const FDCC_VERSION_MAJOR: u32 = 0;

@@ -133,6 +133,15 @@ pub struct fdcc_params {
     pub workspace_max: [f64; 3],
     /// 1: the workspace box holds. Default 0.
     pub workspace_enabled: i32,
+    /// The dead-man of `fdcc_controller_set_target_twist` (s): a twist moves
+    /// the target for this long of the updates' time after the call. Finite,
+    /// > 0. Default 0.1.
+    pub twist_timeout: f64,
+    /// The compliance point in the compliance link's frame (a tool point
+    /// without editing the URDF; quaternion x, y, z, w). Fixed when the
+    /// controller is made: `fdcc_controller_set_params` rejects a change.
+    /// Default: identity (position 0, orientation `[0, 0, 0, 1]`).
+    pub tcp_offset: fdcc_pose,
 }
 
 impl From<&Params> for fdcc_params {
@@ -168,11 +177,14 @@ impl From<&Params> for fdcc_params {
             workspace_min: p.workspace_min,
             workspace_max: p.workspace_max,
             workspace_enabled: i32::from(p.workspace_enabled),
+            twist_timeout: p.twist_timeout,
+            tcp_offset: fdcc_pose::from_transform(&p.tcp_offset),
         }
     }
 }
 
-fn flag(field: &'static str, v: i32) -> Result<bool, fdcc_status> {
+/// A C flag as a bool: 0 or 1, else `FDCC_ERR_INVALID_PARAM` naming `field`.
+pub(crate) fn flag(field: &'static str, v: i32) -> Result<bool, fdcc_status> {
     match v {
         0 => Ok(false),
         1 => Ok(true),
@@ -221,6 +233,17 @@ impl fdcc_params {
             workspace_min: self.workspace_min,
             workspace_max: self.workspace_max,
             workspace_enabled: flag("workspace_enabled", self.workspace_enabled)?,
+            twist_timeout: self.twist_timeout,
+            tcp_offset: self.tcp_offset.to_transform().map_err(|_| {
+                fail(
+                    FDCC_ERR_INVALID_PARAM,
+                    Failure::Engine(crate::status::RtEngine::InvalidParameter {
+                        field: "tcp_offset",
+                        index: None,
+                        reason: "must be finite, with a unit quaternion (x, y, z, w)",
+                    }),
+                )
+            })?,
         };
         p.validate().map_err(crate::status::fail_engine)?;
         Ok(p)

@@ -9,7 +9,9 @@ use crate::error::{
 use crate::model::{FrameId, Joint, JointKind, Model};
 use crate::params::{Params, limit_value};
 use crate::posture::NullSpace;
-use crate::spatial::{Mat3, Transform, Vec3, Vec6, ang, join, lin, log_rotation, rotate6};
+use crate::spatial::{
+    Mat3, Transform, Vec3, Vec6, ang, axis_angle, join, lin, log_rotation, rotate6,
+};
 use crate::virtual_dynamics::{EndEffector, Workspace};
 use crate::virtual_model::VirtualModel;
 
@@ -88,6 +90,12 @@ pub struct Controller {
     limits: Vec<JointLimits>,
     target: Transform,
     target_wrench: Vec6,
+    /// The target twist of `set_target_twist` (`[v; w]`, base axes, or the
+    /// target's own axes with `twist_in_target`), and for how much more of
+    /// the updates' time it moves the target (s; the dead-man).
+    target_twist: Vec6,
+    twist_in_target: bool,
+    twist_left: f64,
     /// Last sensor reading in the sensor frame, sign already applied.
     sensor_raw: Vec6,
     /// Sensor bias stored by the last tare (sensor frame).
@@ -270,6 +278,15 @@ impl JointLimits {
     }
 }
 
+/// The name of the frame a `tcp_offset` adds to the controller's chain.
+pub const TCP_FRAME: &str = "fdcc_tcp_offset";
+
+/// The fastest target twist [`Controller::set_target_twist`] accepts (m/s):
+/// faster is not a tool motion but a mistake (a unit, a scale).
+pub const MAX_TARGET_SPEED: f64 = 10.0;
+/// The fastest target turn rate it accepts (rad/s).
+pub const MAX_TARGET_TURN_RATE: f64 = 10.0;
+
 /// How far (relative) a step's length may differ from the one the step
 /// constants were made for before they are made again.
 const STEP_LENGTH_TOLERANCE: f64 = 0.02;
@@ -377,7 +394,22 @@ impl Controller {
             })
         };
         let compliance = on_chain(compliance_link, "compliance link")?;
-        let sensor = on_chain(sensor_link, "sensor link")?;
+        // A tool offset is a frame of its own on the compliance link's body.
+        let with_tcp;
+        let (model, compliance) = if params.tcp_offset == Transform::identity() {
+            (model, compliance)
+        } else {
+            with_tcp = model.with_frame(TCP_FRAME, compliance_link, &params.tcp_offset)?;
+            let id = with_tcp
+                .frame_id(TCP_FRAME)
+                .ok_or(Error::Numerical("tcp frame"))?;
+            (&with_tcp, id)
+        };
+        // Looked up in the chain the controller keeps (with the tool frame).
+        on_chain(sensor_link, "sensor link")?;
+        let sensor = model
+            .frame_id(sensor_link)
+            .ok_or(Error::Numerical("sensor frame"))?;
         let vm = VirtualModel::new(model, compliance, params)?;
         let n = model.dof();
         let mut c = Self {
@@ -402,6 +434,9 @@ impl Controller {
                 .collect(),
             target: Transform::identity(),
             target_wrench: Vec6::zeros(),
+            target_twist: Vec6::zeros(),
+            twist_in_target: false,
+            twist_left: 0.0,
             sensor_raw: Vec6::zeros(),
             bias: Vec6::zeros(),
             kinematics_fresh: false,
@@ -464,6 +499,7 @@ impl Controller {
         }
         self.target = self.pose();
         self.target_wrench = Vec6::zeros();
+        self.twist_left = 0.0;
         self.initialized = true;
     }
 
@@ -521,6 +557,20 @@ impl Controller {
     /// the old ones kept. Real-time safe.
     pub fn set_params(&mut self, params: &Params) -> Result<()> {
         params.validate()?;
+        // Equal to rounding (a quaternion round trip through the C ABI
+        // leaves the last bits), else a change.
+        let (a, b) = (&params.tcp_offset, &self.params.tcp_offset);
+        if (a.pos - b.pos).amax() > 1e-12 || (a.rot - b.rot).amax() > 1e-12 {
+            return Err(Error::InvalidParameter {
+                field: "tcp_offset",
+                index: None,
+                reason: "is fixed when the controller is made (make a new one)",
+            });
+        }
+        let params = &Params {
+            tcp_offset: self.params.tcp_offset,
+            ..*params
+        };
         self.params = *params;
         self.vm.set_params(params);
         // In place: set_params is real-time safe.
@@ -573,6 +623,39 @@ impl Controller {
             });
         }
         self.target = *pose;
+        Ok(())
+    }
+
+    /// Moves the target pose at `twist` `[vx vy vz wx wy wz]` (m/s, rad/s;
+    /// the linear velocity of the target's origin), in the base frame's axes
+    /// or, with `in_compliance_frame`, in the target's own (the compliance
+    /// frame's target: a tool-frame jog). The target moves in the internal
+    /// steps, for at most `twist_timeout` of the updates' time after this
+    /// call (a dead-man: a teleoperation stream that stops stops the
+    /// target); call it again to keep going, with zeros to stop at once.
+    /// NaN, infinity and speeds above [`MAX_TARGET_SPEED`] or
+    /// [`MAX_TARGET_TURN_RATE`] are rejected. A reset or re-sync stops it.
+    /// Real-time safe.
+    pub fn set_target_twist(&mut self, twist: &[f64; 6], in_compliance_frame: bool) -> Result<()> {
+        check_finite("target twist", twist)?;
+        let t = Vec6::from(*twist);
+        if lin(&t).norm() > MAX_TARGET_SPEED {
+            return Err(Error::InvalidParameter {
+                field: "target twist",
+                index: Some(0),
+                reason: "linear speed above 10 m/s",
+            });
+        }
+        if ang(&t).norm() > MAX_TARGET_TURN_RATE {
+            return Err(Error::InvalidParameter {
+                field: "target twist",
+                index: Some(3),
+                reason: "angular speed above 10 rad/s",
+            });
+        }
+        self.target_twist = t;
+        self.twist_in_target = in_compliance_frame;
+        self.twist_left = self.params.twist_timeout;
         Ok(())
     }
 
@@ -736,7 +819,7 @@ impl Controller {
         for _ in 0..steps {
             // The posture spring and the Cartesian limits in a step of their
             // own: the plain one pays not one branch for them.
-            if self.cartesian.any {
+            if self.cartesian.any || self.twist_left > 0.0 {
                 self.step::<true>(dt, near_limits);
             } else {
                 self.step::<false>(dt, near_limits);
@@ -868,6 +951,9 @@ impl Controller {
         if self.params_changed || !same_dt {
             self.consts = StepConstants::new(&self.params, &self.vm, dt);
             self.params_changed = false;
+        }
+        if EXTRAS && self.twist_left > 0.0 {
+            self.advance_target(dt);
         }
         let (p, k) = (&self.params, &self.consts);
         let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor);
@@ -1085,6 +1171,23 @@ impl Controller {
 }
 
 impl Controller {
+    /// Moves the target by the target twist over `dt` of a step, or over
+    /// what is left of the dead-man's time.
+    fn advance_target(&mut self, dt: f64) {
+        let t = dt.min(self.twist_left);
+        self.twist_left -= t;
+        let (mut v, mut w) = (lin(&self.target_twist), ang(&self.target_twist));
+        if self.twist_in_target {
+            v = self.target.rot * v;
+            w = self.target.rot * w;
+        }
+        self.target.pos += v * t;
+        let angle = w.norm() * t;
+        if angle > 0.0 {
+            self.target.rot = axis_angle(&(w / w.norm()), angle) * self.target.rot;
+        }
+    }
+
     /// The workspace box's walls as contacts of the virtual end effector
     /// (step 7): where the step would take the compliance frame's origin
     /// through a wall, a force along the wall's normal on the end effector,

@@ -46,7 +46,9 @@ mod urdf;
 mod virtual_dynamics;
 mod virtual_model;
 
-pub use controller::{Controller, ControllerState};
+pub use controller::{
+    Controller, ControllerState, MAX_TARGET_SPEED, MAX_TARGET_TURN_RATE, TCP_FRAME,
+};
 pub use dynamics::{ExternalWrench, aba, crba, rnea};
 pub use error::{Error, JointName, PositionFault, Result, VelocityFault};
 pub use kinematics::{forward_kinematics, frame_pose, jacobian};

@@ -200,6 +200,36 @@ impl Model {
         self.frames.iter().position(|f| f.name == link).map(FrameId)
     }
 
+    /// This chain with one more frame, `name`, rigidly attached to the chain
+    /// link `parent` at `offset` (its pose in `parent`'s frame): a tool point
+    /// without editing the URDF. The tip stays the tip. Errors: `parent` not
+    /// on the chain, `name` already taken.
+    pub fn with_frame(&self, name: &str, parent: &str, offset: &Transform) -> Result<Model> {
+        let Some(p) = self.frame_id(parent) else {
+            return Err(Error::LinkNotOnChain {
+                name: parent.to_owned(),
+                role: "parent of the new frame",
+            });
+        };
+        if self.frame_id(name).is_some() {
+            return Err(Error::InvalidUrdf {
+                element: "link",
+                name: name.to_owned(),
+                what: "is already a link of the chain",
+            });
+        }
+        let parent = &self.frames[p.0];
+        let frame = Frame {
+            name: name.to_owned(),
+            body: parent.body,
+            offset: parent.offset.compose(offset),
+        };
+        let mut out = self.clone();
+        let at = out.frames.len() - 1;
+        out.frames.insert(at, frame);
+        Ok(out)
+    }
+
     /// The frame with the given id.
     pub fn frame(&self, id: FrameId) -> &Frame {
         &self.frames[id.0]

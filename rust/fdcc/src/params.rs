@@ -2,6 +2,7 @@
 //! paper's defaults (Section V, Fig. 7-9 captions), and its validation.
 
 use crate::error::{Error, Result};
+use crate::spatial::{Mat3, Transform};
 
 /// Every tunable of the FDCC controller. `Params::default()` is the
 /// configuration of the paper's experiments. 6-vectors are ordered
@@ -136,6 +137,18 @@ pub struct Params {
     pub workspace_max: [f64; 3],
     /// Whether the workspace box holds. Default false.
     pub workspace_enabled: bool,
+    /// The dead-man of [`crate::Controller::set_target_twist`] (s): a target
+    /// twist moves the target for this long of the updates' periods after
+    /// the call that set it, then stops (unless called again). Finite and
+    /// > 0. Default 0.1.
+    pub twist_timeout: f64,
+    /// The compliance point's pose in the compliance link's frame: a tool
+    /// point (TCP) without editing the URDF, as if the URDF had a fixed link
+    /// there. The target pose, the spring, the damper, the end-effector
+    /// inertia and the state are all of this point. Fixed when the
+    /// controller is made (`set_params` rejects a change). Finite, with an
+    /// orthonormal rotation. Default: identity.
+    pub tcp_offset: Transform,
 }
 
 impl Default for Params {
@@ -171,6 +184,8 @@ impl Default for Params {
             workspace_min: [-1e3; 3],
             workspace_max: [1e3; 3],
             workspace_enabled: false,
+            twist_timeout: 0.1,
+            tcp_offset: Transform::identity(),
         }
     }
 }
@@ -304,6 +319,20 @@ impl Params {
         limit_or_off("max_spring_wrench", &p.max_spring_wrench)?;
         finite_at_least("workspace_min", &p.workspace_min, f64::MIN, "")?;
         finite_at_least("workspace_max", &p.workspace_max, f64::MIN, "")?;
+        finite_at_least("twist_timeout", &[p.twist_timeout], 0.0, "must be > 0 s")?;
+        if p.twist_timeout <= 0.0 {
+            return Err(invalid("twist_timeout", None, "must be > 0 s"));
+        }
+        finite_at_least("tcp_offset", p.tcp_offset.pos.as_slice(), f64::MIN, "")?;
+        finite_at_least("tcp_offset", p.tcp_offset.rot.as_slice(), f64::MIN, "")?;
+        let r = &p.tcp_offset.rot;
+        if (r.transpose() * r - Mat3::identity()).norm() > 1e-9 || r.determinant() <= 0.0 {
+            return Err(invalid(
+                "tcp_offset",
+                None,
+                "its rotation must be orthonormal (a proper rotation)",
+            ));
+        }
         if let Some(i) = (0..3).find(|&i| p.workspace_min[i] >= p.workspace_max[i]) {
             return Err(invalid(
                 "workspace_max",
@@ -428,6 +457,13 @@ mod tests {
                     ..Default::default()
                 },
                 "gravity[1]",
+            ),
+            (
+                Params {
+                    twist_timeout: 0.0,
+                    ..Default::default()
+                },
+                "twist_timeout",
             ),
             (
                 Params {

@@ -161,6 +161,9 @@ fn ten_thousand_updates_allocate_nothing() {
                     ..base
                 });
             }
+            if k % 700 < 300 {
+                let _ = c.set_target_twist(&[0.01, 0.0, -0.01, 0.0, 0.0, 0.05], k % 1400 < 700);
+            }
             let push = [2.0 * (t * 3.0).sin(), 1.0, 0.0, 0.0, 0.1, 0.0];
             c.update(&q, &push, 0.008).expect("update");
             q.copy_from_slice(c.q_command());

@@ -32,6 +32,17 @@
 #define FDCC_ABI_VERSION 3
 
 /**
+ * The fastest linear speed `fdcc_controller_set_target_twist` accepts
+ * (m/s); the engine's `fdcc::MAX_TARGET_SPEED` (a test checks it).
+ */
+#define FDCC_MAX_TARGET_SPEED 10.0
+
+/**
+ * The fastest turn rate it accepts (rad/s); `fdcc::MAX_TARGET_TURN_RATE`.
+ */
+#define FDCC_MAX_TARGET_TURN_RATE 10.0
+
+/**
  * Crate major version (Cargo.toml; a test checks it).
  */
 #define FDCC_VERSION_MAJOR 0

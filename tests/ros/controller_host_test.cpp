@@ -8,6 +8,7 @@
 #include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
 #include <std_msgs/Float64MultiArray.h>
@@ -439,6 +440,15 @@ TEST(BadConfigurations, EachFailsInitWithItsParameterNamed) {
       {"a posture of the wrong length",
        [](const std::string& ns) { ros::param::set(ns + "/nullspace/posture", std::vector<double>{0.1, 0.2, 0.3}); },
        "nullspace/posture"},
+      {"tcp_offset orientation not a unit quaternion", set("tcp_offset/qw", XmlRpc::XmlRpcValue(3.0)), "tcp_offset"},
+      {"misspelt tcp_offset key", set("tcp_offset/w", XmlRpc::XmlRpcValue(1.0)), "tcp_offset/w"},
+      {"tcp_offset with another compliance_ref_link",
+       [](const std::string& ns) {
+         ros::param::set(ns + "/tcp_offset/z", 0.1);
+         ros::param::set(ns + "/compliance_ref_link", std::string("sensor_link"));
+       },
+       "tcp_offset"},
+      {"zero twist timeout", set("twist_timeout", XmlRpc::XmlRpcValue(0.0)), "twist_timeout"},
       {"a posture outside the joint limits",
        [](const std::string& ns) {
          ros::param::set(ns + "/nullspace/posture", std::vector<double>{0.0, -1.0, 1.0, -1.0, -1.5, 100.0});
@@ -556,6 +566,91 @@ TEST(Limits, TheSpeedLimitAndTheWorkspaceBoxHoldInTheCellAndChangeLive) {
   EXPECT_LE(furthest, wall + 1e-6) << "beyond the wall (m)";
   EXPECT_GT(furthest, wall - 1e-3) << "the tool should reach the wall";
   EXPECT_NEAR(cell.link(compliance).position[1], start.position[1] + 0.02, 2e-3) << "slides along the wall";
+}
+
+TEST(Teleoperation, ATwistStreamMovesTheToolAtItsSpeedAndStopsWithTheStream) {
+  copy_params(kExampleNs, "/twist");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/twist");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher twist = cell.nh().advertise<geometry_msgs::TwistStamped>("target_twist", 10);
+  cell.start();
+  geometry_msgs::TwistStamped msg;
+  msg.header.frame_id = "base_link";
+  msg.twist.linear.y = 0.04;
+  ASSERT_TRUE(wait_for([&] { return twist.getNumSubscribers() > 0; }, 5.0));
+  // Bad messages first: they change nothing.
+  g_log->clear();
+  geometry_msgs::TwistStamped bad = msg;
+  bad.twist.angular.x = std::nan("");
+  twist.publish(bad);
+  ros::Duration(0.1).sleep();
+  bad = msg;
+  bad.header.frame_id = "elsewhere";
+  twist.publish(bad);
+  ros::Duration(0.1).sleep();
+  bad = msg;
+  bad.twist.linear.x = 50.0;
+  twist.publish(bad);
+  const fdcc_pose start = cell.tip();
+  cell.run(0.5);
+  EXPECT_LT(norm(sub(position(cell.tip()), position(start))), 1e-6) << "rejected twists move nothing";
+  for (const char* needle : {"target_twist with NaN/Inf rejected", "target_twist in frame 'elsewhere' rejected",
+                             "target_twist of 50 m/s"}) {
+    EXPECT_NE(g_log->find(needle, ros::console::levels::Warn), "") << needle << "\n" << g_log->all();
+  }
+  // 5 s of 40 mm/s along y at the control rate, then silence.
+  std::vector<Vec3> tips;
+  cell.run(5.0, [&] {
+    twist.publish(msg);
+    tips.push_back(position(cell.tip()));
+  });
+  const Vec3 a = tips[tips.size() - 126], b = tips.back();
+  const double speed = (b[1] - a[1]) / 1.0;
+  EXPECT_NEAR(speed, 0.04, 0.02 * 0.04) << "tool speed over the last second (m/s)";
+  EXPECT_LT(std::abs(b[0] - a[0]) + std::abs(b[2] - a[2]), 1e-3) << "along y only";
+  cell.run(4.0);
+  // The target moved for the 5 s of messages and at most the dead-man's
+  // 0.1 s more; the tool settled on it.
+  const double moved = cell.tip().position[1] - start.position[1];
+  EXPECT_GT(moved, 0.04 * 4.9);
+  EXPECT_LT(moved, 0.04 * (5.0 + 0.1) + 1e-3);
+  const double before = cell.tip().position[1];
+  cell.run(0.5);
+  EXPECT_NEAR(cell.tip().position[1], before, 2e-4) << "stopped";
+}
+
+TEST(ToolOffset, TargetFrameAndCurrentPoseAreTheToolPoint) {
+  copy_params(kExampleNs, "/tool_offset");
+  ros::param::set("/tool_offset/tcp_offset/z", 0.1);
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/tool_offset");
+  ASSERT_TRUE(cell.init());
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 5);
+  geometry_msgs::PoseStamped current;
+  bool got = false;
+  ros::Subscriber pose_sub = cell.nh().subscribe<geometry_msgs::PoseStamped>(
+      "current_pose", 5, [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+        current = *m;
+        got = true;
+      });
+  cell.start();
+  // The tool point: 100 mm along the tcp's z axis.
+  auto tool_point = [&] {
+    const fdcc_pose tcp = cell.tip();
+    const Vec3 z = axis(tcp, 2);
+    return Vec3{tcp.position[0] + 0.1 * z[0], tcp.position[1] + 0.1 * z[1], tcp.position[2] + 0.1 * z[2]};
+  };
+  cell.run(0.5);
+  ASSERT_TRUE(wait_for([&] { return got; }, 5.0));
+  const Vec3 published = {current.pose.position.x, current.pose.position.y, current.pose.position.z};
+  EXPECT_LT(norm(sub(published, tool_point())), 1e-6) << "current_pose is the tool point";
+  fdcc_pose goal = cell.tip();
+  const Vec3 p = tool_point();
+  goal.position[0] = p[0] + 0.03;
+  goal.position[1] = p[1];
+  goal.position[2] = p[2];
+  publish_when_connected(target, pose_msg(goal, "base_link"));
+  cell.run(4.0);
+  EXPECT_LT(norm(sub(tool_point(), position(goal))), 1e-3) << "the tool point reached target_frame";
 }
 
 TEST(Posture, BadPostureMessagesAreRejectedWithAReason) {
@@ -682,6 +777,8 @@ TEST(RealTime, UpdateNeverAllocates) {
     ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 5);
     ros::Publisher wrench = cell.nh().advertise<geometry_msgs::WrenchStamped>("target_wrench", 5);
     ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 5);
+    ros::Publisher twist = cell.nh().advertise<geometry_msgs::TwistStamped>("target_twist", 5);
+    ros::Publisher posture = cell.nh().advertise<std_msgs::Float64MultiArray>("posture", 5);
     ros::ServiceClient reconfigure =
         cell.nh().serviceClient<dynamic_reconfigure::Reconfigure>("damping/set_parameters");
     ros::ServiceClient taring = cell.nh().serviceClient<std_srvs::Trigger>("signal_taring");
@@ -701,6 +798,14 @@ TEST(RealTime, UpdateNeverAllocates) {
         p.position[2] += 0.002;
         target.publish(pose_msg(p, "base_link"));
         wrench.publish(wrench_msg({1.0, 0, 0}, {0, 0, 0}, ""));
+        std_msgs::Float64MultiArray rest;
+        rest.data = q0;
+        posture.publish(rest);
+      }
+      if (cycle > 100 && cycle < 140) {
+        geometry_msgs::TwistStamped t;
+        t.twist.linear.z = 0.01;
+        twist.publish(t);
       }
       if (cycle == 60) {
         // New parameters and a taring request arrive while update() runs.

@@ -183,7 +183,6 @@ void ComplianceCore::build_engine() {
   qd_cmd_.assign(n, 0.0);
   fault_q_.assign(n, 0.0);
   live_params_ = c.params;
-  workspace_enabled_live_ = c.params.workspace_enabled;
 }
 
 void ComplianceCore::start_ros(ros::NodeHandle& nh) {
@@ -192,6 +191,7 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   if (mode != Mode::kForce) {
     subscribers_.push_back(nh.subscribe(config_.target_frame_topic, 3, &ComplianceCore::on_target_frame, this));
+    subscribers_.push_back(nh.subscribe("target_twist", 3, &ComplianceCore::on_target_twist, this));
   }
   if (mode != Mode::kMotion) {
     subscribers_.push_back(nh.subscribe("target_wrench", 3, &ComplianceCore::on_target_wrench, this));
@@ -250,8 +250,9 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
           {"spring_force", "largest spring force (N), 0 = none", 0.0, 1e6, &p.max_spring_wrench[0]},
           {"spring_torque", "largest spring torque (N m), 0 = none", 0.0, 1e6, &p.max_spring_wrench[1]}},
       live_mutex_, apply));
-  std::vector<ReconfigureGroup::Entry> box = {
-      {"enabled", "1: the compliance frame stays in the box, 0: no box", 0.0, 1.0, &workspace_enabled_live_}};
+  // The box's walls move live; whether there is a box (workspace/enabled, a
+  // bool the double-only groups cannot serve) is read at start.
+  std::vector<ReconfigureGroup::Entry> box;
   const char* const axis[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     box.push_back({std::string("min_") + axis[i], "workspace box, base frame (m)", -1e3, 1e3, &p.workspace_min[i]});
@@ -263,11 +264,6 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
 
 bool ComplianceCore::apply_live_params(std::string& why) {
   // live_mutex_ is held by the caller.
-  if (workspace_enabled_live_ != 0.0 && workspace_enabled_live_ != 1.0) {
-    why = "workspace/enabled must be 0 or 1";
-    return false;
-  }
-  live_params_.workspace_enabled = workspace_enabled_live_ == 1.0 ? 1 : 0;
   if (fdcc::validate(live_params_) != FDCC_OK) {
     why = fdcc_last_error();
     return false;
@@ -347,6 +343,35 @@ void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstP
   }
   std::lock_guard<std::mutex> lock(callback_mutex_);
   sensor_in_.write(SensorSample{to_fdcc(msg->wrench), ros::Time::now().toSec()});
+}
+
+void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
+  const auto& l = msg->twist.linear;
+  const auto& a = msg->twist.angular;
+  TwistRequest request{{l.x, l.y, l.z, a.x, a.y, a.z}, 0};
+  for (double v : request.twist) {
+    if (!std::isfinite(v)) {
+      ROS_WARN_THROTTLE(1.0, "%s: target_twist with NaN/Inf rejected", ns_.c_str());
+      return;
+    }
+  }
+  const std::string& frame = msg->header.frame_id;
+  if (frame == config_.compliance_ref_link) {
+    request.in_target = 1;  // a tool-frame jog
+  } else if (!frame.empty() && frame != config_.robot_base_link) {
+    ROS_WARN_THROTTLE(1.0, "%s: target_twist in frame '%s' rejected: it must be in '%s' or '%s'", ns_.c_str(),
+                      frame.c_str(), config_.robot_base_link.c_str(), config_.compliance_ref_link.c_str());
+    return;
+  }
+  const double speed = std::sqrt(l.x * l.x + l.y * l.y + l.z * l.z);
+  const double turn = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+  if (speed > FDCC_MAX_TARGET_SPEED || turn > FDCC_MAX_TARGET_TURN_RATE) {
+    ROS_WARN_THROTTLE(1.0, "%s: target_twist of %g m/s, %g rad/s rejected: at most %g m/s and %g rad/s", ns_.c_str(),
+                      speed, turn, FDCC_MAX_TARGET_SPEED, FDCC_MAX_TARGET_TURN_RATE);
+    return;
+  }
+  std::lock_guard<std::mutex> lock(callback_mutex_);
+  twist_in_.write(request);
 }
 
 void ComplianceCore::on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg) {
@@ -473,8 +498,10 @@ fdcc_status ComplianceCore::start(const double* q) noexcept {
   // Targets sent before the start are stale: the arm holds where it is.
   fdcc_pose ignored_pose;
   fdcc_wrench ignored_wrench;
+  TwistRequest ignored_twist;
   target_pose_.read(ignored_pose);
   target_wrench_.read(ignored_wrench);
+  twist_in_.read(ignored_twist);
   fdcc_params p;
   if (params_in_.read(p)) ctrl_->set_params(p);
   const fdcc_status status = ctrl_->reset(q_.data());
@@ -509,6 +536,9 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
   if (target_pose_.read(pose)) ctrl_->set_target_pose(pose);
   fdcc_wrench wrench;
   if (target_wrench_.read(wrench)) ctrl_->set_target_wrench(wrench);
+  TwistRequest twist;
+  // Each message restarts the engine's dead-man (twist_timeout).
+  if (twist_in_.read(twist)) ctrl_->set_target_twist(twist.twist, twist.in_target != 0);
   PostureRequest posture;
   if (posture_in_.read(posture)) {
     // Checked by the callback.

@@ -26,7 +26,7 @@ const std::set<std::string> kKnownKeys = {
     "end_effector", "gravity", "tool", "link_mass", "exact_force_control", "hand_frame_control",
     "nullspace_damping", "internal_rate", "sync_to_measured", "resync_tolerance", "joint_limit_tolerance", "max_period",
     "max_joint_velocity", "max_joint_acceleration", "invert_sensor_wrench", "pd_d_filter_time", "nullspace", "limits",
-    "workspace"};
+    "workspace", "twist_timeout", "tcp_offset"};
 
 const char* const kLimits[4] = {"linear_velocity", "angular_velocity", "spring_force", "spring_torque"};
 const char* const kMin[3] = {"min_x", "min_y", "min_z"};
@@ -199,6 +199,21 @@ void read_engine_params(const Reader& r, Config& c) {
   }
 }
 
+/// tcp_offset/{x,y,z,qx,qy,qz,qw}: the tool point in end_effector_link.
+void read_tcp_offset(const Reader& r, Config& c) {
+  r.only("tcp_offset", {"x", "y", "z", "qx", "qy", "qz", "qw"});
+  if (r.children("tcp_offset").empty()) return;
+  fdcc_pose& t = c.params.tcp_offset;
+  r.number("tcp_offset/x", t.position[0]);
+  r.number("tcp_offset/y", t.position[1]);
+  r.number("tcp_offset/z", t.position[2]);
+  r.number("tcp_offset/qx", t.orientation[0]);
+  r.number("tcp_offset/qy", t.orientation[1]);
+  r.number("tcp_offset/qz", t.orientation[2]);
+  r.number("tcp_offset/qw", t.orientation[3]);
+  c.has_tcp_offset = true;
+}
+
 /// nullspace/posture: one position per entry of `joints`, in that order.
 void read_posture(const Reader& r, Config& c) {
   XmlRpc::XmlRpcValue v;
@@ -274,6 +289,13 @@ Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::
     throw ConfigError("ft_sensor_timeout", "must be > 0 s");
   }
   read_engine_params(r, c);
+  r.number("twist_timeout", c.params.twist_timeout);
+  read_tcp_offset(r, c);
+  if (c.has_tcp_offset && c.compliance_ref_link != c.end_effector_link) {
+    throw ConfigError("tcp_offset", "is the tool point in end_effector_link; it cannot be combined with a compliance_ref_link ('" +
+                                        c.compliance_ref_link + "') other than end_effector_link ('" +
+                                        c.end_effector_link + "')");
+  }
   read_posture(r, c);
   if (mode == Mode::kForce) {
     // The force controller has no spring (FZI's ForceController has no stiffness).
@@ -321,6 +343,7 @@ std::string ros_parameter_of(const std::string& engine_message) {
   if (field == "workspace_min") return pick("workspace", kMin, 3);
   if (field == "workspace_max") return pick("workspace", kMax, 3);
   if (field == "workspace_enabled") return "workspace/enabled";
+  if (field == "tcp_offset") return "tcp_offset";
   return field;
 }
 

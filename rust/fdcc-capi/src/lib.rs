@@ -38,6 +38,11 @@ pub use types::*;
 /// `tcp_offset`, appended); `fdcc_controller_set_posture` and
 /// `fdcc_controller_set_target_twist`.
 pub const FDCC_ABI_VERSION: u32 = 3;
+/// The fastest linear speed `fdcc_controller_set_target_twist` accepts
+/// (m/s); the engine's `fdcc::MAX_TARGET_SPEED` (a test checks it).
+pub const FDCC_MAX_TARGET_SPEED: f64 = 10.0;
+/// The fastest turn rate it accepts (rad/s); `fdcc::MAX_TARGET_TURN_RATE`.
+pub const FDCC_MAX_TARGET_TURN_RATE: f64 = 10.0;
 /// Crate major version (Cargo.toml; a test checks it).
 pub const FDCC_VERSION_MAJOR: u32 = 0;
 /// Crate minor version.
@@ -125,6 +130,12 @@ pub(crate) unsafe fn output(src: &[f64], dst: *mut f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_twist_limits_are_the_engines() {
+        assert_eq!(FDCC_MAX_TARGET_SPEED, engine::MAX_TARGET_SPEED);
+        assert_eq!(FDCC_MAX_TARGET_TURN_RATE, engine::MAX_TARGET_TURN_RATE);
+    }
 
     #[test]
     fn version_constants_match_cargo_toml() {

@@ -1,7 +1,6 @@
 //! Plain C structs and their conversions to the engine's types.
 
 use engine::Params;
-use engine::spatial::{Mat3, Vec3};
 
 use crate::status::{FDCC_ERR_INVALID_PARAM, FDCC_ERR_NON_FINITE, Failure, fail, fdcc_status};
 
@@ -270,33 +269,23 @@ impl fdcc_pose {
             .iter()
             .chain(&self.orientation)
             .all(|v| v.is_finite());
-        let [x, y, z, w] = self.orientation;
-        let norm = (x * x + y * y + z * z + w * w).sqrt();
         if !finite {
             return Err(fail(
                 FDCC_ERR_NON_FINITE,
                 Failure::Static("pose contains NaN or infinity"),
             ));
         }
-        if (norm - 1.0).abs() > QUATERNION_NORM_TOLERANCE {
-            return Err(fail(
+        engine::Transform::from_position_quaternion(
+            self.position,
+            self.orientation,
+            QUATERNION_NORM_TOLERANCE,
+        )
+        .ok_or_else(|| {
+            fail(
                 FDCC_ERR_NON_FINITE,
                 Failure::Static("pose orientation is not a unit quaternion (x, y, z, w)"),
-            ));
-        }
-        let (x, y, z, w) = (x / norm, y / norm, z / norm, w / norm);
-        let rot = Mat3::new(
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - z * w),
-            2.0 * (x * z + y * w),
-            2.0 * (x * y + z * w),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - x * w),
-            2.0 * (x * z - y * w),
-            2.0 * (y * z + x * w),
-            1.0 - 2.0 * (x * x + y * y),
-        );
-        Ok(engine::Transform::new(rot, Vec3::from(self.position)))
+            )
+        })
     }
 }
 

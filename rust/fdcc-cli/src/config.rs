@@ -227,12 +227,30 @@ pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
                     }
                 }
             }
+            "twist_timeout" => p.twist_timeout = number(v, k)?,
+            "tcp_offset" => p.tcp_offset = tcp_offset(v)?,
             _ if ROS_ONLY.contains(&k) => {}
             _ => return Err(format!("unknown parameter `{k}`")),
         }
     }
     p.validate().map_err(|e| e.to_string())?;
     Ok((p, links))
+}
+
+/// `tcp_offset: {x, y, z, qx, qy, qz, qw}` (missing entries: identity's).
+fn tcp_offset(v: &serde_norway::Value) -> Result<fdcc::Transform, String> {
+    let mut t = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    let names = ["x", "y", "z", "qx", "qy", "qz", "qw"];
+    for (e, x) in entries(v, "tcp_offset")? {
+        let i = names
+            .iter()
+            .position(|n| *n == e)
+            .ok_or_else(|| format!("unknown key `tcp_offset/{e}`"))?;
+        t[i] = number(x, &format!("tcp_offset/{e}"))?;
+    }
+    let [px, py, pz, x, y, z, w] = t;
+    fdcc::Transform::from_position_quaternion([px, py, pz], [x, y, z, w], 1e-3)
+        .ok_or_else(|| "`tcp_offset`: qx, qy, qz, qw must be a unit quaternion".to_owned())
 }
 
 #[cfg(test)]
@@ -263,6 +281,8 @@ my_cartesian_compliance_controller:
   nullspace: {stiffness: 0.5}
   limits: {linear_velocity: 0.25, angular_velocity: 0.5, spring_force: 40, spring_torque: 4}
   workspace: {enabled: true, min_x: -1, min_y: -2, min_z: 0.1, max_x: 1, max_y: 2, max_z: 1.5}
+  twist_timeout: 0.2
+  tcp_offset: {z: 0.1, qz: 0.7071067811865476, qw: 0.7071067811865476}
 "#;
         let (p, links) = parse(yaml).unwrap();
         assert_eq!(p.nullspace_stiffness, 0.5);

@@ -203,6 +203,31 @@ impl Transform {
         self.rot * p + self.pos
     }
 
+    /// The transform with position `pos` and orientation the quaternion
+    /// `[x, y, z, w]`, normalised; `None` unless every value is finite and
+    /// the quaternion's length is within `tolerance` of 1.
+    pub fn from_position_quaternion(pos: [f64; 3], q: [f64; 4], tolerance: f64) -> Option<Self> {
+        let [x, y, z, w] = q;
+        let norm = (x * x + y * y + z * z + w * w).sqrt();
+        let finite = pos.iter().chain(&q).all(|v| v.is_finite());
+        if !finite || (norm - 1.0).abs() > tolerance {
+            return None;
+        }
+        let (x, y, z, w) = (x / norm, y / norm, z / norm, w / norm);
+        let rot = Mat3::new(
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        );
+        Some(Self::new(rot, Vec3::from(pos)))
+    }
+
     /// The orientation as a unit quaternion.
     pub fn quaternion(&self) -> UnitQuaternion<f64> {
         UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(self.rot))

@@ -6,6 +6,7 @@
 
 #include <fdcc/fdcc.hpp>
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <ros/node_handle.h>
 #include <ros/time.h>
@@ -78,6 +79,11 @@ class ComplianceCore {
     std::array<double, kMaxPostureJoints> q;
     std::size_t n;
   };
+  /// A target twist message: [v; w], base axes or the target's own.
+  struct TwistRequest {
+    double twist[6];
+    std::int32_t in_target;
+  };
 
   void build_engine();
   void start_ros(ros::NodeHandle& nh);
@@ -87,6 +93,7 @@ class ComplianceCore {
   void on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
   void on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
   void on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg);
+  void on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg);
   bool on_taring(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void on_publish_timer(const ros::TimerEvent& event);
   std::optional<tf2::Transform> base_from(const std::string& frame, std::string& why);
@@ -110,6 +117,7 @@ class ComplianceCore {
   LatestValue<SensorSample> sensor_in_;
   LatestValue<fdcc_params> params_in_;
   LatestValue<PostureRequest> posture_in_;
+  LatestValue<TwistRequest> twist_in_;
   std::atomic<std::uint32_t> tare_requests_{0};
   std::atomic<std::uint32_t> tares_done_{0};
   // update() -> non-real-time.
@@ -130,7 +138,6 @@ class ComplianceCore {
   // dynamic_reconfigure: the live copy its callbacks edit.
   std::mutex live_mutex_;
   fdcc_params live_params_{};
-  double workspace_enabled_live_ = 0.0;  // workspace/enabled as dynamic_reconfigure's double (0 or 1)
   std::vector<std::unique_ptr<ReconfigureGroup>> reconfigure_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

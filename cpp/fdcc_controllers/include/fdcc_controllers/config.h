@@ -48,6 +48,10 @@ struct Config {
   double ft_sensor_timeout = 0.1;   ///< s without a sensor message before it counts as zero
   fdcc_params params{};             ///< engine parameters (validated)
   std::vector<double> posture;      ///< nullspace/posture in the order of joints; empty: the posture at start
+  /// tcp_offset given: the tool point (end_effector_link then tcp_offset) is
+  /// what target_frame, current_pose and target_twist refer to, as if the
+  /// URDF had that link and end_effector_link named it.
+  bool has_tcp_offset = false;
 };
 
 /// Reads and validates the configuration under nh (the controller's

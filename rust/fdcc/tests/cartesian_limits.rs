@@ -5,17 +5,9 @@
 
 mod common;
 
-use common::{ARM7, NoJump, UR10, in_sensor_frame};
+use common::{ARM7, NoJump, UR10, commanded_pose, in_sensor_frame};
 use fdcc::spatial::{Vec3, axis_angle, log_rotation};
-use fdcc::{Controller, Data, Params, Transform, forward_kinematics, frame_pose};
-
-/// The compliance frame's pose at the command (the robot follows ideally).
-fn commanded_pose(c: &Controller) -> Transform {
-    let model = c.model();
-    let mut data = Data::new(model);
-    forward_kinematics(model, &mut data, c.q_command()).unwrap();
-    frame_pose(model, &data, model.frame_id("tcp").unwrap())
-}
+use fdcc::{Controller, Params, Transform};
 
 /// What a run saw: the fastest linear and angular speed of the commanded
 /// tool pose between two updates, the last pose, and every pose.
@@ -190,14 +182,24 @@ fn outside(p: &Vec3, lo: &Vec3, hi: &Vec3) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
+impl Run {
+    /// How far the run's furthest pose was outside the box (negative: inside).
+    fn furthest_outside(&self, lo: &Vec3, hi: &Vec3) -> f64 {
+        self.poses
+            .iter()
+            .map(|p| outside(&p.pos, lo, hi))
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
 /// A target beyond a wall: the tool stops at the wall and slides along it to
 /// the target's place there; a push towards the wall does not get it through.
 #[test]
 fn the_workspace_box_holds_against_targets_and_pushes() {
     for robot in [&UR10, &ARM7] {
-        // Without acceleration limits the tool stops at the wall itself;
-        // with them, as fast as they allow: here (0.5 m/s into the wall,
-        // 30 rad/s^2) about a centimetre past it, from where it comes back.
+        // With or without acceleration limits the tool stops at the wall
+        // (with them, the approach follows the wall's braking curve; as a
+        // plain hard stop it went a centimetre past it at 30 rad/s^2).
         for (amax, slack) in [(f64::INFINITY, 1e-6), (30.0, 1e-6)] {
             let mut c = robot.controller(&Params::default());
             let (lo, hi) = boxed(&mut c, amax);
@@ -205,11 +207,7 @@ fn the_workspace_box_holds_against_targets_and_pushes() {
             target.pos += Vec3::new(0.5, 0.05, -0.03);
             c.set_target_pose(&target).unwrap();
             let r = run(&mut c, robot.rate, 4.0, |_| Vec3::zeros());
-            let worst = r
-                .poses
-                .iter()
-                .map(|p| outside(&p.pos, &lo, &hi))
-                .fold(f64::NEG_INFINITY, f64::max);
+            let worst = r.furthest_outside(&lo, &hi);
             let end = r.poses.last().unwrap().pos;
             let name = robot.name;
             eprintln!(
@@ -230,11 +228,7 @@ fn the_workspace_box_holds_against_targets_and_pushes() {
             let mut c = robot.controller(&Params::default());
             let (lo, hi) = boxed(&mut c, amax);
             let r = run(&mut c, robot.rate, 3.0, |_| Vec3::new(0.0, 0.0, -200.0));
-            let worst = r
-                .poses
-                .iter()
-                .map(|p| outside(&p.pos, &lo, &hi))
-                .fold(f64::NEG_INFINITY, f64::max);
+            let worst = r.furthest_outside(&lo, &hi);
             let end = r.poses.last().unwrap().pos;
             eprintln!("{name} amax {amax}: pushed, at most {worst:e} m out");
             assert!(worst <= slack, "{name}: pushed {worst} m through the wall");

@@ -6,16 +6,9 @@
 
 mod common;
 
-use common::{NoJump, UR10};
+use common::{NoJump, UR10, commanded_pose};
 use fdcc::spatial::{Vec3, log_rotation};
-use fdcc::{Controller, Data, Params, Transform, forward_kinematics, frame_pose};
-
-fn commanded_pose(c: &Controller) -> Transform {
-    let model = c.model();
-    let mut data = Data::new(model);
-    forward_kinematics(model, &mut data, c.q_command()).unwrap();
-    frame_pose(model, &data, model.frame_id("tcp").unwrap())
-}
+use fdcc::{Controller, Params, Transform};
 
 /// Streams `twist` at 125 Hz for `seconds`, the robot following ideally;
 /// returns the commanded tool poses after each update.

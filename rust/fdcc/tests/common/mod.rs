@@ -160,6 +160,15 @@ pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The pose of the `tcp` frame at the controller's command (the robot follows
+/// it ideally).
+pub fn commanded_pose(c: &Controller) -> Transform {
+    let model = c.model();
+    let mut data = fdcc::Data::new(model);
+    fdcc::forward_kinematics(model, &mut data, c.q_command()).expect("fk");
+    fdcc::frame_pose(model, &data, model.frame_id("tcp").expect("a tcp frame"))
+}
+
 /// A force fixed in the base frame as the controller's sensor sees it at
 /// the current command (the robot follows the command ideally).
 pub fn in_sensor_frame(c: &Controller, f_base: Vec3) -> [f64; 6] {

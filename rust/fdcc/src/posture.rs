@@ -220,9 +220,12 @@ impl NullSpace {
             // was is rounding (NaN never counts).
             if left > RANK_TOLERANCE * RANK_TOLERANCE * before && left > 0.0 {
                 let inv = 1.0 / left.sqrt();
-                let target = rank * n;
-                for c in 0..n {
-                    done_or_row(done, row, target, c, inv);
+                for x in row.iter_mut() {
+                    *x *= inv;
+                }
+                // Packed: over the first dependent row before it, if any.
+                if rank < r {
+                    a.copy_within(r * n..(r + 1) * n, rank * n);
                 }
                 rank += 1;
             }
@@ -287,18 +290,6 @@ impl NullSpace {
                 self.angular_velocity[k * n + i] = w;
             }
         }
-    }
-}
-
-/// Writes entry `c` of `row` scaled by `inv` to the packed row starting at
-/// `target` (`target` is at most the row's own place: `done` ends there).
-#[inline]
-fn done_or_row(done: &mut [f64], row: &mut [f64], target: usize, c: usize, inv: f64) {
-    let v = row[c] * inv;
-    if target < done.len() {
-        done[target + c] = v;
-    } else {
-        row[c] = v;
     }
 }
 

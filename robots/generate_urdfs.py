@@ -26,19 +26,38 @@ def fmt(v):
     return " ".join(repr(float(x)) if x != int(x) else str(int(x)) for x in v)
 
 
-def link(name, inertial=None):
+def link(name, inertial=None, shape=None):
+    """A link; `inertial` is (mass, com, (ixx, iyy, izz), rpy). With `shape`
+    (radius, length), the solid cylinder the tensor stands for is also its
+    visual, so that RViz draws the robot the dynamics see."""
     if inertial is None:
         return f'  <link name="{name}"/>\n'
     mass, com, (ixx, iyy, izz), rpy = inertial
-    return (
+    s = (
         f'  <link name="{name}">\n'
         f"    <inertial>\n"
         f'      <origin xyz="{fmt(com)}" rpy="{fmt(rpy)}"/>\n'
         f'      <mass value="{mass!r}"/>\n'
         f'      <inertia ixx="{ixx!r}" ixy="0" ixz="0" iyy="{iyy!r}" iyz="0" izz="{izz!r}"/>\n'
         f"    </inertial>\n"
-        f"  </link>\n"
     )
+    if shape is not None:
+        radius, length = shape
+        s += (
+            f"    <visual>\n"
+            f'      <origin xyz="{fmt(com)}" rpy="{fmt(rpy)}"/>\n'
+            f'      <geometry><cylinder radius="{radius!r}" length="{length!r}"/></geometry>\n'
+            f'      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>\n'
+            f"    </visual>\n"
+        )
+    return s + "  </link>\n"
+
+
+def solid(name, mass, com, radius, length, axis):
+    """A link whose mass is a solid cylinder of `radius` and `length` along
+    `axis`, centred on `com`."""
+    tensor, rpy = cylinder(mass, radius, length, axis)
+    return link(name, (mass, com, tensor, rpy), (radius, length))
 
 
 def joint(name, kind, parent, child, xyz, rpy=(0, 0, 0), axis=None, limit=None, comment=None):
@@ -60,10 +79,10 @@ def tool_links(flange, sensor_offset, tcp_offset):
     return (
         joint("tool0-sensor_link", "fixed", flange, "sensor_link", (0, 0, sensor_offset),
               comment=f"force-torque sensor on the flange ({sensor_offset * 1000:.1f} mm high, 0.3 kg like a Robotiq FT 150)")
-        + link("sensor_link", (0.3, (0, 0, -sensor_offset / 2), cylinder(0.3, 0.04, sensor_offset, "z")[0], (0, 0, 0)))
+        + solid("sensor_link", 0.3, (0, 0, -sensor_offset / 2), 0.04, sensor_offset, "z")
         + joint("sensor_link-tcp", "fixed", "sensor_link", "tcp", (0, 0, tcp_offset),
                 comment=f"tool centre point of a {tcp_offset * 1000:.0f} mm rod tool (0.5 kg)")
-        + link("tcp", (0.5, (0, 0, -tcp_offset / 2), cylinder(0.5, 0.015, tcp_offset, "z")[0], (0, 0, 0)))
+        + solid("tcp", 0.5, (0, 0, -tcp_offset / 2), 0.015, tcp_offset, "z")
     )
 
 
@@ -101,7 +120,7 @@ def ur10():
            (-2 * PI, 2 * PI, 3.1416, 56), (-2 * PI, 2 * PI, 3.1416, 56), (-2 * PI, 2 * PI, 3.1416, 56)]
     names = ["shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"]
     links = ["shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link"]
-    body = link("base_link", (4.0, (0, 0, 0.05), cylinder(4.0, 0.075, 0.1, "z")[0], (0, 0, 0)))
+    body = solid("base_link", 4.0, (0, 0, 0.05), 0.075, 0.1, "z")
     parent = "base_link"
     for i in range(6):
         # Link frame i = DH frame i-1 turned by theta_i; the next joint sits at
@@ -112,8 +131,7 @@ def ur10():
         c = rot_x(alpha[i], com_dh[i])
         com = (a[i] + c[0], c[1], d[i] + c[2])
         r, length, ax = shape[i]
-        tensor, irpy = cylinder(mass[i], r, length, ax)
-        body += link(links[i], (mass[i], com, tensor, irpy))
+        body += solid(links[i], mass[i], com, r, length, ax)
         parent = links[i]
     body += joint("wrist_3-tool0", "fixed", parent, "tool0", (a[5], 0, d[5]), (alpha[5], 0, 0),
                   comment="flange: DH d6 = 0.0922 m; z points out of the flange")
@@ -142,12 +160,11 @@ def lwa4p():
         ("arm_5_joint", "arm_5_link", (0, 0, 0.305), (0, 1, 0), 1.4, (0.045, 0.08, "z"), (0, 0, 0.02), 20),
         ("arm_6_joint", "arm_6_link", (0, 0, 0), (0, 0, 1), 0.6, (0.04, 0.06, "z"), (0, 0, 0.04), 20),
     ]
-    body = link("base_link", (1.5, (0, 0, 0.1), cylinder(1.5, 0.07, 0.2, "z")[0], (0, 0, 0)))
+    body = solid("base_link", 1.5, (0, 0, 0.1), 0.07, 0.2, "z")
     parent = "base_link"
     for name, child, xyz, axis, m, (r, length, ax), com, eff in spec:
         body += joint(name, "revolute", parent, child, xyz, (0, 0, 0), axis, (-r170, r170, v72, eff))
-        tensor, irpy = cylinder(m, r, length, ax)
-        body += link(child, (m, com, tensor, irpy))
+        body += solid(child, m, com, r, length, ax)
         parent = child
     body += joint("arm_6-tool0", "fixed", parent, "tool0", (0, 0, 0.075), comment="flange 75 mm beyond the wrist")
     body += link("tool0")
@@ -175,12 +192,11 @@ def kr16():
         ("joint_a5", "link_5", (0.670, 0, 0), (0, 1, 0), (d(-130), d(130), d(310)), 5.0, (0.06, 0.12, "y"), (0.05, 0, 0)),
         ("joint_a6", "link_6", (0, 0, 0), (-1, 0, 0), (d(-350), d(350), d(610)), 1.0, (0.05, 0.03, "x"), (0.14, 0, 0)),
     ]
-    body = link("base_link", (52.0, (0, 0, 0.15), cylinder(52.0, 0.3, 0.3, "z")[0], (0, 0, 0)))
+    body = solid("base_link", 52.0, (0, 0, 0.15), 0.3, 0.3, "z")
     parent = "base_link"
     for name, child, xyz, axis, (lo, hi, vel), m, (r, length, ax), com in spec:
         body += joint(name, "revolute", parent, child, xyz, (0, 0, 0), axis, (lo, hi, vel, 1000))
-        tensor, irpy = cylinder(m, r, length, ax)
-        body += link(child, (m, com, tensor, irpy))
+        body += solid(child, m, com, r, length, ax)
         parent = child
     body += joint("link_6-tool0", "fixed", parent, "tool0", (0.158, 0, 0), (0, PI / 2, 0),
                   comment="flange 158 mm beyond the wrist centre; z out of the flange (REP 199)")
@@ -208,8 +224,7 @@ def arm7():
     parent = "base_link"
     for name, child, xyz, axis, rng, m in spec:
         body += joint(name, "revolute", parent, child, xyz, (0, 0, 0), axis, (-rng, rng, d(100), 100))
-        tensor, irpy = cylinder(m, 0.06, 0.2, "z")
-        body += link(child, (m, (0, 0.01, 0.1), tensor, irpy))
+        body += solid(child, m, (0, 0.01, 0.1), 0.06, 0.2, "z")
         parent = child
     body += joint("l7-tool0", "fixed", parent, "tool0", (0, 0, 0.126))
     body += link("tool0")

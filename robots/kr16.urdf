@@ -9,6 +9,11 @@
       <mass value="52.0"/>
       <inertia ixx="1.5599999999999998" ixy="0" ixz="0" iyy="1.5599999999999998" iyz="0" izz="2.34"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.3" length="0.3"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="joint_a1" type="revolute">
     <parent link="base_link"/>
@@ -23,6 +28,11 @@
       <mass value="80.0"/>
       <inertia ixx="2.316666666666667" ixy="0" ixz="0" iyy="2.316666666666667" iyz="0" izz="2.5"/>
     </inertial>
+    <visual>
+      <origin xyz="0.05 0 -0.2" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.25" length="0.4"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="joint_a2" type="revolute">
     <parent link="link_1"/>
@@ -37,6 +47,11 @@
       <mass value="55.0"/>
       <inertia ixx="2.3173333333333335" ixy="0" ixz="0" iyy="2.3173333333333335" iyz="0" izz="0.39599999999999996"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.34" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.12" length="0.68"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="joint_a3" type="revolute">
     <parent link="link_2"/>
@@ -51,6 +66,11 @@
       <mass value="30.0"/>
       <inertia ixx="0.33299999999999996" ixy="0" ixz="0" iyy="0.33299999999999996" iyz="0" izz="0.216"/>
     </inertial>
+    <visual>
+      <origin xyz="0.1 0 0.035" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.12" length="0.3"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="joint_a4" type="revolute">
     <parent link="link_3"/>
@@ -65,6 +85,11 @@
       <mass value="12.0"/>
       <inertia ixx="0.2692" ixy="0" ixz="0" iyy="0.2692" iyz="0" izz="0.038400000000000004"/>
     </inertial>
+    <visual>
+      <origin xyz="0.35 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.08" length="0.5"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="joint_a5" type="revolute">
     <parent link="link_4"/>
@@ -79,6 +104,11 @@
       <mass value="5.0"/>
       <inertia ixx="0.0105" ixy="0" ixz="0" iyy="0.0105" iyz="0" izz="0.009"/>
     </inertial>
+    <visual>
+      <origin xyz="0.05 0 0" rpy="-1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="joint_a6" type="revolute">
     <parent link="link_5"/>
@@ -93,6 +123,11 @@
       <mass value="1.0"/>
       <inertia ixx="0.0007000000000000001" ixy="0" ixz="0" iyy="0.0007000000000000001" iyz="0" izz="0.0012500000000000002"/>
     </inertial>
+    <visual>
+      <origin xyz="0.14 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.05" length="0.03"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- flange 158 mm beyond the wrist centre; z out of the flange (REP 199) -->
   <joint name="link_6-tool0" type="fixed">
@@ -113,6 +148,11 @@
       <mass value="0.3"/>
       <inertia ixx="0.00015515625" ixy="0" ixz="0" iyy="0.00015515625" iyz="0" izz="0.00024"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.01875" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.0375"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- tool centre point of a 150 mm rod tool (0.5 kg) -->
   <joint name="sensor_link-tcp" type="fixed">
@@ -126,5 +166,10 @@
       <mass value="0.5"/>
       <inertia ixx="0.0009656249999999999" ixy="0" ixz="0" iyy="0.0009656249999999999" iyz="0" izz="5.625e-05"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.075" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.15"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
 </robot>

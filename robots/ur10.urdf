@@ -10,6 +10,11 @@
       <mass value="4.0"/>
       <inertia ixx="0.008958333333333334" ixy="0" ixz="0" iyy="0.008958333333333334" iyz="0" izz="0.01125"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.1"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- DH joint 1 at the base origin -->
   <joint name="shoulder_pan_joint" type="revolute">
@@ -25,6 +30,11 @@
       <mass value="7.1"/>
       <inertia ixx="0.029154374999999996" ixy="0" ixz="0" iyy="0.029154374999999996" iyz="0" izz="0.019968749999999997"/>
     </inertial>
+    <visual>
+      <origin xyz="0.021 -0.027 0.1273" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.18"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- DH: a=0, d=0.1273, alpha=0.5 pi -->
   <joint name="shoulder_lift_joint" type="revolute">
@@ -40,6 +50,11 @@
       <mass value="12.7"/>
       <inertia ixx="0.41425177499999993" ixy="0" ixz="0" iyy="0.41425177499999993" iyz="0" izz="0.035718749999999994"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.23199999999999998 0 0.158" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.075" length="0.612"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- DH: a=-0.612, d=0, alpha=0.0 pi -->
   <joint name="elbow_joint" type="revolute">
@@ -55,6 +70,11 @@
       <mass value="4.27"/>
       <inertia ixx="0.12038812735833332" ixy="0" ixz="0" iyy="0.12038812735833332" iyz="0" izz="0.007685999999999999"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.33230000000000004 0 0.068" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="0.5723"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- DH: a=-0.5723, d=0, alpha=0.0 pi -->
   <joint name="wrist_1_joint" type="revolute">
@@ -70,6 +90,11 @@
       <mass value="2.0"/>
       <inertia ixx="0.0034125" ixy="0" ixz="0" iyy="0.0034125" iyz="0" izz="0.002025"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.018 0.170941" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.12"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- DH: a=0, d=0.163941, alpha=0.5 pi -->
   <joint name="wrist_2_joint" type="revolute">
@@ -85,6 +110,11 @@
       <mass value="2.0"/>
       <inertia ixx="0.0034125" ixy="0" ixz="0" iyy="0.0034125" iyz="0" izz="0.002025"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.018 0.10869999999999999" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.12"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- DH: a=0, d=0.1157, alpha=-0.5 pi -->
   <joint name="wrist_3_joint" type="revolute">
@@ -100,6 +130,11 @@
       <mass value="0.365"/>
       <inertia ixx="0.00026082291666666664" ixy="0" ixz="0" iyy="0.00026082291666666664" iyz="0" izz="0.0003695625"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.06620000000000001" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- flange: DH d6 = 0.0922 m; z points out of the flange -->
   <joint name="wrist_3-tool0" type="fixed">
@@ -120,6 +155,11 @@
       <mass value="0.3"/>
       <inertia ixx="0.00015515625" ixy="0" ixz="0" iyy="0.00015515625" iyz="0" izz="0.00024"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.01875" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.0375"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- tool centre point of a 150 mm rod tool (0.5 kg) -->
   <joint name="sensor_link-tcp" type="fixed">
@@ -133,5 +173,10 @@
       <mass value="0.5"/>
       <inertia ixx="0.0009656249999999999" ixy="0" ixz="0" iyy="0.0009656249999999999" iyz="0" izz="5.625e-05"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.075" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.15"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
 </robot>

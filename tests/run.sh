@@ -30,7 +30,11 @@ APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   libroscpp-dev pluginlib-dev libclass-loader-dev libnodeletlib-dev libnodelet-dev libnodeletlib-tools
   liburdf-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev libstd-srvs-dev
   libtrajectory-msgs-dev libtf2-ros-dev libdynamic-reconfigure-config-init-mutex-dev
-  python3-rosmaster python3-roslaunch python3-rostest librostest-dev catkin rosbash)
+  python3-rosmaster python3-roslaunch python3-rostest librostest-dev catkin rosbash
+  # the RViz demo and its headless test (screenshots compared with PIL)
+  libinteractive-markers-dev libvisualization-msgs-dev ros-robot-state-publisher rviz xvfb xauth libgl1-mesa-dri imagemagick
+  python3-rospy python3-tf2-ros python3-visualization-msgs python3-geometry-msgs python3-std-srvs python3-pil
+  python3-rostopic python3-rosservice)
 CBINDGEN_VERSION=0.29
 
 missing=()

@@ -14,7 +14,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 set(_ros_components roscpp nodelet pluginlib tf2_ros dynamic_reconfigure geometry_msgs sensor_msgs std_msgs
-    std_srvs trajectory_msgs)
+    std_srvs trajectory_msgs interactive_markers visualization_msgs)
 
 if(CATKIN_TOPLEVEL)
   # Inside a catkin workspace.
@@ -56,12 +56,16 @@ endif()
 
 # Where pluginlib finds a package's libraries: <package dir>/lib. In the fdcc
 # tree the package is staged in the build directory (see FDCC_ROS_STAGE).
+# Executables: where roslaunch looks for a package's programs.
 if(FDCC_ROS_STAGE)
   set(_lib_dir ${FDCC_ROS_STAGE}/fdcc_controllers/lib)
+  set(_bin_dir ${FDCC_ROS_STAGE}/fdcc_controllers/bin)
 elseif(CATKIN_TOPLEVEL)
   set(_lib_dir ${CATKIN_DEVEL_PREFIX}/lib)
+  set(_bin_dir ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 else()
   set(_lib_dir ${CMAKE_CURRENT_BINARY_DIR}/lib)
+  set(_bin_dir ${CMAKE_CURRENT_BINARY_DIR}/bin)
 endif()
 
 add_library(fdcc_ros_core STATIC src/config.cpp src/compliance_core.cpp src/reconfigure_group.cpp)
@@ -77,10 +81,19 @@ foreach(_lib fdcc_controllers fdcc_compliance_nodelet)
     add_library(${_lib} SHARED src/compliance_nodelet.cpp)
   endif()
   target_link_libraries(${_lib} PRIVATE fdcc_ros_core)
-  target_compile_options(${_lib} PRIVATE -Wall -Wextra -Werror)
   # Keep the Rust library's symbols inside the plugin.
   target_link_options(${_lib} PRIVATE -Wl,--exclude-libs,ALL)
-  set_target_properties(${_lib} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_lib_dir})
+endforeach()
+# The RViz target handle and the simulated robot of the demo need no engine.
+add_library(fdcc_target_handle SHARED src/target_handle.cpp)
+add_executable(sim_robot src/sim_robot_node.cpp)
+foreach(_t fdcc_target_handle sim_robot)
+  target_include_directories(${_t} PRIVATE ${FDCC_ROS_INCLUDE_DIRS})
+  target_link_libraries(${_t} PRIVATE ${FDCC_ROS_LIBRARIES})
+endforeach()
+foreach(_t fdcc_controllers fdcc_compliance_nodelet fdcc_target_handle sim_robot)
+  target_compile_options(${_t} PRIVATE -Wall -Wextra -Werror)
+  set_target_properties(${_t} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_lib_dir} RUNTIME_OUTPUT_DIRECTORY ${_bin_dir})
 endforeach()
 
 if(FDCC_ROS_STAGE)
@@ -88,13 +101,17 @@ if(FDCC_ROS_STAGE)
   foreach(_f package.xml controller_plugins.xml nodelet_plugins.xml)
     configure_file(${_f} ${_stage}/${_f} COPYONLY)
   endforeach()
-  foreach(_d config launch)
+  foreach(_d config launch rviz urdf)
     file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${_d} ${_stage}/${_d} SYMBOLIC)
   endforeach()
 endif()
 
 if(CATKIN_TOPLEVEL)
-  install(TARGETS fdcc_controllers fdcc_compliance_nodelet LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(TARGETS fdcc_controllers fdcc_compliance_nodelet fdcc_target_handle
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(TARGETS sim_robot RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   install(FILES controller_plugins.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-  install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  install(DIRECTORY config launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  # urdf/ is a link to the repository's robots/: install the demo's robot itself.
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../robots/ur10.urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/urdf)
 endif()

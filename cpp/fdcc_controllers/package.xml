@@ -6,7 +6,8 @@
     Forward Dynamics Compliance Control (Scherzinger et al., IROS 2017) for
     position- and velocity-controlled arms: ros_control controller plugins
     (drop-in for the FZI cartesian_controllers YAML) and a nodelet for cells
-    without ros_control, over the fdcc C library.
+    without ros_control, over the fdcc C library; an RViz target handle and
+    a simulated UR10 cell to watch it in (launch/demo.launch).
   </description>
   <maintainer email="fdcc-maintainers@users.noreply.github.com">fdcc maintainers</maintainer>
   <license>Apache-2.0</license>
@@ -17,6 +18,7 @@
   <depend>hardware_interface</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
+  <depend>interactive_markers</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
@@ -26,6 +28,10 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>trajectory_msgs</depend>
+  <depend>visualization_msgs</depend>
+
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <export>
     <controller_interface plugin="${prefix}/controller_plugins.xml"/>

@@ -22,9 +22,8 @@ function(fdcc_ros_test_program name)
 endfunction()
 fdcc_ros_test_program(controller_host_test controller_host_test.cpp)
 add_dependencies(controller_host_test fdcc_controllers)
-fdcc_ros_test_program(sim_robot_node sim_robot_node.cpp)
 fdcc_ros_test_program(nodelet_test nodelet_test.cpp)
-add_dependencies(nodelet_test fdcc_compliance_nodelet sim_robot_node)
+add_dependencies(nodelet_test fdcc_compliance_nodelet sim_robot)
 
 set(FDCC_UR10_URDF ${PROJECT_SOURCE_DIR}/robots/ur10.urdf)
 set(FDCC_ROS_TEST_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config)
@@ -39,13 +38,26 @@ foreach(_t controllers nodelet)
   set_tests_properties(ros_${_t} PROPERTIES RUN_SERIAL ON TIMEOUT 600)
 endforeach()
 
+# The RViz demo (launch/demo.launch) headless: Xvfb, RViz on Mesa's software
+# OpenGL, the test dragging the target and taking screenshots (PIL compares).
+set(FDCC_DEMO_SCREENSHOTS ${PROJECT_BINARY_DIR}/demo_screenshots)
+configure_file(demo.test.in ${_stage}/fdcc_ros_tests/demo.test @ONLY)
+file(MAKE_DIRECTORY ${_bin})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.py ${_bin}/demo_test.py SYMBOLIC)
+add_test(NAME ros_demo
+  COMMAND ${CMAKE_COMMAND} -E env
+    "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}" "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
+    "HOME=${PROJECT_BINARY_DIR}/ros_home" "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/ros_home"
+    xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" rostest ${_stage}/fdcc_ros_tests/demo.test)
+set_tests_properties(ros_demo PROPERTIES RUN_SERIAL ON TIMEOUT 600)
+
 # The example launch files parse and name existing packages and files
 # (controller_manager itself is not on this platform: not started).
 add_test(NAME ros_example_launch_files
   COMMAND ${CMAKE_COMMAND} -E env "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}"
     "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
-    sh -c "roslaunch --nodes fdcc_controllers ur10_compliance.launch && roslaunch --nodes fdcc_controllers ur10_nodelet.launch")
-set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager")
+    sh -c "roslaunch --nodes fdcc_controllers ur10_compliance.launch && roslaunch --nodes fdcc_controllers ur10_nodelet.launch && roslaunch --nodes fdcc_controllers demo.launch")
+set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager.*target_handle")
 
 # The README's catkin workspace instructions (catkin_make, then the nodelet
 # from the devel space in a real nodelet manager).
@@ -53,4 +65,4 @@ add_test(NAME ros_catkin_workspace
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/catkin_workspace.sh ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR}/catkin_ws ${FDCC_CARGO_TARGET_DIR})
 set_tests_properties(ros_catkin_workspace PROPERTIES RUN_SERIAL ON TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "catkin: catkin_make ok.*catkin: nodelet loaded from the devel space")
+  PASS_REGULAR_EXPRESSION "catkin: catkin_make ok.*catkin: nodelet loaded from the devel space.*catkin: the demo")

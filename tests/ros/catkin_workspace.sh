@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's catkin instructions, checked: a workspace with this
-# repository in src/ builds with catkin_make, and the nodelet from its devel
-# space loads in a real nodelet manager. ros_control is played by the
+# repository in src/ builds with catkin_make, and the demo (launch/demo.launch
+# without RViz) runs from its devel space: the nodelet in a real nodelet
+# manager, sim_robot and the target handle. ros_control is played by the
 # stand-in headers, wrapped as two catkin packages (a Noetic machine has the
 # real ones).
 # Usage: catkin_workspace.sh <repo> <scratch dir> <cargo target dir> [extra package dir]
@@ -12,7 +13,7 @@ repo=$1 ws=$2 cargo_target=$3 extra=${4:-}
 export PATH=/usr/bin:$PATH   # Debian's Python for catkin and roslaunch
 rm -rf "$ws"
 mkdir -p "$ws/src/fdcc"
-(cd "$repo" && git ls-files -z --cached --others --exclude-standard | xargs -0 cp --parents -t "$ws/src/fdcc")
+(cd "$repo" && git ls-files -z --cached --others --exclude-standard | xargs -0 cp -P --parents -t "$ws/src/fdcc")
 for p in controller_interface hardware_interface; do
   d="$ws/src/standin_$p"
   mkdir -p "$d/include"
@@ -27,8 +28,9 @@ catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 echo "catkin: catkin_make ok"
 cat > try.launch <<'LAUNCH'
 <launch>
-  <param name="robot_description" textfile="$(find fdcc_controllers)/../../robots/ur10.urdf"/>
-  <include file="$(find fdcc_controllers)/launch/ur10_nodelet.launch"/>
+  <include file="$(find fdcc_controllers)/launch/demo.launch">
+    <arg name="rviz" value="false"/>
+  </include>
 </launch>
 LAUNCH
 set +u
@@ -38,8 +40,9 @@ set -u
 export ROS_HOME="$ws/ros_home"
 port=$((20000 + RANDOM % 20000))
 timeout 20 roslaunch -p "$port" try.launch > launch.log 2>&1 || true
-if grep -q "FDCC compliance nodelet on 6 joints" launch.log; then
+if grep -q "FDCC compliance nodelet on 6 joints" launch.log && grep -q "target handle placed at the current pose" launch.log; then
   echo "catkin: nodelet loaded from the devel space"
+  echo "catkin: the demo (sim_robot, target handle) runs from the devel space"
 else
   cat launch.log
   exit 1

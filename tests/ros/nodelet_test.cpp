@@ -1,9 +1,11 @@
 // nodelet_test.cpp: fdcc_controllers/ComplianceNodelet running in a real
-// nodelet manager (started by nodelet.test) and commanding sim_robot_node.
+// nodelet manager (started by nodelet.test) and commanding
+// fdcc_controllers/sim_robot.
 // The test only talks ROS: it watches joint_states, commands and /rosout,
 // publishes targets and sensor data, and calls the simulation's services and
 // the manager's load service.
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
 #include <nodelet/NodeletLoad.h>
@@ -162,6 +164,51 @@ TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndAStaleSensorCountsAsZero
   EXPECT_TRUE(g_obs->said("ft_sensor_wrench is back")) << g_obs->logs();
 }
 
+TEST(Nodelet, ATwistStreamMovesTheToolAtItsSpeedAndStopsWithTheStream) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<geometry_msgs::TwistStamped>("/fdcc/target_twist", 10);
+  ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }, 10.0));
+  std::mutex m;
+  std::vector<std::pair<double, Vec3>> tips;  // (wall time, tool position)
+  g_obs->on_tip = [&](const fdcc_pose& tip) {
+    std::lock_guard<std::mutex> lock(m);
+    tips.emplace_back(ros::WallTime::now().toSec(), position(tip));
+  };
+  const fdcc_pose start = g_obs->tip();
+  geometry_msgs::TwistStamped msg;  // empty frame_id: base axes
+  msg.twist.linear.y = 0.04;
+  // 5 s of 40 mm/s at 50 Hz (the tool is 25 mm behind the target at this
+  // speed with this damping, reached after ~3 s), then silence.
+  const double first = ros::WallTime::now().toSec();
+  double last = first;
+  for (int i = 0; i < 250; ++i) {
+    last = ros::WallTime::now().toSec();
+    pub.publish(msg);
+    sleep_s(0.02);
+  }
+  const double streamed = last - first;  // a little over 5 s of wall time
+  ASSERT_LT(streamed, 6.0);
+  {
+    std::lock_guard<std::mutex> lock(m);
+    ASSERT_GT(tips.size(), 200u);
+    const auto& b = tips.back();
+    auto a = tips.begin();
+    while (a->first < b.first - 1.0) ++a;
+    const double speed = (b.second[1] - a->second[1]) / (b.first - a->first);
+    EXPECT_NEAR(speed, 0.04, 0.02 * 0.04) << "tool speed over the last second (m/s)";
+  }
+  g_obs->on_tip = nullptr;
+  sleep_s(5.0);
+  // The target moved while the messages came and at most twist_timeout
+  // (0.1 s) longer; the tool settled on it.
+  const double moved = g_obs->tip().position[1] - start.position[1];
+  EXPECT_GT(moved, 0.04 * (streamed - 0.05));
+  EXPECT_LT(moved, 0.04 * (streamed + 0.1) + 1e-3);
+  const double before = g_obs->tip().position[1];
+  sleep_s(0.5);
+  EXPECT_NEAR(g_obs->tip().position[1], before, 2e-4) << "stopped";
+}
+
 TEST(Nodelet, StopsCommandingWithoutJointStatesAndResumesWithoutAJump) {
   ASSERT_TRUE(set_pause(true));
   sleep_s(1.0);  // > joint_states_timeout (0.5 s)
@@ -230,6 +277,21 @@ TEST(Nodelet, PublishesItsPoseAndTares) {
     const fdcc_pose tip = g_obs->tip();
     EXPECT_NEAR(pose.pose.position.x, tip.position[0], 1e-3);
     EXPECT_NEAR(pose.pose.position.z, tip.position[2], 1e-3);
+  }
+  // F_net at rest: the spring balances nothing, so it is zero, in tcp's axes.
+  geometry_msgs::WrenchStamped net;
+  int nets = 0;
+  ros::Subscriber net_sub = nh.subscribe<geometry_msgs::WrenchStamped>(
+      "/fdcc/net_wrench", 5, [&](const geometry_msgs::WrenchStamped::ConstPtr& w) {
+        std::lock_guard<std::mutex> lock(m);
+        net = *w;
+        ++nets;
+      });
+  ASSERT_TRUE(wait_for([&] { std::lock_guard<std::mutex> lock(m); return nets > 3; }, 5.0));
+  {
+    std::lock_guard<std::mutex> lock(m);
+    EXPECT_EQ(net.header.frame_id, "tcp");
+    EXPECT_LT(std::abs(net.wrench.force.x) + std::abs(net.wrench.force.y) + std::abs(net.wrench.force.z), 0.5);
   }
   std_srvs::Trigger tare;
   ASSERT_TRUE(ros::service::call("/fdcc/signal_taring", tare));

@@ -16,6 +16,11 @@
       <mass value="4.0"/>
       <inertia ixx="0.01693333333333334" ixy="0" ixz="0" iyy="0.01693333333333334" iyz="0" izz="0.0072"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.01 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="j2" type="revolute">
     <parent link="l1"/>
@@ -30,6 +35,11 @@
       <mass value="4.0"/>
       <inertia ixx="0.01693333333333334" ixy="0" ixz="0" iyy="0.01693333333333334" iyz="0" izz="0.0072"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.01 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="j3" type="revolute">
     <parent link="l2"/>
@@ -44,6 +54,11 @@
       <mass value="3.0"/>
       <inertia ixx="0.012700000000000003" ixy="0" ixz="0" iyy="0.012700000000000003" iyz="0" izz="0.0054"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.01 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="j4" type="revolute">
     <parent link="l3"/>
@@ -58,6 +73,11 @@
       <mass value="2.7"/>
       <inertia ixx="0.011430000000000003" ixy="0" ixz="0" iyy="0.011430000000000003" iyz="0" izz="0.004860000000000001"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.01 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="j5" type="revolute">
     <parent link="l4"/>
@@ -72,6 +92,11 @@
       <mass value="1.7"/>
       <inertia ixx="0.007196666666666668" ixy="0" ixz="0" iyy="0.007196666666666668" iyz="0" izz="0.00306"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.01 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="j6" type="revolute">
     <parent link="l5"/>
@@ -86,6 +111,11 @@
       <mass value="1.8"/>
       <inertia ixx="0.007620000000000002" ixy="0" ixz="0" iyy="0.007620000000000002" iyz="0" izz="0.00324"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.01 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="j7" type="revolute">
     <parent link="l6"/>
@@ -100,6 +130,11 @@
       <mass value="0.3"/>
       <inertia ixx="0.0012700000000000003" ixy="0" ixz="0" iyy="0.0012700000000000003" iyz="0" izz="0.00054"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.01 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <joint name="l7-tool0" type="fixed">
     <parent link="l7"/>
@@ -119,6 +154,11 @@
       <mass value="0.3"/>
       <inertia ixx="0.00015515625" ixy="0" ixz="0" iyy="0.00015515625" iyz="0" izz="0.00024"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.01875" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.0375"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
   <!-- tool centre point of a 150 mm rod tool (0.5 kg) -->
   <joint name="sensor_link-tcp" type="fixed">
@@ -132,5 +172,10 @@
       <mass value="0.5"/>
       <inertia ixx="0.0009656249999999999" ixy="0" ixz="0" iyy="0.0009656249999999999" iyz="0" izz="5.625e-05"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.075" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.15"/></geometry>
+      <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+    </visual>
   </link>
 </robot>

@@ -201,6 +201,7 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
   subscribers_.push_back(nh.subscribe("posture", 3, &ComplianceCore::on_posture, this));
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("current_pose", 3);
   twist_pub_ = nh.advertise<geometry_msgs::TwistStamped>("current_twist", 3);
+  wrench_pub_ = nh.advertise<geometry_msgs::WrenchStamped>("net_wrench", 3);
   add_reconfigure(nh);
   publish_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate), &ComplianceCore::on_publish_timer, this);
 }
@@ -491,6 +492,30 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   twist.twist.angular.y = w.y();
   twist.twist.angular.z = w.z();
   twist_pub_.publish(twist);
+  publish_net_wrench(s, compliance, stamp);
+}
+
+void ComplianceCore::publish_net_wrench(const fdcc_state& s, const tf2::Transform& compliance, const ros::Time& stamp) {
+  // F_net (eq. 8) acts at the compliance point, in base axes. A WrenchStamped
+  // is at its frame's origin, in its axes: compliance_ref_link's, whose
+  // origin is the compliance point unless tcp_offset moves it.
+  tf2::Transform link = compliance;
+  if (config_.has_tcp_offset) link = compliance * to_tf(config_.params.tcp_offset).inverse();
+  const tf2::Vector3 f(s.net_wrench[0], s.net_wrench[1], s.net_wrench[2]);
+  const tf2::Vector3 tau = tf2::Vector3(s.net_wrench[3], s.net_wrench[4], s.net_wrench[5]) +
+                           (compliance.getOrigin() - link.getOrigin()).cross(f);
+  const tf2::Matrix3x3 to_link = link.getBasis().transpose();
+  const tf2::Vector3 fl = to_link * f, tl = to_link * tau;
+  geometry_msgs::WrenchStamped w;
+  w.header.stamp = stamp;
+  w.header.frame_id = config_.compliance_ref_link;
+  w.wrench.force.x = fl.x();
+  w.wrench.force.y = fl.y();
+  w.wrench.force.z = fl.z();
+  w.wrench.torque.x = tl.x();
+  w.wrench.torque.y = tl.y();
+  w.wrench.torque.z = tl.z();
+  wrench_pub_.publish(w);
 }
 
 fdcc_status ComplianceCore::start(const double* q) noexcept {

@@ -20,6 +20,8 @@
 #    (tests/fuzz/run.sh; clang, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each section says how far into the run it starts (where the time goes).
+section() { echo "== $* [$((SECONDS / 60))m$((SECONDS % 60))s]"; }
 
 APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libeigen3-dev libconsole-bridge-dev
@@ -42,51 +44,52 @@ for p in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
-  echo "== apt-get install ${missing[*]}"
+  section "apt-get install ${missing[*]}"
   SUDO=""
   [ "$(id -u)" -eq 0 ] || SUDO=sudo
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" > /dev/null
 fi
 if ! cbindgen --version 2>/dev/null | grep -q "cbindgen ${CBINDGEN_VERSION}\."; then
-  echo "== cargo install cbindgen ${CBINDGEN_VERSION}"
+  section "cargo install cbindgen ${CBINDGEN_VERSION}"
   cargo install cbindgen --version "~${CBINDGEN_VERSION}" --locked --quiet
 fi
 export PATH="$HOME/.cargo/bin:$PATH"
 
-echo "== cargo fmt --check"
+section "cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy -D warnings"
+section "cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== rustdoc -D warnings"
+section "rustdoc -D warnings"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
-echo "== cargo test"
+section "cargo test"
 cargo test --workspace --locked
 
-echo "== include/fdcc/fdcc.h is what cbindgen generates"
+section "include/fdcc/fdcc.h is what cbindgen generates"
 fresh=$(mktemp)
 trap 'rm -f "$fresh"' EXIT
 cbindgen --config cbindgen.toml --output "$fresh" rust/fdcc-capi 2> /dev/null
 diff -u include/fdcc/fdcc.h "$fresh"
 
-echo "== CMake: C/C++ tests, examples, install, valgrind, ROS (rostest)"
+section "CMake: C/C++ tests, examples, install, valgrind, ROS (rostest)"
 # catkin's CMake (pulled in by the ROS packages) needs Debian's Python, not pyenv's.
 ROS_PYTHON=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3)
 cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON -DFDCC_BUILD_ROS=ON "${ROS_PYTHON[@]}" > /dev/null
 cmake --build build/ci
 ctest --test-dir build/ci --output-on-failure
 
-echo "== ABI: libfdcc against the baseline in abi/ (libabigail)"
+section "ABI: libfdcc against the baseline in abi/ (libabigail)"
 bash tests/abi/check.sh build/ci
 
-echo "== Debian packages: build, lintian, install, use without cargo, remove"
+section "Debian packages: build, lintian, install, use without cargo, remove"
 bash tests/packages/run.sh
 
-echo "== fuzzing the C ABI (bounded: ${FDCC_FUZZ_SECONDS:-20} s per target)"
+section "fuzzing the C ABI (bounded: ${FDCC_FUZZ_SECONDS:-20} s per target)"
 bash tests/fuzz/run.sh
 
-echo "== CMake: C/C++ tests under ASan + UBSan"
+section "CMake: C/C++ tests under ASan + UBSan"
 # (The ROS plugins are loaded by uninstrumented ROS processes: not here.)
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFDCC_SANITIZE=ON -DFDCC_BUILD_ROS=OFF > /dev/null
 cmake --build build/sanitize
 ctest --test-dir build/sanitize --output-on-failure
+section "all passed"

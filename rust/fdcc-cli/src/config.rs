@@ -130,6 +130,17 @@ pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
                         }
                         "error_scale" => p.error_scale = number(value, &path)?,
                         "publish_state_feedback" => {}
+                        // FZI's name of link_mass, as the ROS controllers read it.
+                        "forward_dynamics" => {
+                            for (f, x) in entries(value, &path)? {
+                                match f.as_str() {
+                                    "link_mass" => {
+                                        p.link_mass = number(x, &format!("{path}/link_mass"))?
+                                    }
+                                    _ => return Err(format!("unknown key `{path}/{f}`")),
+                                }
+                            }
+                        }
                         _ => return Err(format!("unknown key `{path}`")),
                     }
                 }

@@ -7,6 +7,8 @@ pub mod cell;
 pub mod check;
 pub mod config;
 pub mod experiments;
+pub mod fzi;
+pub mod migrate;
 pub mod plot;
 pub mod report;
 pub mod robots;

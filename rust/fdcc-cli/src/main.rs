@@ -9,7 +9,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use fdcc_cli::cell::CellOptions;
 use fdcc_cli::run::Experiment;
-use fdcc_cli::{check, config, report, robots, run};
+use fdcc_cli::{check, config, migrate, report, robots, run};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -38,9 +38,10 @@ struct Cli {
     /// Force-torque sensor link of --robot (default: the tip).
     #[arg(long, global = true)]
     sensor: Option<String>,
-    /// Control rate of --robot (Hz).
-    #[arg(long, global = true, default_value_t = 125.0)]
-    rate: f64,
+    /// Control rate of --robot (Hz, default 125); for migrate-fzi, the rate
+    /// the FZI controller ran at (required).
+    #[arg(long, global = true)]
+    rate: Option<f64>,
     /// Start joint positions of --robot, comma separated (default: mid-range).
     #[arg(long, global = true, value_delimiter = ',', allow_hyphen_values = true)]
     q0: Option<Vec<f64>>,
@@ -72,6 +73,78 @@ enum Command {
         /// The URDF file.
         file: PathBuf,
     },
+    /// Convert FZI cartesian_controllers compliance controllers (a ROS 1 or
+    /// ROS 2 YAML) to FDCC parameters that move the tool the same way at
+    /// --rate. With --robot URDF (and --q0), FZI's link masses count and
+    /// speeds beyond the URDF's joint limits are warned about.
+    MigrateFzi {
+        /// The FZI YAML.
+        file: PathBuf,
+        /// Only this controller of the file.
+        #[arg(long)]
+        controller: Option<String>,
+        /// Write the FDCC YAML here (default: standard output).
+        #[arg(long, short = 'o')]
+        output: Option<PathBuf>,
+    },
+}
+
+/// `fdcc migrate-fzi`: the FDCC YAML, and the warnings on standard error.
+#[allow(clippy::print_stdout, clippy::print_stderr)]
+fn migrate_fzi(
+    cli: &Cli,
+    file: &std::path::Path,
+    controller: Option<&str>,
+    output: Option<&std::path::Path>,
+) -> Result<(), String> {
+    let rate = cli
+        .rate
+        .ok_or("migrate-fzi needs --rate HZ: FZI's gains mean something only at a rate")?;
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
+    let controllers =
+        migrate::read(&text, controller).map_err(|e| format!("{}: {e}", file.display()))?;
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let mut yaml = String::new();
+    for c in &controllers {
+        let links = config::Links {
+            base: c
+                .node
+                .get("robot_base_link")
+                .and_then(|v| v.as_str())
+                .map(str::to_owned),
+            tip: c
+                .node
+                .get("end_effector_link")
+                .and_then(|v| v.as_str())
+                .map(str::to_owned),
+            ..config::Links::default()
+        };
+        let robot = custom_robot(cli, &links)?;
+        let model = robot
+            .as_ref()
+            .map(robots::Robot::model)
+            .transpose()
+            .map_err(|e| e.to_string())?;
+        let at = match (&robot, &model) {
+            (Some(r), Some(m)) => Some(migrate::RobotAt {
+                model: m,
+                q0: &r.q0,
+            }),
+            _ => None,
+        };
+        let conv = migrate::convert(c, rate, at.as_ref())?;
+        for w in &conv.warnings {
+            eprintln!("fdcc: warning: {w}");
+        }
+        yaml += &migrate::to_yaml(c, &conv, rate, &command)?;
+    }
+    match output {
+        Some(path) => std::fs::write(path, yaml)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
+        None => print!("{yaml}"),
+    }
+    Ok(())
 }
 
 fn custom_robot(cli: &Cli, links: &config::Links) -> Result<Option<robots::Robot>, String> {
@@ -128,7 +201,7 @@ fn custom_robot(cli: &Cli, links: &config::Links) -> Result<Option<robots::Robot
         base,
         tip,
         sensor,
-        rate: cli.rate,
+        rate: cli.rate.unwrap_or(125.0),
         q0,
     }))
 }
@@ -142,6 +215,15 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
             "{}",
             check::check(&xml, cli.base.as_deref(), cli.tip.as_deref())?
         );
+        return Ok(true);
+    }
+    if let Some(Command::MigrateFzi {
+        file,
+        controller,
+        output,
+    }) = &cli.command
+    {
+        migrate_fzi(cli, file, controller.as_deref(), output.as_deref())?;
         return Ok(true);
     }
     let (params, links) = match &cli.params {
@@ -159,7 +241,7 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
         Some(Command::Shaking) => vec![Experiment::Shaking],
         Some(Command::Singularity) => vec![Experiment::Singularity],
         Some(Command::Redundancy) => vec![Experiment::Redundancy],
-        Some(Command::CheckUrdf { .. }) => Vec::new(),
+        Some(Command::CheckUrdf { .. } | Command::MigrateFzi { .. }) => Vec::new(),
     };
     let robots = match custom_robot(cli, &links)? {
         Some(r) => vec![r],

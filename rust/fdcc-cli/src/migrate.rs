@@ -384,9 +384,10 @@ fn apparent_inertia(robot: Option<&RobotAt>, link_mass: f64) -> Result<[f64; 6],
     Ok(std::array::from_fn(|i| lambda[(i, i)]))
 }
 
-/// The fastest the tool can move along each compliance axis at `q0` within
-/// the URDF's joint speed limits (m/s, rad/s).
-fn tool_speed_limits(r: &RobotAt) -> Result<[f64; 6], String> {
+/// The fastest the tool can move (`limit` = the joints' velocity limits) or
+/// accelerate (their acceleration limits) along each compliance axis at
+/// `q0` (m/s or m/s^2; rad for rotations). Infinite where the URDF has none.
+fn tool_limits(r: &RobotAt, limit: impl Fn(&fdcc::Joint) -> f64) -> Result<[f64; 6], String> {
     let mut data = fdcc::Data::new(r.model);
     fdcc::forward_kinematics(r.model, &mut data, r.q0).map_err(|e| e.to_string())?;
     let jac = fdcc::jacobian(r.model, &mut data, r.model.tip()).clone();
@@ -396,7 +397,7 @@ fn tool_speed_limits(r: &RobotAt) -> Result<[f64; 6], String> {
         .pseudo_inverse(1e-9)
         .map_err(|e| format!("Jacobian: {e}"))?;
     let mut out = [f64::INFINITY; 6];
-    for (axis, limit) in out.iter_mut().enumerate() {
+    for (axis, tool) in out.iter_mut().enumerate() {
         // A unit twist along the compliance axis, in base axes.
         let dir = rot.column(axis % 3).into_owned();
         let mut twist = nalgebra::DVector::<f64>::zeros(6);
@@ -405,8 +406,9 @@ fn tool_speed_limits(r: &RobotAt) -> Result<[f64; 6], String> {
         }
         let qd = &pinv * twist;
         for (j, joint) in r.model.joints().iter().enumerate() {
-            if qd[j].abs() > 1e-12 && joint.max_velocity.is_finite() {
-                *limit = limit.min(joint.max_velocity / qd[j].abs());
+            let l = limit(joint);
+            if qd[j].abs() > 1e-12 && l.is_finite() {
+                *tool = tool.min(l / qd[j].abs());
             }
         }
     }
@@ -505,22 +507,24 @@ pub fn convert(
     p.validate().map_err(|e| format!("{}: {e}", c.name))?;
     let mut warnings = Vec::new();
     if let Some(r) = robot {
-        let limits = tool_speed_limits(r)?;
+        let speeds = tool_limits(r, |j| j.max_velocity)?;
+        let accelerations = tool_limits(r, |j| j.max_acceleration)?;
         for (i, fit) in fits.iter().enumerate() {
             let size = STEP[i / 3];
-            let (v, _) = peaks(fit, size);
-            if v > limits[i] {
-                let unit = if i < 3 { "m/s" } else { "rad/s" };
-                warnings.push(format!(
-                    "{}: a {} {} step along {} peaks at {v:.2} {unit}, faster than the joints allow here \
-                     ({:.2} {unit} at q0, URDF velocity limits): FDCC will hold the joints to their limits \
-                     and take longer than FZI's (unlimited) solver",
-                    c.name,
-                    size,
-                    if i < 3 { "m" } else { "rad" },
-                    AXES[i],
-                    limits[i]
-                ));
+            let (v, a) = peaks(fit, size);
+            let (unit, step_unit) = if i < 3 { ("m", "m") } else { ("rad", "rad") };
+            for (what, peak, limit, per, urdf) in [
+                ("faster", v, speeds[i], "/s", "velocity"),
+                ("harder", a, accelerations[i], "/s^2", "acceleration"),
+            ] {
+                if peak > limit {
+                    warnings.push(format!(
+                        "{}: a {size} {step_unit} step along {} peaks at {peak:.2} {unit}{per}, {what} than the \
+                         joints allow here ({limit:.2} {unit}{per} at q0, URDF {urdf} limits): FDCC holds the \
+                         joints to their limits and takes longer than FZI's (unlimited) solver",
+                        c.name, AXES[i]
+                    ));
+                }
             }
         }
     } else {

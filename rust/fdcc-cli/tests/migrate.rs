@@ -274,6 +274,33 @@ fn speeds_beyond_the_urdf_joint_limits_are_warned_about() {
         migrate::convert(&c[0], 125.0, Some(&at)).unwrap().warnings,
         Vec::<String>::new()
     );
+    // URDF 1.2 acceleration limits are checked too.
+    let mut slow_joints = robots::ur10();
+    slow_joints.urdf = slow_joints
+        .urdf
+        .replace(
+            "<robot name=\"ur10\">",
+            "<robot name=\"ur10\" version=\"1.2\">",
+        )
+        .replace("effort=", "acceleration=\"0.5\" effort=");
+    let model = slow_joints.model().unwrap();
+    let at = RobotAt {
+        model: &model,
+        q0: &slow_joints.q0,
+    };
+    assert!(
+        model.joints().iter().all(|j| j.max_acceleration == 0.5),
+        "{:?}",
+        model.joints()[0]
+    );
+    let warnings = migrate::convert(&c[0], 125.0, Some(&at)).unwrap().warnings;
+    assert!(!warnings.is_empty());
+    assert!(
+        warnings
+            .iter()
+            .all(|w| w.contains("harder than the joints allow")),
+        "{warnings:?}"
+    );
     // Without a robot there is no check, and it says so.
     let blind = migrate::convert(&c[0], 125.0, None).unwrap();
     assert!(

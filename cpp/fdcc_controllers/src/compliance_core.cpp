@@ -43,6 +43,12 @@ bool finite_wrench(const geometry_msgs::Wrench& w) {
   return true;
 }
 
+void to_msg(const tf2::Vector3& v, geometry_msgs::Vector3& out) {
+  out.x = v.x();
+  out.y = v.y();
+  out.z = v.z();
+}
+
 fdcc_wrench to_fdcc(const geometry_msgs::Wrench& w) {
   return fdcc_wrench{{w.force.x, w.force.y, w.force.z}, {w.torque.x, w.torque.y, w.torque.z}};
 }
@@ -485,12 +491,8 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   pose_pub_.publish(pose);
   geometry_msgs::TwistStamped twist;
   twist.header = pose.header;
-  twist.twist.linear.x = v.x();
-  twist.twist.linear.y = v.y();
-  twist.twist.linear.z = v.z();
-  twist.twist.angular.x = w.x();
-  twist.twist.angular.y = w.y();
-  twist.twist.angular.z = w.z();
+  to_msg(v, twist.twist.linear);
+  to_msg(w, twist.twist.angular);
   twist_pub_.publish(twist);
   publish_net_wrench(s, compliance, stamp);
 }
@@ -509,12 +511,8 @@ void ComplianceCore::publish_net_wrench(const fdcc_state& s, const tf2::Transfor
   geometry_msgs::WrenchStamped w;
   w.header.stamp = stamp;
   w.header.frame_id = config_.compliance_ref_link;
-  w.wrench.force.x = fl.x();
-  w.wrench.force.y = fl.y();
-  w.wrench.force.z = fl.z();
-  w.wrench.torque.x = tl.x();
-  w.wrench.torque.y = tl.y();
-  w.wrench.torque.z = tl.z();
+  to_msg(fl, w.wrench.force);
+  to_msg(tl, w.wrench.torque);
   wrench_pub_.publish(w);
 }
 

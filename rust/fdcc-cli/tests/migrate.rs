@@ -112,6 +112,39 @@ fn follow(model: &Model, q: &mut [f64], command: &[f64], period: f64) {
     }
 }
 
+/// The controller `command` (measured joints to commanded ones) driving the
+/// ideal robot for `seconds` from `q0`: the tool's x progress from its start.
+fn closed_loop(
+    model: &Model,
+    q0: &[f64],
+    rate: f64,
+    seconds: f64,
+    size: f64,
+    mut command: impl FnMut(&[f64], &Transform) -> Vec<f64>,
+) -> Run {
+    let mut kin = fdcc_cli::sim::Kinematics::new(model);
+    let start = kin.pose(q0, model.tip());
+    let mut q = q0.to_vec();
+    let mut samples = vec![(0.0, 0.0)];
+    for k in 1..=(seconds * rate) as usize {
+        let pose = kin.pose(&q, model.tip());
+        let c = command(&q, &pose);
+        follow(model, &mut q, &c, 1.0 / rate);
+        samples.push((
+            k as f64 / rate,
+            kin.pose(&q, model.tip()).pos.x - start.pos.x,
+        ));
+    }
+    measure(&samples, size)
+}
+
+/// The start pose of the tip moved by `step` along base x.
+fn target(model: &Model, q0: &[f64], step: f64) -> Transform {
+    let start = fdcc_cli::sim::Kinematics::new(model).pose(q0, model.tip());
+    Transform::new(start.rot, start.pos + Vec3::new(step, 0.0, 0.0))
+}
+
+/// FZI's controller: a `step` along base x, or a `push` (N) there.
 fn fzi_run(
     model: &Model,
     g: &FziGains,
@@ -122,20 +155,16 @@ fn fzi_run(
     seconds: f64,
 ) -> Run {
     let mut fzi = FziController::new(model, g, q0).unwrap();
-    let start = fzi.pose(q0);
-    let target = Transform::new(start.rot, start.pos + Vec3::new(step, 0.0, 0.0));
-    let mut q = q0.to_vec();
-    let mut samples = vec![(0.0, 0.0)];
-    for k in 1..=(seconds * rate) as usize {
-        let command = fzi
-            .update(&q, &target, &[push, 0.0, 0.0, 0.0, 0.0, 0.0])
-            .to_vec();
-        follow(model, &mut q, &command, 1.0 / rate);
-        samples.push((k as f64 / rate, fzi.pose(&q).pos.x - start.pos.x));
-    }
-    measure(&samples, if step > 0.0 { step } else { 1.0 })
+    let goal = target(model, q0, step);
+    let size = if step > 0.0 { step } else { 1.0 };
+    closed_loop(model, q0, rate, seconds, size, |q, _| {
+        fzi.update(q, &goal, &[push, 0.0, 0.0, 0.0, 0.0, 0.0])
+            .to_vec()
+    })
 }
 
+/// FDCC with the parameters of `yaml`: the same step or push (the sensor
+/// is at the tool, reading the push in its axes).
 fn fdcc_run(
     model: &Model,
     yaml: &str,
@@ -148,27 +177,14 @@ fn fdcc_run(
     let (params, _) = config::parse(yaml).unwrap();
     let mut ctrl = Controller::new(model, "tcp", "tcp", &params).unwrap();
     ctrl.reset(q0).unwrap();
-    let mut kin = fdcc_cli::sim::Kinematics::new(model);
-    let tip = model.tip();
-    let start = kin.pose(q0, tip);
-    ctrl.set_target_pose(&Transform::new(
-        start.rot,
-        start.pos + Vec3::new(step, 0.0, 0.0),
-    ))
-    .unwrap();
-    let mut q = q0.to_vec();
-    let mut samples = vec![(0.0, 0.0)];
-    for k in 1..=(seconds * rate) as usize {
-        // The push along base x, in the sensor's (the tool's) axes.
-        let pose = kin.pose(&q, tip);
+    ctrl.set_target_pose(&target(model, q0, step)).unwrap();
+    let size = if step > 0.0 { step } else { 1.0 };
+    closed_loop(model, q0, rate, seconds, size, |q, pose| {
         let f = pose.rot.transpose() * Vec3::new(push, 0.0, 0.0);
-        ctrl.update(&q, &[f.x, f.y, f.z, 0.0, 0.0, 0.0], 1.0 / rate)
+        ctrl.update(q, &[f.x, f.y, f.z, 0.0, 0.0, 0.0], 1.0 / rate)
             .unwrap();
-        let command = ctrl.q_command().to_vec();
-        follow(model, &mut q, &command, 1.0 / rate);
-        samples.push((k as f64 / rate, kin.pose(&q, tip).pos.x - start.pos.x));
-    }
-    measure(&samples, if step > 0.0 { step } else { 1.0 })
+        ctrl.q_command().to_vec()
+    })
 }
 
 #[test]

@@ -63,7 +63,9 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 section "rustdoc -D warnings"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 section "cargo test"
-cargo test --workspace --locked
+# (The examples are built by clippy above; the tests need not build them again.)
+cargo test --workspace --locked --lib --bins --tests
+cargo test --workspace --locked --doc
 
 section "include/fdcc/fdcc.h is what cbindgen generates"
 fresh=$(mktemp)
@@ -76,7 +78,8 @@ section "CMake: C/C++ tests, examples, install, valgrind, ROS (rostest)"
 ROS_PYTHON=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3)
 cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON -DFDCC_BUILD_ROS=ON "${ROS_PYTHON[@]}" > /dev/null
 cmake --build build/ci
-ctest --test-dir build/ci --output-on-failure
+# The ROS tests run one at a time (RUN_SERIAL); the rest two at a time.
+ctest --test-dir build/ci --output-on-failure -j2
 
 section "ABI: libfdcc against the baseline in abi/ (libabigail)"
 bash tests/abi/check.sh build/ci

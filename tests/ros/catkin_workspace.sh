@@ -39,8 +39,14 @@ source devel/setup.bash
 set -u
 export ROS_HOME="$ws/ros_home"
 port=$((20000 + RANDOM % 20000))
-timeout 20 roslaunch -p "$port" try.launch > launch.log 2>&1 || true
-if grep -q "FDCC compliance nodelet on 6 joints" launch.log && grep -q "target handle placed at the current pose" launch.log; then
+started() { grep -q "FDCC compliance nodelet on 6 joints" launch.log && grep -q "target handle placed at the current pose" launch.log; }
+roslaunch -p "$port" try.launch > launch.log 2>&1 &
+launch=$!
+# Up to 20 s for both to say they run, then stop the launch.
+for _ in $(seq 40); do started && break; sleep 0.5; done
+kill -INT "$launch" 2> /dev/null || true
+wait "$launch" 2> /dev/null || true
+if started; then
   echo "catkin: nodelet loaded from the devel space"
   echo "catkin: the demo (sim_robot, target handle) runs from the devel space"
 else

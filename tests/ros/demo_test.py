@@ -153,6 +153,10 @@ class Demo(unittest.TestCase):
         time.sleep(0.5)
         self.assertEqual(self.targets.get()[1], 0, "a click must not publish a target")
         self.assertLess(math.dist(self.tool()[0], p0), 1e-4)
+        # Nor does a pose with NaN in it.
+        self.send(InteractiveMarkerFeedback.POSE_UPDATE, (float("nan"), p0[1], p0[2]), q0)
+        time.sleep(0.3)
+        self.assertEqual(self.targets.get()[1], 0, "a NaN pose must not publish a target")
 
         # Drag it over 1 s, 25 poses, as RViz sends them, then let go.
         goal = (p0[0] + 0.08, p0[1] + 0.06, p0[2] + 0.05)

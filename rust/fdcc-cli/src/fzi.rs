@@ -158,8 +158,12 @@ impl FziController {
 
     /// `u = error_scale * PD(K_base * pose_error + wrench)` at the model's pose.
     fn control(&mut self, target: &Transform, wrench: &[f64; 6]) -> [f64; 6] {
-        let q = self.q.clone();
-        let pose = self.pose(&q);
+        // The model's own pose (no copy of q: the fields are borrowed apart).
+        let pose = if fdcc::forward_kinematics(&self.model, &mut self.data, &self.q).is_ok() {
+            fdcc::frame_pose(&self.model, &self.data, self.tip)
+        } else {
+            Transform::identity()
+        };
         let position_error = clamp_norm(target.pos - pose.pos, ERROR_CLAMP[0]);
         let rotation_error = clamp_norm(
             log_rotation(&(target.rot * pose.rot.transpose())),

@@ -271,19 +271,26 @@ pub fn fzi_robot_response(
     })
 }
 
-/// The unit step response of `x'' + 2 zeta x' + x = 1` (time in 1/omega).
-fn normalized_response(zeta: f64) -> Response {
+/// The unit step of `x'' + 2 zeta x' + x = 1` from rest (time in 1/omega):
+/// samples `(t, x)` and the peak speed.
+fn normalized_step(zeta: f64) -> (Vec<(f64, f64)>, f64) {
     let dt = 1e-3;
-    let (mut x, mut v, mut t) = (0.0_f64, 0.0_f64, 0.0);
+    let (mut x, mut v, mut vmax, mut t) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0);
     let mut samples = vec![(0.0, 0.0)];
     while t < 60.0 {
         // Semi-implicit Euler is plenty at 1e-3 of the natural period.
         v += (1.0 - x - 2.0 * zeta * v) * dt;
         x += v * dt;
         t += dt;
+        vmax = vmax.max(v.abs());
         samples.push((t, x));
     }
-    response(&samples).unwrap_or(Response {
+    (samples, vmax)
+}
+
+/// The step response of `x'' + 2 zeta x' + x = 1` (time in 1/omega).
+fn normalized_response(zeta: f64) -> Response {
+    response(&normalized_step(zeta).0).unwrap_or(Response {
         t95: f64::INFINITY,
         overshoot: 0.0,
     })
@@ -326,14 +333,7 @@ pub fn fit_axis(
 /// Peak speed and acceleration of the fitted axis for a step of `size`:
 /// the FDCC equivalent's, so the FZI controller's up to the fit.
 pub fn peaks(fit: &AxisFit, size: f64) -> (f64, f64) {
-    let dt = 1e-3;
-    let (mut x, mut v, mut vmax, mut t) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0);
-    while t < 60.0 {
-        v += (1.0 - x - 2.0 * fit.zeta * v) * dt;
-        x += v * dt;
-        vmax = vmax.max(v.abs());
-        t += dt;
-    }
+    let vmax = normalized_step(fit.zeta).1;
     // The largest acceleration is the initial one, omega^2 times the step.
     (vmax * fit.omega * size, fit.omega * fit.omega * size)
 }

@@ -181,8 +181,19 @@ fn fdcc_run(
     let size = if step > 0.0 { step } else { 1.0 };
     closed_loop(model, q0, rate, seconds, size, |q, pose| {
         let f = pose.rot.transpose() * Vec3::new(push, 0.0, 0.0);
+        let before = ctrl.q_command().to_vec();
         ctrl.update(q, &[f.x, f.y, f.z, 0.0, 0.0, 0.0], 1.0 / rate)
             .unwrap();
+        // The no-jump rule: the converted parameters never ask a joint for
+        // more than its velocity limit allows in one period (the ideal
+        // robot's clamp below would hide it).
+        for ((a, b), joint) in before.iter().zip(ctrl.q_command()).zip(model.joints()) {
+            assert!(
+                (b - a).abs() <= joint.max_velocity / rate * (1.0 + 1e-9) + 1e-12,
+                "{}: {a} -> {b} in one period",
+                joint.name
+            );
+        }
         ctrl.q_command().to_vec()
     })
 }

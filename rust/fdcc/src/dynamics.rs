@@ -7,9 +7,10 @@
 //! base frame (linear first), and is the wrench the environment exerts on the
 //! robot: `H qdd + C = tau + J^T F_ext`.
 
+use crate::data::Data;
 use crate::error::{Result, check_finite, check_input};
 use crate::kinematics::{fk_unchecked, frame_pose};
-use crate::model::{Data, FrameId, JointKind, Model};
+use crate::model::{FrameId, JointKind, Model};
 use crate::spatial::{Mat6, Transform, Vec3, Vec6, cross_force, cross_motion, join};
 
 /// An external wrench `[fx fy fz tx ty tz]` in base coordinates acting at the

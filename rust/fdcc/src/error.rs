@@ -2,7 +2,7 @@
 //! numbers, so creating one on the real-time path never allocates; text is
 //! produced only when the error is displayed.
 
-use crate::model::JointKind;
+use crate::joint_kind::JointKind;
 
 /// Everything that can go wrong in the engine.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

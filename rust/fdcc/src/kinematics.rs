@@ -1,7 +1,8 @@
 //! Forward kinematics and the geometric Jacobian.
 
+use crate::data::Data;
 use crate::error::{Result, check_input};
-use crate::model::{Data, FrameId, JointKind, Model};
+use crate::model::{FrameId, JointKind, Model};
 use crate::spatial::{Transform, Vec3};
 
 /// Computes the pose of every body for joint positions `q` (length n) and

@@ -32,14 +32,14 @@
 //! ```
 #![forbid(unsafe_code)]
 
-mod cartesian_limits;
 mod controller;
+mod data;
 mod dynamics;
 mod error;
+mod joint_kind;
 mod kinematics;
 mod model;
 mod params;
-mod posture;
 pub mod spatial;
 mod trig;
 mod urdf;
@@ -49,10 +49,12 @@ mod virtual_model;
 pub use controller::{
     Controller, ControllerState, MAX_TARGET_SPEED, MAX_TARGET_TURN_RATE, TCP_FRAME,
 };
+pub use data::Data;
 pub use dynamics::{ExternalWrench, aba, crba, rnea};
 pub use error::{Error, JointName, PositionFault, Result, VelocityFault};
+pub use joint_kind::JointKind;
 pub use kinematics::{forward_kinematics, frame_pose, jacobian};
-pub use model::{Data, Frame, FrameId, Joint, JointKind, Model};
+pub use model::{Frame, FrameId, Joint, Model};
 pub use params::Params;
 pub use spatial::Transform;
 pub use virtual_model::{LINK_GYRATION_RADIUS, VirtualModel};

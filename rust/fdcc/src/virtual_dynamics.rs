@@ -318,7 +318,7 @@ impl AlignedChain {
     /// Pose of every body at `(q, qd)`, the velocities and accelerations at
     /// zero `qdd` the dynamics need, and the reference body's spatial motion,
     /// in reference coordinates.
-    pub(crate) fn kinematics(&self, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
+    pub(crate) fn kinematics(&self, ws: &mut VirtualData, q: &[f64], qd: &[f64]) {
         let b = self.reference_body;
         // From the reference body down to the base: the parent's pose is
         // this body's pose times the inverse joint transform.
@@ -388,7 +388,7 @@ impl AlignedChain {
     }
 
     /// Pose of a chain frame in the reference frame after [`Self::kinematics`].
-    pub(crate) fn frame_in_reference(&self, ws: &Workspace, frame: FrameId) -> Transform {
+    pub(crate) fn frame_in_reference(&self, ws: &VirtualData, frame: FrameId) -> Transform {
         match &self.frames[frame.0] {
             FramePlace::Reference(pose) => *pose,
             FramePlace::Body(b, offset) => {
@@ -456,7 +456,7 @@ impl BodyState {
 
 /// The fast path's buffers, allocated once per chain.
 #[derive(Clone, Debug)]
-pub(crate) struct Workspace {
+pub(crate) struct VirtualData {
     bodies: Vec<BodyState>,
     /// The running articulated inertia of the ABA (6x6, column major). It
     /// lives here rather than on the stack so the compiler keeps it in
@@ -473,7 +473,7 @@ pub(crate) struct Workspace {
     pub(crate) qdd: Vec<f64>,
 }
 
-impl Workspace {
+impl VirtualData {
     pub(crate) fn new(dof: usize) -> Self {
         Self {
             bodies: vec![BodyState::default(); dof],
@@ -636,7 +636,7 @@ impl Method {
 /// the end-effector body (reference coordinates).
 pub(crate) fn forward_dynamics(
     method: Method,
-    ws: &mut Workspace,
+    ws: &mut VirtualData,
     links: &PointMassLinks,
     ee: &EndEffector,
     tau: &[f64],
@@ -681,7 +681,7 @@ pub(crate) fn forward_dynamics(
 /// column major) and bias on the reference body. `SYMMETRIC`: the inertias
 /// are, so `IA^T S = IA S`.
 fn solve<const SYMMETRIC: bool>(
-    ws: &mut Workspace,
+    ws: &mut VirtualData,
     links: &PointMassLinks,
     ee_inertia: &[f64; 36],
     ee_bias: &Vec6,
@@ -747,7 +747,7 @@ fn solve<const SYMMETRIC: bool>(
 // A triangular factorisation reads as indices; iterators would hide it.
 #[allow(clippy::needless_range_loop)]
 fn solve_dense<const N: usize, const TRIANGLE: usize>(
-    ws: &mut Workspace,
+    ws: &mut VirtualData,
     links: &PointMassLinks,
     ee: &EndEffector,
     ee_bias: &Vec6,

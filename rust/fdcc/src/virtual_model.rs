@@ -2,13 +2,16 @@
 //! with every moving link nearly massless and one freely chosen inertia at
 //! the compliance point, without gravity.
 
+use crate::data::Data;
 #[cfg(test)]
 use crate::dynamics::{AbaInput, aba_after_fk};
 use crate::error::{Error, Result, check_finite, check_input};
-use crate::model::{Data, FrameId, Model};
+use crate::model::{FrameId, Model};
 use crate::params::Params;
 use crate::spatial::{Mat3, Mat6, Transform, Vec3, Vec6, rigid_inertia, rotate6};
-use crate::virtual_dynamics::{self, AlignedChain, EndEffector, Method, PointMassLinks, Workspace};
+use crate::virtual_dynamics::{
+    self, AlignedChain, EndEffector, Method, PointMassLinks, VirtualData,
+};
 
 /// Radius of gyration giving each link its negligible rotational inertia
 /// `link_mass * r^2` (kg m^2): small enough not to matter (1e-6 kg m^2 for the
@@ -126,7 +129,7 @@ impl VirtualModel {
 
     /// The fast path's kinematics of every body at `(q, qd)`, in compliance
     /// coordinates (sizes checked by the caller).
-    pub(crate) fn kinematics(&self, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
+    pub(crate) fn kinematics(&self, ws: &mut VirtualData, q: &[f64], qd: &[f64]) {
         self.chain.kinematics(ws, q, qd);
     }
 
@@ -136,18 +139,18 @@ impl VirtualModel {
     }
 
     /// Pose of the compliance frame in the base frame after [`Self::kinematics`].
-    pub(crate) fn compliance_pose(&self, ws: &Workspace) -> Transform {
+    pub(crate) fn compliance_pose(&self, ws: &VirtualData) -> Transform {
         ws.base_in_reference().inverse()
     }
 
     /// Pose of a chain frame in the compliance frame after [`Self::kinematics`].
-    pub(crate) fn frame_in_compliance(&self, ws: &Workspace, frame: FrameId) -> Transform {
+    pub(crate) fn frame_in_compliance(&self, ws: &VirtualData, frame: FrameId) -> Transform {
         self.chain.frame_in_reference(ws, frame)
     }
 
     /// Twist `[v; w]` of the compliance frame (velocity of its origin) in
     /// compliance axes after [`Self::kinematics`].
-    pub(crate) fn compliance_twist(&self, ws: &Workspace) -> Vec6 {
+    pub(crate) fn compliance_twist(&self, ws: &VirtualData) -> Vec6 {
         *ws.reference_velocity()
     }
 
@@ -170,7 +173,7 @@ impl VirtualModel {
     /// returned.
     pub(crate) fn solve(
         &self,
-        ws: &mut Workspace,
+        ws: &mut VirtualData,
         ee: &EndEffector,
         tau: &[f64],
         armature: f64,

@@ -4,11 +4,11 @@
 //! The box is a wall the virtual end effector meets (a contact force in the
 //! controller's step); the speed limit acts on the step's joint velocities.
 //! The joint limits of step 8 stay in force: the no-jump rule wins where the
-//! two disagree (see `Controller::integrate_within_cartesian_limits`).
+//! two disagree (see `joint_limits::integrate`).
 
 use crate::params::{Params, limit_value};
 use crate::spatial::{Transform, Vec3, Vec6, ang, lin};
-use crate::virtual_dynamics::Workspace;
+use crate::virtual_dynamics::VirtualData;
 
 /// How fast a compliance frame found outside the box (it started there, or
 /// the joints' acceleration limits could not stop it at the wall) is
@@ -16,45 +16,26 @@ use crate::virtual_dynamics::Workspace;
 /// curvature of a step that slides along a wall.
 pub(crate) const WORKSPACE_RETURN_SPEED: f64 = 0.01;
 
-/// The limits as a step applies them (from [`Params`]).
+/// The limits as a step applies them (from [`Params`]; `inf` for none).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct CartesianLimits {
-    /// Linear and angular speed limits; `inf` for none.
+    /// Linear and angular speed limits.
     pub(crate) speed: [f64; 2],
     /// The box in the base frame, if enabled.
     pub(crate) workspace: Option<(Vec3, Vec3)>,
-    /// Whether the spring wrench has a limit.
-    pub(crate) spring_capped: bool,
-    /// Whether the speed limit or the box is on (step 8 has work to do).
-    active: bool,
-    /// Whether a step has anything of these or of the posture spring to do.
-    pub(crate) any: bool,
+    /// The largest spring force and torque.
+    pub(crate) spring: [f64; 2],
 }
 
 impl CartesianLimits {
     pub(crate) fn new(p: &Params) -> Self {
-        let speed = p.max_cartesian_velocity.map(limit_value);
-        let spring_capped = p
-            .max_spring_wrench
-            .map(limit_value)
-            .iter()
-            .any(|l| l.is_finite());
-        let active = p.workspace_enabled || speed.iter().any(|s| s.is_finite());
         Self {
-            speed,
+            speed: p.max_cartesian_velocity.map(limit_value),
             workspace: p
                 .workspace_enabled
                 .then(|| (Vec3::from(p.workspace_min), Vec3::from(p.workspace_max))),
-            spring_capped,
-            active,
-            any: active || spring_capped || p.nullspace_stiffness > 0.0,
+            spring: p.max_spring_wrench.map(limit_value),
         }
-    }
-
-    /// Whether step 8 has anything to do.
-    #[inline]
-    pub(crate) fn active(&self) -> bool {
-        self.active
     }
 
     /// Whether the twist `t` (compliance coordinates) is faster than the
@@ -102,7 +83,7 @@ impl CartesianLimits {
     /// [`WORKSPACE_RETURN_SPEED`].
     pub(crate) fn wall_change(
         &self,
-        ws: &Workspace,
+        ws: &VirtualData,
         pose: &Transform,
         v: &[f64],
         dt: f64,

@@ -24,7 +24,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use crate::spatial::Vec3;
-use crate::virtual_dynamics::{PointMassLinks, Workspace};
+use crate::virtual_dynamics::{PointMassLinks, VirtualData};
 
 /// A row of the (scaled) Jacobian whose part orthogonal to the rows before
 /// it is below this fraction of its length counts as dependent: the chain is
@@ -74,7 +74,7 @@ impl NullSpace {
     /// Finds the null space of the compliance frame's Jacobian at the
     /// kinematics in `ws`; returns its dimension (0: none, the spring has
     /// nothing to act in). The other methods use it.
-    pub(crate) fn prepare(&mut self, ws: &Workspace) -> usize {
+    pub(crate) fn prepare(&mut self, ws: &VirtualData) -> usize {
         self.m = self.null_basis(ws);
         self.m
     }
@@ -103,7 +103,7 @@ impl NullSpace {
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn posture_acceleration(
         &mut self,
-        ws: &Workspace,
+        ws: &VirtualData,
         links: &PointMassLinks,
         stiffness: f64,
         damping: f64,
@@ -180,7 +180,7 @@ impl NullSpace {
     /// images of the joint axes) are orthonormalised in turn, the longest
     /// first. The joints after the compliance body have zero columns, so
     /// each is a direction of its own.
-    fn null_basis(&mut self, ws: &Workspace) -> usize {
+    fn null_basis(&mut self, ws: &VirtualData) -> usize {
         let n = self.n;
         let b = ws.reference_body();
         // Metres and radians side by side: the linear rows are divided by
@@ -277,7 +277,7 @@ impl NullSpace {
 
     /// The bodies' motion along each basis vector: spatial velocities summed
     /// from the base, then the velocity of each body's origin.
-    fn body_motions(&mut self, ws: &Workspace, m: usize) {
+    fn body_motions(&mut self, ws: &VirtualData, m: usize) {
         let n = self.n;
         for k in 0..m {
             let zk = &self.z[k * n..(k + 1) * n];

@@ -1,0 +1,413 @@
+//! The FDCC controller (Section II, Fig. 4): impedance, admittance and force
+//! control summed into one net wrench, a PD controller on it, and the
+//! virtual model's forward dynamics integrated into joint commands.
+//!
+//! One update runs internal steps (`step.rs`), each the numbered stages of
+//! docs/architecture.md ("The step"); the stages live in files of their
+//! own: the wrenches (`wrenches.rs`), the PD controller (`pd.rs`), the
+//! workspace walls (`walls.rs`), the posture spring (`posture.rs`) and step
+//! 8 with the joint limits (`joint_limits.rs`). `update.rs` checks the
+//! inputs and runs the steps.
+
+mod cartesian_limits;
+mod constants;
+mod features;
+mod joint_limits;
+mod null_space;
+mod pd;
+mod posture;
+mod state;
+mod step;
+mod target;
+mod update;
+mod walls;
+mod wrenches;
+
+pub use state::ControllerState;
+pub use target::{MAX_TARGET_SPEED, MAX_TARGET_TURN_RATE};
+
+use crate::error::{Error, JointName, Result, VelocityFault, check_finite, check_input};
+use crate::model::{FrameId, Model};
+use crate::params::Params;
+use crate::spatial::{Transform, Vec3, Vec6};
+use crate::virtual_dynamics::VirtualData;
+use crate::virtual_model::VirtualModel;
+use cartesian_limits::CartesianLimits;
+use constants::StepConstants;
+use features::Features;
+use joint_limits::JointLimits;
+use pd::PdFilter;
+use posture::Posture;
+use state::StepRecord;
+use target::Target;
+use walls::Walls;
+
+/// The name of the frame a `tcp_offset` adds to the controller's chain.
+pub const TCP_FRAME: &str = "fdcc_tcp_offset";
+
+/// A Forward Dynamics Compliance Controller for one chain.
+///
+/// Real-time use: [`Controller::update`], the setters and [`Controller::tare`]
+/// never allocate, lock, block or panic; a rejected input returns an error
+/// and leaves the command unchanged.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    model: Model,
+    vm: VirtualModel,
+    /// The buffers of the virtual model's dynamics; their kinematics are
+    /// those of `kinematics`.
+    ws: VirtualData,
+    params: Params,
+    features: Features,
+    /// Virtual joint state: `q` is the position command, `qd` the velocity
+    /// command.
+    joints: VirtualJoints,
+    /// Per joint, the limits of step 8 (from the model and the parameters).
+    limits: Vec<JointLimits>,
+    /// The span the limits' near bands were set for (NaN: not yet; see
+    /// `survey`).
+    band_span: f64,
+    kinematics: Kinematics,
+    target: Target,
+    sensor: SensorInput,
+    pd: PdFilter,
+    /// Whether there is a command (see [`Controller::has_command`]).
+    initialized: bool,
+    /// What the last step formed, for [`Controller::state`].
+    last_step: StepRecord,
+    /// What depends only on the parameters and dt, made again by the first
+    /// step after either changes (so until then they are the ones the last
+    /// step used, which [`Controller::state`] needs), and whether the
+    /// parameters changed since.
+    consts: StepConstants,
+    params_changed: bool,
+    posture: Posture,
+    cartesian: CartesianLimits,
+    walls: Walls,
+    /// The joint torques of a step (the joint damping), and step 8's
+    /// buffers for the speed limit.
+    tau: Vec<f64>,
+    v_next: Vec<f64>,
+    v_braked: Vec<f64>,
+}
+
+/// The virtual joints, and a copy from before the update's steps to go back
+/// to when they fail.
+#[derive(Clone, Debug)]
+struct VirtualJoints {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    q_backup: Vec<f64>,
+    qd_backup: Vec<f64>,
+}
+
+/// Where the steps' kinematics are taken. With `sync_to_measured`: the
+/// measured minus the commanded joints at the update's start, and the
+/// joints the kinematics are taken at (the command plus that offset).
+#[derive(Clone, Debug)]
+struct Kinematics {
+    /// Whether `ws` holds the kinematics of the current joints (then the
+    /// next step need not compute them: one kinematic pass per update less).
+    fresh: bool,
+    at_measured: bool,
+    measured_offset: Vec<f64>,
+    q: Vec<f64>,
+}
+
+/// The force-torque sensor: its frame, the last reading (sensor frame, sign
+/// already applied) and the bias of the last tare.
+#[derive(Clone, Copy, Debug)]
+struct SensorInput {
+    frame: FrameId,
+    raw: Vec6,
+    bias: Vec6,
+}
+
+impl Controller {
+    /// A controller on `model` with its compliance point at the origin of
+    /// `compliance_link` and its force-torque sensor at `sensor_link` (both
+    /// on the chain). The virtual state is set by [`Controller::reset`], or by
+    /// the first [`Controller::update`] from the measured joints.
+    pub fn new(
+        model: &Model,
+        compliance_link: &str,
+        sensor_link: &str,
+        params: &Params,
+    ) -> Result<Self> {
+        params.validate()?;
+        let on_chain = |name: &str, role| {
+            model.frame_id(name).ok_or_else(|| Error::LinkNotOnChain {
+                name: name.to_owned(),
+                role,
+            })
+        };
+        let compliance = on_chain(compliance_link, "compliance link")?;
+        // A tool offset is a frame of its own on the compliance link's body.
+        let with_tcp;
+        let (model, compliance) = if params.tcp_offset == Transform::identity() {
+            (model, compliance)
+        } else {
+            with_tcp = model.with_frame(TCP_FRAME, compliance_link, &params.tcp_offset)?;
+            let id = with_tcp
+                .frame_id(TCP_FRAME)
+                .ok_or(Error::Numerical("tcp frame"))?;
+            (&with_tcp, id)
+        };
+        // Looked up in the chain the controller keeps (with the tool frame).
+        on_chain(sensor_link, "sensor link")?;
+        let sensor = model
+            .frame_id(sensor_link)
+            .ok_or(Error::Numerical("sensor frame"))?;
+        let vm = VirtualModel::new(model, compliance, params)?;
+        let n = model.dof();
+        let zeros = || vec![0.0; n];
+        let mut c = Self {
+            model: model.clone(),
+            ws: VirtualData::new(n),
+            vm,
+            params: *params,
+            features: Features::new(params, n),
+            joints: VirtualJoints {
+                q: zeros(),
+                qd: zeros(),
+                q_backup: zeros(),
+                qd_backup: zeros(),
+            },
+            limits: model
+                .joints()
+                .iter()
+                .map(|j| JointLimits::new(j, params))
+                .collect(),
+            band_span: f64::NAN,
+            kinematics: Kinematics {
+                fresh: false,
+                at_measured: false,
+                measured_offset: zeros(),
+                q: zeros(),
+            },
+            target: Target::default(),
+            sensor: SensorInput {
+                frame: sensor,
+                raw: Vec6::zeros(),
+                bias: Vec6::zeros(),
+            },
+            pd: PdFilter::default(),
+            initialized: false,
+            last_step: StepRecord::default(),
+            consts: StepConstants::stale(),
+            params_changed: false,
+            posture: Posture::new(n),
+            cartesian: CartesianLimits::new(params),
+            walls: Walls::new(n),
+            tau: zeros(),
+            v_next: zeros(),
+            v_braked: zeros(),
+        };
+        c.refresh_kinematics();
+        Ok(c)
+    }
+
+    /// The chain this controller runs on.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The current parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The virtual model (for inspection and oracle tests).
+    pub fn virtual_model(&self) -> &VirtualModel {
+        &self.vm
+    }
+
+    /// Sets the virtual state to `q` at rest, the target pose to the pose
+    /// there and the target wrench to zero, so the arm holds still. Keeps the
+    /// sensor bias. A joint further outside its position limits than
+    /// `joint_limit_tolerance` is rejected ([`Error::JointOutOfLimits`]);
+    /// one within it starts where it is and is never commanded further out.
+    /// Real-time safe.
+    pub fn reset(&mut self, q: &[f64]) -> Result<()> {
+        check_input("q", q, self.model.dof())?;
+        self.model
+            .check_positions("reset positions", q, self.params.joint_limit_tolerance)?;
+        self.hold_at(q);
+        Ok(())
+    }
+
+    /// `reset` of checked joint positions.
+    fn hold_at(&mut self, q: &[f64]) {
+        self.sync_to(q);
+        self.posture.hold_at(q);
+        self.target.hold(self.pose());
+        self.initialized = true;
+    }
+
+    /// Sets the virtual joint positions and velocities directly (e.g. to warm
+    /// start), keeping the targets. The state must be one the joint limits
+    /// allow: positions within `joint_limit_tolerance` of the position limits
+    /// ([`Error::JointOutOfLimits`]), velocities within the velocity limits,
+    /// none further outwards outside the limits or too fast to stop at a
+    /// limit within the acceleration limit ([`Error::JointVelocity`]). The
+    /// commands of the following updates move from this state within the
+    /// limits. Real-time safe.
+    pub fn set_virtual_state(&mut self, q: &[f64], qd: &[f64]) -> Result<()> {
+        let n = self.model.dof();
+        check_input("q", q, n)?;
+        check_input("qd", qd, n)?;
+        self.model.check_positions(
+            "virtual joint positions",
+            q,
+            self.params.joint_limit_tolerance,
+        )?;
+        for (i, (lim, (&x, &v))) in self.limits.iter().zip(q.iter().zip(qd)).enumerate() {
+            let reason = if v.abs() > lim.velocity {
+                "above its velocity limit"
+            } else if lim.can_stop(x, v) {
+                continue;
+            } else if (v > 0.0 && x >= lim.upper) || (v < 0.0 && x <= lim.lower) {
+                "moving further out of its position limits"
+            } else {
+                "too fast to stop at its position limit within its acceleration limit"
+            };
+            let joint = &self.model.joints()[i];
+            return Err(Error::JointVelocity(VelocityFault {
+                what: "virtual joint velocities",
+                joint: i,
+                name: JointName::new(&joint.name),
+                value: v,
+                limit: lim.velocity,
+                reason,
+                kind: joint.kind,
+            }));
+        }
+        self.sync_to(q);
+        self.joints.qd.copy_from_slice(qd);
+        self.initialized = true;
+        self.refresh_kinematics();
+        Ok(())
+    }
+
+    /// Replaces the parameters. Only dynamics change; the virtual state is
+    /// kept, so the command does not jump. Lowered joint limits hold from
+    /// the next update on: a velocity limit below a joint's speed cuts it at
+    /// once (harder than the acceleration limit, if need be), and an
+    /// acceleration limit too low to stop before a position limit brakes as
+    /// hard as it takes to stop there. Invalid parameters are rejected and
+    /// the old ones kept. Real-time safe.
+    pub fn set_params(&mut self, params: &Params) -> Result<()> {
+        params.validate()?;
+        // Equal to rounding (a quaternion round trip through the C ABI
+        // leaves the last bits), else a change.
+        let (a, b) = (&params.tcp_offset, &self.params.tcp_offset);
+        if (a.pos - b.pos).amax() > 1e-12 || (a.rot - b.rot).amax() > 1e-12 {
+            return Err(Error::InvalidParameter {
+                field: "tcp_offset",
+                index: None,
+                reason: "is fixed when the controller is made (make a new one)",
+            });
+        }
+        let params = &Params {
+            tcp_offset: self.params.tcp_offset,
+            ..*params
+        };
+        self.params = *params;
+        self.vm.set_params(params);
+        // In place: set_params is real-time safe.
+        for (lim, joint) in self.limits.iter_mut().zip(self.model.joints()) {
+            *lim = JointLimits::new(joint, params);
+        }
+        self.band_span = f64::NAN;
+        self.params_changed = true;
+        self.cartesian = CartesianLimits::new(params);
+        self.features = Features::new(params, self.model.dof());
+        Ok(())
+    }
+
+    /// Sets the rest posture of the null-space spring (`nullspace_stiffness`)
+    /// to `q_rest`, kept through resets and re-syncs; `None` returns to the
+    /// default, the posture of the last reset or re-sync (from now on: the
+    /// current virtual posture, so nothing moves). The posture must be
+    /// within the joints' position limits. Real-time safe.
+    pub fn set_posture(&mut self, q_rest: Option<&[f64]>) -> Result<()> {
+        self.posture.set(&self.model, q_rest, &self.joints.q)
+    }
+
+    /// The rest posture of the null-space spring.
+    pub fn posture(&self) -> &[f64] {
+        &self.posture.rest
+    }
+
+    /// Sets the target pose `x_d` of the compliance frame in the base frame.
+    /// Real-time safe.
+    pub fn set_target_pose(&mut self, pose: &Transform) -> Result<()> {
+        self.target.set_pose(pose)
+    }
+
+    /// Moves the target pose at `twist` `[vx vy vz wx wy wz]` (m/s, rad/s;
+    /// the linear velocity of the target's origin), in the base frame's axes
+    /// or, with `in_compliance_frame`, in the target's own (the compliance
+    /// frame's target: a tool-frame jog). The target moves in the internal
+    /// steps, for at most `twist_timeout` of the updates' time after this
+    /// call (a dead-man: a teleoperation stream that stops stops the
+    /// target); call it again to keep going, with zeros to stop at once.
+    /// NaN, infinity and speeds above [`MAX_TARGET_SPEED`] or
+    /// [`MAX_TARGET_TURN_RATE`] are rejected. A reset or re-sync stops it.
+    /// Real-time safe.
+    pub fn set_target_twist(&mut self, twist: &[f64; 6], in_compliance_frame: bool) -> Result<()> {
+        let timeout = self.params.twist_timeout;
+        self.target.set_twist(twist, in_compliance_frame, timeout)
+    }
+
+    /// The current target pose.
+    pub fn target_pose(&self) -> &Transform {
+        &self.target.pose
+    }
+
+    /// Sets the target wrench `F_d` `[f; m]` (N, N m), in the compliance frame
+    /// with `hand_frame_control` (default) or else in the base frame. It is the
+    /// wrench the controller makes the end effector exert on the environment.
+    /// Real-time safe.
+    pub fn set_target_wrench(&mut self, wrench: &[f64; 6]) -> Result<()> {
+        check_finite("target wrench", wrench)?;
+        self.target.wrench = Vec6::from(*wrench);
+        Ok(())
+    }
+
+    /// Stores the current sensor reading (tool weight removed) as the bias
+    /// to subtract from now on. Real-time safe.
+    pub fn tare(&mut self) {
+        let sensor_in_c = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);
+        let sensor_rot = self.pose().rot * sensor_in_c.rot;
+        let gravity = sensor_rot.transpose() * Vec3::from(self.params.gravity);
+        let p = &self.params;
+        self.sensor.bias =
+            self.sensor.raw - wrenches::tool_weight(p.tool_mass, &p.tool_com, &gravity);
+    }
+
+    /// Whether there is a command: after a `reset`, a `set_virtual_state`
+    /// or an accepted `update`. Before, [`Controller::q_command`] is a
+    /// vector of zeros that must not be sent to a robot.
+    pub fn has_command(&self) -> bool {
+        self.initialized
+    }
+
+    /// Joint position command (the virtual `q`), rad or m.
+    pub fn q_command(&self) -> &[f64] {
+        &self.joints.q
+    }
+
+    /// Joint velocity command (the virtual `qd`), rad/s or m/s.
+    pub fn qd_command(&self) -> &[f64] {
+        &self.joints.qd
+    }
+
+    /// The state after the last update (computed on demand: the step keeps
+    /// its wrenches in compliance axes).
+    pub fn state(&self) -> ControllerState {
+        let pose = self.pose();
+        let twist = crate::spatial::rotate6(&pose.rot, &self.vm.compliance_twist(&self.ws));
+        self.last_step.state(&self.consts, pose, twist)
+    }
+}

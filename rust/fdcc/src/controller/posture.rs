@@ -1,0 +1,138 @@
+//! The null-space posture spring within stage 7 of the step: the joint
+//! damping of the null-space velocity left to it, and its acceleration
+//! (computed by [`NullSpace`]) added to the step's, scaled as a whole where
+//! a joint's limits bind.
+
+use crate::controller::joint_limits::{JointLimits, between};
+use crate::controller::null_space::NullSpace;
+use crate::error::Result;
+use crate::model::Model;
+use crate::virtual_dynamics::{PointMassLinks, VirtualData};
+
+/// The rest posture and the spring's buffers.
+#[derive(Clone, Debug)]
+pub(crate) struct Posture {
+    /// The rest posture, and whether the caller set it (else each reset and
+    /// re-sync sets it to where the arm is).
+    pub(crate) rest: Vec<f64>,
+    pub(crate) is_set: bool,
+    null_space: NullSpace,
+    /// `q - rest` per joint, the shorter way round where a joint wraps.
+    error: Vec<f64>,
+}
+
+/// What the posture stage reads of the step.
+pub(crate) struct PostureStep<'a> {
+    pub(crate) links: &'a PointMassLinks,
+    pub(crate) limits: &'a [JointLimits],
+    /// The joints the kinematics are taken at, and the velocities.
+    pub(crate) q: &'a [f64],
+    pub(crate) qd: &'a [f64],
+    pub(crate) stiffness: f64,
+    pub(crate) damping: f64,
+    pub(crate) dt: f64,
+}
+
+impl Posture {
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            rest: vec![0.0; n],
+            is_set: false,
+            null_space: NullSpace::new(n),
+            error: vec![0.0; n],
+        }
+    }
+
+    /// Sets the rest posture (`Some`, checked against the position limits)
+    /// or returns to the default (`None`: the virtual posture `q` now, and
+    /// from then on the one of each reset or re-sync).
+    pub(crate) fn set(&mut self, model: &Model, rest: Option<&[f64]>, q: &[f64]) -> Result<()> {
+        match rest {
+            Some(r) => {
+                crate::error::check_input("posture", r, model.dof())?;
+                model.check_positions("posture", r, 0.0)?;
+                self.rest.copy_from_slice(r);
+                self.is_set = true;
+            }
+            None => {
+                self.rest.copy_from_slice(q);
+                self.is_set = false;
+            }
+        }
+        Ok(())
+    }
+
+    /// A reset or re-sync at `q`: the default rest posture follows it.
+    pub(crate) fn hold_at(&mut self, q: &[f64]) {
+        if !self.is_set {
+            self.rest.copy_from_slice(q);
+        }
+    }
+
+    /// Finds the null space at the kinematics in `ws`; whether the spring
+    /// has one to act in this step.
+    #[inline]
+    pub(crate) fn prepare(&mut self, ws: &VirtualData) -> bool {
+        self.null_space.prepare(ws) > 0
+    }
+
+    /// The joint damping torques with the null-space velocity left out: the
+    /// spring damps it, projected, so that it does not push the tool.
+    pub(crate) fn damping_torques(&mut self, tau: &mut [f64], qd: &[f64], damping: f64) {
+        let null = self.null_space.null_velocity(qd);
+        for ((t, v), vn) in tau.iter_mut().zip(qd).zip(null) {
+            *t = -damping * (v - vn);
+        }
+    }
+
+    /// Adds the spring's acceleration (in the null space of the compliance
+    /// frame's Jacobian: it adds nothing to the frame's) to `ws.qdd`, the
+    /// step's accelerations after its forward dynamics. Scaled down as a
+    /// whole where it would take a joint past its velocity or acceleration
+    /// limit: step 8 would cut that joint alone, which moves the tool; a
+    /// scaled null-space motion does not.
+    pub(crate) fn accelerate(&mut self, ws: &mut VirtualData, s: &PostureStep<'_>) {
+        let joints = self.error.iter_mut().zip(s.q).zip(&self.rest).zip(s.limits);
+        for (((e, q), rest), lim) in joints {
+            *e = lim.posture_error(*q, *rest);
+        }
+        let armature = s.damping * s.dt;
+        let Some(posture) = self.null_space.posture_acceleration(
+            ws,
+            s.links,
+            s.stiffness,
+            s.damping,
+            armature,
+            s.dt,
+            &self.error,
+            s.qd,
+        ) else {
+            return;
+        };
+        let dt = s.dt;
+        let mut share = 1.0_f64;
+        let joints = s.limits.iter().zip(s.qd);
+        for ((lim, qd), (qdd, extra)) in joints.zip(ws.qdd.iter().zip(posture)) {
+            share = share
+                .min(room_for(qd + qdd * dt, extra * dt, lim.velocity))
+                .min(room_for(*qdd, *extra, lim.acceleration));
+        }
+        for (qdd, extra) in ws.qdd.iter_mut().zip(posture) {
+            *qdd += share * extra;
+        }
+    }
+}
+
+/// The largest share `s` in [0, 1] of `extra` with `|base + s extra| <=
+/// limit` (0 if `base` alone is beyond it).
+#[inline]
+fn room_for(base: f64, extra: f64, limit: f64) -> f64 {
+    let room = if extra > 0.0 {
+        (limit - base) / extra
+    } else if extra < 0.0 {
+        (limit + base) / -extra
+    } else {
+        1.0
+    };
+    between(room, 0.0, 1.0)
+}

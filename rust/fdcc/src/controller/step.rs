@@ -1,0 +1,197 @@
+//! One internal step of length `dt`: the stages of docs/architecture.md
+//! ("The step"), numbered as there. The diagonal gains act along the
+//! compliance frame's axes, so the wrenches are formed there (suffix `_c`)
+//! and rotated into the base frame only for the state.
+//!
+//! `EXTRAS` is whether an optional feature (see `features.rs`) or the
+//! target twist may act in this step: the plain step pays no branch for
+//! them.
+
+use super::Controller;
+use super::joint_limits::{SpeedCap, integrate};
+use super::posture::PostureStep;
+use super::state::StepRecord;
+use super::walls::Solved;
+use super::wrenches;
+use crate::spatial::{Mat3, Vec3, Vec6, ang, join, lin};
+
+/// The wrenches of stages 2 to 5, compliance axes.
+struct Wrenches {
+    spring: Vec6,
+    damper_explicit: Vec6,
+    sensor: Vec6,
+    target: Vec6,
+}
+
+impl Wrenches {
+    /// `E`, the part of `F_net` (eq. 8) that does not depend on this step's
+    /// acceleration.
+    #[inline]
+    fn explicit(&self) -> Vec6 {
+        self.sensor + self.target + self.spring + self.damper_explicit
+    }
+}
+
+impl Controller {
+    pub(super) fn step<const EXTRAS: bool>(&mut self, dt: f64, near_limits: bool) {
+        // 1. Pose and twist of the compliance frame from the virtual state
+        // (the ones the last update ended with, if q and qd did not change).
+        if !self.kinematics.fresh {
+            self.refresh_kinematics();
+        }
+        self.consts
+            .refresh(&self.params, &self.vm, dt, &mut self.params_changed);
+        if EXTRAS && self.target.moving() {
+            self.target.advance(dt);
+        }
+        // The base in the compliance frame: `rt` is R^T for the compliance
+        // frame's orientation R in the base frame.
+        let rt = self.ws.base_in_reference().rot;
+        // 2. to 5.: impedance, admittance, force control, exact force control.
+        let w = self.wrenches::<EXTRAS>(&rt);
+        let explicit_c = w.explicit();
+        // 6. PD on the net wrench (eq. 13).
+        let twist_c = self.vm.compliance_twist(&self.ws);
+        let coriolis_c = ang(&twist_c).cross(&lin(&twist_c));
+        let control_c = self
+            .pd
+            .control_wrench(&self.consts, &explicit_c, &rt, &coriolis_c);
+        // 7. Forward dynamics of the virtual model (eq. 16), with the
+        // posture spring and the workspace walls.
+        let a_c = self.dynamics::<EXTRAS>(dt, &control_c);
+        // The classical acceleration of the compliance frame this step
+        // produced: its spatial acceleration plus [w x v; 0].
+        let acc_c = a_c + join(&coriolis_c, &Vec3::zeros());
+        let filter_time = self.params.pd_d_filter_time;
+        self.pd
+            .record(&self.consts, filter_time, dt, &rt, &explicit_c, &acc_c);
+        self.last_step = StepRecord {
+            to_compliance: rt,
+            acceleration: acc_c,
+            spatial: a_c,
+            spring: w.spring,
+            damper_explicit: w.damper_explicit,
+            sensor: w.sensor,
+            target: w.target,
+            control: control_c,
+        };
+        // 8. Semi-implicit Euler with the joint limits.
+        self.integrate::<EXTRAS>(dt, near_limits);
+    }
+
+    /// Stages 2 to 5 at the kinematics in `ws`.
+    #[inline]
+    fn wrenches<const EXTRAS: bool>(&self, rt: &Mat3) -> Wrenches {
+        let p = &self.params;
+        let base = self.ws.base_in_reference();
+        // 2. Impedance: spring (eq. 2) and the explicit part of the damper
+        // (eq. 3).
+        let mut spring =
+            wrenches::spring(&p.stiffness, &wrenches::pose_error(base, &self.target.pose));
+        if EXTRAS && self.features.spring_cap {
+            spring = wrenches::cap_wrench(spring, &self.cartesian.spring);
+        }
+        let twist_c = self.vm.compliance_twist(&self.ws);
+        let damper_explicit = wrenches::damper_explicit(&p.damping, &twist_c);
+        // 3. Admittance: the sensor wrench without bias and tool weight,
+        // moved to the compliance point.
+        let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);
+        let mut s = self.sensor.raw - self.sensor.bias;
+        if p.tool_mass != 0.0 {
+            let g = sensor.rot.transpose() * (rt * Vec3::from(p.gravity));
+            s -= wrenches::tool_weight(p.tool_mass, &p.tool_com, &g);
+        }
+        let sensor = wrenches::sensor_at_compliance(&s, &sensor);
+        // 4. Force control: the target wrench in compliance axes.
+        let target = wrenches::target_in_compliance(&self.target.wrench, p.hand_frame_control, rt);
+        // 5. Exact force control (eqs. 9-12).
+        if p.exact_force_control {
+            spring = wrenches::exact_force(&spring, &target);
+        }
+        Wrenches {
+            spring,
+            damper_explicit,
+            sensor,
+            target,
+        }
+    }
+
+    /// Stage 7: the forward dynamics of the virtual model (eq. 16) under
+    /// the control wrench, with the joint damping of Section III-B: `tau =
+    /// -d (qd + dt qdd)`, implicit, so that internal motions of the nearly
+    /// massless links (the null space of a redundant chain, or of any chain
+    /// at a singularity) die out without the explicit form's step limit `dt
+    /// < 2 I / d`. With the posture spring the joint damping of the
+    /// null-space velocity is left to it. Leaves the joint accelerations in
+    /// `ws.qdd`; returns the compliance frame's spatial acceleration.
+    #[inline]
+    fn dynamics<const EXTRAS: bool>(&mut self, dt: f64, control_c: &Vec6) -> Vec6 {
+        let d = self.params.nullspace_damping;
+        let posture = EXTRAS && self.features.posture && self.posture.prepare(&self.ws);
+        if posture {
+            self.posture
+                .damping_torques(&mut self.tau, &self.joints.qd, d);
+        } else {
+            for (t, v) in self.tau.iter_mut().zip(&self.joints.qd) {
+                *t = -d * v;
+            }
+        }
+        let armature = d * dt;
+        let ee = &self.consts.ee;
+        let a_c = self
+            .vm
+            .solve(&mut self.ws, ee, &self.tau, armature, control_c);
+        let walls = EXTRAS && self.features.walls;
+        if walls {
+            self.walls.remember_solved(&self.ws);
+        }
+        if posture {
+            let q = if self.kinematics.at_measured {
+                &self.kinematics.q
+            } else {
+                &self.joints.q
+            };
+            let step = PostureStep {
+                links: self.vm.links(),
+                limits: &self.limits,
+                q,
+                qd: &self.joints.qd,
+                stiffness: self.params.nullspace_stiffness,
+                damping: d,
+                dt,
+            };
+            self.posture.accelerate(&mut self.ws, &step);
+        }
+        if !walls {
+            return a_c;
+        }
+        let solved = Solved {
+            vm: &self.vm,
+            ee,
+            tau: &self.tau,
+            armature,
+            control_c,
+            a_c: &a_c,
+        };
+        let (c, l, qd) = (&self.cartesian, &self.limits, &self.joints.qd);
+        a_c + self.walls.hold(c, l, qd, &mut self.ws, &solved, dt)
+    }
+
+    /// Stage 8 on the accelerations in `ws.qdd` (see `joint_limits.rs`).
+    #[inline]
+    fn integrate<const EXTRAS: bool>(&mut self, dt: f64, near: bool) {
+        let speed = (EXTRAS && self.features.speed_cap).then(|| SpeedCap {
+            limits: &self.cartesian,
+            ws: &self.ws,
+            v_next: &mut self.v_next,
+            v_braked: &mut self.v_braked,
+        });
+        let (l, j, qdd) = (&self.limits, &mut self.joints, &self.ws.qdd);
+        if near {
+            integrate::<true>(l, &mut j.q, &mut j.qd, qdd, dt, speed);
+        } else {
+            integrate::<false>(l, &mut j.q, &mut j.qd, qdd, dt, speed);
+        }
+        self.kinematics.fresh = false;
+    }
+}

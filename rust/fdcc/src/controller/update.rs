@@ -1,0 +1,196 @@
+//! One update (docs/architecture.md, "One update"): the inputs checked,
+//! the re-sync rule, the internal steps, and the command kept when they
+//! fail.
+
+use super::Controller;
+use crate::error::{Error, Result, all_finite, check_finite, check_input};
+use crate::spatial::{Transform, Vec6};
+
+impl Controller {
+    /// One control cycle: takes the measured joint positions (length n), the
+    /// sensor wrench `[f; m]` in the sensor frame (N, N m; the wrench the
+    /// environment exerts on the end effector) and the time since the last
+    /// update, and advances the virtual model by the period in internal
+    /// steps of about `1 / internal_rate` (docs/architecture.md, "One update"). On error nothing
+    /// changes and the last command holds.
+    ///
+    /// The command never jumps: between two accepted updates each joint's
+    /// position command moves at most its velocity limit times the period,
+    /// its velocity command changes at most by its acceleration limit times
+    /// the period, and no command moves further outside a position limit
+    /// than it already was. The one exception is a re-sync (a measured joint
+    /// further than `resync_tolerance` from the virtual one): that update's
+    /// command is the measured position itself, at rest.
+    ///
+    /// A measured joint further outside its position limits than
+    /// `joint_limit_tolerance` cannot be true and is rejected
+    /// ([`Error::JointOutOfLimits`] names it).
+    pub fn update(
+        &mut self,
+        q_measured: &[f64],
+        sensor_wrench: &[f64; 6],
+        period: f64,
+    ) -> Result<()> {
+        let n = self.model.dof();
+        check_input("measured joint positions", q_measured, n)?;
+        let plausible = self
+            .limits
+            .iter()
+            .zip(q_measured)
+            .fold(true, |ok, (lim, &m)| ok & lim.accepts(m));
+        if !plausible {
+            // The same check, to name the joint.
+            self.model.check_positions(
+                "measured joint positions",
+                q_measured,
+                self.params.joint_limit_tolerance,
+            )?;
+        }
+        check_finite("sensor wrench", sensor_wrench)?;
+        if !period.is_finite() || period <= 0.0 {
+            return Err(Error::InvalidPeriod {
+                period,
+                reason: "must be finite and > 0",
+            });
+        }
+        if period > self.params.max_period {
+            return Err(Error::InvalidPeriod {
+                period,
+                reason: "longer than max_period",
+            });
+        }
+        if !self.initialized {
+            self.hold_at(q_measured);
+        }
+        self.sensor.raw = Vec6::from(*sensor_wrench);
+        if self.params.invert_sensor_wrench {
+            self.sensor.raw = -self.sensor.raw;
+        }
+        let (steps, dt) = self.steps_for(period);
+        let (drifted, near_limits) = self.survey(q_measured, period + dt);
+        if drifted {
+            // The robot is not where the model is (a protective stop, a
+            // manual jog): restart from it, holding still, as `reset` does.
+            // This update's command is where the robot already is, so it
+            // cannot make it jump; the next one moves on from there.
+            self.hold_at(q_measured);
+            return Ok(());
+        }
+
+        let j = &mut self.joints;
+        j.q_backup.copy_from_slice(&j.q);
+        j.qd_backup.copy_from_slice(&j.qd);
+        if self.params.sync_to_measured {
+            // The model is where the arm is: its kinematics, the spring, the
+            // damper and the sensor's transform are those of the measured
+            // joints, offset along with the command through the steps. The
+            // command itself moves on from the last one by the model's
+            // motion, within the limits of step 8: a robot that lags does
+            // not pull it back (which restarting the command from the
+            // measured joints did, a jump by the lag), and one that does
+            // not follow at all is re-synced by `resync_tolerance`.
+            let k = &mut self.kinematics;
+            for ((o, m), q) in k.measured_offset.iter_mut().zip(q_measured).zip(&j.q) {
+                *o = m - q;
+            }
+            k.at_measured = true;
+            k.fresh = false;
+        }
+        for _ in 0..steps {
+            // The posture spring and the Cartesian limits in a step of their
+            // own: the plain one pays not one branch for them.
+            if self.features.any || self.target.moving() {
+                self.step::<true>(dt, near_limits);
+            } else {
+                self.step::<false>(dt, near_limits);
+            }
+        }
+        self.kinematics.at_measured = false;
+        // The positions are enough: step 8 makes q non-finite whenever qd
+        // is (q + v dt): its limits compare, and let NaN through.
+        if !all_finite(&self.joints.q) {
+            let j = &mut self.joints;
+            j.q.copy_from_slice(&j.q_backup);
+            j.qd.copy_from_slice(&j.qd_backup);
+            self.pd.clear();
+            self.refresh_kinematics();
+            return Err(Error::Numerical("the virtual model's forward dynamics"));
+        }
+        self.refresh_kinematics();
+        Ok(())
+    }
+
+    /// Number and length of the internal steps for one period: the whole
+    /// number of steps nearest to `period * internal_rate` (at least one),
+    /// all of the same length, so the virtual model's time is the caller's.
+    /// (Carrying a remainder instead made one update in a few take a step
+    /// more than its period holds, which at a velocity limit moves the
+    /// command further than the limit allows.)
+    fn steps_for(&self, period: f64) -> (u32, f64) {
+        if self.params.solver_iterations > 0 {
+            let k = self.params.solver_iterations;
+            return (k, period / f64::from(k));
+        }
+        // As i64, which SSE2 converts in one instruction; rounding half up
+        // by truncation, as the value is >= 0. At most max_period *
+        // internal_rate + 1 <= 100001 steps (bounds of Params::validate):
+        // far inside u32.
+        let count = ((period * self.params.internal_rate + 0.5) as i64).max(1);
+        (count as u32, period / count as f64)
+    }
+
+    /// One pass over the joints before the steps: whether a measured joint
+    /// is further than `resync_tolerance` from the virtual one (a re-sync),
+    /// and whether a joint is outside its position limits or could come
+    /// within braking distance of one in `span` (the period and a step),
+    /// moving at most at its velocity limit: only then does step 8 need its
+    /// braking curve. (From further away the joint ends the update still
+    /// further from the limit than it needs to stop from its velocity limit,
+    /// so the curve holds without being checked.)
+    fn survey(&mut self, q_measured: &[f64], span: f64) -> (bool, bool) {
+        // Bands made for a longer span are wider, so still right: they are
+        // made again only when the span outgrows them or shrinks to half,
+        // with a tenth to spare for a jittering period. (NaN: not yet.)
+        if !(span <= self.band_span && 2.0 * span >= self.band_span) {
+            let wide = 1.1 * span;
+            for lim in &mut self.limits {
+                lim.set_band(wide);
+            }
+            self.band_span = wide;
+        }
+        let tolerance = self.params.resync_tolerance;
+        let (mut drifted, mut near) = (false, false);
+        for ((lim, &q), &m) in self.limits.iter().zip(&self.joints.q).zip(q_measured) {
+            drifted |= (q - m).abs() > tolerance;
+            near |= (q <= lim.near_lower) | (q >= lim.near_upper);
+        }
+        (drifted, near)
+    }
+
+    /// Virtual state to `q` at rest, filters cleared.
+    pub(super) fn sync_to(&mut self, q: &[f64]) {
+        self.joints.q.copy_from_slice(q);
+        self.joints.qd.fill(0.0);
+        self.pd.clear();
+        self.refresh_kinematics();
+    }
+
+    /// Pose of the compliance frame in the base frame at the virtual state.
+    pub(super) fn pose(&self) -> Transform {
+        self.vm.compliance_pose(&self.ws)
+    }
+
+    /// The kinematics of the virtual state.
+    pub(super) fn refresh_kinematics(&mut self) {
+        let (k, j) = (&mut self.kinematics, &self.joints);
+        if k.at_measured {
+            for ((kq, q), o) in k.q.iter_mut().zip(&j.q).zip(&k.measured_offset) {
+                *kq = q + o;
+            }
+            self.vm.kinematics(&mut self.ws, &k.q, &j.qd);
+        } else {
+            self.vm.kinematics(&mut self.ws, &j.q, &j.qd);
+        }
+        k.fresh = true;
+    }
+}

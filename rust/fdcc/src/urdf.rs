@@ -36,53 +36,7 @@ impl Model {
                 });
             }
         }
-        let mut parent_joint: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
-        for j in &robot.joints {
-            for (link, role) in [(&j.parent.link, "parent"), (&j.child.link, "child")] {
-                if !links.contains_key(link.as_str()) {
-                    return Err(Error::MalformedUrdf(format!(
-                        "joint `{}` names {role} link `{link}`, which is not defined",
-                        j.name
-                    )));
-                }
-            }
-            if parent_joint.insert(j.child.link.as_str(), j).is_some() {
-                return Err(Error::MalformedUrdf(format!(
-                    "link `{}` is the child of more than one joint",
-                    j.child.link
-                )));
-            }
-        }
-
-        // A chain needs a tip strictly below its base: a link is not below
-        // itself (the walk below would give a chain without a tip).
-        if tip_link == base_link {
-            return Err(Error::TipNotBelowBase {
-                base: base_link.to_owned(),
-                tip: tip_link.to_owned(),
-            });
-        }
-        // Walk up from the tip until the base; the joints come out tip first.
-        let mut path = Vec::new();
-        let mut link = tip_link;
-        while link != base_link {
-            match parent_joint.get(link) {
-                Some(j) => {
-                    path.push(*j);
-                    link = j.parent.link.as_str();
-                }
-                None => {
-                    return Err(Error::TipNotBelowBase {
-                        base: base_link.to_owned(),
-                        tip: tip_link.to_owned(),
-                    });
-                }
-            }
-            if path.len() > robot.joints.len() {
-                return Err(Error::MalformedUrdf("the joints form a cycle".to_owned()));
-            }
-        }
-        path.reverse();
+        let path = chain_path(&robot, &links, base_link, tip_link)?;
 
         let mut joints: Vec<Joint> = Vec::new();
         let mut inertias: Vec<Mat6> = Vec::new();
@@ -127,6 +81,64 @@ impl Model {
         }
         Ok(Model::from_parts(joints, inertias, frames))
     }
+}
+
+/// The joints from `base_link` down to `tip_link`, base first; every
+/// joint's links checked to exist.
+fn chain_path<'a>(
+    robot: &'a urdf_rs::Robot,
+    links: &HashMap<&str, &urdf_rs::Link>,
+    base_link: &str,
+    tip_link: &str,
+) -> Result<Vec<&'a urdf_rs::Joint>> {
+    let mut parent_joint: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
+    for j in &robot.joints {
+        for (link, role) in [(&j.parent.link, "parent"), (&j.child.link, "child")] {
+            if !links.contains_key(link.as_str()) {
+                return Err(Error::MalformedUrdf(format!(
+                    "joint `{}` names {role} link `{link}`, which is not defined",
+                    j.name
+                )));
+            }
+        }
+        if parent_joint.insert(j.child.link.as_str(), j).is_some() {
+            return Err(Error::MalformedUrdf(format!(
+                "link `{}` is the child of more than one joint",
+                j.child.link
+            )));
+        }
+    }
+
+    // A chain needs a tip strictly below its base: a link is not below
+    // itself (the walk below would give a chain without a tip).
+    if tip_link == base_link {
+        return Err(Error::TipNotBelowBase {
+            base: base_link.to_owned(),
+            tip: tip_link.to_owned(),
+        });
+    }
+    // Walk up from the tip until the base; the joints come out tip first.
+    let mut path = Vec::new();
+    let mut link = tip_link;
+    while link != base_link {
+        match parent_joint.get(link) {
+            Some(j) => {
+                path.push(*j);
+                link = j.parent.link.as_str();
+            }
+            None => {
+                return Err(Error::TipNotBelowBase {
+                    base: base_link.to_owned(),
+                    tip: tip_link.to_owned(),
+                });
+            }
+        }
+        if path.len() > robot.joints.len() {
+            return Err(Error::MalformedUrdf("the joints form a cycle".to_owned()));
+        }
+    }
+    path.reverse();
+    Ok(path)
 }
 
 fn unsupported(j: &urdf_rs::Joint, kind: &'static str) -> Error {

@@ -381,6 +381,30 @@ mod tests {
         }
     }
 
+    /// The fast path's joint and end-effector accelerations by each method
+    /// that applies (the dense one for symmetric inertias on arm-sized
+    /// chains only).
+    fn fast_methods(
+        vm: &VirtualModel,
+        data: &mut Data,
+        ee: &EndEffector,
+        tau: &[f64],
+        armature: f64,
+        w_c: &Vec6,
+    ) -> Vec<(Method, Vec<f64>, Vec6)> {
+        let mut fast = Vec::new();
+        for method in [Method::Articulated, Method::Dense] {
+            if method == Method::Dense && !(Method::dense_for(tau.len()) && ee.symmetric()) {
+                continue;
+            }
+            let ws = &mut data.fast;
+            let a =
+                virtual_dynamics::forward_dynamics(method, ws, &vm.links, ee, tau, armature, w_c);
+            fast.push((method, data.fast.qdd.clone(), a));
+        }
+        fast
+    }
+
     /// The fast path's forward dynamics against the general ABA on the same
     /// inertias, with symmetric and non-symmetric extra end-effector
     /// inertias, an armature, joint torques and a wrench.
@@ -414,23 +438,7 @@ mod tests {
                 let pose = vm.compliance_pose(&data.fast);
                 let ee = vm.end_effector(lin, &ang);
                 let w_c = rotate6(&pose.rot.transpose(), &w);
-                let mut fast = Vec::new();
-                for method in [Method::Articulated, Method::Dense] {
-                    let dense_applies = Method::dense_for(n) && ee.symmetric();
-                    if method == Method::Dense && !dense_applies {
-                        continue; // symmetric inertias on arm-sized chains only
-                    }
-                    let a = virtual_dynamics::forward_dynamics(
-                        method,
-                        &mut data.fast,
-                        &vm.links,
-                        &ee,
-                        &tau,
-                        armature,
-                        &w_c,
-                    );
-                    fast.push((method, data.fast.qdd.clone(), a));
-                }
+                let fast = fast_methods(&vm, &mut data, &ee, &tau, armature, &w_c);
 
                 fk_unchecked(&model, &mut data, &q);
                 let mut extra_c = Mat6::zeros();

@@ -181,7 +181,6 @@ impl NullSpace {
     /// first. The joints after the compliance body have zero columns, so
     /// each is a direction of its own.
     fn null_basis(&mut self, ws: &VirtualData) -> usize {
-        let n = self.n;
         let b = ws.reference_body();
         // Metres and radians side by side: the linear rows are divided by
         // the chain's reach so that both kinds of entries are about 1.
@@ -189,6 +188,15 @@ impl NullSpace {
             .map(|i| ws.joint_motion(i).1.norm())
             .fold(0.0, f64::max);
         let scale = if reach > 0.0 { 1.0 / reach } else { 1.0 };
+        self.load_jacobian(ws, b, scale);
+        let rank = self.orthonormal_rows();
+        self.complete_basis(rank)
+    }
+
+    /// The compliance frame's Jacobian into `a` (6 x n, row major), the
+    /// linear rows multiplied by `scale`; zero past the reference body `b`.
+    fn load_jacobian(&mut self, ws: &VirtualData, b: usize, scale: f64) {
+        let n = self.n;
         let a = &mut self.a[..6 * n];
         for c in 0..n {
             let s = ws.joint_motion(c).0;
@@ -202,6 +210,13 @@ impl NullSpace {
                 };
             }
         }
+    }
+
+    /// The rows of `a` made orthonormal (Gram-Schmidt) and packed at the
+    /// top; returns how many there are (the rank).
+    fn orthonormal_rows(&mut self) -> usize {
+        let n = self.n;
+        let a = &mut self.a[..6 * n];
         // The rows, orthonormal, packed at the top.
         let mut rank = 0;
         for r in 0..6 {
@@ -230,6 +245,14 @@ impl NullSpace {
                 rank += 1;
             }
         }
+        rank
+    }
+
+    /// An orthonormal basis of the complement of the `rank` rows of `a`,
+    /// into `z`; returns its dimension.
+    fn complete_basis(&mut self, rank: usize) -> usize {
+        let n = self.n;
+        let a = &self.a[..6 * n];
         let m = n - rank;
         // z_k: the longest remaining image of a joint axis under 1 - U^T U,
         // orthogonal to the z's before it.

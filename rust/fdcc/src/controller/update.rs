@@ -31,6 +31,58 @@ impl Controller {
         sensor_wrench: &[f64; 6],
         period: f64,
     ) -> Result<()> {
+        self.check_update(q_measured, sensor_wrench, period)?;
+        if !self.initialized {
+            self.hold_at(q_measured);
+        }
+        self.sensor.raw = Vec6::from(*sensor_wrench);
+        if self.params.invert_sensor_wrench {
+            self.sensor.raw = -self.sensor.raw;
+        }
+        let (steps, dt) = self.steps_for(period);
+        let (drifted, near_limits) = self.survey(q_measured, period + dt);
+        if drifted {
+            // The robot is not where the model is (a protective stop, a
+            // manual jog): restart from it, holding still, as `reset` does.
+            // This update's command is where the robot already is, so it
+            // cannot make it jump; the next one moves on from there.
+            self.hold_at(q_measured);
+            return Ok(());
+        }
+
+        self.begin_steps(q_measured);
+        for _ in 0..steps {
+            // The posture spring and the Cartesian limits in a step of their
+            // own: the plain one pays not one branch for them.
+            if self.features.any || self.target.moving() {
+                self.step::<true>(dt, near_limits);
+            } else {
+                self.step::<false>(dt, near_limits);
+            }
+        }
+        self.kinematics.at_measured = false;
+        // The positions are enough: step 8 makes q non-finite whenever qd
+        // is (q + v dt): its limits compare, and let NaN through.
+        if !all_finite(&self.joints.q) {
+            let j = &mut self.joints;
+            j.q.copy_from_slice(&j.q_backup);
+            j.qd.copy_from_slice(&j.qd_backup);
+            self.pd.clear();
+            self.refresh_kinematics();
+            return Err(Error::Numerical("the virtual model's forward dynamics"));
+        }
+        self.refresh_kinematics();
+        Ok(())
+    }
+
+    /// The inputs of [`Controller::update`], checked; nothing changes.
+    #[inline]
+    fn check_update(
+        &self,
+        q_measured: &[f64],
+        sensor_wrench: &[f64; 6],
+        period: f64,
+    ) -> Result<()> {
         let n = self.model.dof();
         check_input("measured joint positions", q_measured, n)?;
         let plausible = self
@@ -59,24 +111,13 @@ impl Controller {
                 reason: "longer than max_period",
             });
         }
-        if !self.initialized {
-            self.hold_at(q_measured);
-        }
-        self.sensor.raw = Vec6::from(*sensor_wrench);
-        if self.params.invert_sensor_wrench {
-            self.sensor.raw = -self.sensor.raw;
-        }
-        let (steps, dt) = self.steps_for(period);
-        let (drifted, near_limits) = self.survey(q_measured, period + dt);
-        if drifted {
-            // The robot is not where the model is (a protective stop, a
-            // manual jog): restart from it, holding still, as `reset` does.
-            // This update's command is where the robot already is, so it
-            // cannot make it jump; the next one moves on from there.
-            self.hold_at(q_measured);
-            return Ok(());
-        }
+        Ok(())
+    }
 
+    /// Before the steps: the state to go back to, and with
+    /// `sync_to_measured` the kinematics moved to the measured joints.
+    #[inline]
+    fn begin_steps(&mut self, q_measured: &[f64]) {
         let j = &mut self.joints;
         j.q_backup.copy_from_slice(&j.q);
         j.qd_backup.copy_from_slice(&j.qd);
@@ -96,28 +137,6 @@ impl Controller {
             k.at_measured = true;
             k.fresh = false;
         }
-        for _ in 0..steps {
-            // The posture spring and the Cartesian limits in a step of their
-            // own: the plain one pays not one branch for them.
-            if self.features.any || self.target.moving() {
-                self.step::<true>(dt, near_limits);
-            } else {
-                self.step::<false>(dt, near_limits);
-            }
-        }
-        self.kinematics.at_measured = false;
-        // The positions are enough: step 8 makes q non-finite whenever qd
-        // is (q + v dt): its limits compare, and let NaN through.
-        if !all_finite(&self.joints.q) {
-            let j = &mut self.joints;
-            j.q.copy_from_slice(&j.q_backup);
-            j.qd.copy_from_slice(&j.qd_backup);
-            self.pd.clear();
-            self.refresh_kinematics();
-            return Err(Error::Numerical("the virtual model's forward dynamics"));
-        }
-        self.refresh_kinematics();
-        Ok(())
     }
 
     /// Number and length of the internal steps for one period: the whole

@@ -201,6 +201,7 @@ pub(crate) struct SpeedCap<'a> {
 /// frame further out of it). With no acceleration limit the slowest
 /// velocities are zero and this scales the joint velocities, so the path
 /// keeps its direction.
+#[inline(always)]
 pub(crate) fn integrate<const NEAR: bool>(
     limits: &[JointLimits],
     q: &mut [f64],

@@ -48,10 +48,10 @@ impl Controller {
         // frame's orientation R in the base frame.
         let rt = self.ws.base_in_reference().rot;
         // 2. to 5.: impedance, admittance, force control, exact force control.
-        let w = self.wrenches::<EXTRAS>(&rt);
+        let twist_c = self.vm.compliance_twist(&self.ws);
+        let w = self.wrenches::<EXTRAS>(&rt, &twist_c);
         let explicit_c = w.explicit();
         // 6. PD on the net wrench (eq. 13).
-        let twist_c = self.vm.compliance_twist(&self.ws);
         let coriolis_c = ang(&twist_c).cross(&lin(&twist_c));
         let control_c = self
             .pd
@@ -79,9 +79,10 @@ impl Controller {
         self.integrate::<EXTRAS>(dt, near_limits);
     }
 
-    /// Stages 2 to 5 at the kinematics in `ws`.
+    /// Stages 2 to 5 at the kinematics in `ws`, with the compliance frame's
+    /// twist `twist_c`.
     #[inline]
-    fn wrenches<const EXTRAS: bool>(&self, rt: &Mat3) -> Wrenches {
+    fn wrenches<const EXTRAS: bool>(&self, rt: &Mat3, twist_c: &Vec6) -> Wrenches {
         let p = &self.params;
         let base = self.ws.base_in_reference();
         // 2. Impedance: spring (eq. 2) and the explicit part of the damper
@@ -91,8 +92,7 @@ impl Controller {
         if EXTRAS && self.features.spring_cap {
             spring = wrenches::cap_wrench(spring, &self.cartesian.spring);
         }
-        let twist_c = self.vm.compliance_twist(&self.ws);
-        let damper_explicit = wrenches::damper_explicit(&p.damping, &twist_c);
+        let damper_explicit = wrenches::damper_explicit(&p.damping, twist_c);
         // 3. Admittance: the sensor wrench without bias and tool weight,
         // moved to the compliance point.
         let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);

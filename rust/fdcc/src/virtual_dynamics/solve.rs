@@ -275,7 +275,8 @@ pub(super) fn solve_dense<const N: usize, const TRIANGLE: usize>(
         }
         h[at(i, i)] += armature;
     }
-    let x = ldl_solve::<N, TRIANGLE>(&mut h, rhs);
+    ldl_solve::<N, TRIANGLE>(&mut h, &mut rhs);
+    let x = rhs;
     ws.qdd.copy_from_slice(&x);
     let mut a_ee = Vec6::zeros();
     for (body, qdd) in bodies[..=ee_body].iter().zip(&x) {
@@ -284,14 +285,11 @@ pub(super) fn solve_dense<const N: usize, const TRIANGLE: usize>(
     a_ee
 }
 
-/// `H x = rhs` for the lower triangle `h` of `H` packed by rows, by LDL^T
+/// `H x = b` in place of `b` (given in `x`), for the lower triangle `h` of `H` packed by rows, by LDL^T
 /// in place (inlined into the dense method: its loops have constant bounds
 /// and unroll completely).
 #[inline(always)]
-fn ldl_solve<const N: usize, const TRIANGLE: usize>(
-    h: &mut [f64; TRIANGLE],
-    rhs: [f64; N],
-) -> [f64; N] {
+fn ldl_solve<const N: usize, const TRIANGLE: usize>(h: &mut [f64; TRIANGLE], x: &mut [f64; N]) {
     let at = |i: usize, j: usize| i * (i + 1) / 2 + j;
     // LDL^T in place on the lower triangle: L below the diagonal, and the
     // reciprocals of D aside (one division per joint). Row by row, `u` holds
@@ -313,7 +311,6 @@ fn ldl_solve<const N: usize, const TRIANGLE: usize>(
         inv_d[i] = 1.0 / d;
     }
     // L y = rhs, D z = y, L^T qdd = z.
-    let mut x = rhs;
     for i in 0..N {
         for k in 0..i {
             x[i] -= h[at(i, k)] * x[k];
@@ -325,7 +322,6 @@ fn ldl_solve<const N: usize, const TRIANGLE: usize>(
             x[i] -= h[at(k, i)] * x[k];
         }
     }
-    x
 }
 
 /// The largest chain the dense method is made for.

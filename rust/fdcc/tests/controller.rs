@@ -651,3 +651,46 @@ fn a_numerical_failure_keeps_the_last_command() {
     assert_eq!(c.q_command(), &q_before[..]);
     assert_eq!(c.qd_command(), &qd_before[..]);
 }
+
+/// A parameter set by its path changes what the controller does exactly as
+/// the same change through `set_params`; a rejected one changes nothing.
+#[test]
+fn a_parameter_set_by_path_is_the_same_as_set_params() {
+    let model = fdcc::Model::from_urdf(
+        include_str!("../../../robots/ur10.urdf"),
+        "base_link",
+        "tcp",
+    )
+    .unwrap();
+    let q = [0.0, -1.2, 1.5, -1.9, -1.57, 0.0];
+    let push = [10.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+    let mut by_path = Controller::new(&model, "tcp", "sensor_link", &Params::default()).unwrap();
+    let mut by_struct = by_path.clone();
+    by_path.reset(&q).unwrap();
+    by_struct.reset(&q).unwrap();
+    by_path.set_param("stiffness/trans_x", 900.0).unwrap();
+    by_path.set_param("nullspace/damping", 0.3).unwrap();
+    let p = Params {
+        stiffness: [900.0, 500.0, 500.0, 30.0, 30.0, 30.0],
+        nullspace_damping: 0.3,
+        ..Params::default()
+    };
+    by_struct.set_params(&p).unwrap();
+    assert_eq!(by_path.params(), &p);
+    assert_eq!(by_path.param("stiffness/trans_x"), Ok(900.0));
+    for _ in 0..50 {
+        by_path.update(&q, &push, 0.008).unwrap();
+        by_struct.update(&q, &push, 0.008).unwrap();
+    }
+    assert_eq!(by_path.q_command(), by_struct.q_command());
+    // Rejected: unknown, out of range, or invalid as a whole.
+    assert_eq!(
+        by_path.set_param("stiffness/x", 1.0),
+        Err(fdcc::Error::UnknownParameter)
+    );
+    assert!(by_path.set_param("damping/rot_z", -1.0).is_err());
+    by_path
+        .set_param("workspace/max_x", -2000.0)
+        .expect_err("below workspace/min_x");
+    assert_eq!(by_path.params(), &p);
+}

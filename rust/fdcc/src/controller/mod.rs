@@ -325,6 +325,22 @@ impl Controller {
         Ok(())
     }
 
+    /// Sets one parameter by its path in the parameter table
+    /// ([`crate::params::table`], e.g. `stiffness/trans_x`; flags 0 or 1),
+    /// as [`Controller::set_params`] with that one changed: an unknown path
+    /// ([`Error::UnknownParameter`]), a value outside the row's range or a
+    /// set the validation rejects changes nothing. Real-time safe.
+    pub fn set_param(&mut self, path: &str, value: f64) -> Result<()> {
+        let mut p = self.params;
+        p.set(path, value)?;
+        self.set_params(&p)
+    }
+
+    /// The value of the parameter at `path` (flags as 0 or 1).
+    pub fn param(&self, path: &str) -> Result<f64> {
+        self.params.get(path)
+    }
+
     /// Sets the rest posture of the null-space spring (`nullspace_stiffness`)
     /// to `q_rest`, kept through resets and re-syncs; `None` returns to the
     /// default, the posture of the last reset or re-sync (from now on: the

@@ -1,0 +1,365 @@
+//! The parameter table: for every parameter its YAML/ROS path, the
+//! [`Params`] field it sets, unit, range, kind and a one-line doc. Every
+//! consumer reads it (the C ABI's `fdcc_param_*`, the ROS controllers'
+//! reader and dynamic_reconfigure ranges, the `fdcc` program's YAML reader
+//! and `migrate-fzi` writer, the README's table); adding a parameter is one
+//! row here plus its use (docs/architecture.md, "Adding a parameter").
+//!
+//! Ranges are closed intervals that hold every valid value; where
+//! [`Params::validate`] excludes an end (`> 0`), the doc says so. The
+//! default is read from [`Params::default`], never written twice.
+
+use std::ffi::CStr;
+
+use super::Params;
+use crate::error::{Error, Result};
+
+/// What a parameter's value is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParamKind {
+    /// Any number in the range.
+    Number,
+    /// 0 (false) or 1 (true); YAML and ROS booleans.
+    Flag,
+    /// A whole number in the range.
+    Count,
+}
+
+/// One row of the table.
+#[derive(Clone, Copy, Debug)]
+pub struct ParamInfo {
+    /// YAML/ROS path, e.g. `stiffness/trans_x`.
+    pub path: &'static str,
+    /// Older or alternative paths that mean the same parameter.
+    pub aliases: &'static [&'static str],
+    /// Unit (`N/m`, `s`; empty for flags and factors).
+    pub unit: &'static str,
+    /// One line of documentation.
+    pub doc: &'static str,
+    /// The lower end of the closed range every valid value lies in.
+    pub min: f64,
+    /// Its upper end.
+    pub max: f64,
+    /// Number, flag or count.
+    pub kind: ParamKind,
+    /// Whether it may change while the controller runs (`set_params`).
+    pub live: bool,
+    /// The [`Params`] field the row sets, as the engine's errors name it.
+    pub field: &'static str,
+    /// The element of an array field.
+    pub index: Option<usize>,
+    /// `path`, NUL-terminated, for the C ABI.
+    pub c_path: &'static CStr,
+    /// `unit`, NUL-terminated.
+    pub c_unit: &'static CStr,
+    /// `doc`, NUL-terminated.
+    pub c_doc: &'static CStr,
+    get: fn(&Params) -> f64,
+    set: fn(&mut Params, f64),
+}
+
+impl ParamInfo {
+    /// The value of this parameter in `p` (flags as 0 or 1).
+    pub fn get(&self, p: &Params) -> f64 {
+        (self.get)(p)
+    }
+
+    /// The default value.
+    pub fn default_value(&self) -> f64 {
+        (self.get)(&Params::default())
+    }
+
+    /// Sets this parameter in `p` after checking the value's kind and
+    /// range (the whole set is validated where it is used: a controller
+    /// takes it only if [`Params::validate`] accepts it).
+    pub fn set(&self, p: &mut Params, value: f64) -> Result<()> {
+        let reason = match self.kind {
+            _ if value.is_nan() => Some("must be a number"),
+            ParamKind::Flag if value != 0.0 && value != 1.0 => {
+                Some("must be 0 or 1 (false or true)")
+            }
+            ParamKind::Count if value.fract() != 0.0 => Some("must be a whole number"),
+            _ if value < self.min => Some("is below the lower end of its range"),
+            _ if value > self.max => Some("is above the upper end of its range"),
+            _ => None,
+        };
+        if let Some(reason) = reason {
+            return Err(Error::InvalidParameter {
+                field: self.field,
+                index: self.index,
+                reason,
+            });
+        }
+        (self.set)(p, value);
+        Ok(())
+    }
+
+    /// Sets the value without the row's checks (tests of the validation).
+    #[cfg(test)]
+    pub(crate) fn set_unchecked(&self, p: &mut Params, value: f64) {
+        (self.set)(p, value);
+    }
+
+    /// Whether `path` names this row (its path or an alias).
+    pub fn is(&self, path: &str) -> bool {
+        self.path == path || self.aliases.contains(&path)
+    }
+}
+
+/// Every row, in the table's order.
+pub fn rows() -> impl Iterator<Item = &'static ParamInfo> {
+    GROUPS.iter().flat_map(|g| g.iter())
+}
+
+/// The number of rows.
+pub fn count() -> usize {
+    GROUPS.iter().map(|g| g.len()).sum()
+}
+
+/// Row `index` of [`rows`], if there is one.
+pub fn at(index: usize) -> Option<&'static ParamInfo> {
+    rows().nth(index)
+}
+
+/// The row of `path` (or of an alias), if any. Never allocates.
+pub fn find(path: &str) -> Option<&'static ParamInfo> {
+    rows().find(|r| r.is(path))
+}
+
+/// The row of a [`Params`] field and element, as the engine's errors name
+/// them (`index` `None` on an array: its first element).
+pub fn of_field(field: &str, index: Option<usize>) -> Option<&'static ParamInfo> {
+    let mut same = rows().filter(move |r| r.field == field);
+    let first = same.next()?;
+    if first.index == index || index.is_none() {
+        return Some(first);
+    }
+    same.find(|r| r.index == index)
+}
+
+impl Params {
+    /// The value of the parameter at `path` ([`Error::UnknownParameter`] if
+    /// no row has it). Real-time safe.
+    pub fn get(&self, path: &str) -> Result<f64> {
+        find(path)
+            .map(|r| r.get(self))
+            .ok_or(Error::UnknownParameter)
+    }
+
+    /// Sets the parameter at `path` (see [`ParamInfo::set`]). Real-time safe.
+    pub fn set(&mut self, path: &str, value: f64) -> Result<()> {
+        find(path).ok_or(Error::UnknownParameter)?.set(self, value)
+    }
+}
+
+const fn c(s: &'static str) -> &'static CStr {
+    match CStr::from_bytes_with_nul(s.as_bytes()) {
+        Ok(c) => c,
+        Err(_) => panic!("a table string must not contain NUL"),
+    }
+}
+
+const INF: f64 = f64::INFINITY;
+
+macro_rules! row {
+    (@make $kind:ident, $path:expr, [$($alias:expr),*], $unit:expr, $min:expr, $max:expr, $doc:expr,
+     $field:ident $([$i:literal])?, $get:expr, $set:expr) => {
+        ParamInfo {
+            path: $path,
+            aliases: &[$($alias),*],
+            unit: $unit,
+            doc: $doc,
+            min: $min,
+            max: $max,
+            kind: ParamKind::$kind,
+            live: true,
+            field: stringify!($field),
+            index: {
+                #[allow(unused_mut, unused_assignments)]
+                let mut i = None;
+                $(i = Some($i);)?
+                i
+            },
+            c_path: c(concat!($path, "\0")),
+            c_unit: c(concat!($unit, "\0")),
+            c_doc: c(concat!($doc, "\0")),
+            get: $get,
+            set: $set,
+        }
+    };
+    (number $path:expr, $field:ident $([$i:literal])?, $unit:literal, $min:expr, $max:expr,
+     $doc:literal $(, alias $alias:literal)*) => {
+        row!(@make Number, $path, [$($alias),*], $unit, $min, $max, $doc, $field $([$i])?,
+             |p| p.$field $([$i])?, |p, v| p.$field $([$i])? = v)
+    };
+    (flag $path:literal, $field:ident, $doc:literal) => {
+        row!(@make Flag, $path, [], "", 0.0, 1.0, $doc, $field,
+             |p| if p.$field { 1.0 } else { 0.0 }, |p, v| p.$field = v != 0.0)
+    };
+}
+
+/// Six rows for the compliance frame's axes, `group/trans_x[suffix]` to
+/// `group/rot_z[suffix]`, with a linear and an angular unit.
+macro_rules! axes {
+    ($group:literal, $suffix:literal, $field:ident, $lin:literal, $ang:literal, $doc:literal) => {
+        &[
+            row!(number concat!($group, "/trans_x", $suffix), $field[0], $lin, 0.0, INF, $doc),
+            row!(number concat!($group, "/trans_y", $suffix), $field[1], $lin, 0.0, INF, $doc),
+            row!(number concat!($group, "/trans_z", $suffix), $field[2], $lin, 0.0, INF, $doc),
+            row!(number concat!($group, "/rot_x", $suffix), $field[3], $ang, 0.0, INF, $doc),
+            row!(number concat!($group, "/rot_y", $suffix), $field[4], $ang, 0.0, INF, $doc),
+            row!(number concat!($group, "/rot_z", $suffix), $field[5], $ang, 0.0, INF, $doc),
+        ]
+    };
+}
+
+/// Three rows `group/[prefix]x` to `z` of one field.
+macro_rules! xyz {
+    ($group:literal, $field:ident, $unit:literal, $min:expr, $max:expr, $doc:literal) => {
+        &[
+            row!(number concat!($group, "x"), $field[0], $unit, $min, $max, $doc),
+            row!(number concat!($group, "y"), $field[1], $unit, $min, $max, $doc),
+            row!(number concat!($group, "z"), $field[2], $unit, $min, $max, $doc),
+        ]
+    };
+}
+
+/// The table, in groups (the order of the README's table).
+static GROUPS: &[&[ParamInfo]] = &[
+    axes!(
+        "stiffness",
+        "",
+        stiffness,
+        "N/m",
+        "N m/rad",
+        "Stiffness of the virtual spring (eq. 2), compliance frame axes"
+    ),
+    axes!(
+        "damping",
+        "",
+        damping,
+        "N s/m",
+        "N m s/rad",
+        "Damping of the virtual damper (eq. 3)"
+    ),
+    axes!(
+        "pd_gains",
+        "/p",
+        pd_p,
+        "",
+        "",
+        "Proportional gain k_p of the PD controller on the net wrench (eq. 13)"
+    ),
+    axes!(
+        "pd_gains",
+        "/d",
+        pd_d,
+        "s",
+        "s",
+        "Derivative gain k_d of eq. 13"
+    ),
+    &[
+        row!(number "pd_d_filter_time", pd_d_filter_time, "s", 0.0, INF,
+             "Time constant of the low-pass filter on the net wrench's derivative"),
+        row!(number "solver/error_scale", error_scale, "", 0.0, INF,
+             "Scales the net wrench before the PD controller (FZI solver/error_scale)"),
+        row!(@make Count, "solver/iterations", [], "", 0.0, 10000.0,
+             "Internal steps per update when > 0 (FZI solver/iterations); 0: steps at internal_rate",
+             solver_iterations, |p| f64::from(p.solver_iterations),
+             |p, v| p.solver_iterations = v as u32),
+        row!(number "internal_rate", internal_rate, "Hz", 0.0, 100000.0,
+             "Rate of the virtual model's internal steps (> 0)"),
+        row!(number "link_mass", link_mass, "kg", 0.0, INF,
+             "Mass of every moving link of the virtual model (> 0; Section III-B)",
+             alias "solver/forward_dynamics/link_mass"),
+        row!(number "end_effector/mass", end_effector_mass, "kg", 0.0, INF,
+             "End-effector mass m of the virtual model (eq. 7; > 0)"),
+    ],
+    &[
+        row!(number "end_effector/inertia/xx", end_effector_inertia[0], "kg m^2", 0.0, INF,
+             "End-effector inertia I about the compliance point, compliance axes (positive definite)"),
+        row!(number "end_effector/inertia/yy", end_effector_inertia[1], "kg m^2", 0.0, INF,
+             "End-effector inertia I about the compliance point, compliance axes (positive definite)"),
+        row!(number "end_effector/inertia/zz", end_effector_inertia[2], "kg m^2", 0.0, INF,
+             "End-effector inertia I about the compliance point, compliance axes (positive definite)"),
+        row!(number "end_effector/inertia/xy", end_effector_inertia[3], "kg m^2", -INF, INF,
+             "Off-diagonal element of the end-effector inertia tensor"),
+        row!(number "end_effector/inertia/xz", end_effector_inertia[4], "kg m^2", -INF, INF,
+             "Off-diagonal element of the end-effector inertia tensor"),
+        row!(number "end_effector/inertia/yz", end_effector_inertia[5], "kg m^2", -INF, INF,
+             "Off-diagonal element of the end-effector inertia tensor"),
+    ],
+    &[
+        row!(number "nullspace_damping", nullspace_damping, "N m s/rad", 0.0, INF,
+             "Joint damping of the virtual model, implicit (Section III-B)",
+             alias "nullspace/damping"),
+        row!(number "nullspace/stiffness", nullspace_stiffness, "N m/rad", 0.0, INF,
+             "Stiffness of the null-space posture spring (0: off; chains of more than 6 joints)"),
+        row!(flag "exact_force_control", exact_force_control,
+             "Remove the spring's part along the target wrench (eqs. 9-12)"),
+        row!(flag "hand_frame_control", hand_frame_control,
+             "The target wrench is in the compliance frame (else the base frame)"),
+        row!(flag "sync_to_measured", sync_to_measured,
+             "Take the virtual model's kinematics at the measured joints"),
+        row!(flag "invert_sensor_wrench", invert_sensor_wrench,
+             "Negate the sensor wrench (a sensor that reports the wrench it exerts)"),
+        row!(number "resync_tolerance", resync_tolerance, "rad or m", 0.0, INF,
+             "A measured joint this far from the virtual one restarts the controller there (> 0; inf: never)"),
+        row!(number "joint_limit_tolerance", joint_limit_tolerance, "rad or m", 0.0, INF,
+             "How far past its position limits a measured joint is still taken as true"),
+        row!(number "max_period", max_period, "s", 0.0, 1.0,
+             "Longest period an update accepts (> 0); a longer one is rejected"),
+        row!(number "max_joint_velocity", max_joint_velocity, "rad/s or m/s", 0.0, INF,
+             "Joint velocity limit on top of the URDF's (> 0; inf: none)"),
+        row!(number "max_joint_acceleration", max_joint_acceleration, "rad/s^2 or m/s^2", 0.0, INF,
+             "Joint acceleration limit on top of the URDF's (> 0; inf: none)"),
+        row!(number "twist_timeout", twist_timeout, "s", 0.0, INF,
+             "How long a target twist moves the target after it was set (the dead-man; > 0)"),
+    ],
+    &[row!(number "tool/mass", tool_mass, "kg", 0.0, INF,
+           "Mass of the tool below the sensor, for gravity compensation (0: off)")],
+    xyz!(
+        "tool/com_",
+        tool_com,
+        "m",
+        -INF,
+        INF,
+        "Centre of mass of the tool in the sensor frame"
+    ),
+    xyz!(
+        "gravity/",
+        gravity,
+        "m/s^2",
+        -INF,
+        INF,
+        "Gravity in the base frame, for the tool's weight only"
+    ),
+    &[
+        row!(number "limits/linear_velocity", max_cartesian_velocity[0], "m/s", 0.0, INF,
+             "Speed limit of the compliance frame (0 or inf: none)"),
+        row!(number "limits/angular_velocity", max_cartesian_velocity[1], "rad/s", 0.0, INF,
+             "Turn rate limit of the compliance frame (0 or inf: none)"),
+        row!(number "limits/spring_force", max_spring_wrench[0], "N", 0.0, INF,
+             "Largest spring force, direction kept (0 or inf: none)"),
+        row!(number "limits/spring_torque", max_spring_wrench[1], "N m", 0.0, INF,
+             "Largest spring torque, direction kept (0 or inf: none)"),
+        row!(flag "workspace/enabled", workspace_enabled,
+             "The compliance frame's origin cannot leave the workspace box"),
+    ],
+    xyz!(
+        "workspace/min_",
+        workspace_min,
+        "m",
+        -INF,
+        INF,
+        "Lower corner of the workspace box, base frame (finite)"
+    ),
+    xyz!(
+        "workspace/max_",
+        workspace_max,
+        "m",
+        -INF,
+        INF,
+        "Upper corner of the workspace box, base frame (finite, above the lower)"
+    ),
+];

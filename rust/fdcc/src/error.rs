@@ -97,7 +97,7 @@ pub enum Error {
         reason: &'static str,
     },
     /// A parameter path that is not in the parameter table
-    /// ([`crate::params::table`]).
+    /// (`params::table`).
     #[error("unknown parameter path (not in the parameter table)")]
     UnknownParameter,
     /// The control period is not usable.
@@ -296,18 +296,5 @@ pub(crate) fn check_finite(what: &'static str, values: &[f64]) -> Result<()> {
         Ok(())
     } else {
         Err(Error::NonFinite { what })
-    }
-}
-
-impl Error {
-    /// The parameter table's row of the parameter this error rejects, if it
-    /// rejects one that has a row (`tcp_offset` has none). Never allocates.
-    pub fn parameter(&self) -> Option<&'static crate::ParamInfo> {
-        match self {
-            Error::InvalidParameter { field, index, .. } => {
-                crate::params::table::of_field(field, *index)
-            }
-            _ => None,
-        }
     }
 }

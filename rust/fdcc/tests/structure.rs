@@ -74,7 +74,9 @@ fn long_functions(text: &str, max: usize) -> Vec<(String, usize)> {
         for (j, l) in lines.iter().enumerate().skip(i) {
             let mut in_string = false;
             let mut prev = ' ';
-            for c in l.split("//").next().expect("the source tree").chars() {
+            // Braces in char literals are not blocks.
+            let code = l.split("//").next().expect("the source tree");
+            for c in code.replace("'{'", "").replace("'}'", "").chars() {
                 match c {
                     '"' if prev != '\\' => in_string = !in_string,
                     '{' if !in_string => {

@@ -106,6 +106,17 @@ impl ParamInfo {
     }
 }
 
+impl Error {
+    /// The parameter table's row of the parameter this error rejects, if it
+    /// rejects one that has a row (`tcp_offset` has none). Never allocates.
+    pub fn parameter(&self) -> Option<&'static ParamInfo> {
+        match self {
+            Error::InvalidParameter { field, index, .. } => of_field(field, *index),
+            _ => None,
+        }
+    }
+}
+
 /// Every row, in the table's order.
 pub fn rows() -> impl Iterator<Item = &'static ParamInfo> {
     GROUPS.iter().flat_map(|g| g.iter())

@@ -112,6 +112,13 @@ fn errors_name_the_field_of_the_loop_and_the_limits() {
             },
             "twist_timeout",
         ),
+    ];
+    assert_named(cases);
+}
+
+#[test]
+fn errors_name_the_field_of_the_limits() {
+    let cases: Vec<(Params, &str)> = vec![
         (
             Params {
                 nullspace_stiffness: -1.0,

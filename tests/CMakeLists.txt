@@ -70,7 +70,7 @@ if(NOT FDCC_SANITIZE)
   set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "consumer: cmake ok.*consumer: pkg-config ok")
 endif()
 
-# The KDL oracle (DESIGN 7.3): Debian's Orocos KDL and kdl_parser against the
+# The KDL oracle (docs/architecture.md, Tests): Debian's Orocos KDL and kdl_parser against the
 # engine, on our URDFs and on example-robot-data's, fetched into a cache
 # outside the repository by a fixture test.
 set(FDCC_CACHE_DIR "$ENV{HOME}/.cache/fdcc" CACHE PATH "Cache for test data fetched from PyPI")

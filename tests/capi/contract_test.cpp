@@ -1,4 +1,4 @@
-// The C ABI contract (DESIGN 5): NULL pointers, wrong sizes, bad URDFs,
+// The C ABI contract (docs/architecture.md, Layers; include/fdcc/fdcc.h): NULL pointers, wrong sizes, bad URDFs,
 // unknown links, NaN/Inf in every input, bad periods, free(NULL), the
 // last-error text, outputs untouched on error, panic poisoning, many
 // controllers on many threads, version macros, and the C++ wrapper.

@@ -1,4 +1,4 @@
-// The KDL oracle (DESIGN 7.3): the engine, through the C ABI, against Orocos
+// The KDL oracle (docs/architecture.md, Tests): the engine, through the C ABI, against Orocos
 // KDL built by kdl_parser from the same URDF, on seeded random states within
 // the joint limits: tip pose, Jacobian, joint-space inertia, inverse and
 // forward dynamics with gravity, the virtual model's forward dynamics, and
@@ -331,7 +331,7 @@ std::vector<Case> param_cases() {
   return cases;
 }
 
-// A chain whose inertias are the virtual model's (DESIGN 4.2): link_mass with
+// A chain whose inertias are the virtual model's (the paper's Section III): link_mass with
 // rotational inertia link_mass r^2 (r = 1 cm) at every moving segment's
 // origin, and the end-effector inertia at the compliance link's origin.
 KDL::Chain virtual_chain(const KDL::Chain& chain, const std::string& compliance, const fdcc_params& p) {

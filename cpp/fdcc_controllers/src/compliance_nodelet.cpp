@@ -1,4 +1,4 @@
-// compliance_nodelet.cpp: FDCC for cells without ros_control (DESIGN.md 6.2).
+// compliance_nodelet.cpp: FDCC for cells without ros_control (README, the nodelet).
 // Reads joint_states, runs the same ComplianceCore as the controllers on a
 // timer at publish_rate, and publishes joint position commands.
 #include <nodelet/nodelet.h>

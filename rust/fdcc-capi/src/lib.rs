@@ -1,7 +1,7 @@
 //! The C ABI of fdcc: `libfdcc.so` / `libfdcc.a` with the header
 //! `include/fdcc/fdcc.h` generated from this crate by cbindgen.
 //!
-//! Rules every function follows (DESIGN 5):
+//! Rules every function follows (docs/architecture.md, Layers):
 //! - fallible calls return an `fdcc_status` and write their outputs only on
 //!   success; `fdcc_last_error()` explains the last failure on the thread;
 //! - every pointer is checked (`FDCC_ERR_NULL` names the argument);

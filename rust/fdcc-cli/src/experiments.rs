@@ -1,5 +1,5 @@
 //! The paper's experiments (Section V) in simulation, with the pass/fail
-//! criteria of DESIGN 4.4 evaluated on their own data.
+//! criteria of the paper's experiments (Section V) evaluated on their own data.
 
 use fdcc::spatial::{Vec3, log_rotation};
 use fdcc::{Params, Transform};
@@ -55,7 +55,7 @@ pub struct Metric {
     pub paper: String,
     /// What the simulation gives.
     pub measured: String,
-    /// Whether the DESIGN 4.4 criterion holds.
+    /// Whether the criterion holds.
     pub pass: bool,
 }
 

@@ -1,5 +1,5 @@
 //! The FZI `cartesian_controllers` (ROS 1) compliance controller, written
-//! here from its documented algorithm (DESIGN.md 10) as the reference that
+//! here from its documented algorithm (the FZI cartesian_controllers, ros1 branch) as the reference that
 //! `fdcc migrate-fzi` converts from. Its kernel is the FZI-style step of
 //! `benches/compare`:
 //!

@@ -81,7 +81,7 @@ pub fn run(
         rep.outcomes.push(outcome);
     }
     let mut md = String::from(
-        "# FDCC experiments in simulation\n\nWritten by `fdcc`; criteria from DESIGN 4.4.\n\n",
+        "# FDCC experiments in simulation\n\nWritten by `fdcc`; criteria from the paper's experiments (Section V).\n\n",
     );
     md.push_str(&report::markdown(&rep.metrics));
     md.push('\n');

@@ -1,4 +1,4 @@
-//! The paper's experiments in simulation: every criterion of DESIGN 4.4 on
+//! The paper's experiments in simulation: every criterion of the paper's experiments (Section V) on
 //! the experiments' own data, and the report files (CSV, PNG, SVG,
 //! summary.md) exist, have the expected size and are not blank.
 

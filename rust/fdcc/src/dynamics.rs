@@ -183,7 +183,7 @@ pub(crate) struct AbaInput<'a> {
     /// An extra 6x6 inertia on one body that acts on its spatial acceleration
     /// only (no velocity terms); it need not be symmetric. This is how the
     /// controller solves the acceleration-dependent part of its wrench
-    /// implicitly (DESIGN 4.3).
+    /// implicitly (docs/architecture.md, Implicit terms).
     pub extra_inertia: Option<(usize, Mat6)>,
     /// Armature added to every joint's own inertia (`H + armature I`); this
     /// is how a joint damping `-d qd` is made implicit (`armature = d dt`).

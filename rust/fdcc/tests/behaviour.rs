@@ -1,4 +1,4 @@
-//! The behaviours of DESIGN 4.4 on the embedded robots, with the paper's
+//! The behaviours of the paper's experiments on the embedded robots, with the paper's
 //! parameters, driving an ideal position-controlled robot at its own rate.
 
 #![allow(clippy::unwrap_used)] // tests fail loudly on purpose
@@ -17,7 +17,7 @@ const WINDOW: f64 = 4.0;
 #[test]
 fn position_steps_reach_the_target_without_overshoot_on_all_robots() {
     let p = Params::default();
-    // Effective inertia of the implicitly solved loop: I + m_model / k_p (DESIGN 4.3).
+    // Effective inertia of the implicitly solved loop: I + m_model / k_p (docs/architecture.md, Implicit terms).
     let m_eff = p.end_effector_mass + p.end_effector_mass / p.pd_p[0];
     for robot in ROBOTS {
         let mut ctrl = robot.controller(&p);

@@ -113,7 +113,7 @@ pub struct Params {
     pub gravity: [f64; 3],
     /// Negate the sensor wrench, for sensors that report the wrench the end
     /// effector exerts on the environment rather than the one it receives
-    /// (DESIGN 3). Default false.
+    /// (the crate's conventions). Default false.
     pub invert_sensor_wrench: bool,
     /// Stiffness of the null-space posture spring (N m/rad or N/m, the same
     /// on every joint): a joint-space spring towards the rest posture

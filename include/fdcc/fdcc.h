@@ -28,6 +28,10 @@
  * twist dead-man and the tool offset (`nullspace_stiffness` to
  * `tcp_offset`, appended); `fdcc_controller_set_posture` and
  * `fdcc_controller_set_target_twist`.
+ * Since 3, added without a struct change: the parameter table
+ * (`fdcc_param_*`, `fdcc_params_set`/`get`,
+ * `fdcc_controller_set_param`/`get_param`, `fdcc_last_error_parameter`,
+ * `FDCC_ERR_UNKNOWN_PARAM`).
  */
 #define FDCC_ABI_VERSION 3
 
@@ -61,6 +65,21 @@
  * The version packed as `major << 16 | minor << 8 | patch`.
  */
 #define FDCC_VERSION_NUMBER (((FDCC_VERSION_MAJOR << 16) | (FDCC_VERSION_MINOR << 8)) | FDCC_VERSION_PATCH)
+
+/**
+ * A number parameter (any value in its range).
+ */
+#define FDCC_PARAM_NUMBER 0
+
+/**
+ * A flag: 0.0 (false) or 1.0 (true); a YAML or ROS boolean.
+ */
+#define FDCC_PARAM_FLAG 1
+
+/**
+ * A whole number in its range.
+ */
+#define FDCC_PARAM_COUNT 2
 
 /**
  * A compliance controller for one chain (opaque). Use one controller from
@@ -300,6 +319,42 @@ typedef struct {
 } fdcc_state;
 
 /**
+ * One row of the parameter table. The strings are static, owned by the
+ * library and valid for its lifetime.
+ */
+typedef struct {
+  /**
+   * YAML/ROS path, e.g. "stiffness/trans_x".
+   */
+  const char *path;
+  /**
+   * Unit, e.g. "N/m", "s"; "" for flags and factors.
+   */
+  const char *unit;
+  /**
+   * One line of documentation.
+   */
+  const char *doc;
+  /**
+   * The closed range every valid value lies in (`-inf`/`inf` for none;
+   * where a bound is excluded the doc says so).
+   */
+  double min_value;
+  /**
+   * Upper end of the range.
+   */
+  double max_value;
+  /**
+   * The default (as in `fdcc_params_default`).
+   */
+  double default_value;
+  /**
+   * 1: may change while the controller runs.
+   */
+  int32_t live;
+} fdcc_param_info;
+
+/**
  * Success.
  */
 #define FDCC_OK 0
@@ -389,6 +444,12 @@ typedef struct {
  * nothing; the robot should hold where it is.
  */
 #define FDCC_ERR_NO_COMMAND 16
+
+/**
+ * A parameter path that is not in the parameter table (or, for
+ * `fdcc_params_set`/`get`, has no field in `fdcc_params`).
+ */
+#define FDCC_ERR_UNKNOWN_PARAM 17
 
 #ifdef __cplusplus
 extern "C" {
@@ -810,6 +871,77 @@ fdcc_status fdcc_model_virtual_forward_dynamics(const fdcc_model *model,
                                                 double *qdd_out);
 
 /**
+ * The number of parameters in the table. Real-time safe.
+ */
+size_t fdcc_param_count(void);
+
+/**
+ * Row `index` (0 to `fdcc_param_count() - 1`) of the parameter table.
+ * `FDCC_ERR_INDEX` past the end. Real-time safe.
+ *
+ * # Safety
+ * `info_out` writable.
+ */
+fdcc_status fdcc_param_info_at(size_t index, fdcc_param_info *info_out);
+
+/**
+ * The kind of row `index` (`FDCC_PARAM_NUMBER`, `FDCC_PARAM_FLAG` or
+ * `FDCC_PARAM_COUNT`). Real-time safe.
+ *
+ * # Safety
+ * `kind_out` writable.
+ */
+fdcc_status fdcc_param_kind_at(size_t index, int32_t *kind_out);
+
+/**
+ * Alias `k` of row `index`: an older or alternative path of the same
+ * parameter (e.g. "nullspace/damping" for "nullspace_damping"), or NULL
+ * when it has no more (or `index` is past the end). Real-time safe.
+ */
+const char *fdcc_param_alias_at(size_t index, size_t k);
+
+/**
+ * Sets the parameter at `path` in `*params` after checking its kind and
+ * range; the other fields are untouched (the whole set is validated where
+ * it is used). `FDCC_ERR_UNKNOWN_PARAM` for a path that is not in the
+ * table or has no field in `fdcc_params`. Real-time safe.
+ *
+ * # Safety
+ * `params` writable; `path` NUL-terminated.
+ */
+fdcc_status fdcc_params_set(fdcc_params *params, const char *path, double value);
+
+/**
+ * The value of the parameter at `path` in `*params` (flags as 0 or 1).
+ * Real-time safe.
+ *
+ * # Safety
+ * `params` readable; `path` NUL-terminated; `value_out` writable.
+ */
+fdcc_status fdcc_params_get(const fdcc_params *params, const char *path, double *value_out);
+
+/**
+ * Sets one parameter of a running controller by its path, as
+ * `fdcc_controller_set_params` with that one changed: a value outside the
+ * row's range, or one that makes the set invalid, is rejected and the old
+ * parameters kept (`fdcc_last_error_parameter` names it);
+ * `FDCC_ERR_UNKNOWN_PARAM` for a path not in the table. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `path` NUL-terminated.
+ */
+fdcc_status fdcc_controller_set_param(fdcc_controller *ctrl, const char *path, double value);
+
+/**
+ * The value of a controller's parameter at `path` (flags as 0 or 1).
+ * Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `path` NUL-terminated; `value_out` writable.
+ */
+fdcc_status fdcc_controller_get_param(fdcc_controller *ctrl, const char *path, double *value_out);
+
+/**
  * The message of the last failed call on the calling thread, as a
  * NUL-terminated UTF-8 string owned by the library, valid until the next
  * fdcc call on this thread (copy it to keep it). "no error" if nothing
@@ -824,6 +956,14 @@ const char *fdcc_last_error(void);
  * none failed yet). Real-time safe.
  */
 fdcc_status fdcc_last_status(void);
+
+/**
+ * The parameter the last failed call on the calling thread rejected, as
+ * its path in the parameter table ("stiffness/trans_y"), or NULL if that
+ * failure named no parameter of the table. The string is static. Real-time
+ * safe.
+ */
+const char *fdcc_last_error_parameter(void);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -71,6 +71,41 @@ inline fdcc_status validate(const Params& params) noexcept { return fdcc_params_
 /// The crate version of the loaded library, e.g. "0.1.0".
 inline std::string version() { return fdcc_version(); }
 
+/// One row of the parameter table (fdcc_param_info_at, fdcc_param_kind_at,
+/// fdcc_param_alias_at): a parameter by its YAML/ROS path.
+struct ParamRow {
+  std::string path;                  ///< e.g. "stiffness/trans_x"
+  std::string unit;                  ///< "N/m", "s"; "" for flags and factors
+  std::string doc;                   ///< one line
+  double min_value = 0.0;            ///< closed range of the valid values
+  double max_value = 0.0;
+  double default_value = 0.0;
+  bool live = false;                 ///< may change while the controller runs
+  int32_t kind = FDCC_PARAM_NUMBER;  ///< FDCC_PARAM_NUMBER, _FLAG or _COUNT
+  std::vector<std::string> aliases;  ///< older paths of the same parameter
+};
+
+/// The whole parameter table, in its order. Not real-time safe (allocates).
+inline std::vector<ParamRow> param_table() {
+  std::vector<ParamRow> rows;
+  for (size_t i = 0; i < fdcc_param_count(); ++i) {
+    fdcc_param_info info{};
+    check(fdcc_param_info_at(i, &info));
+    ParamRow row;
+    row.path = info.path;
+    row.unit = info.unit;
+    row.doc = info.doc;
+    row.min_value = info.min_value;
+    row.max_value = info.max_value;
+    row.default_value = info.default_value;
+    row.live = info.live != 0;
+    check(fdcc_param_kind_at(i, &row.kind));
+    for (size_t k = 0; const char* alias = fdcc_param_alias_at(i, k); ++k) row.aliases.emplace_back(alias);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 /// A kinematic chain from URDF with the rigid-body algorithms. Immutable;
 /// its const methods may be called from several threads.
 class Model {

@@ -800,3 +800,82 @@ TEST(Cpp, WrapperThrowsOutsideAndReturnsStatusInside) {
 }
 
 }  // namespace
+
+// The parameter table through the C ABI: every row readable, each settable by
+// its path in fdcc_params and on a controller, rejections named by path
+// (fdcc_last_error_parameter), never found in message text.
+TEST_F(Contract, TheParameterTableNamesEveryParameterByPath) {
+  const fdcc_params good = fdcc_params_default();
+  const size_t count = fdcc_param_count();
+  ASSERT_GT(count, 60u);
+  std::vector<std::string> paths;
+  for (size_t i = 0; i < count; ++i) {
+    fdcc_param_info info{};
+    ASSERT_EQ(fdcc_param_info_at(i, &info), FDCC_OK);
+    ASSERT_NE(info.path, nullptr);
+    ASSERT_NE(info.unit, nullptr);
+    ASSERT_NE(info.doc, nullptr);
+    EXPECT_GT(std::strlen(info.doc), 10u) << info.path;
+    EXPECT_LE(info.min_value, info.default_value) << info.path;
+    EXPECT_GE(info.max_value, info.default_value) << info.path;
+    EXPECT_TRUE(std::find(paths.begin(), paths.end(), info.path) == paths.end()) << info.path << " twice";
+    paths.push_back(info.path);
+    double v = kNaN;
+    ASSERT_EQ(fdcc_params_get(&good, info.path, &v), FDCC_OK) << info.path;
+    EXPECT_EQ(v, info.default_value) << info.path;
+    int32_t kind = -1;
+    ASSERT_EQ(fdcc_param_kind_at(i, &kind), FDCC_OK);
+    EXPECT_TRUE(kind == FDCC_PARAM_NUMBER || kind == FDCC_PARAM_FLAG || kind == FDCC_PARAM_COUNT);
+    if (kind == FDCC_PARAM_FLAG) EXPECT_TRUE(info.min_value == 0.0 && info.max_value == 1.0) << info.path;
+  }
+  fdcc_param_info none{};
+  EXPECT_EQ(fdcc_param_info_at(count, &none), FDCC_ERR_INDEX);
+  EXPECT_EQ(fdcc_param_info_at(0, nullptr), FDCC_ERR_NULL);
+  EXPECT_EQ(fdcc_param_alias_at(count, 0), nullptr);
+
+  // Set by path in the struct: the field and nothing else changes.
+  fdcc_params p = good;
+  ASSERT_EQ(fdcc_params_set(&p, "stiffness/trans_y", 700.0), FDCC_OK) << last_error();
+  EXPECT_EQ(p.stiffness[1], 700.0);
+  p.stiffness[1] = good.stiffness[1];
+  EXPECT_TRUE(same_params(p, good));
+  ASSERT_EQ(fdcc_params_set(&p, "workspace/enabled", 1.0), FDCC_OK);
+  EXPECT_EQ(p.workspace_enabled, 1);
+  ASSERT_EQ(fdcc_params_set(&p, "nullspace/damping", 0.4), FDCC_OK) << "an alias";
+  EXPECT_EQ(p.nullspace_damping, 0.4);
+  p = good;
+  // Rejections keep the struct and name the parameter by path.
+  EXPECT_EQ(fdcc_params_set(&p, "stiffness/trans_y", -1.0), FDCC_ERR_INVALID_PARAM);
+  EXPECT_STREQ(fdcc_last_error_parameter(), "stiffness/trans_y");
+  EXPECT_EQ(fdcc_params_set(&p, "workspace/enabled", 0.5), FDCC_ERR_INVALID_PARAM);
+  EXPECT_STREQ(fdcc_last_error_parameter(), "workspace/enabled");
+  EXPECT_EQ(fdcc_params_set(&p, "stiffness/trans_w", 1.0), FDCC_ERR_UNKNOWN_PARAM);
+  EXPECT_EQ(fdcc_last_error_parameter(), nullptr);
+  EXPECT_EQ(fdcc_params_set(&p, nullptr, 1.0), FDCC_ERR_NULL);
+  EXPECT_TRUE(same_params(p, good));
+  // Validation names the row of the field it rejects.
+  p.damping[3] = kNaN;
+  EXPECT_EQ(fdcc_params_validate(&p), FDCC_ERR_INVALID_PARAM);
+  EXPECT_STREQ(fdcc_last_error_parameter(), "damping/rot_x");
+  p = good;
+  p.workspace_enabled = 2;
+  EXPECT_EQ(fdcc_params_validate(&p), FDCC_ERR_INVALID_PARAM);
+  EXPECT_STREQ(fdcc_last_error_parameter(), "workspace/enabled");
+
+  // On a running controller: as set_params with one change.
+  ASSERT_EQ(fdcc_controller_set_param(ctrl, "damping/trans_x", 500.0), FDCC_OK) << last_error();
+  double v = 0.0;
+  ASSERT_EQ(fdcc_controller_get_param(ctrl, "damping/trans_x", &v), FDCC_OK);
+  EXPECT_EQ(v, 500.0);
+  fdcc_params before{};
+  ASSERT_EQ(fdcc_controller_get_params(ctrl, &before), FDCC_OK);
+  EXPECT_EQ(before.damping[0], 500.0);
+  EXPECT_EQ(fdcc_controller_set_param(ctrl, "workspace/max_x", -5000.0), FDCC_ERR_INVALID_PARAM);
+  EXPECT_STREQ(fdcc_last_error_parameter(), "workspace/max_x");
+  EXPECT_EQ(fdcc_controller_set_param(ctrl, "no/such", 1.0), FDCC_ERR_UNKNOWN_PARAM);
+  EXPECT_EQ(fdcc_controller_get_param(ctrl, "no/such", &v), FDCC_ERR_UNKNOWN_PARAM);
+  EXPECT_EQ(fdcc_controller_set_param(nullptr, "damping/trans_x", 1.0), FDCC_ERR_NULL);
+  fdcc_params after{};
+  ASSERT_EQ(fdcc_controller_get_params(ctrl, &after), FDCC_OK);
+  EXPECT_TRUE(same_params(after, before)) << "rejected parameters must not be applied";
+}

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 namespace fdcc_controllers {
@@ -89,6 +90,7 @@ ComplianceCore::~ComplianceCore() {
   subscribers_.clear();
   taring_.shutdown();
   reconfigure_.clear();
+  live_values_.clear();
 }
 
 void ComplianceCore::init(ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys) {
@@ -157,7 +159,7 @@ void ComplianceCore::build_engine() {
   try {
     ctrl_ = std::make_unique<fdcc::Controller>(*model_, c.compliance_ref_link, c.ft_sensor_ref_link, c.params);
   } catch (const fdcc::Error& e) {
-    if (e.status() == FDCC_ERR_INVALID_PARAM) throw ConfigError(ros_parameter_of(e.what()), e.what());
+    if (e.status() == FDCC_ERR_INVALID_PARAM) throw ConfigError(last_error_parameter(), e.what());
     throw ConfigError(which_link(e.what(), "compliance_ref_link", c.compliance_ref_link, "ft_sensor_ref_link"),
                       e.what());
   }
@@ -213,68 +215,48 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
 }
 
 void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
-  fdcc_params& p = live_params_;
+  // The groups rqt_reconfigure shows, each the number rows of the engine's
+  // table directly under its namespace, with the table's ranges and docs
+  // (flags such as workspace/enabled, which the double-only groups cannot
+  // serve, and the rest are read at start).
+  std::vector<std::string> groups = {"damping", "end_effector", "end_effector/inertia", "nullspace", "limits",
+                                     "workspace"};
+  if (config_.mode != Mode::kForce) groups.insert(groups.begin(), "stiffness");
+  for (const char* axis : kAxes) groups.push_back(std::string("pd_gains/") + axis);
+  const std::vector<fdcc::ParamRow> table = fdcc::param_table();
   auto apply = [this](std::string& why) { return apply_live_params(why); };
-  auto axes = [&](const std::string& ns, double* values, double max, const std::string& what) {
+  const double huge = std::numeric_limits<double>::max();
+  for (const std::string& group : groups) {
     std::vector<ReconfigureGroup::Entry> entries;
-    for (int i = 0; i < 6; ++i) entries.push_back({kAxes[i], what + " along " + kAxes[i], 0.0, max, &values[i]});
-    reconfigure_.push_back(
-        std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, ns), entries, live_mutex_, apply));
-  };
-  if (config_.mode != Mode::kForce) axes("stiffness", p.stiffness, 1e6, "spring stiffness (N/m, N m/rad)");
-  axes("damping", p.damping, 1e6, "damper (N s/m, N m s/rad)");
-  for (int i = 0; i < 6; ++i) {
-    std::vector<ReconfigureGroup::Entry> gains = {
-        {"p", "proportional gain on the net wrench", 0.0, 1e4, &p.pd_p[i]},
-        {"d", "derivative gain on the net wrench (s)", 0.0, 1e2, &p.pd_d[i]}};
-    reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
-        ros::NodeHandle(nh, std::string("pd_gains/") + kAxes[i]), gains, live_mutex_, apply));
+    for (const fdcc::ParamRow& row : table) {
+      const std::size_t slash = row.path.rfind('/');
+      if (row.kind != FDCC_PARAM_NUMBER || slash == std::string::npos || row.path.substr(0, slash) != group) continue;
+      double value = 0.0;
+      fdcc_params_get(&live_params_, row.path.c_str(), &value);
+      live_values_.push_back({row.path, value});
+      const std::string unit = row.unit.empty() ? "" : " (" + row.unit + ")";
+      entries.push_back({row.path.substr(slash + 1), row.doc + unit, std::max(row.min_value, -huge),
+                         std::min(row.max_value, huge), &live_values_.back().value});
+    }
+    reconfigure_.push_back(std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, group), entries, live_mutex_, apply));
   }
-  reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
-      ros::NodeHandle(nh, "end_effector"),
-      std::vector<ReconfigureGroup::Entry>{{"mass", "virtual end-effector mass (kg)", 1e-6, 1e4, &p.end_effector_mass}},
-      live_mutex_, apply));
-  const char* const names[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-  std::vector<ReconfigureGroup::Entry> inertia;
-  for (int i = 0; i < 6; ++i) {
-    inertia.push_back({names[i], "virtual end-effector inertia (kg m^2)", i < 3 ? 1e-9 : -1e3, 1e3,
-                       &p.end_effector_inertia[i]});
-  }
-  reconfigure_.push_back(
-      std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, "end_effector/inertia"), inertia, live_mutex_, apply));
-  reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
-      ros::NodeHandle(nh, "nullspace"),
-      std::vector<ReconfigureGroup::Entry>{
-          {"stiffness", "null-space posture spring (N m/rad), 0 = off", 0.0, 1e4, &p.nullspace_stiffness}},
-      live_mutex_, apply));
-  // Cartesian limits: 0 is no limit (and .inf from the YAML, shown as the maximum).
-  reconfigure_.push_back(std::make_unique<ReconfigureGroup>(
-      ros::NodeHandle(nh, "limits"),
-      std::vector<ReconfigureGroup::Entry>{
-          {"linear_velocity", "compliance frame speed limit (m/s), 0 = none", 0.0, 1e3, &p.max_cartesian_velocity[0]},
-          {"angular_velocity", "compliance frame turn rate limit (rad/s), 0 = none", 0.0, 1e3,
-           &p.max_cartesian_velocity[1]},
-          {"spring_force", "largest spring force (N), 0 = none", 0.0, 1e6, &p.max_spring_wrench[0]},
-          {"spring_torque", "largest spring torque (N m), 0 = none", 0.0, 1e6, &p.max_spring_wrench[1]}},
-      live_mutex_, apply));
-  // The box's walls move live; whether there is a box (workspace/enabled, a
-  // bool the double-only groups cannot serve) is read at start.
-  std::vector<ReconfigureGroup::Entry> box;
-  const char* const axis[3] = {"x", "y", "z"};
-  for (int i = 0; i < 3; ++i) {
-    box.push_back({std::string("min_") + axis[i], "workspace box, base frame (m)", -1e3, 1e3, &p.workspace_min[i]});
-    box.push_back({std::string("max_") + axis[i], "workspace box, base frame (m)", -1e3, 1e3, &p.workspace_max[i]});
-  }
-  reconfigure_.push_back(
-      std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, "workspace"), box, live_mutex_, apply));
 }
 
 bool ComplianceCore::apply_live_params(std::string& why) {
-  // live_mutex_ is held by the caller.
-  if (fdcc::validate(live_params_) != FDCC_OK) {
+  // live_mutex_ is held by the caller. All groups' values on the running
+  // parameters, accepted only as a whole.
+  fdcc_params next = live_params_;
+  for (const LiveValue& v : live_values_) {
+    if (fdcc_params_set(&next, v.path.c_str(), v.value) != FDCC_OK) {
+      why = fdcc_last_error();
+      return false;
+    }
+  }
+  if (fdcc::validate(next) != FDCC_OK) {
     why = fdcc_last_error();
     return false;
   }
+  live_params_ = next;
   std::lock_guard<std::mutex> lock(callback_mutex_);
   params_in_.write(live_params_);
   return true;

@@ -1,13 +1,18 @@
-// config.cpp: reading the parameter server. Values are type-checked here;
-// ranges are checked by the engine (fdcc_params_validate), whose message is
-// translated back to the ROS name, so there is one definition of "valid".
+// config.cpp: reading the parameter server. The engine's parameters are
+// read row by row from its parameter table (fdcc_param_*): their ROS names,
+// kinds and ranges are the engine's, checked by the engine, and a rejection
+// names its parameter by path (fdcc_last_error_parameter), so there is one
+// definition of "valid" and no list of engine parameters here.
 #include "fdcc_controllers/config.h"
+
+#include <fdcc/fdcc.hpp>
 
 #include <ros/console.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace fdcc_controllers {
@@ -16,21 +21,41 @@ const char* const kAxes[6] = {"trans_x", "trans_y", "trans_z", "rot_x", "rot_y",
 
 namespace {
 
-const char* const kInertia[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-const char* const kXyz[3] = {"x", "y", "z"};
 
-/// Top-level names every controller understands.
-const std::set<std::string> kKnownKeys = {
+/// The names this reader handles itself, beside the engine's table: full
+/// paths (a group's children are checked, see check_groups).
+const std::vector<std::string> kOwnKeys = {
     "type", "joints", "robot_base_link", "end_effector_link", "compliance_ref_link", "ft_sensor_ref_link",
-    "target_frame_topic", "publish_rate", "ft_sensor_timeout", "stiffness", "damping", "pd_gains", "solver",
-    "end_effector", "gravity", "tool", "link_mass", "exact_force_control", "hand_frame_control",
-    "nullspace_damping", "internal_rate", "sync_to_measured", "resync_tolerance", "joint_limit_tolerance", "max_period",
-    "max_joint_velocity", "max_joint_acceleration", "invert_sensor_wrench", "pd_d_filter_time", "nullspace", "limits",
-    "workspace", "twist_timeout", "tcp_offset"};
+    "target_frame_topic", "publish_rate", "ft_sensor_timeout", "tcp_offset", "solver/publish_state_feedback",
+    "nullspace/posture"};
 
-const char* const kLimits[4] = {"linear_velocity", "angular_velocity", "spring_force", "spring_torque"};
-const char* const kMin[3] = {"min_x", "min_y", "min_z"};
-const char* const kMax[3] = {"max_x", "max_y", "max_z"};
+/// Every known path: the engine table's rows and their aliases, and ours.
+std::vector<std::string> known_paths(const std::vector<fdcc::ParamRow>& table) {
+  std::vector<std::string> paths = kOwnKeys;
+  for (const fdcc::ParamRow& row : table) {
+    paths.push_back(row.path);
+    paths.insert(paths.end(), row.aliases.begin(), row.aliases.end());
+  }
+  return paths;
+}
+
+/// The groups of the known paths: for each proper prefix ("pd_gains",
+/// "pd_gains/trans_x"), the names that may follow it. "" is the top level.
+std::map<std::string, std::set<std::string>> groups_of(const std::vector<std::string>& paths) {
+  std::map<std::string, std::set<std::string>> groups;
+  for (const std::string& path : paths) {
+    std::string prefix;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t slash = path.find('/', start);
+      groups[prefix].insert(path.substr(start, slash - start));
+      if (slash == std::string::npos) break;
+      prefix = path.substr(0, slash);
+      start = slash + 1;
+    }
+  }
+  return groups;
+}
 
 /// Typed access to one namespace; every getter leaves the value unchanged
 /// when the parameter is absent and throws ConfigError on a wrong type.
@@ -65,11 +90,12 @@ class Reader {
     return number(key, out);
   }
 
-  void flag(const std::string& key, int32_t& out) const {
+  bool flag(const std::string& key, int32_t& out) const {
     XmlRpc::XmlRpcValue v;
-    if (!nh_.getParam(key, v)) return;
+    if (!nh_.getParam(key, v)) return false;
     if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean) throw ConfigError(key, "must be true or false");
     out = static_cast<bool>(v) ? 1 : 0;
+    return true;
   }
 
   bool text(const std::string& key, std::string& out) const {
@@ -108,10 +134,6 @@ class Reader {
     }
   }
 
-  void array(const std::string& group, const char* const* names, int count, double* out) const {
-    only(group, std::vector<std::string>(names, names + count));
-    for (int i = 0; i < count; ++i) number(group + "/" + names[i], out[i]);
-  }
 
   const ros::NodeHandle& nh() const { return nh_; }
 
@@ -135,67 +157,56 @@ void read_joints(const Reader& r, Config& c) {
   }
 }
 
-void read_engine_params(const Reader& r, Config& c) {
-  fdcc_params& p = c.params;
-  r.array("stiffness", kAxes, 6, p.stiffness);
-  r.array("damping", kAxes, 6, p.damping);
-  r.only("pd_gains", std::vector<std::string>(kAxes, kAxes + 6));
-  for (int i = 0; i < 6; ++i) {
-    const std::string axis = std::string("pd_gains/") + kAxes[i];
-    r.only(axis, {"p", "d"});
-    r.number(axis + "/p", p.pd_p[i]);
-    r.number(axis + "/d", p.pd_d[i]);
-  }
-  r.only("solver", {"error_scale", "iterations", "publish_state_feedback", "forward_dynamics"});
-  r.only("solver/forward_dynamics", {"link_mass"});
-  r.number("solver/error_scale", p.error_scale);
-  double iterations = p.solver_iterations;
-  if (r.number("solver/iterations", iterations)) {
-    if (iterations < 0 || iterations != std::floor(iterations) || iterations > 4294967295.0) {
-      throw ConfigError("solver/iterations", "must be a whole number >= 0");
+/// Every row of the engine's table: its aliases first, then its path (the
+/// path wins). A value of the wrong type, or one the row's range or kind
+/// rejects, names the ROS parameter as given.
+void read_engine_params(const Reader& r, const std::vector<fdcc::ParamRow>& table, Config& c) {
+  for (const fdcc::ParamRow& row : table) {
+    std::vector<std::string> names = row.aliases;
+    names.push_back(row.path);
+    for (const std::string& name : names) {
+      double value = 0.0;
+      if (row.kind == FDCC_PARAM_FLAG) {
+        int32_t flag = 0;
+        if (!r.flag(name, flag)) continue;
+        value = flag;
+      } else if (!r.number_or_inf(name, value)) {
+        continue;
+      }
+      if (fdcc_params_set(&c.params, row.path.c_str(), value) != FDCC_OK) throw ConfigError(name, fdcc_last_error());
     }
-    p.solver_iterations = static_cast<uint32_t>(iterations);
   }
-  r.number("solver/forward_dynamics/link_mass", p.link_mass);
-  r.number("link_mass", p.link_mass);
-  r.only("end_effector", {"mass", "inertia"});
-  r.number("end_effector/mass", p.end_effector_mass);
-  r.array("end_effector/inertia", kInertia, 6, p.end_effector_inertia);
-  r.array("gravity", kXyz, 3, p.gravity);
-  r.only("tool", {"mass", "com_x", "com_y", "com_z"});
-  r.number("tool/mass", p.tool_mass);
-  r.number("tool/com_x", p.tool_com[0]);
-  r.number("tool/com_y", p.tool_com[1]);
-  r.number("tool/com_z", p.tool_com[2]);
-  r.flag("exact_force_control", p.exact_force_control);
-  r.flag("hand_frame_control", p.hand_frame_control);
-  r.flag("sync_to_measured", p.sync_to_measured);
-  r.flag("invert_sensor_wrench", p.invert_sensor_wrench);
-  r.number("nullspace_damping", p.nullspace_damping);
-  r.number("internal_rate", p.internal_rate);
-  r.number("pd_d_filter_time", p.pd_d_filter_time);
-  r.number("max_period", p.max_period);
-  r.number_or_inf("resync_tolerance", p.resync_tolerance);
-  r.number("joint_limit_tolerance", p.joint_limit_tolerance);
-  r.number_or_inf("max_joint_velocity", p.max_joint_velocity);
-  r.number_or_inf("max_joint_acceleration", p.max_joint_acceleration);
-  // The posture spring (its rest posture is read by read_posture).
-  r.only("nullspace", {"stiffness", "posture"});
-  r.number("nullspace/stiffness", p.nullspace_stiffness);
-  // Cartesian limits: 0 or .inf is no limit.
-  r.only("limits", std::vector<std::string>(kLimits, kLimits + 4));
-  r.number_or_inf("limits/linear_velocity", p.max_cartesian_velocity[0]);
-  r.number_or_inf("limits/angular_velocity", p.max_cartesian_velocity[1]);
-  r.number_or_inf("limits/spring_force", p.max_spring_wrench[0]);
-  r.number_or_inf("limits/spring_torque", p.max_spring_wrench[1]);
-  std::vector<std::string> box = {"enabled"};
-  box.insert(box.end(), kMin, kMin + 3);
-  box.insert(box.end(), kMax, kMax + 3);
-  r.only("workspace", box);
-  r.flag("workspace/enabled", p.workspace_enabled);
-  for (int i = 0; i < 3; ++i) {
-    r.number(std::string("workspace/") + kMin[i], p.workspace_min[i]);
-    r.number(std::string("workspace/") + kMax[i], p.workspace_max[i]);
+}
+
+/// The children of every group of the configuration must be known ones
+/// (typos are errors), and a group must be a mapping; unknown top-level
+/// names are only warned about (other nodes share namespaces).
+void check_groups(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups) {
+  std::vector<std::string> names;
+  if (!nh.getParamNames(names)) return;
+  const std::string ns = nh.getNamespace() + "/";
+  for (const std::string& full : names) {
+    if (full.compare(0, ns.size(), ns) != 0) continue;
+    const std::string name = full.substr(ns.size());
+    // A value where a group is expected ("stiffness: 500").
+    if (!name.empty() && groups.count(name)) throw ConfigError(name, "must be a mapping");
+    std::string prefix;  // "": the top level
+    for (std::size_t start = 0;;) {
+      const std::size_t slash = name.find('/', start);
+      const std::string part = name.substr(start, slash - start);
+      const auto group = groups.find(prefix);
+      // Not one of our groups (tcp_offset's keys are read by their own
+      // reader; an unknown top-level name is warned about elsewhere).
+      if (group == groups.end() || (prefix.empty() && !group->second.count(part))) break;
+      if (!group->second.count(part)) {
+        std::string list;
+        for (const std::string& a : group->second) list += (list.empty() ? "" : ", ") + a;
+        throw ConfigError(prefix + "/" + part, "unknown (expected one of " + list + ")");
+      }
+      if (slash == std::string::npos) break;
+      prefix = name.substr(0, slash);
+      start = slash + 1;
+    }
   }
 }
 
@@ -236,7 +247,8 @@ void read_posture(const Reader& r, Config& c) {
   }
 }
 
-void warn_about_unknown_keys(const ros::NodeHandle& nh, const std::vector<std::string>& extra) {
+void warn_about_unknown_keys(const ros::NodeHandle& nh, const std::set<std::string>& known,
+                             const std::vector<std::string>& extra) {
   std::vector<std::string> names;
   if (!nh.getParamNames(names)) return;
   const std::string prefix = nh.getNamespace() + "/";
@@ -244,7 +256,7 @@ void warn_about_unknown_keys(const ros::NodeHandle& nh, const std::vector<std::s
   for (const std::string& name : names) {
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string key = name.substr(prefix.size(), name.find('/', prefix.size()) - prefix.size());
-    if (kKnownKeys.count(key) || std::find(extra.begin(), extra.end(), key) != extra.end()) continue;
+    if (known.count(key) || std::find(extra.begin(), extra.end(), key) != extra.end()) continue;
     if (reported.insert(key).second) ROS_WARN("%s: ignoring unknown parameter '%s'", nh.getNamespace().c_str(), key.c_str());
   }
 }
@@ -288,8 +300,10 @@ Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::
   if (r.number("ft_sensor_timeout", c.ft_sensor_timeout) && !(c.ft_sensor_timeout > 0.0)) {
     throw ConfigError("ft_sensor_timeout", "must be > 0 s");
   }
-  read_engine_params(r, c);
-  r.number("twist_timeout", c.params.twist_timeout);
+  const std::vector<fdcc::ParamRow> table = fdcc::param_table();
+  const auto groups = groups_of(known_paths(table));
+  check_groups(nh, groups);
+  read_engine_params(r, table, c);
   read_tcp_offset(r, c);
   if (c.has_tcp_offset && c.compliance_ref_link != c.end_effector_link) {
     throw ConfigError("tcp_offset", "is the tool point in end_effector_link; it cannot be combined with a compliance_ref_link ('" +
@@ -301,50 +315,14 @@ Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::
     // The force controller has no spring (FZI's ForceController has no stiffness).
     for (double& s : c.params.stiffness) s = 0.0;
   }
-  if (fdcc_params_validate(&c.params) != FDCC_OK) {
-    const std::string message = fdcc_last_error();
-    const std::string name = ros_parameter_of(message);
-    throw ConfigError(name.empty() ? "?" : name, message);
-  }
-  warn_about_unknown_keys(nh, extra_keys);
+  if (fdcc_params_validate(&c.params) != FDCC_OK) throw ConfigError(last_error_parameter(), fdcc_last_error());
+  warn_about_unknown_keys(nh, groups.at(""), extra_keys);
   return c;
 }
 
-std::string ros_parameter_of(const std::string& engine_message) {
-  const auto open = engine_message.find('`');
-  if (open == std::string::npos) return "";
-  const auto close = engine_message.find('`', open + 1);
-  if (close == std::string::npos) return "";
-  std::string field = engine_message.substr(open + 1, close - open - 1);
-  int index = -1;
-  const auto bracket = field.find('[');
-  if (bracket != std::string::npos) {
-    index = std::atoi(field.c_str() + bracket + 1);
-    field.resize(bracket);
-  }
-  auto pick = [&](const char* group, const char* const* names, int count, const char* suffix = "") {
-    std::string out = group;
-    if (index >= 0 && index < count) out += std::string("/") + names[index] + suffix;
-    return out;
-  };
-  if (field == "stiffness" || field == "damping") return pick(field.c_str(), kAxes, 6);
-  if (field == "pd_p") return pick("pd_gains", kAxes, 6, "/p");
-  if (field == "pd_d") return pick("pd_gains", kAxes, 6, "/d");
-  if (field == "end_effector_inertia") return pick("end_effector/inertia", kInertia, 6);
-  if (field == "end_effector_mass") return "end_effector/mass";
-  if (field == "solver_iterations") return "solver/iterations";
-  if (field == "error_scale") return "solver/error_scale";
-  if (field == "tool_mass") return "tool/mass";
-  if (field == "tool_com") return index >= 0 && index < 3 ? std::string("tool/com_") + kXyz[index] : "tool";
-  if (field == "gravity") return pick("gravity", kXyz, 3);
-  if (field == "nullspace_stiffness") return "nullspace/stiffness";
-  if (field == "max_cartesian_velocity") return index == 1 ? "limits/angular_velocity" : "limits/linear_velocity";
-  if (field == "max_spring_wrench") return index == 1 ? "limits/spring_torque" : "limits/spring_force";
-  if (field == "workspace_min") return pick("workspace", kMin, 3);
-  if (field == "workspace_max") return pick("workspace", kMax, 3);
-  if (field == "workspace_enabled") return "workspace/enabled";
-  if (field == "tcp_offset") return "tcp_offset";
-  return field;
+std::string last_error_parameter() {
+  const char* path = fdcc_last_error_parameter();
+  return path ? path : "tcp_offset";
 }
 
 }  // namespace fdcc_controllers

@@ -15,7 +15,7 @@ use crate::{expect_len, ffi_guard, input, non_null, output};
 /// A compliance controller for one chain (opaque). Use one controller from
 /// one thread at a time; different controllers are independent.
 pub struct fdcc_controller {
-    inner: engine::Controller,
+    pub(crate) inner: engine::Controller,
     /// Set by a panic inside a call on this controller; cleared by reset.
     poisoned: bool,
     /// Test hook: the next update panics inside the library.
@@ -26,7 +26,7 @@ pub struct fdcc_controller {
 ///
 /// # Safety
 /// `ctrl` must be NULL or a live controller.
-unsafe fn with_controller(
+pub(crate) unsafe fn with_controller(
     ctrl: *mut fdcc_controller,
     function: &'static str,
     allow_poisoned: bool,

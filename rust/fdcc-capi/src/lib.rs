@@ -19,6 +19,7 @@
 
 mod controller;
 mod model;
+mod param_table;
 mod status;
 mod types;
 
@@ -26,6 +27,7 @@ use std::ffi::c_char;
 
 pub use controller::*;
 pub use model::*;
+pub use param_table::*;
 pub use status::*;
 pub use types::*;
 
@@ -37,6 +39,10 @@ pub use types::*;
 /// twist dead-man and the tool offset (`nullspace_stiffness` to
 /// `tcp_offset`, appended); `fdcc_controller_set_posture` and
 /// `fdcc_controller_set_target_twist`.
+/// Since 3, added without a struct change: the parameter table
+/// (`fdcc_param_*`, `fdcc_params_set`/`get`,
+/// `fdcc_controller_set_param`/`get_param`, `fdcc_last_error_parameter`,
+/// `FDCC_ERR_UNKNOWN_PARAM`).
 pub const FDCC_ABI_VERSION: u32 = 3;
 /// The fastest linear speed `fdcc_controller_set_target_twist` accepts
 /// (m/s); the engine's `fdcc::MAX_TARGET_SPEED` (a test checks it).

@@ -7,7 +7,7 @@
 //! when `fdcc_last_error` asks for it.
 
 use std::cell::{Cell, RefCell};
-use std::ffi::{CString, c_char};
+use std::ffi::{CStr, CString, c_char};
 
 /// Result of every fallible call. `FDCC_OK` (0) is success; the codes are
 /// never renumbered.
@@ -54,6 +54,9 @@ pub const FDCC_ERR_MEASUREMENT: fdcc_status = 15;
 /// state, and no update was accepted (the first one was rejected). Send
 /// nothing; the robot should hold where it is.
 pub const FDCC_ERR_NO_COMMAND: fdcc_status = 16;
+/// A parameter path that is not in the parameter table (or, for
+/// `fdcc_params_set`/`get`, has no field in `fdcc_params`).
+pub const FDCC_ERR_UNKNOWN_PARAM: fdcc_status = 17;
 
 /// The last error of this thread, without any heap data.
 #[derive(Clone, Copy, Debug)]
@@ -91,6 +94,7 @@ pub(crate) enum RtEngine {
     Numerical(&'static str),
     JointOutOfLimits(engine::PositionFault),
     JointVelocity(engine::VelocityFault),
+    UnknownParameter,
 }
 
 impl RtEngine {
@@ -121,6 +125,7 @@ impl RtEngine {
             Self::Numerical(what) => E::Numerical(what),
             Self::JointOutOfLimits(fault) => E::JointOutOfLimits(fault),
             Self::JointVelocity(fault) => E::JointVelocity(fault),
+            Self::UnknownParameter => E::UnknownParameter,
         }
     }
 }
@@ -128,10 +133,19 @@ impl RtEngine {
 thread_local! {
     static LAST: Cell<Option<(fdcc_status, Failure)>> = const { Cell::new(None) };
     static TEXT: RefCell<Option<CString>> = const { RefCell::new(None) };
+    static PARAMETER: Cell<Option<&'static CStr>> = const { Cell::new(None) };
 }
 
-/// Records `failure` as this thread's last error and returns `status`.
+/// Records `failure` as this thread's last error and returns `status`; a
+/// rejected parameter is also recorded by its path in the parameter table.
 pub(crate) fn fail(status: fdcc_status, failure: Failure) -> fdcc_status {
+    let parameter = match failure {
+        Failure::Engine(RtEngine::InvalidParameter { field, index, .. }) => {
+            engine::params::table::of_field(field, index).map(|r| r.c_path)
+        }
+        _ => None,
+    };
+    PARAMETER.with(|p| p.set(parameter));
     LAST.with(|l| l.set(Some((status, failure))));
     status
 }
@@ -174,6 +188,7 @@ pub(crate) fn fail_engine(e: engine::Error) -> fdcc_status {
             Some((FDCC_ERR_MEASUREMENT, RtEngine::JointOutOfLimits(fault)))
         }
         E::JointVelocity(fault) => Some((FDCC_ERR_MEASUREMENT, RtEngine::JointVelocity(fault))),
+        E::UnknownParameter => Some((FDCC_ERR_UNKNOWN_PARAM, RtEngine::UnknownParameter)),
         _ => None,
     };
     if let Some((status, rt)) = rt {
@@ -242,4 +257,15 @@ pub extern "C" fn fdcc_last_error() -> *const c_char {
 #[unsafe(no_mangle)]
 pub extern "C" fn fdcc_last_status() -> fdcc_status {
     LAST.with(Cell::get).map_or(FDCC_OK, |(s, _)| s)
+}
+
+/// The parameter the last failed call on the calling thread rejected, as
+/// its path in the parameter table ("stiffness/trans_y"), or NULL if that
+/// failure named no parameter of the table. The string is static. Real-time
+/// safe.
+#[unsafe(no_mangle)]
+pub extern "C" fn fdcc_last_error_parameter() -> *const c_char {
+    PARAMETER
+        .with(Cell::get)
+        .map_or(std::ptr::null(), CStr::as_ptr)
 }

@@ -201,7 +201,15 @@ pub(crate) fn flag(field: &'static str, v: i32) -> Result<bool, fdcc_status> {
 impl fdcc_params {
     /// The engine's parameters, validated. Never allocates.
     pub(crate) fn to_engine(self) -> Result<Params, fdcc_status> {
-        let p = Params {
+        let p = self.unvalidated()?;
+        p.validate().map_err(crate::status::fail_engine)?;
+        Ok(p)
+    }
+
+    /// The engine's parameters with the flags and the tool point checked,
+    /// the rest as given.
+    fn unvalidated(self) -> Result<Params, fdcc_status> {
+        Ok(Params {
             link_mass: self.link_mass,
             end_effector_mass: self.end_effector_mass,
             end_effector_inertia: self.end_effector_inertia,
@@ -243,9 +251,7 @@ impl fdcc_params {
                     }),
                 )
             })?,
-        };
-        p.validate().map_err(crate::status::fail_engine)?;
-        Ok(p)
+        })
     }
 }
 
@@ -312,6 +318,112 @@ impl fdcc_state {
             net_wrench: a(&s.net_wrench),
             sensor_wrench: a(&s.sensor_wrench),
             control_wrench: a(&s.control_wrench),
+        }
+    }
+}
+
+/// One element of a field of `fdcc_params`, as the parameter table names
+/// it (`field`, `index`).
+pub(crate) enum FieldMut<'a> {
+    Number(&'a mut f64),
+    Flag(&'a mut i32),
+    Count(&'a mut u32),
+}
+
+impl FieldMut<'_> {
+    /// Stores a value the table's row accepted (a flag 0 or 1, a count
+    /// whole and in range).
+    pub(crate) fn store(self, v: f64) {
+        match self {
+            FieldMut::Number(x) => *x = v,
+            FieldMut::Flag(x) => *x = i32::from(v != 0.0),
+            FieldMut::Count(x) => *x = v as u32,
+        }
+    }
+
+    pub(crate) fn load(&self) -> f64 {
+        match self {
+            FieldMut::Number(x) => **x,
+            FieldMut::Flag(x) => f64::from(**x),
+            FieldMut::Count(x) => f64::from(**x),
+        }
+    }
+}
+
+impl fdcc_params {
+    /// The element of the struct that the parameter table's `field` and
+    /// `index` name, or `None` for a parameter the struct has no field for
+    /// (the struct is frozen at ABI 3; later parameters live on the
+    /// controller only). The one place the C struct's fields are listed
+    /// by name; a test checks it covers the table.
+    pub(crate) fn field(&mut self, field: &str, index: Option<usize>) -> Option<FieldMut<'_>> {
+        use FieldMut::{Count, Flag, Number};
+        let i = index.unwrap_or(0);
+        Some(match field {
+            "link_mass" => Number(&mut self.link_mass),
+            "end_effector_mass" => Number(&mut self.end_effector_mass),
+            "end_effector_inertia" => Number(self.end_effector_inertia.get_mut(i)?),
+            "stiffness" => Number(self.stiffness.get_mut(i)?),
+            "damping" => Number(self.damping.get_mut(i)?),
+            "pd_p" => Number(self.pd_p.get_mut(i)?),
+            "pd_d" => Number(self.pd_d.get_mut(i)?),
+            "pd_d_filter_time" => Number(&mut self.pd_d_filter_time),
+            "exact_force_control" => Flag(&mut self.exact_force_control),
+            "hand_frame_control" => Flag(&mut self.hand_frame_control),
+            "nullspace_damping" => Number(&mut self.nullspace_damping),
+            "internal_rate" => Number(&mut self.internal_rate),
+            "solver_iterations" => Count(&mut self.solver_iterations),
+            "error_scale" => Number(&mut self.error_scale),
+            "sync_to_measured" => Flag(&mut self.sync_to_measured),
+            "resync_tolerance" => Number(&mut self.resync_tolerance),
+            "max_period" => Number(&mut self.max_period),
+            "max_joint_velocity" => Number(&mut self.max_joint_velocity),
+            "max_joint_acceleration" => Number(&mut self.max_joint_acceleration),
+            "tool_mass" => Number(&mut self.tool_mass),
+            "tool_com" => Number(self.tool_com.get_mut(i)?),
+            "gravity" => Number(self.gravity.get_mut(i)?),
+            "invert_sensor_wrench" => Flag(&mut self.invert_sensor_wrench),
+            "joint_limit_tolerance" => Number(&mut self.joint_limit_tolerance),
+            "nullspace_stiffness" => Number(&mut self.nullspace_stiffness),
+            "max_cartesian_velocity" => Number(self.max_cartesian_velocity.get_mut(i)?),
+            "max_spring_wrench" => Number(self.max_spring_wrench.get_mut(i)?),
+            "workspace_min" => Number(self.workspace_min.get_mut(i)?),
+            "workspace_max" => Number(self.workspace_max.get_mut(i)?),
+            "workspace_enabled" => Flag(&mut self.workspace_enabled),
+            "twist_timeout" => Number(&mut self.twist_timeout),
+            _ => return None,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every row of the table reaches its own field of the C struct: a
+    /// value set through it is the engine's value of that row after the
+    /// conversion, and no other row moves.
+    #[test]
+    fn every_row_of_abi_3_has_its_field() {
+        for r in engine::params::table::rows() {
+            let mut c = fdcc_params::from(&Params::default());
+            let v = match r.kind {
+                engine::ParamKind::Flag => 1.0 - r.default_value(),
+                _ if r.max.is_finite() => r.max,
+                _ => r.default_value() + 1.0,
+            };
+            c.field(r.field, r.index).expect(r.path).store(v);
+            let p = c.unvalidated().expect(r.path);
+            assert_eq!(r.get(&p), v, "{}", r.path);
+            for other in engine::params::table::rows().filter(|o| o.path != r.path) {
+                assert_eq!(
+                    other.get(&p),
+                    other.default_value(),
+                    "{} moved {}",
+                    r.path,
+                    other.path
+                );
+            }
         }
     }
 }

@@ -20,14 +20,16 @@ pub struct Links {
     pub sensor: Option<String>,
 }
 
-const AXES: [&str; 6] = ["trans_x", "trans_y", "trans_z", "rot_x", "rot_y", "rot_z"];
-/// Keys a ROS controller YAML has that the simulation does not use.
-const ROS_ONLY: [&str; 5] = [
+/// Keys a ROS controller YAML has that the simulation does not use (the
+/// rest posture is the start posture here).
+const ROS_ONLY: [&str; 7] = [
     "type",
     "joints",
     "target_frame_topic",
     "publish_rate",
     "ft_sensor_wrench_topic",
+    "solver/publish_state_feedback",
+    "nullspace/posture",
 ];
 
 fn number(v: &Value, path: &str) -> Result<f64, String> {
@@ -63,16 +65,59 @@ fn entries<'a>(v: &'a Value, path: &str) -> Result<Vec<(String, &'a Value)>, Str
         .collect()
 }
 
-/// Reads a 6-axis group like `stiffness: {trans_x: 500, ...}`.
-fn axes(v: &Value, path: &str, out: &mut [f64; 6]) -> Result<(), String> {
+/// Whether `path` is a group of the engine's parameter table or of the
+/// keys read here (a proper prefix of one of their paths).
+fn is_group(path: &str) -> bool {
+    let prefix = format!("{path}/");
+    let table = fdcc::params::table::rows()
+        .flat_map(|r| std::iter::once(r.path).chain(r.aliases.iter().copied()));
+    table.chain(ROS_ONLY).any(|p| p.starts_with(&prefix))
+}
+
+/// Reads one leaf at `path`: a link, a key only the ROS controllers use,
+/// or a row of the engine's parameter table (by its kind).
+fn leaf(path: &str, v: &Value, p: &mut Params, links: &mut Links) -> Result<(), String> {
+    let link = match path {
+        "robot_base_link" => &mut links.base,
+        "end_effector_link" => &mut links.tip,
+        "compliance_ref_link" => &mut links.compliance,
+        "ft_sensor_ref_link" => &mut links.sensor,
+        _ if ROS_ONLY.contains(&path) => return Ok(()),
+        _ => {
+            let Some(row) = fdcc::params::table::find(path) else {
+                return Err(if path.contains('/') {
+                    format!("unknown key `{path}`")
+                } else {
+                    format!("unknown parameter `{path}`")
+                });
+            };
+            let value = match row.kind {
+                fdcc::ParamKind::Flag => f64::from(u8::from(flag(v, path)?)),
+                _ => number(v, path)?,
+            };
+            return row.set(p, value).map_err(|e| format!("`{path}`: {e}"));
+        }
+    };
+    *link = Some(text(v, path)?);
+    Ok(())
+}
+
+/// Reads the mapping `v` at `path` ("" for the top level) into `p` and
+/// `links`, the table's paths as the ROS controllers read them.
+fn read(path: &str, v: &Value, p: &mut Params, links: &mut Links) -> Result<(), String> {
     for (key, value) in entries(v, path)? {
-        let i = AXES.iter().position(|a| *a == key).ok_or_else(|| {
-            format!(
-                "unknown key `{path}/{key}` (expected one of {})",
-                AXES.join(", ")
-            )
-        })?;
-        out[i] = number(value, &format!("{path}/{key}"))?;
+        let full = if path.is_empty() {
+            key
+        } else {
+            format!("{path}/{key}")
+        };
+        if full == "tcp_offset" {
+            p.tcp_offset = tcp_offset(value)?;
+        } else if is_group(&full) {
+            read(&full, value, p, links)?;
+        } else {
+            leaf(&full, value, p, links)?;
+        }
     }
     Ok(())
 }
@@ -92,159 +137,11 @@ pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
     }
     let mut p = Params::default();
     let mut links = Links::default();
-    for (key, v) in entries(node, "")? {
-        let k = key.as_str();
-        match k {
-            "robot_base_link" => links.base = Some(text(v, k)?),
-            "end_effector_link" => links.tip = Some(text(v, k)?),
-            "compliance_ref_link" => links.compliance = Some(text(v, k)?),
-            "ft_sensor_ref_link" => links.sensor = Some(text(v, k)?),
-            "stiffness" => axes(v, k, &mut p.stiffness)?,
-            "damping" => axes(v, k, &mut p.damping)?,
-            "pd_gains" => {
-                for (axis, gains) in entries(v, k)? {
-                    let i = AXES
-                        .iter()
-                        .position(|a| *a == axis)
-                        .ok_or_else(|| format!("unknown key `pd_gains/{axis}`"))?;
-                    for (g, value) in entries(gains, &format!("pd_gains/{axis}"))? {
-                        let path = format!("pd_gains/{axis}/{g}");
-                        match g.as_str() {
-                            "p" => p.pd_p[i] = number(value, &path)?,
-                            "d" => p.pd_d[i] = number(value, &path)?,
-                            _ => return Err(format!("unknown key `{path}` (expected p or d)")),
-                        }
-                    }
-                }
-            }
-            "solver" => {
-                for (s, value) in entries(v, k)? {
-                    let path = format!("solver/{s}");
-                    match s.as_str() {
-                        "iterations" => {
-                            let n = number(value, &path)?;
-                            if n < 0.0 || n.fract() != 0.0 || n > f64::from(u32::MAX) {
-                                return Err(format!("`{path}` must be a whole number >= 0"));
-                            }
-                            p.solver_iterations = n as u32;
-                        }
-                        "error_scale" => p.error_scale = number(value, &path)?,
-                        "publish_state_feedback" => {}
-                        // FZI's name of link_mass, as the ROS controllers read it.
-                        "forward_dynamics" => {
-                            for (f, x) in entries(value, &path)? {
-                                match f.as_str() {
-                                    "link_mass" => {
-                                        p.link_mass = number(x, &format!("{path}/link_mass"))?
-                                    }
-                                    _ => return Err(format!("unknown key `{path}/{f}`")),
-                                }
-                            }
-                        }
-                        _ => return Err(format!("unknown key `{path}`")),
-                    }
-                }
-            }
-            "end_effector" => {
-                for (s, value) in entries(v, k)? {
-                    match s.as_str() {
-                        "mass" => p.end_effector_mass = number(value, "end_effector/mass")?,
-                        "inertia" => {
-                            let names = ["xx", "yy", "zz", "xy", "xz", "yz"];
-                            for (e, x) in entries(value, "end_effector/inertia")? {
-                                let i = names.iter().position(|n| *n == e).ok_or_else(|| {
-                                    format!("unknown key `end_effector/inertia/{e}`")
-                                })?;
-                                p.end_effector_inertia[i] =
-                                    number(x, &format!("end_effector/inertia/{e}"))?;
-                            }
-                        }
-                        _ => return Err(format!("unknown key `end_effector/{s}`")),
-                    }
-                }
-            }
-            "gravity" => {
-                for (s, value) in entries(v, k)? {
-                    let i = ["x", "y", "z"]
-                        .iter()
-                        .position(|n| *n == s)
-                        .ok_or_else(|| format!("unknown key `gravity/{s}`"))?;
-                    p.gravity[i] = number(value, &format!("gravity/{s}"))?;
-                }
-            }
-            "tool" => {
-                for (s, value) in entries(v, k)? {
-                    let path = format!("tool/{s}");
-                    match s.as_str() {
-                        "mass" => p.tool_mass = number(value, &path)?,
-                        "com_x" => p.tool_com[0] = number(value, &path)?,
-                        "com_y" => p.tool_com[1] = number(value, &path)?,
-                        "com_z" => p.tool_com[2] = number(value, &path)?,
-                        _ => return Err(format!("unknown key `{path}`")),
-                    }
-                }
-            }
-            "link_mass" => p.link_mass = number(v, k)?,
-            "exact_force_control" => p.exact_force_control = flag(v, k)?,
-            "hand_frame_control" => p.hand_frame_control = flag(v, k)?,
-            "nullspace_damping" => p.nullspace_damping = number(v, k)?,
-            "internal_rate" => p.internal_rate = number(v, k)?,
-            "sync_to_measured" => p.sync_to_measured = flag(v, k)?,
-            "resync_tolerance" => p.resync_tolerance = number(v, k)?,
-            "joint_limit_tolerance" => p.joint_limit_tolerance = number(v, k)?,
-            "max_period" => p.max_period = number(v, k)?,
-            "max_joint_velocity" => p.max_joint_velocity = number(v, k)?,
-            "max_joint_acceleration" => p.max_joint_acceleration = number(v, k)?,
-            "invert_sensor_wrench" => p.invert_sensor_wrench = flag(v, k)?,
-            "pd_d_filter_time" => p.pd_d_filter_time = number(v, k)?,
-            "nullspace" => {
-                for (s, value) in entries(v, k)? {
-                    match s.as_str() {
-                        "stiffness" => {
-                            p.nullspace_stiffness = number(value, "nullspace/stiffness")?;
-                        }
-                        // The rest posture is the start posture here.
-                        "posture" => {}
-                        _ => return Err(format!("unknown key `nullspace/{s}`")),
-                    }
-                }
-            }
-            "limits" => {
-                for (s, value) in entries(v, k)? {
-                    let path = format!("limits/{s}");
-                    let x = number(value, &path)?;
-                    match s.as_str() {
-                        "linear_velocity" => p.max_cartesian_velocity[0] = x,
-                        "angular_velocity" => p.max_cartesian_velocity[1] = x,
-                        "spring_force" => p.max_spring_wrench[0] = x,
-                        "spring_torque" => p.max_spring_wrench[1] = x,
-                        _ => return Err(format!("unknown key `{path}`")),
-                    }
-                }
-            }
-            "workspace" => {
-                for (s, value) in entries(v, k)? {
-                    let path = format!("workspace/{s}");
-                    let axis = |c: char| ["x", "y", "z"].iter().position(|n| n.starts_with(c));
-                    match (s.as_str(), s.chars().last().and_then(axis)) {
-                        ("enabled", _) => p.workspace_enabled = flag(value, &path)?,
-                        (m, Some(i)) if m.len() == 5 && m.starts_with("min_") => {
-                            p.workspace_min[i] = number(value, &path)?;
-                        }
-                        (m, Some(i)) if m.len() == 5 && m.starts_with("max_") => {
-                            p.workspace_max[i] = number(value, &path)?;
-                        }
-                        _ => return Err(format!("unknown key `{path}`")),
-                    }
-                }
-            }
-            "twist_timeout" => p.twist_timeout = number(v, k)?,
-            "tcp_offset" => p.tcp_offset = tcp_offset(v)?,
-            _ if ROS_ONLY.contains(&k) => {}
-            _ => return Err(format!("unknown parameter `{k}`")),
-        }
-    }
-    p.validate().map_err(|e| e.to_string())?;
+    read("", node, &mut p, &mut links)?;
+    p.validate().map_err(|e| match e.parameter() {
+        Some(row) => format!("`{}`: {e}", row.path),
+        None => e.to_string(),
+    })?;
     Ok((p, links))
 }
 
@@ -339,6 +236,38 @@ my_cartesian_compliance_controller:
         ] {
             let e = parse(yaml).unwrap_err();
             assert!(e.contains(needle), "{yaml:?}: {e}");
+        }
+    }
+
+    /// Every row of the engine's table is read from its path (and the
+    /// aliases from theirs): the reader knows no parameter by itself.
+    #[test]
+    fn every_row_of_the_table_is_read_by_its_path() {
+        for row in fdcc::params::table::rows() {
+            let value = match row.kind {
+                fdcc::ParamKind::Flag => 1.0 - row.default_value(),
+                fdcc::ParamKind::Count => row.default_value() + 1.0,
+                // A small step from the default keeps the set valid (and
+                // a finite value where the default is none).
+                _ if row.default_value().is_infinite() => 2.0,
+                _ => row.default_value() + (0.01 * row.default_value().abs()).max(1e-3),
+            };
+            for path in std::iter::once(row.path).chain(row.aliases.iter().copied()) {
+                let text = match row.kind {
+                    fdcc::ParamKind::Flag => format!("{}", value == 1.0),
+                    _ => format!("{value:?}"),
+                };
+                // The path as nested YAML mappings.
+                let parts: Vec<&str> = path.split('/').collect();
+                let mut yaml = String::new();
+                for (depth, part) in parts.iter().enumerate() {
+                    yaml += &format!("{}{part}:", "  ".repeat(depth));
+                    yaml += if depth + 1 == parts.len() { " " } else { "\n" };
+                }
+                yaml += &text;
+                let (p, _) = parse(&yaml).unwrap_or_else(|e| panic!("{path}: {e}\n{yaml}"));
+                assert_eq!(row.get(&p), value, "{path}");
+            }
         }
     }
 }

@@ -504,6 +504,12 @@ pub fn convert(
         p.pd_p[i] = 1.0;
         p.damping[i] = fits[i].damping;
     }
+    // FZI clamps the pose error; the same force and torque cap FDCC's spring.
+    let cap = |k: &[f64]| k.iter().cloned().fold(0.0, f64::max);
+    p.max_spring_wrench = [
+        cap(&g.stiffness[..3]) * fzi::ERROR_CLAMP[0],
+        cap(&g.stiffness[3..]) * fzi::ERROR_CLAMP[1],
+    ];
     p.validate().map_err(|e| format!("{}: {e}", c.name))?;
     let mut warnings = Vec::new();
     if let Some(r) = robot {
@@ -529,7 +535,7 @@ pub fn convert(
         }
     } else {
         warnings.push(format!(
-            "{}: without --urdf the FZI model's link masses ({} kg each) are left out and no speed \
+            "{}: without --robot the FZI model's link masses ({} kg each) are left out and no speed \
              check is made; pass the robot's URDF for a closer match",
             c.name, g.link_mass
         ));
@@ -564,13 +570,25 @@ fn fmt(x: f64) -> String {
     }
 }
 
-fn group(name: &str, values: &[f64; 6]) -> String {
-    let parts: Vec<String> = AXES
-        .iter()
-        .zip(values)
-        .map(|(a, v)| format!("{a}: {}", fmt(*v)))
+/// The rows of the parameter table directly under `group` (e.g.
+/// `stiffness`, `pd_gains/trans_x`) as one flow mapping of their values in
+/// `p`, at `indent`: `  stiffness: {trans_x: 500, ...}`.
+fn table_group(p: &fdcc::Params, group: &str, indent: &str) -> String {
+    let prefix = format!("{group}/");
+    let parts: Vec<String> = fdcc::params::table::rows()
+        .filter_map(|r| {
+            let name = r.path.strip_prefix(&prefix)?;
+            (!name.contains('/')).then(|| format!("{name}: {}", fmt(r.get(p))))
+        })
         .collect();
-    format!("  {name}: {{{}}}\n", parts.join(", "))
+    let name = group.rsplit('/').next().unwrap_or(group);
+    format!("{indent}{name}: {{{}}}\n", parts.join(", "))
+}
+
+/// One row of the parameter table as `  path: value` (a top-level path).
+fn table_value(p: &fdcc::Params, path: &str) -> String {
+    let value = p.get(path).map_or_else(|e| e.to_string(), fmt);
+    format!("  {path}: {value}\n")
 }
 
 /// The FDCC YAML of one converted controller, every conversion explained.
@@ -664,33 +682,32 @@ pub fn to_yaml(
         }
     }
     out += "  # kept from FZI: the deflection under a push is F / K\n";
-    out += &group("stiffness", &p.stiffness);
+    out += &table_group(p, "stiffness", "  ");
     out += "  # 2 zeta K / omega: FDCC's damper stands for FZI's velocity factor and PD\n";
-    out += &group("damping", &p.damping);
+    out += &table_group(p, "damping", "  ");
     out += "  # apparent mass K / omega^2 = (m (1 + p) + links) / p (F_in of eq. 8 counts m once\n";
     out += "  # more); x sets m at p = 1, y and z their pd_gains\n";
-    out += &format!(
-        "  end_effector:\n    mass: {}\n    inertia: {{xx: {}, yy: {}, zz: {}}}\n",
-        fmt(p.end_effector_mass),
-        fmt(p.end_effector_inertia[0]),
-        fmt(p.end_effector_inertia[1]),
-        fmt(p.end_effector_inertia[2])
-    );
+    out += &format!("  end_effector:\n    mass: {}\n", fmt(p.end_effector_mass));
+    out += &table_group(p, "end_effector/inertia", "    ");
     out += "  pd_gains:\n";
-    for (i, axis) in AXES.iter().enumerate() {
-        out += &format!("    {axis}: {{p: {}, d: 0}}\n", fmt(p.pd_p[i]));
+    for axis in AXES {
+        out += &table_group(p, &format!("pd_gains/{axis}"), "    ");
     }
     out += "  # FDCC steps in real time, 20 steps or more per natural period; no iteration count\n";
-    out += "  solver: {error_scale: 1, iterations: 0}\n";
-    out += &format!("  internal_rate: {}\n", fmt(p.internal_rate));
+    out += &table_group(p, "solver", "  ");
+    out += &table_value(p, "internal_rate");
     out += "  # two orders of magnitude below the end effector\n";
-    out += &format!("  link_mass: {}\n", fmt(p.link_mass));
-    let force = g.stiffness[..3].iter().cloned().fold(0.0, f64::max) * fzi::ERROR_CLAMP[0];
-    let torque = g.stiffness[3..].iter().cloned().fold(0.0, f64::max) * fzi::ERROR_CLAMP[1];
-    out += &format!(
-        "  limits: {{spring_force: {}, spring_torque: {}}}\n",
-        fmt(force),
-        fmt(torque)
-    );
+    out += &table_value(p, "link_mass");
+    let limits = ["spring_force", "spring_torque"];
+    let parts: Vec<String> = limits
+        .iter()
+        .map(|l| {
+            format!(
+                "{l}: {}",
+                fmt(p.get(&format!("limits/{l}")).unwrap_or(f64::NAN))
+            )
+        })
+        .collect();
+    out += &format!("  limits: {{{}}}\n", parts.join(", "));
     Ok(out)
 }

@@ -331,7 +331,7 @@ fn speeds_beyond_the_urdf_joint_limits_are_warned_about() {
     // Without a robot there is no check, and it says so.
     let blind = migrate::convert(&c[0], 125.0, None).unwrap();
     assert!(
-        blind.warnings[0].contains("without --urdf"),
+        blind.warnings[0].contains("without --robot"),
         "{:?}",
         blind.warnings
     );

@@ -20,6 +20,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -140,6 +141,13 @@ class ComplianceCore {
   std::mutex live_mutex_;
   fdcc_params live_params_{};
   std::vector<std::unique_ptr<ReconfigureGroup>> reconfigure_;
+  /// The values the reconfigure groups edit, by table path (a deque: the
+  /// groups hold pointers to them).
+  struct LiveValue {
+    std::string path;
+    double value;
+  };
+  std::deque<LiveValue> live_values_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

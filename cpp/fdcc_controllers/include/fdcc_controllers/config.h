@@ -59,10 +59,10 @@ struct Config {
 /// itself (so they are not reported as unknown). Throws ConfigError.
 Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys = {});
 
-/// The ROS parameter name for the engine field an fdcc error message names,
-/// e.g. "invalid parameter `stiffness[0]`: ..." gives "stiffness/trans_x".
-/// Empty if the message names no field.
-std::string ros_parameter_of(const std::string& engine_message);
+/// The ROS name of the parameter the last failed fdcc call on this thread
+/// rejected (fdcc_last_error_parameter: its path in the engine's table),
+/// or "tcp_offset", the one engine parameter without a row.
+std::string last_error_parameter();
 
 /// The FZI axis names, in the engine's 6-vector order.
 extern const char* const kAxes[6];

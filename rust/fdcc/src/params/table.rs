@@ -54,6 +54,8 @@ pub struct ParamInfo {
     pub c_unit: &'static CStr,
     /// `doc`, NUL-terminated.
     pub c_doc: &'static CStr,
+    /// `aliases`, NUL-terminated.
+    pub c_aliases: &'static [&'static CStr],
     get: fn(&Params) -> f64,
     set: fn(&mut Params, f64),
 }
@@ -194,6 +196,7 @@ macro_rules! row {
             c_path: c(concat!($path, "\0")),
             c_unit: c(concat!($unit, "\0")),
             c_doc: c(concat!($doc, "\0")),
+            c_aliases: &[$(c(concat!($alias, "\0"))),*],
             get: $get,
             set: $set,
         }

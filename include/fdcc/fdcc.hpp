@@ -90,7 +90,7 @@ inline std::vector<ParamRow> param_table() {
   std::vector<ParamRow> rows;
   for (size_t i = 0; i < fdcc_param_count(); ++i) {
     fdcc_param_info info{};
-    check(fdcc_param_info_at(i, &info));
+    detail::check(fdcc_param_info_at(i, &info));
     ParamRow row;
     row.path = info.path;
     row.unit = info.unit;
@@ -99,7 +99,7 @@ inline std::vector<ParamRow> param_table() {
     row.max_value = info.max_value;
     row.default_value = info.default_value;
     row.live = info.live != 0;
-    check(fdcc_param_kind_at(i, &row.kind));
+    detail::check(fdcc_param_kind_at(i, &row.kind));
     for (size_t k = 0; const char* alias = fdcc_param_alias_at(i, k); ++k) row.aliases.emplace_back(alias);
     rows.push_back(std::move(row));
   }

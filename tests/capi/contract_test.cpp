@@ -826,7 +826,9 @@ TEST_F(Contract, TheParameterTableNamesEveryParameterByPath) {
     int32_t kind = -1;
     ASSERT_EQ(fdcc_param_kind_at(i, &kind), FDCC_OK);
     EXPECT_TRUE(kind == FDCC_PARAM_NUMBER || kind == FDCC_PARAM_FLAG || kind == FDCC_PARAM_COUNT);
-    if (kind == FDCC_PARAM_FLAG) EXPECT_TRUE(info.min_value == 0.0 && info.max_value == 1.0) << info.path;
+    if (kind == FDCC_PARAM_FLAG) {
+      EXPECT_TRUE(info.min_value == 0.0 && info.max_value == 1.0) << info.path;
+    }
   }
   fdcc_param_info none{};
   EXPECT_EQ(fdcc_param_info_at(count, &none), FDCC_ERR_INDEX);

@@ -9,6 +9,7 @@ pub mod config;
 pub mod experiments;
 pub mod fzi;
 pub mod migrate;
+pub mod params_doc;
 pub mod plot;
 pub mod report;
 pub mod robots;

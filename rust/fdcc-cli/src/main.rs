@@ -9,69 +9,97 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use fdcc_cli::cell::CellOptions;
 use fdcc_cli::run::Experiment;
-use fdcc_cli::{check, config, migrate, report, robots, run};
+use fdcc_cli::{check, config, migrate, params_doc, report, robots, run};
 
 #[derive(Parser, Debug)]
 #[command(
     name = "fdcc",
     version,
-    about = "Forward Dynamics Compliance Control: the paper's experiments in simulation"
+    about = "Forward Dynamics Compliance Control: the paper's experiments in simulation",
+    args_conflicts_with_subcommands = true
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// The experiments' options when no subcommand is given (all of them run).
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+/// A URDF of the user's own arm, its links and where it starts.
+#[derive(clap::Args, Debug, Default, Clone)]
+struct RobotArgs {
+    /// A URDF to run on instead of the embedded robots.
+    #[arg(long)]
+    robot: Option<PathBuf>,
+    /// Base link of --robot (default base_link, or robot_base_link of the YAML).
+    #[arg(long)]
+    base: Option<String>,
+    /// Tip (compliance) link of --robot (default tcp, or end_effector_link of the YAML).
+    #[arg(long)]
+    tip: Option<String>,
+    /// Start joint positions of --robot, comma separated (default: mid-range).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    q0: Option<Vec<f64>>,
+}
+
+/// What the experiments take.
+#[derive(clap::Args, Debug, Default, Clone)]
+struct RunArgs {
     /// Output directory for CSV, plots and summary.md.
-    #[arg(long, global = true, default_value = "fdcc-report")]
+    #[arg(long, default_value = "fdcc-report")]
     out: PathBuf,
     /// Parameters as a YAML file with the ROS controllers' names.
-    #[arg(long, global = true)]
+    #[arg(long)]
     params: Option<PathBuf>,
-    /// A URDF to run the position steps on instead of the embedded robots.
-    #[arg(long, global = true)]
-    robot: Option<PathBuf>,
-    /// Base link of --robot (default base_link, or robot_base_link of --params).
-    #[arg(long, global = true)]
-    base: Option<String>,
-    /// Tip (compliance) link of --robot (default tcp, or end_effector_link of --params).
-    #[arg(long, global = true)]
-    tip: Option<String>,
+    #[command(flatten)]
+    robot: RobotArgs,
     /// Force-torque sensor link of --robot (default: the tip).
-    #[arg(long, global = true)]
+    #[arg(long)]
     sensor: Option<String>,
-    /// Control rate of --robot (Hz, default 125); for migrate-fzi, the rate
-    /// the FZI controller ran at (required).
-    #[arg(long, global = true)]
+    /// Control rate of --robot (Hz, default 125).
+    #[arg(long)]
     rate: Option<f64>,
-    /// Start joint positions of --robot, comma separated (default: mid-range).
-    #[arg(long, global = true, value_delimiter = ',', allow_hyphen_values = true)]
-    q0: Option<Vec<f64>>,
     /// Servo time constant of the simulated position controller (s).
-    #[arg(long, global = true, default_value_t = 0.005)]
+    #[arg(long, default_value_t = 0.005)]
     lag: f64,
     /// Dead time of the simulated position controller (control cycles).
-    #[arg(long, global = true, default_value_t = 1)]
+    #[arg(long, default_value_t = 1)]
     delay: usize,
 }
 
 #[derive(Subcommand, Debug)]
 enum Command {
     /// All experiments (the default).
-    Run,
+    Run(RunArgs),
     /// Fig. 9: 50 mm position steps on every robot.
-    Steps,
+    Steps(RunArgs),
     /// Fig. 8: force control on a stiff plane (UR10).
-    Force,
+    Force(RunArgs),
     /// Fig. 7: noisy human shaking (KR16).
-    Shaking,
+    Shaking(RunArgs),
     /// Fig. 10: pulled into singularity (LWA4P).
-    Singularity,
+    Singularity(RunArgs),
     /// Section III-B: a seven-joint arm's elbow pushed and released, with
     /// and without the null-space posture spring.
-    Redundancy,
+    Redundancy(RunArgs),
     /// Print the chain, joints, limits and frames the engine reads from a URDF.
     CheckUrdf {
         /// The URDF file.
         file: PathBuf,
+        /// The chain's base link (default: the URDF's root, if it has one).
+        #[arg(long)]
+        base: Option<String>,
+        /// The chain's tip link (default: its leaf link, if it has one).
+        #[arg(long)]
+        tip: Option<String>,
+    },
+    /// Print the parameter table (every parameter's YAML/ROS path, unit,
+    /// default, range and meaning) as Markdown.
+    Params {
+        /// Rewrite the table in README.md (in the current directory) instead.
+        #[arg(long)]
+        update_readme: bool,
     },
     /// Convert FZI cartesian_controllers compliance controllers (a ROS 1 or
     /// ROS 2 YAML) to FDCC parameters that move the tool the same way at
@@ -80,26 +108,31 @@ enum Command {
     MigrateFzi {
         /// The FZI YAML.
         file: PathBuf,
+        /// The rate the FZI controller ran at (Hz; required).
+        #[arg(long)]
+        rate: Option<f64>,
         /// Only this controller of the file.
         #[arg(long)]
         controller: Option<String>,
         /// Write the FDCC YAML here (default: standard output).
         #[arg(long, short = 'o')]
         output: Option<PathBuf>,
+        #[command(flatten)]
+        robot: RobotArgs,
     },
 }
 
 /// `fdcc migrate-fzi`: the FDCC YAML, and the warnings on standard error.
 #[allow(clippy::print_stdout, clippy::print_stderr)]
 fn migrate_fzi(
-    cli: &Cli,
     file: &std::path::Path,
+    rate: Option<f64>,
     controller: Option<&str>,
     output: Option<&std::path::Path>,
+    robot_args: &RobotArgs,
 ) -> Result<(), String> {
-    let rate = cli
-        .rate
-        .ok_or("migrate-fzi needs --rate HZ: FZI's gains mean something only at a rate")?;
+    let rate =
+        rate.ok_or("migrate-fzi needs --rate HZ: FZI's gains mean something only at a rate")?;
     let text = std::fs::read_to_string(file)
         .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
     let controllers =
@@ -120,7 +153,7 @@ fn migrate_fzi(
                 .map(str::to_owned),
             ..config::Links::default()
         };
-        let robot = custom_robot(cli, &links)?;
+        let robot = custom_robot(robot_args, None, Some(rate), &links)?;
         let model = robot
             .as_ref()
             .map(robots::Robot::model)
@@ -147,7 +180,13 @@ fn migrate_fzi(
     Ok(())
 }
 
-fn custom_robot(cli: &Cli, links: &config::Links) -> Result<Option<robots::Robot>, String> {
+/// The user's robot of `--robot`, if given, with its sensor and rate.
+fn custom_robot(
+    cli: &RobotArgs,
+    sensor: Option<&str>,
+    rate: Option<f64>,
+    links: &config::Links,
+) -> Result<Option<robots::Robot>, String> {
     let Some(path) = &cli.robot else {
         return Ok(None);
     };
@@ -164,9 +203,8 @@ fn custom_robot(cli: &Cli, links: &config::Links) -> Result<Option<robots::Robot
         .or_else(|| links.compliance.clone())
         .or_else(|| links.tip.clone())
         .unwrap_or_else(|| "tcp".to_owned());
-    let sensor = cli
-        .sensor
-        .clone()
+    let sensor = sensor
+        .map(str::to_owned)
         .or_else(|| links.sensor.clone())
         .unwrap_or_else(|| tip.clone());
     let model = fdcc::Model::from_urdf(&urdf, &base, &tip)
@@ -201,32 +239,63 @@ fn custom_robot(cli: &Cli, links: &config::Links) -> Result<Option<robots::Robot
         base,
         tip,
         sensor,
-        rate: cli.rate.unwrap_or(125.0),
+        rate: rate.unwrap_or(125.0),
         q0,
     }))
 }
 
 #[allow(clippy::print_stdout)]
 fn main_inner(cli: &Cli) -> Result<bool, String> {
-    if let Some(Command::CheckUrdf { file }) = &cli.command {
-        let xml = std::fs::read_to_string(file)
-            .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
-        print!(
-            "{}",
-            check::check(&xml, cli.base.as_deref(), cli.tip.as_deref())?
-        );
-        return Ok(true);
+    let (which, args) = match &cli.command {
+        None => (Experiment::ALL.to_vec(), &cli.run),
+        Some(Command::Run(a)) => (Experiment::ALL.to_vec(), a),
+        Some(Command::Steps(a)) => (vec![Experiment::Steps], a),
+        Some(Command::Force(a)) => (vec![Experiment::Force], a),
+        Some(Command::Shaking(a)) => (vec![Experiment::Shaking], a),
+        Some(Command::Singularity(a)) => (vec![Experiment::Singularity], a),
+        Some(Command::Redundancy(a)) => (vec![Experiment::Redundancy], a),
+        Some(Command::CheckUrdf { file, base, tip }) => {
+            let xml = std::fs::read_to_string(file)
+                .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
+            print!("{}", check::check(&xml, base.as_deref(), tip.as_deref())?);
+            return Ok(true);
+        }
+        Some(Command::Params { update_readme }) => {
+            params_table(*update_readme)?;
+            return Ok(true);
+        }
+        Some(Command::MigrateFzi {
+            file,
+            rate,
+            controller,
+            output,
+            robot,
+        }) => {
+            migrate_fzi(file, *rate, controller.as_deref(), output.as_deref(), robot)?;
+            return Ok(true);
+        }
+    };
+    run_experiments(&which, args)
+}
+
+/// `fdcc params`: the parameter table, printed or written into README.md.
+#[allow(clippy::print_stdout)]
+fn params_table(update_readme: bool) -> Result<(), String> {
+    if !update_readme {
+        print!("{}", params_doc::markdown());
+        return Ok(());
     }
-    if let Some(Command::MigrateFzi {
-        file,
-        controller,
-        output,
-    }) = &cli.command
-    {
-        migrate_fzi(cli, file, controller.as_deref(), output.as_deref())?;
-        return Ok(true);
-    }
-    let (params, links) = match &cli.params {
+    let path = std::path::Path::new("README.md");
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read README.md: {e}"))?;
+    let fresh = params_doc::refreshed(&text)
+        .ok_or("README.md has no parameter table markers (see params_doc.rs)")?;
+    std::fs::write(path, fresh).map_err(|e| format!("cannot write README.md: {e}"))
+}
+
+/// The experiments `which` with the options `args`; whether all passed.
+#[allow(clippy::print_stdout)]
+fn run_experiments(which: &[Experiment], args: &RunArgs) -> Result<bool, String> {
+    let (params, links) = match &args.params {
         Some(p) => {
             let text = std::fs::read_to_string(p)
                 .map_err(|e| format!("cannot read {}: {e}", p.display()))?;
@@ -234,35 +303,26 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
         }
         None => (fdcc::Params::default(), config::Links::default()),
     };
-    let which: Vec<Experiment> = match cli.command {
-        None | Some(Command::Run) => Experiment::ALL.to_vec(),
-        Some(Command::Steps) => vec![Experiment::Steps],
-        Some(Command::Force) => vec![Experiment::Force],
-        Some(Command::Shaking) => vec![Experiment::Shaking],
-        Some(Command::Singularity) => vec![Experiment::Singularity],
-        Some(Command::Redundancy) => vec![Experiment::Redundancy],
-        Some(Command::CheckUrdf { .. } | Command::MigrateFzi { .. }) => Vec::new(),
-    };
-    let robots = match custom_robot(cli, &links)? {
+    let robots = match custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)? {
         Some(r) => vec![r],
         None => robots::all(),
     };
     let opts = CellOptions {
-        lag: cli.lag,
-        delay: cli.delay,
+        lag: args.lag,
+        delay: args.delay,
         ..CellOptions::default()
     };
     let started = std::time::Instant::now();
-    let rep = run::run(&which, &params, &opts, &robots, &cli.out, &|msg| {
+    let rep = run::run(which, &params, &opts, &robots, &args.out, &|msg| {
         println!("{msg}")
     })?;
     println!("\n{}", report::terminal(&rep.metrics));
     println!(
         "wrote {} files to {} in {:.1} s (open {}/summary.md)",
         rep.files.len(),
-        cli.out.display(),
+        args.out.display(),
         started.elapsed().as_secs_f64(),
-        cli.out.display()
+        args.out.display()
     );
     Ok(rep.metrics.iter().all(|m| m.pass))
 }

@@ -301,3 +301,57 @@ fn the_program_runs_and_checks_urdfs() {
     assert_eq!(run.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&run.stderr).contains("unknown parameter `bogus`"));
 }
+
+/// Each subcommand's --help offers only the options it uses.
+#[test]
+fn each_subcommand_offers_only_its_options() {
+    let exe = env!("CARGO_BIN_EXE_fdcc");
+    let help = |args: &[&str]| {
+        let out = std::process::Command::new(exe).args(args).output().unwrap();
+        assert!(out.status.success(), "{args:?}");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let experiment = [
+        "--out", "--params", "--robot", "--rate", "--lag", "--delay", "--sensor",
+    ];
+    for (command, has, lacks) in [
+        (
+            "steps",
+            &experiment[..],
+            &["--controller", "--update-readme"][..],
+        ),
+        (
+            "migrate-fzi",
+            &["--rate", "--robot", "--q0", "--controller", "--output"][..],
+            &["--lag", "--delay", "--out ", "--params", "--sensor"][..],
+        ),
+        (
+            "check-urdf",
+            &["--base", "--tip"][..],
+            &["--robot", "--rate", "--lag", "--params"][..],
+        ),
+        (
+            "params",
+            &["--update-readme"][..],
+            &["--robot", "--out ", "--params"][..],
+        ),
+    ] {
+        let text = help(&[command, "--help"]);
+        for option in has {
+            assert!(
+                text.contains(option),
+                "{command} --help lacks {option}:\n{text}"
+            );
+        }
+        for option in lacks {
+            assert!(
+                !text.contains(option),
+                "{command} --help offers {option}:\n{text}"
+            );
+        }
+    }
+    // The experiments' options still work without a subcommand.
+    assert!(help(&["--help"]).contains("--lag"));
+    let table = help(&["params"]);
+    assert!(table.contains("| `workspace/enabled` |"), "{table}");
+}

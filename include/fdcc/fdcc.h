@@ -709,6 +709,39 @@ fdcc_status fdcc_model_from_urdf(const char *urdf_xml,
                                  fdcc_model **model_out);
 
 /**
+ * As `fdcc_model_from_urdf`, with the chain extended below `tip_link` along
+ * fixed joints only (never past a moving joint) to one of the `n_links`
+ * links of `links` that hangs there, so that they are all on the chain: a
+ * force-torque sensor or a tool frame mounted below the flange. Links
+ * elsewhere leave the chain as from `fdcc_model_from_urdf` (check them with
+ * `fdcc_model_link_pose`). Not real-time safe.
+ *
+ * # Safety
+ * Strings NUL-terminated; `links` readable for `n_links` strings (NULL if
+ * `n_links` is 0); `model_out` writable.
+ */
+fdcc_status fdcc_model_from_urdf_with_links(const char *urdf_xml,
+                                            const char *base_link,
+                                            const char *tip_link,
+                                            const char *const *links,
+                                            size_t n_links,
+                                            fdcc_model **model_out);
+
+/**
+ * Whether the chain links `link_a` and `link_b` are rigidly attached (on
+ * one body of the chain: one constant transform between them at every
+ * posture): `*attached_out` is 1 or 0. `FDCC_ERR_UNKNOWN_LINK` if one is
+ * not on the chain. Not real-time safe.
+ *
+ * # Safety
+ * `model` live; strings NUL-terminated; `attached_out` writable.
+ */
+fdcc_status fdcc_model_rigidly_attached(const fdcc_model *model,
+                                        const char *link_a,
+                                        const char *link_b,
+                                        int32_t *attached_out);
+
+/**
  * Frees a model from `fdcc_model_from_urdf`; NULL is a no-op. Controllers
  * made from it keep their own copy. Not real-time safe.
  *

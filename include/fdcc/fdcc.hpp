@@ -119,6 +119,28 @@ class Model {
     return Model(raw);
   }
 
+  /// The chain from base_link down to tip_link, extended below the tip
+  /// along fixed joints to one of links that hangs there (a sensor or a
+  /// tool frame below the flange); see fdcc_model_from_urdf_with_links.
+  static Model from_urdf(const std::string& urdf_xml, const std::string& base_link, const std::string& tip_link,
+                         const std::vector<std::string>& links) {
+    detail::check_abi();
+    std::vector<const char*> names;
+    for (const std::string& l : links) names.push_back(l.c_str());
+    fdcc_model* raw = nullptr;
+    detail::check(fdcc_model_from_urdf_with_links(urdf_xml.c_str(), base_link.c_str(), tip_link.c_str(),
+                                                  names.data(), names.size(), &raw));
+    return Model(raw);
+  }
+
+  /// Whether two chain links ride on one body (a constant transform between
+  /// them at every posture). Throws if one is not on the chain.
+  bool rigidly_attached(const std::string& link_a, const std::string& link_b) const {
+    int32_t attached = 0;
+    detail::check(fdcc_model_rigidly_attached(get(), link_a.c_str(), link_b.c_str(), &attached));
+    return attached != 0;
+  }
+
   /// Number of moving joints.
   std::size_t dof() const {
     std::size_t n = 0;

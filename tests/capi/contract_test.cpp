@@ -881,3 +881,32 @@ TEST_F(Contract, TheParameterTableNamesEveryParameterByPath) {
   ASSERT_EQ(fdcc_controller_get_params(ctrl, &after), FDCC_OK);
   EXPECT_TRUE(same_params(after, before)) << "rejected parameters must not be applied";
 }
+
+// The engine finds a sensor below the flange and knows which frames ride on
+// one body (the ROS plugins no longer search or sample poses themselves).
+TEST(Urdf, LinksBelowTheTipJoinTheChainAndRigidityIsPerBody) {
+  const char* links[] = {"tcp", "sensor_link"};
+  fdcc_model* m = nullptr;
+  ASSERT_EQ(fdcc_model_from_urdf_with_links(ur10().c_str(), "base_link", "tool0", links, 2, &m), FDCC_OK)
+      << last_error();
+  size_t dof = 0;
+  ASSERT_EQ(fdcc_model_dof(m, &dof), FDCC_OK);
+  EXPECT_EQ(dof, 6u);
+  const double q[6] = {0.1, -1.0, 1.2, -1.5, -1.5, 0.3};
+  fdcc_pose pose{};
+  EXPECT_EQ(fdcc_model_link_pose(m, "tcp", q, 6, &pose), FDCC_OK) << "tcp is on the extended chain";
+  int32_t attached = -1;
+  ASSERT_EQ(fdcc_model_rigidly_attached(m, "tool0", "tcp", &attached), FDCC_OK);
+  EXPECT_EQ(attached, 1);
+  ASSERT_EQ(fdcc_model_rigidly_attached(m, "tool0", "upper_arm_link", &attached), FDCC_OK);
+  EXPECT_EQ(attached, 0);
+  EXPECT_EQ(fdcc_model_rigidly_attached(m, "tool0", "nowhere", &attached), FDCC_ERR_UNKNOWN_LINK);
+  EXPECT_NE(last_error().find("nowhere"), std::string::npos) << last_error();
+  EXPECT_EQ(fdcc_model_rigidly_attached(m, nullptr, "tcp", &attached), FDCC_ERR_NULL);
+  fdcc_model_free(m);
+  fdcc_model* none = nullptr;
+  EXPECT_EQ(fdcc_model_from_urdf_with_links(ur10().c_str(), "base_link", "tool0", nullptr, 1, &none), FDCC_ERR_NULL);
+  const char* many[17] = {};
+  EXPECT_EQ(fdcc_model_from_urdf_with_links(ur10().c_str(), "base_link", "tool0", many, 17, &none), FDCC_ERR_SIZE);
+  EXPECT_EQ(none, nullptr);
+}

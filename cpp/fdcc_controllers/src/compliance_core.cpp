@@ -24,11 +24,6 @@ fdcc_pose to_fdcc(const tf2::Transform& t) {
   return fdcc_pose{{t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z()}, {q.x(), q.y(), q.z(), q.w()}};
 }
 
-bool close(const tf2::Transform& a, const tf2::Transform& b) {
-  const tf2::Transform d = a.inverseTimes(b);
-  return d.getOrigin().length() < 1e-9 && std::abs(d.getRotation().getAngleShortestPath()) < 1e-9;
-}
-
 bool finite_pose(const geometry_msgs::Pose& p) {
   for (double v : {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y, p.orientation.z,
                    p.orientation.w}) {
@@ -104,11 +99,12 @@ void ComplianceCore::build_engine() {
   const Config& c = config_;
   // The engine's chain must hold all three links. The sensor (and the
   // compliance frame) often hang below the end effector on fixed joints
-  // (FZI allows that), so the chain may be extended to one of them as long
-  // as that adds no moving joint.
+  // (FZI allows that): the engine extends the chain to them as long as
+  // that adds no moving joint.
   try {
-    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(c.robot_description, c.robot_base_link,
-                                                                  c.end_effector_link));
+    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(
+        c.robot_description, c.robot_base_link, c.end_effector_link,
+        {c.end_effector_link, c.compliance_ref_link, c.ft_sensor_ref_link}));
   } catch (const fdcc::Error& e) {
     switch (e.status()) {
       case FDCC_ERR_UNKNOWN_LINK:
@@ -118,26 +114,6 @@ void ComplianceCore::build_engine() {
         throw ConfigError("end_effector_link", e.what());
       default:
         throw ConfigError("robot_description", e.what());
-    }
-  }
-  auto holds_all_links = [&](const fdcc::Model& m) {
-    const std::vector<double> q(m.dof(), 0.0);
-    try {
-      for (const std::string* link : {&c.end_effector_link, &c.compliance_ref_link, &c.ft_sensor_ref_link}) {
-        m.link_pose(*link, q);
-      }
-      return true;
-    } catch (const fdcc::Error&) {
-      return false;
-    }
-  };
-  for (const std::string* tip : {&c.ft_sensor_ref_link, &c.compliance_ref_link}) {
-    if (holds_all_links(*model_)) break;
-    try {
-      auto longer = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(c.robot_description, c.robot_base_link, *tip));
-      if (longer->dof() == model_->dof() && holds_all_links(*longer)) model_ = std::move(longer);
-    } catch (const fdcc::Error&) {
-      // Not below the end effector; the controller below names the link.
     }
   }
   const std::vector<std::string> chain = model_->joint_names();
@@ -165,18 +141,16 @@ void ComplianceCore::build_engine() {
   }
   // The target_frame is the end effector's; the engine's target is the
   // compliance frame's. Both are on the chain; require them rigidly joined
-  // so that one constant transform converts between them.
+  // (on one body: the engine knows) so that one constant transform
+  // converts between them.
   const std::size_t n = chain.size();
-  std::vector<double> q(n, 0.0);
-  auto ee_to_compliance = [&] {
-    return to_tf(model_->link_pose(c.end_effector_link, q)).inverseTimes(to_tf(model_->link_pose(c.compliance_ref_link, q)));
-  };
-  ee_to_compliance_ = ee_to_compliance();
-  for (std::size_t i = 0; i < n; ++i) q[i] = 0.3 + 0.1 * static_cast<double>(i);
-  if (!close(ee_to_compliance(), ee_to_compliance_)) {
+  if (!model_->rigidly_attached(c.end_effector_link, c.compliance_ref_link)) {
     throw ConfigError("compliance_ref_link", "'" + c.compliance_ref_link + "' moves relative to end_effector_link '" +
                                                  c.end_effector_link + "'; it must be rigidly attached to it");
   }
+  const std::vector<double> q(n, 0.0);
+  ee_to_compliance_ =
+      to_tf(model_->link_pose(c.end_effector_link, q)).inverseTimes(to_tf(model_->link_pose(c.compliance_ref_link, q)));
   if (!c.posture.empty()) {
     // nullspace/posture is in the order of joints; the engine's is the chain's.
     std::vector<double> rest(n, 0.0);

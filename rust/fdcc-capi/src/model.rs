@@ -4,8 +4,9 @@
 use std::ffi::{CStr, CString, c_char};
 
 use crate::status::{
-    FDCC_ERR_INDEX, FDCC_ERR_INVALID_PARAM, FDCC_ERR_NON_FINITE, FDCC_ERR_UNKNOWN_LINK,
-    FDCC_ERR_UTF8, FDCC_OK, Failure, RtEngine, fail, fail_engine, fdcc_status,
+    FDCC_ERR_INDEX, FDCC_ERR_INVALID_PARAM, FDCC_ERR_NON_FINITE, FDCC_ERR_NULL, FDCC_ERR_SIZE,
+    FDCC_ERR_UNKNOWN_LINK, FDCC_ERR_UTF8, FDCC_OK, Failure, RtEngine, fail, fail_engine,
+    fdcc_status,
 };
 use crate::types::{fdcc_params, fdcc_pose, fdcc_wrench};
 use crate::{expect_len, ffi_guard, input, non_null, output};
@@ -45,32 +46,135 @@ pub unsafe extern "C" fn fdcc_model_from_urdf(
     model_out: *mut *mut fdcc_model,
 ) -> fdcc_status {
     ffi_guard!("fdcc_model_from_urdf", {
-        non_null!(urdf_xml, base_link, tip_link, model_out);
+        // SAFETY: forwarded contract (no links).
+        unsafe { from_urdf(urdf_xml, base_link, tip_link, &[], model_out) }
+    })
+}
+
+/// As `fdcc_model_from_urdf`, with the chain extended below `tip_link` along
+/// fixed joints only (never past a moving joint) to one of the `n_links`
+/// links of `links` that hangs there, so that they are all on the chain: a
+/// force-torque sensor or a tool frame mounted below the flange. Links
+/// elsewhere leave the chain as from `fdcc_model_from_urdf` (check them with
+/// `fdcc_model_link_pose`). Not real-time safe.
+///
+/// # Safety
+/// Strings NUL-terminated; `links` readable for `n_links` strings (NULL if
+/// `n_links` is 0); `model_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_from_urdf_with_links(
+    urdf_xml: *const c_char,
+    base_link: *const c_char,
+    tip_link: *const c_char,
+    links: *const *const c_char,
+    n_links: usize,
+    model_out: *mut *mut fdcc_model,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_from_urdf_with_links", {
+        const MAX_LINKS: usize = 16;
+        if n_links > MAX_LINKS {
+            return fail(
+                FDCC_ERR_SIZE,
+                Failure::Static("fdcc_model_from_urdf_with_links takes at most 16 links"),
+            );
+        }
+        if n_links > 0 {
+            non_null!(links);
+        }
+        let mut names = [""; MAX_LINKS];
+        for (i, name) in names.iter_mut().enumerate().take(n_links) {
+            // SAFETY: readable for n_links entries by contract.
+            let p = unsafe { *links.add(i) };
+            if p.is_null() {
+                return fail(FDCC_ERR_NULL, Failure::Null("links[i]"));
+            }
+            // SAFETY: NUL-terminated by contract.
+            match unsafe { text(p, "links[i]") } {
+                Ok(t) => *name = t,
+                Err(s) => return s,
+            }
+        }
+        // SAFETY: forwarded contract.
+        unsafe { from_urdf(urdf_xml, base_link, tip_link, &names[..n_links], model_out) }
+    })
+}
+
+/// The model of both constructors.
+///
+/// # Safety
+/// As `fdcc_model_from_urdf`.
+unsafe fn from_urdf(
+    urdf_xml: *const c_char,
+    base_link: *const c_char,
+    tip_link: *const c_char,
+    links: &[&str],
+    model_out: *mut *mut fdcc_model,
+) -> fdcc_status {
+    non_null!(urdf_xml, base_link, tip_link, model_out);
+    // SAFETY: checked non-NULL; NUL-terminated by contract.
+    let strings = unsafe {
+        (
+            text(urdf_xml, "urdf_xml"),
+            text(base_link, "base_link"),
+            text(tip_link, "tip_link"),
+        )
+    };
+    let (xml, base, tip) = match strings {
+        (Ok(x), Ok(b), Ok(t)) => (x, b, t),
+        (Err(s), _, _) | (_, Err(s), _) | (_, _, Err(s)) => return s,
+    };
+    let model = match engine::Model::from_urdf_with_links(xml, base, tip, links) {
+        Ok(m) => m,
+        Err(e) => return fail_engine(e),
+    };
+    let names = model
+        .joints()
+        .iter()
+        .map(|j| CString::new(j.name.replace('\0', " ")).unwrap_or_default())
+        .collect();
+    let boxed = Box::new(fdcc_model { model, names });
+    // SAFETY: checked non-NULL.
+    unsafe { *model_out = Box::into_raw(boxed) };
+    FDCC_OK
+}
+
+/// Whether the chain links `link_a` and `link_b` are rigidly attached (on
+/// one body of the chain: one constant transform between them at every
+/// posture): `*attached_out` is 1 or 0. `FDCC_ERR_UNKNOWN_LINK` if one is
+/// not on the chain. Not real-time safe.
+///
+/// # Safety
+/// `model` live; strings NUL-terminated; `attached_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_model_rigidly_attached(
+    model: *const fdcc_model,
+    link_a: *const c_char,
+    link_b: *const c_char,
+    attached_out: *mut i32,
+) -> fdcc_status {
+    ffi_guard!("fdcc_model_rigidly_attached", {
+        non_null!(model, link_a, link_b, attached_out);
         // SAFETY: checked non-NULL; NUL-terminated by contract.
-        let strings = unsafe {
-            (
-                text(urdf_xml, "urdf_xml"),
-                text(base_link, "base_link"),
-                text(tip_link, "tip_link"),
-            )
+        let (a, b) = match unsafe { (text(link_a, "link_a"), text(link_b, "link_b")) } {
+            (Ok(a), Ok(b)) => (a, b),
+            (Err(s), _) | (_, Err(s)) => return s,
         };
-        let (xml, base, tip) = match strings {
-            (Ok(x), Ok(b), Ok(t)) => (x, b, t),
-            (Err(s), _, _) | (_, Err(s), _) | (_, _, Err(s)) => return s,
-        };
-        let model = match engine::Model::from_urdf(xml, base, tip) {
-            Ok(m) => m,
-            Err(e) => return fail_engine(e),
-        };
-        let names = model
-            .joints()
-            .iter()
-            .map(|j| CString::new(j.name.replace('\0', " ")).unwrap_or_default())
-            .collect();
-        let boxed = Box::new(fdcc_model { model, names });
-        // SAFETY: checked non-NULL.
-        unsafe { *model_out = Box::into_raw(boxed) };
-        FDCC_OK
+        // SAFETY: checked non-NULL; live by contract.
+        let m = unsafe { &(*model).model };
+        match m.rigidly_attached(a, b) {
+            Some(attached) => {
+                // SAFETY: checked non-NULL; writable by contract.
+                unsafe { *attached_out = i32::from(attached) };
+                FDCC_OK
+            }
+            None => {
+                let name = if m.frame_id(a).is_none() { a } else { b };
+                fail_engine(engine::Error::UnknownLink {
+                    name: name.to_owned(),
+                    role: "link (not on the chain)",
+                })
+            }
+        }
     })
 }
 

@@ -215,6 +215,14 @@ impl Model {
         &self.frames[id.0]
     }
 
+    /// Whether the chain frames `a` and `b` ride on one body (one constant
+    /// transform between them at every posture), or `None` if one is not
+    /// on the chain.
+    pub fn rigidly_attached(&self, a: &str, b: &str) -> Option<bool> {
+        let body = |l| self.frame_id(l).map(|id| self.frame(id).body);
+        Some(body(a)? == body(b)?)
+    }
+
     /// The base link frame.
     pub fn base(&self) -> FrameId {
         FrameId(0)

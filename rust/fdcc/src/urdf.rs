@@ -81,6 +81,35 @@ impl Model {
         }
         Ok(Model::from_parts(joints, inertias, frames))
     }
+
+    /// The chain from `base_link` to `tip_link`, extended to one of
+    /// `links` that hangs below the tip on fixed joints only (a force-torque
+    /// sensor or a tool frame mounted below the flange), so that `links`
+    /// are on the chain without adding a moving joint. Links that are
+    /// elsewhere (not below the tip, or behind a moving joint) leave the
+    /// chain as it is; the caller names them ([`Model::frame_id`]).
+    pub fn from_urdf_with_links(
+        urdf_xml: &str,
+        base_link: &str,
+        tip_link: &str,
+        links: &[&str],
+    ) -> Result<Model> {
+        let model = Model::from_urdf(urdf_xml, base_link, tip_link)?;
+        let holds = |m: &Model| links.iter().all(|l| m.frame_id(l).is_some());
+        if holds(&model) {
+            return Ok(model);
+        }
+        for link in links.iter().filter(|l| model.frame_id(l).is_none()) {
+            // Not below the tip: the caller reports the link.
+            if let Ok(longer) = Model::from_urdf(urdf_xml, base_link, link)
+                && longer.dof() == model.dof()
+                && holds(&longer)
+            {
+                return Ok(longer);
+            }
+        }
+        Ok(model)
+    }
 }
 
 /// The joints from `base_link` down to `tip_link`, base first; every

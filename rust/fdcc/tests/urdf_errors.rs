@@ -204,3 +204,37 @@ fn joints_naming_undefined_links_or_sharing_a_child_are_rejected() {
             .contains("child of more than one joint")
     );
 }
+
+/// A sensor hanging below the flange on fixed joints joins the chain; a
+/// link behind a moving joint, or not below the tip, does not. Frames on
+/// one body are rigidly attached; across a moving joint they are not.
+#[test]
+fn links_below_the_tip_join_the_chain_and_rigidity_is_per_body() {
+    let urdf = include_str!("../../../robots/ur10.urdf");
+    let short = fdcc::Model::from_urdf(urdf, "base_link", "tool0").unwrap();
+    assert!(short.frame_id("sensor_link").is_none() || short.frame_id("tcp").is_none());
+    let m = fdcc::Model::from_urdf_with_links(
+        urdf,
+        "base_link",
+        "tool0",
+        &["tool0", "tcp", "sensor_link"],
+    )
+    .unwrap();
+    assert_eq!(m.dof(), short.dof());
+    for link in ["tool0", "tcp", "sensor_link"] {
+        assert!(m.frame_id(link).is_some(), "{link}");
+    }
+    assert_eq!(m.rigidly_attached("tool0", "tcp"), Some(true));
+    assert_eq!(m.rigidly_attached("tool0", "upper_arm_link"), Some(false));
+    assert_eq!(m.rigidly_attached("tool0", "nowhere"), None);
+    // A link above the tip stays where it is; one on another branch is left out.
+    let same = fdcc::Model::from_urdf_with_links(
+        urdf,
+        "base_link",
+        "tool0",
+        &["upper_arm_link", "world_x"],
+    )
+    .unwrap();
+    assert_eq!(same.frames().len(), short.frames().len());
+    assert!(same.frame_id("world_x").is_none());
+}

@@ -998,6 +998,13 @@ fdcc_status fdcc_last_status(void);
  */
 const char *fdcc_last_error_parameter(void);
 
+/**
+ * The link the last failed call on the calling thread named (an unknown
+ * link, or one not on the chain), or NULL if that failure named none.
+ * Valid until the next fdcc call on this thread. Real-time safe.
+ */
+const char *fdcc_last_error_link(void);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -910,3 +910,20 @@ TEST(Urdf, LinksBelowTheTipJoinTheChainAndRigidityIsPerBody) {
   EXPECT_EQ(fdcc_model_from_urdf_with_links(ur10().c_str(), "base_link", "tool0", many, 17, &none), FDCC_ERR_SIZE);
   EXPECT_EQ(none, nullptr);
 }
+
+// A failure that names a link says which one, without parsing the message.
+TEST(Urdf, TheLinkAFailureNamesIsGivenByName) {
+  fdcc_model* m = nullptr;
+  EXPECT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "no_such_tip", &m), FDCC_ERR_UNKNOWN_LINK);
+  ASSERT_NE(fdcc_last_error_link(), nullptr);
+  EXPECT_STREQ(fdcc_last_error_link(), "no_such_tip");
+  ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &m), FDCC_OK);
+  fdcc_params p = fdcc_params_default();
+  fdcc_controller* c = nullptr;
+  EXPECT_NE(fdcc_controller_new(m, "tcp", "camera_link", &p, &c), FDCC_OK);
+  EXPECT_STREQ(fdcc_last_error_link(), "camera_link");
+  p.damping[0] = -1.0;
+  EXPECT_EQ(fdcc_controller_new(m, "tcp", "sensor_link", &p, &c), FDCC_ERR_INVALID_PARAM);
+  EXPECT_EQ(fdcc_last_error_link(), nullptr) << "a parameter failure names no link";
+  fdcc_model_free(m);
+}

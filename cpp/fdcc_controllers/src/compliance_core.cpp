@@ -72,9 +72,11 @@ const char* status_name(fdcc_status s) {
 }
 
 /// Which of the two link parameters an engine message about links refers to.
-std::string which_link(const std::string& message, const std::string& first_key, const std::string& first,
-                       const std::string& second_key) {
-  return message.find("`" + first + "`") != std::string::npos ? first_key : second_key;
+/// The parameter of the link the last fdcc failure named
+/// (fdcc_last_error_link): first_key if it is first, else second_key.
+std::string which_link(const std::string& first_key, const std::string& first, const std::string& second_key) {
+  const char* link = fdcc_last_error_link();
+  return link && first == link ? first_key : second_key;
 }
 
 }  // namespace
@@ -108,7 +110,7 @@ void ComplianceCore::build_engine() {
   } catch (const fdcc::Error& e) {
     switch (e.status()) {
       case FDCC_ERR_UNKNOWN_LINK:
-        throw ConfigError(which_link(e.what(), "end_effector_link", c.end_effector_link, "robot_base_link"),
+        throw ConfigError(which_link("end_effector_link", c.end_effector_link, "robot_base_link"),
                           e.what());
       case FDCC_ERR_CHAIN:
         throw ConfigError("end_effector_link", e.what());
@@ -136,7 +138,7 @@ void ComplianceCore::build_engine() {
     ctrl_ = std::make_unique<fdcc::Controller>(*model_, c.compliance_ref_link, c.ft_sensor_ref_link, c.params);
   } catch (const fdcc::Error& e) {
     if (e.status() == FDCC_ERR_INVALID_PARAM) throw ConfigError(last_error_parameter(), e.what());
-    throw ConfigError(which_link(e.what(), "compliance_ref_link", c.compliance_ref_link, "ft_sensor_ref_link"),
+    throw ConfigError(which_link("compliance_ref_link", c.compliance_ref_link, "ft_sensor_ref_link"),
                       e.what());
   }
   // The target_frame is the end effector's; the engine's target is the

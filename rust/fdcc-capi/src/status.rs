@@ -134,6 +134,11 @@ thread_local! {
     static LAST: Cell<Option<(fdcc_status, Failure)>> = const { Cell::new(None) };
     static TEXT: RefCell<Option<CString>> = const { RefCell::new(None) };
     static PARAMETER: Cell<Option<&'static CStr>> = const { Cell::new(None) };
+    /// The link the last failure named (non-real-time failures only), and
+    /// whether the last failure is that one: the real-time path only clears
+    /// the flag, never frees the string.
+    static LINK: RefCell<Option<CString>> = const { RefCell::new(None) };
+    static LINK_VALID: Cell<bool> = const { Cell::new(false) };
 }
 
 /// Records `failure` as this thread's last error and returns `status`; a
@@ -146,6 +151,7 @@ pub(crate) fn fail(status: fdcc_status, failure: Failure) -> fdcc_status {
         _ => None,
     };
     PARAMETER.with(|p| p.set(parameter));
+    LINK_VALID.with(|v| v.set(false));
     LAST.with(|l| l.set(Some((status, failure))));
     status
 }
@@ -202,7 +208,13 @@ pub(crate) fn fail_engine(e: engine::Error) -> fdcc_status {
         _ => FDCC_ERR_URDF,
     };
     set_text(&e.to_string());
-    fail(status, Failure::Text)
+    let status = fail(status, Failure::Text);
+    if let E::UnknownLink { name, .. } | E::LinkNotOnChain { name, .. } = &e {
+        let c = CString::new(name.replace('\0', " ")).unwrap_or_default();
+        LINK.with(|l| *l.borrow_mut() = Some(c));
+        LINK_VALID.with(|v| v.set(true));
+    }
+    status
 }
 
 fn set_text(text: &str) {
@@ -268,4 +280,15 @@ pub extern "C" fn fdcc_last_error_parameter() -> *const c_char {
     PARAMETER
         .with(Cell::get)
         .map_or(std::ptr::null(), CStr::as_ptr)
+}
+
+/// The link the last failed call on the calling thread named (an unknown
+/// link, or one not on the chain), or NULL if that failure named none.
+/// Valid until the next fdcc call on this thread. Real-time safe.
+#[unsafe(no_mangle)]
+pub extern "C" fn fdcc_last_error_link() -> *const c_char {
+    if !LINK_VALID.with(Cell::get) {
+        return std::ptr::null();
+    }
+    LINK.with(|l| l.borrow().as_ref().map_or(std::ptr::null(), |c| c.as_ptr()))
 }

@@ -601,7 +601,7 @@ fdcc_status fdcc_controller_set_target_wrench(fdcc_controller *ctrl, const fdcc_
 
 /**
  * Moves the target pose at `twist` `[vx, vy, vz, wx, wy, wz]` (m/s, rad/s),
- * in the base frame's axes (`frame_is_compliance` 0) or in the target's own
+ * in the base frame's axes (`in_compliance_frame` 0) or in the target's own
  * (1: a tool-frame jog), integrated in the internal steps. A dead-man: the
  * target moves for at most `twist_timeout` of the updates' time after this
  * call; call it every cycle to keep going, with zeros to stop at once.
@@ -614,7 +614,7 @@ fdcc_status fdcc_controller_set_target_wrench(fdcc_controller *ctrl, const fdcc_
  */
 fdcc_status fdcc_controller_set_target_twist(fdcc_controller *ctrl,
                                              const double *twist,
-                                             int32_t frame_is_compliance);
+                                             int32_t in_compliance_frame);
 
 /**
  * Stores the last sensor reading (tool weight removed) as the bias to

@@ -297,8 +297,8 @@ class Controller {
   /// Move the target at twist [vx vy vz wx wy wz] (base axes, or the
   /// target's own); a dead-man stops it twist_timeout after the last call.
   /// Real-time safe.
-  fdcc_status set_target_twist(const double twist[6], bool in_target_frame = false) noexcept {
-    return fdcc_controller_set_target_twist(ctrl_.get(), twist, in_target_frame ? 1 : 0);
+  fdcc_status set_target_twist(const double twist[6], bool in_compliance_frame = false) noexcept {
+    return fdcc_controller_set_target_twist(ctrl_.get(), twist, in_compliance_frame ? 1 : 0);
   }
 
   /// Store the current sensor reading as bias. Real-time safe.

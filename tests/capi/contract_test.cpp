@@ -497,7 +497,7 @@ TEST_F(Contract, ATargetTwistMovesTheTargetUntilItsDeadManStopsIt) {
   EXPECT_NE(last_error().find("twist"), std::string::npos) << last_error();
   const double twist[6] = {0.05, 0, 0, 0, 0, 0};
   EXPECT_EQ(fdcc_controller_set_target_twist(ctrl, twist, 2), FDCC_ERR_INVALID_PARAM);
-  EXPECT_NE(last_error().find("frame_is_compliance"), std::string::npos) << last_error();
+  EXPECT_NE(last_error().find("in_compliance_frame"), std::string::npos) << last_error();
   // 2 s of a 50 mm/s stream in base axes, then nothing: the dead-man (0.1 s).
   double cmd[6];
   std::copy(std::begin(q), std::end(q), cmd);

@@ -322,7 +322,7 @@ void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr
   }
   const std::string& frame = msg->header.frame_id;
   if (frame == config_.compliance_ref_link) {
-    request.in_target = 1;  // a tool-frame jog
+    request.in_compliance_frame = 1;  // a tool-frame jog
   } else if (!frame.empty() && frame != config_.robot_base_link) {
     ROS_WARN_THROTTLE(1.0, "%s: target_twist in frame '%s' rejected: it must be in '%s' or '%s'", ns_.c_str(),
                       frame.c_str(), config_.robot_base_link.c_str(), config_.compliance_ref_link.c_str());
@@ -519,7 +519,7 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
   if (target_wrench_.read(wrench)) ctrl_->set_target_wrench(wrench);
   TwistRequest twist;
   // Each message restarts the engine's dead-man (twist_timeout).
-  if (twist_in_.read(twist)) ctrl_->set_target_twist(twist.twist, twist.in_target != 0);
+  if (twist_in_.read(twist)) ctrl_->set_target_twist(twist.twist, twist.in_compliance_frame != 0);
   PostureRequest posture;
   if (posture_in_.read(posture)) {
     // Checked by the callback.

@@ -357,7 +357,7 @@ pub unsafe extern "C" fn fdcc_controller_set_target_wrench(
 }
 
 /// Moves the target pose at `twist` `[vx, vy, vz, wx, wy, wz]` (m/s, rad/s),
-/// in the base frame's axes (`frame_is_compliance` 0) or in the target's own
+/// in the base frame's axes (`in_compliance_frame` 0) or in the target's own
 /// (1: a tool-frame jog), integrated in the internal steps. A dead-man: the
 /// target moves for at most `twist_timeout` of the updates' time after this
 /// call; call it every cycle to keep going, with zeros to stop at once.
@@ -371,19 +371,20 @@ pub unsafe extern "C" fn fdcc_controller_set_target_wrench(
 pub unsafe extern "C" fn fdcc_controller_set_target_twist(
     ctrl: *mut fdcc_controller,
     twist: *const f64,
-    frame_is_compliance: i32,
+    in_compliance_frame: i32,
 ) -> fdcc_status {
     non_null!(twist);
     // SAFETY: forwarded contract.
     unsafe {
         with_controller(ctrl, "fdcc_controller_set_target_twist", false, |c| {
-            let in_target = match crate::types::flag("frame_is_compliance", frame_is_compliance) {
-                Ok(b) => b,
-                Err(status) => return status,
-            };
+            let in_compliance_frame =
+                match crate::types::flag("in_compliance_frame", in_compliance_frame) {
+                    Ok(b) => b,
+                    Err(status) => return status,
+                };
             let t: [f64; 6] = std::array::from_fn(|i| *twist.add(i));
             c.inner
-                .set_target_twist(&t, in_target)
+                .set_target_twist(&t, in_compliance_frame)
                 .map_or_else(fail_engine, |()| FDCC_OK)
         })
     }

@@ -12,12 +12,17 @@ use fdcc::{Controller, Params, Transform};
 
 /// Streams `twist` at 125 Hz for `seconds`, the robot following ideally;
 /// returns the commanded tool poses after each update.
-fn stream(c: &mut Controller, twist: [f64; 6], in_target: bool, seconds: f64) -> Vec<Transform> {
+fn stream(
+    c: &mut Controller,
+    twist: [f64; 6],
+    in_compliance_frame: bool,
+    seconds: f64,
+) -> Vec<Transform> {
     let period = 1.0 / UR10.rate;
     let mut rule = NoJump::new(c);
     let mut poses = Vec::new();
     for _ in 0..(seconds * UR10.rate).round() as usize {
-        c.set_target_twist(&twist, in_target).unwrap();
+        c.set_target_twist(&twist, in_compliance_frame).unwrap();
         let q = c.q_command().to_vec();
         c.update(&q, &[0.0; 6], period).unwrap();
         rule.check(c, &q, period).unwrap();

@@ -83,7 +83,7 @@ class ComplianceCore {
   /// A target twist message: [v; w], base axes or the target's own.
   struct TwistRequest {
     double twist[6];
-    std::int32_t in_target;
+    std::int32_t in_compliance_frame;
   };
 
   void build_engine();

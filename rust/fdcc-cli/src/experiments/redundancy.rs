@@ -1,0 +1,255 @@
+//! Section III-B: a seven-joint arm's elbow pushed and released, with
+//! and without the null-space posture spring.
+
+use fdcc::spatial::log_rotation;
+use fdcc::{Params, Transform};
+
+use super::{Figure, Outcome, Panel, Table, cols, metric};
+use crate::cell::{Cell, CellOptions};
+use crate::robots::{self, Robot};
+
+/// The posture spring of the redundancy experiment (N m/rad): with the
+/// default joint damping of 0.1 N m s/rad a time constant of 0.2 s.
+pub const POSTURE_STIFFNESS: f64 = 0.5;
+
+/// What one run of the redundancy experiment recorded per cycle: time, the
+/// joints' distance from the rest posture (rad), and the commanded tool's
+/// distance from its target (mm, mrad).
+struct RedundancyRun {
+    rows: Vec<[f64; 4]>,
+    pushed: f64,
+}
+
+/// The arm's self-motion direction at `q`: the unit joint vector the tool
+/// frame's Jacobian maps to zero (the eigenvector of `J^T J` with the
+/// smallest eigenvalue), signed like `previous`.
+fn self_motion_direction(
+    model: &fdcc::Model,
+    data: &mut fdcc::Data,
+    tool: fdcc::FrameId,
+    q: &[f64],
+    previous: &[f64],
+) -> Vec<f64> {
+    if fdcc::forward_kinematics(model, data, q).is_err() {
+        return previous.to_vec();
+    }
+    let j = fdcc::jacobian(model, data, tool);
+    let eig = (j.transpose() * j).symmetric_eigen();
+    let k = (0..eig.eigenvalues.len())
+        .min_by(|a, b| eig.eigenvalues[*a].total_cmp(&eig.eigenvalues[*b]))
+        .unwrap_or(0);
+    let mut dir: Vec<f64> = eig.eigenvectors.column(k).iter().copied().collect();
+    let along: f64 = dir.iter().zip(previous).map(|(a, b)| a * b).sum();
+    if along < 0.0 {
+        dir.iter_mut().for_each(|d| *d = -*d);
+    }
+    dir
+}
+
+/// Newton steps that bring the pose of `tool` at `q` onto `target` (the
+/// self-motion path leaves it by the path's curvature).
+fn onto_pose(
+    model: &fdcc::Model,
+    data: &mut fdcc::Data,
+    tool: fdcc::FrameId,
+    target: &Transform,
+    q: &mut [f64],
+) {
+    for _ in 0..3 {
+        if fdcc::forward_kinematics(model, data, q).is_err() {
+            return;
+        }
+        let pose = fdcc::frame_pose(model, data, tool);
+        let dp = target.pos - pose.pos;
+        let dr = log_rotation(&(target.rot * pose.rot.transpose()));
+        let e = fdcc::spatial::join(&dp, &dr);
+        let j = fdcc::jacobian(model, data, tool);
+        if let Ok(pinv) = j.clone().pseudo_inverse(1e-12) {
+            let step = pinv * e;
+            for (q, s) in q.iter_mut().zip(step.iter()) {
+                *q += s;
+            }
+        }
+    }
+}
+
+/// One run: the tool held at its start pose; from 0.5 s to 1.5 s a hand
+/// moves the elbow along the arm's self-motion at 0.3 rad/s (it sets the
+/// virtual model's joints on that path every cycle, the tool kept on its
+/// target by Newton steps), then lets go.
+fn redundancy_run(
+    robot: &Robot,
+    params: &Params,
+    opts: &CellOptions,
+) -> Result<RedundancyRun, String> {
+    let mut cell = Cell::new(robot, params, opts)?;
+    let model = robot.model().map_err(|e| e.to_string())?;
+    let tool = model.frame_id(&robot.tip).ok_or("no tool frame")?;
+    let mut data = fdcc::Data::new(&model);
+    let mut kin = crate::sim::Kinematics::new(&model);
+    let target = *cell.ctrl.target_pose();
+    let rest = robot.q0.clone();
+    let mut dir = vec![0.0; rest.len()];
+    dir[0] = 1.0;
+    let mut hand = rest.clone();
+    let (mut rows, mut pushed) = (Vec::new(), 0.0_f64);
+    let period = cell.period();
+    for k in 0..(5.0 * robot.rate).round() as usize {
+        let t = k as f64 * period;
+        if (0.5..1.5).contains(&t) {
+            let speed = 0.3;
+            dir = self_motion_direction(&model, &mut data, tool, &hand, &dir);
+            let before = hand.clone();
+            for (h, d) in hand.iter_mut().zip(&dir) {
+                *h += d * speed * period;
+            }
+            onto_pose(&model, &mut data, tool, &target, &mut hand);
+            let qd: Vec<f64> = hand
+                .iter()
+                .zip(&before)
+                .map(|(a, b)| (a - b) / period)
+                .collect();
+            cell.ctrl
+                .set_virtual_state(&hand, &qd)
+                .map_err(|e| e.to_string())?;
+        }
+        cell.step(&[0.0; 6])?;
+        let q = cell.ctrl.q_command().to_vec();
+        let away = q
+            .iter()
+            .zip(&rest)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        if t < 1.5 {
+            pushed = pushed.max(away);
+        }
+        let pose = kin.pose(&q, tool);
+        let dp = (pose.pos - target.pos).norm() * 1e3;
+        let dr = log_rotation(&(target.rot * pose.rot.transpose())).norm() * 1e3;
+        rows.push([cell.t, away, dp, dr]);
+    }
+    Ok(RedundancyRun { rows, pushed })
+}
+
+/// Section III-B (redundant robots): the virtual model resolves a redundant
+/// arm's redundancy by its own inertia, so an elbow pushed away stays where
+/// it ended up; the null-space posture spring brings it back without moving
+/// the tool.
+pub fn redundancy(
+    params: &Params,
+    opts: &CellOptions,
+    progress: &dyn Fn(&str),
+) -> Result<Outcome, String> {
+    let exp = "III-B redundancy";
+    let robot = robots::arm7();
+    progress(&format!("{exp}: {}", robot.name));
+    // Nothing touches the tool: a quiet sensor, so that what moves the tool
+    // is the controller's doing (sensor noise of 0.05 N alone moves it 0.1 mm
+    // at 500 N/m).
+    let opts = &CellOptions {
+        noise_force: 0.0,
+        noise_torque: 0.0,
+        ..opts.clone()
+    };
+    let free = redundancy_run(
+        &robot,
+        &Params {
+            nullspace_stiffness: 0.0,
+            ..*params
+        },
+        opts,
+    )?;
+    let sprung = redundancy_run(
+        &robot,
+        &Params {
+            nullspace_stiffness: POSTURE_STIFFNESS,
+            ..*params
+        },
+        opts,
+    )?;
+    let mut table = Table::new(&cols(&[
+        "t [s]",
+        "posture error free [rad]",
+        "posture error spring [rad]",
+        "tool error free [mm]",
+        "tool error spring [mm]",
+        "tool rotation error free [mrad]",
+        "tool rotation error spring [mrad]",
+    ]));
+    for (a, b) in free.rows.iter().zip(&sprung.rows) {
+        table
+            .rows
+            .push(vec![a[0], a[1], b[1], a[2], b[2], a[3], b[3]]);
+    }
+    let last = |r: &RedundancyRun| r.rows.last().map_or(f64::NAN, |row| row[1]);
+    let worst = |r: &RedundancyRun, i: usize| r.rows.iter().fold(0.0_f64, |m, row| m.max(row[i]));
+    let mut out = Outcome::default();
+    out.metrics.push(metric(
+        exp,
+        &robot.name,
+        "pushed elbow, no posture spring: left after 3.5 s",
+        "stays (inertia resolves the redundancy)",
+        format!("{:.3} of {:.3} rad", last(&free), free.pushed),
+        last(&free) > 0.8 * free.pushed,
+    ));
+    out.metrics.push(metric(
+        exp,
+        &robot.name,
+        "pushed elbow, posture spring: left after 3.5 s",
+        "(not in the paper)",
+        format!("{:.2e} of {:.3} rad", last(&sprung), sprung.pushed),
+        last(&sprung) < 1e-3 && sprung.pushed > 0.1,
+    ));
+    out.metrics.push(metric(
+        exp,
+        &robot.name,
+        "tool off its target, posture spring",
+        "(not in the paper)",
+        format!("{:.4} mm, {:.4} mrad", worst(&sprung, 2), worst(&sprung, 3)),
+        worst(&sprung, 2) < 0.1 && worst(&sprung, 3) < 0.1,
+    ));
+    out.tables.push(("redundancy_posture".to_owned(), table));
+    out.figures.push(Figure {
+        file: "redundancy_posture".to_owned(),
+        title: format!(
+            "{}: elbow pushed 0.5-1.5 s and released, tool held (Section III-B)",
+            robot.name
+        ),
+        panels: vec![
+            Panel {
+                title: "joints' distance from the rest posture".to_owned(),
+                y_label: "posture error [rad]".to_owned(),
+                series: vec![
+                    (
+                        0,
+                        "posture error free [rad]".to_owned(),
+                        "no posture spring".to_owned(),
+                    ),
+                    (
+                        0,
+                        "posture error spring [rad]".to_owned(),
+                        format!("posture spring {POSTURE_STIFFNESS} N m/rad"),
+                    ),
+                ],
+            },
+            Panel {
+                title: "commanded tool's distance from its target".to_owned(),
+                y_label: "tool error [mm]".to_owned(),
+                series: vec![
+                    (
+                        0,
+                        "tool error free [mm]".to_owned(),
+                        "no posture spring".to_owned(),
+                    ),
+                    (
+                        0,
+                        "tool error spring [mm]".to_owned(),
+                        "posture spring".to_owned(),
+                    ),
+                ],
+            },
+        ],
+    });
+    Ok(out)
+}

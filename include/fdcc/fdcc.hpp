@@ -15,6 +15,7 @@
 #include <fdcc/fdcc.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -284,6 +285,19 @@ class Controller {
   /// New parameters without a jump. Real-time safe.
   fdcc_status set_params(const Params& params) noexcept {
     return fdcc_controller_set_params(ctrl_.get(), &params);
+  }
+
+  /// One parameter by its path in the parameter table (fdcc_param_info_at),
+  /// e.g. "stiffness/trans_x"; flags 0 or 1. Real-time safe.
+  fdcc_status set_param(const char* path, double value) noexcept {
+    return fdcc_controller_set_param(ctrl_.get(), path, value);
+  }
+
+  /// The value of the parameter at path, or NaN (and the status in
+  /// fdcc_last_status) if there is none. Real-time safe.
+  double param(const char* path) const noexcept {
+    double value = 0.0;
+    return fdcc_controller_get_param(ctrl_.get(), path, &value) == FDCC_OK ? value : std::nan("");
   }
 
   /// Rest posture of the null-space spring (dof values). Real-time safe.

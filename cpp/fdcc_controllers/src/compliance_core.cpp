@@ -141,6 +141,9 @@ void ComplianceCore::build_engine() {
     throw ConfigError(which_link("compliance_ref_link", c.compliance_ref_link, "ft_sensor_ref_link"),
                       e.what());
   }
+  for (const auto& [path, value] : c.controller_params) {
+    if (ctrl_->set_param(path.c_str(), value) != FDCC_OK) throw ConfigError(path, fdcc_last_error());
+  }
   // The target_frame is the end effector's; the engine's target is the
   // compliance frame's. Both are on the chain; require them rigidly joined
   // (on one body: the engine knows) so that one constant transform

@@ -173,7 +173,14 @@ void read_engine_params(const Reader& r, const std::vector<fdcc::ParamRow>& tabl
       } else if (!r.number_or_inf(name, value)) {
         continue;
       }
-      if (fdcc_params_set(&c.params, row.path.c_str(), value) != FDCC_OK) throw ConfigError(name, fdcc_last_error());
+      const fdcc_status status = fdcc_params_set(&c.params, row.path.c_str(), value);
+      if (status == FDCC_ERR_UNKNOWN_PARAM) {
+        // A parameter added after ABI 3 has no field in fdcc_params: it is
+        // set on the controller once it exists (ComplianceCore).
+        c.controller_params.emplace_back(row.path, value);
+      } else if (status != FDCC_OK) {
+        throw ConfigError(name, fdcc_last_error());
+      }
     }
   }
 }

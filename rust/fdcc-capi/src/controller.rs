@@ -275,7 +275,7 @@ pub unsafe extern "C" fn fdcc_controller_set_params(
             ctrl,
             "fdcc_controller_set_params",
             false,
-            |c| match (*params).to_engine() {
+            |c| match (*params).to_engine_over(c.inner.params()) {
                 Ok(p) => c
                     .inner
                     .set_params(&p)

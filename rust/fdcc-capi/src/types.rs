@@ -199,16 +199,29 @@ pub(crate) fn flag(field: &'static str, v: i32) -> Result<bool, fdcc_status> {
 }
 
 impl fdcc_params {
-    /// The engine's parameters, validated. Never allocates.
+    /// The engine's parameters, validated, with the defaults for those the
+    /// struct has no field for. Never allocates.
     pub(crate) fn to_engine(self) -> Result<Params, fdcc_status> {
-        let p = self.unvalidated()?;
+        self.to_engine_over(&Params::default())
+    }
+
+    /// The engine's parameters, validated: the struct's fields, and
+    /// `others`' values of the parameters added after ABI 3, which have no
+    /// field (a controller's current ones: `fdcc_controller_set_params`
+    /// must not reset what `fdcc_controller_set_param` set). Never allocates.
+    pub(crate) fn to_engine_over(self, others: &Params) -> Result<Params, fdcc_status> {
+        let p = self.unvalidated(others)?;
         p.validate().map_err(crate::status::fail_engine)?;
         Ok(p)
     }
 
     /// The engine's parameters with the flags and the tool point checked,
     /// the rest as given.
-    fn unvalidated(self) -> Result<Params, fdcc_status> {
+    // While every parameter has a field (ABI 3), `..*others` fills nothing
+    // and the compiler calls it needless and `others` unused; it is there
+    // for the parameters added from now on.
+    #[allow(clippy::needless_update, unused_variables)]
+    fn unvalidated(self, others: &Params) -> Result<Params, fdcc_status> {
         Ok(Params {
             link_mass: self.link_mass,
             end_effector_mass: self.end_effector_mass,
@@ -251,6 +264,7 @@ impl fdcc_params {
                     }),
                 )
             })?,
+            ..*others
         })
     }
 }
@@ -413,7 +427,7 @@ mod tests {
                 _ => r.default_value() + 1.0,
             };
             c.field(r.field, r.index).expect(r.path).store(v);
-            let p = c.unvalidated().expect(r.path);
+            let p = c.unvalidated(&Params::default()).expect(r.path);
             assert_eq!(r.get(&p), v, "{}", r.path);
             for other in engine::params::table::rows().filter(|o| o.path != r.path) {
                 assert_eq!(

@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdcc_controllers {
@@ -47,6 +48,9 @@ struct Config {
   double publish_rate = 100.0;      ///< Hz, current_pose/current_twist (and the nodelet's commands)
   double ft_sensor_timeout = 0.1;   ///< s without a sensor message before it counts as zero
   fdcc_params params{};             ///< engine parameters (validated)
+  /// Table parameters without a field in fdcc_params (added after ABI 3),
+  /// by path: set on the controller when it is made.
+  std::vector<std::pair<std::string, double>> controller_params;
   std::vector<double> posture;      ///< nullspace/posture in the order of joints; empty: the posture at start
   /// tcp_offset given: the tool point (end_effector_link then tcp_offset) is
   /// what target_frame, current_pose and target_twist refer to, as if the

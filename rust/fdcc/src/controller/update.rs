@@ -83,20 +83,22 @@ impl Controller {
         sensor_wrench: &[f64; 6],
         period: f64,
     ) -> Result<()> {
+        const WHAT: &str = "measured joint positions";
         let n = self.model.dof();
-        check_input("measured joint positions", q_measured, n)?;
+        if q_measured.len() != n {
+            return check_input(WHAT, q_measured, n);
+        }
+        // One pass: finite (`m * 0` is 0 exactly then) and within the
+        // limits' tolerance; only a failure looks again, to say which.
         let plausible = self
             .limits
             .iter()
             .zip(q_measured)
-            .fold(true, |ok, (lim, &m)| ok & lim.accepts(m));
+            .fold(true, |ok, (lim, &m)| ok & lim.accepts(m) & (m * 0.0 == 0.0));
         if !plausible {
-            // The same check, to name the joint.
-            self.model.check_positions(
-                "measured joint positions",
-                q_measured,
-                self.params.joint_limit_tolerance,
-            )?;
+            check_finite(WHAT, q_measured)?;
+            self.model
+                .check_positions(WHAT, q_measured, self.params.joint_limit_tolerance)?;
         }
         check_finite("sensor wrench", sensor_wrench)?;
         if !period.is_finite() || period <= 0.0 {

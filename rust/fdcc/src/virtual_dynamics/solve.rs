@@ -221,6 +221,16 @@ pub(super) fn solve<const SYMMETRIC: bool>(
 /// single transform); the bias is `S_i` on the summed RNEA forces at zero
 /// acceleration. Then `H qdd = rhs` by LDL^T (H is symmetric positive
 /// definite: every link has mass).
+///
+/// The lower triangle of H is packed by rows (row i starts at i (i + 1) /
+/// 2): small enough to be cleared by a few stores instead of a memset call.
+/// `H_ij = S_j . IC_i S_i` for `j <= i` (the lower triangle is all LDL^T
+/// reads) is a pass of its own, apart from the composite one, so that both
+/// loops have constant bounds and unroll completely.
+/// LDL^T runs in place on the lower triangle: L below the diagonal, and
+/// the reciprocals of D aside (one division per joint). Row by row, `u`
+/// holds the row of L D: `u_j = H_ij - sum_k<j u_k L_jk`, `L_ij = u_j /
+/// D_j`. Then `L y = rhs`, `D z = y`, `L^T qdd = z`.
 // Kept out of line: inlined into the dispatch (once per size) it made the
 // surrounding code slower (callgrind, UR10: 6.33k against 6.24k).
 #[inline(never)]
@@ -244,8 +254,6 @@ pub(super) fn solve_dense<const N: usize, const TRIANGLE: usize>(
             "the size of the packed triangle"
         )
     };
-    // The lower triangle of H, packed by rows (row i starts at i (i + 1) / 2):
-    // small enough to be cleared by a few stores instead of a memset call.
     let mut h = [0.0; TRIANGLE];
     let at = |i: usize, j: usize| i * (i + 1) / 2 + j;
     let mut rhs = [0.0; N];
@@ -265,9 +273,6 @@ pub(super) fn solve_dense<const N: usize, const TRIANGLE: usize>(
         body.inertia_s = composite_times(&composite, &s).into();
         rhs[i] = tau[i] - dot6(&s, &pa.into());
     }
-    // H_ij = S_j . IC_i S_i for j <= i (the lower triangle is all LDL^T
-    // reads), apart from the pass above so that both loops have constant
-    // bounds and unroll completely.
     for i in 0..N {
         let f: [f64; 6] = bodies[i].inertia_s.into();
         for j in 0..=i {
@@ -275,25 +280,6 @@ pub(super) fn solve_dense<const N: usize, const TRIANGLE: usize>(
         }
         h[at(i, i)] += armature;
     }
-    ldl_solve::<N, TRIANGLE>(&mut h, &mut rhs);
-    let x = rhs;
-    ws.qdd.copy_from_slice(&x);
-    let mut a_ee = Vec6::zeros();
-    for (body, qdd) in bodies[..=ee_body].iter().zip(&x) {
-        a_ee += body.s * *qdd;
-    }
-    a_ee
-}
-
-/// `H x = b` in place of `b` (given in `x`), for the lower triangle `h` of `H` packed by rows, by LDL^T
-/// in place (inlined into the dense method: its loops have constant bounds
-/// and unroll completely).
-#[inline(always)]
-fn ldl_solve<const N: usize, const TRIANGLE: usize>(h: &mut [f64; TRIANGLE], x: &mut [f64; N]) {
-    let at = |i: usize, j: usize| i * (i + 1) / 2 + j;
-    // LDL^T in place on the lower triangle: L below the diagonal, and the
-    // reciprocals of D aside (one division per joint). Row by row, `u` holds
-    // the row of L D: u_j = H_ij - sum_k<j u_k L_jk, L_ij = u_j / D_j.
     let mut inv_d = [0.0; N];
     for i in 0..N {
         let mut u = [0.0; N];
@@ -310,7 +296,7 @@ fn ldl_solve<const N: usize, const TRIANGLE: usize>(h: &mut [f64; TRIANGLE], x: 
         }
         inv_d[i] = 1.0 / d;
     }
-    // L y = rhs, D z = y, L^T qdd = z.
+    let mut x = rhs;
     for i in 0..N {
         for k in 0..i {
             x[i] -= h[at(i, k)] * x[k];
@@ -322,6 +308,12 @@ fn ldl_solve<const N: usize, const TRIANGLE: usize>(h: &mut [f64; TRIANGLE], x: 
             x[i] -= h[at(k, i)] * x[k];
         }
     }
+    ws.qdd.copy_from_slice(&x);
+    let mut a_ee = Vec6::zeros();
+    for (body, qdd) in bodies[..=ee_body].iter().zip(&x) {
+        a_ee += body.s * *qdd;
+    }
+    a_ee
 }
 
 /// The largest chain the dense method is made for.

@@ -821,7 +821,13 @@ TEST_F(Contract, TheParameterTableNamesEveryParameterByPath) {
     EXPECT_TRUE(std::find(paths.begin(), paths.end(), info.path) == paths.end()) << info.path << " twice";
     paths.push_back(info.path);
     double v = kNaN;
-    ASSERT_EQ(fdcc_params_get(&good, info.path, &v), FDCC_OK) << info.path;
+    const fdcc_status in_struct = fdcc_params_get(&good, info.path, &v);
+    if (in_struct == FDCC_ERR_UNKNOWN_PARAM) {
+      // Added after ABI 3: no field in fdcc_params, on the controller only.
+      ASSERT_EQ(fdcc_controller_get_param(ctrl, info.path, &v), FDCC_OK) << info.path;
+    } else {
+      ASSERT_EQ(in_struct, FDCC_OK) << info.path;
+    }
     EXPECT_EQ(v, info.default_value) << info.path;
     int32_t kind = -1;
     ASSERT_EQ(fdcc_param_kind_at(i, &kind), FDCC_OK);

@@ -414,11 +414,14 @@ impl fdcc_params {
 mod tests {
     use super::*;
 
-    /// Every row of the table reaches its own field of the C struct: a
-    /// value set through it is the engine's value of that row after the
-    /// conversion, and no other row moves.
+    /// Every row of ABI 3 reaches its own field of the C struct: a value
+    /// set through it is the engine's value of that row after the
+    /// conversion, and no other row moves. Rows added later have no field
+    /// (the struct is frozen): the controller keeps their values through
+    /// `to_engine_over`.
     #[test]
     fn every_row_of_abi_3_has_its_field() {
+        let mut with_field = 0;
         for r in engine::params::table::rows() {
             let mut c = fdcc_params::from(&Params::default());
             let v = match r.kind {
@@ -426,7 +429,15 @@ mod tests {
                 _ if r.max.is_finite() => r.max,
                 _ => r.default_value() + 1.0,
             };
-            c.field(r.field, r.index).expect(r.path).store(v);
+            let mut later = Params::default();
+            let Some(field) = c.field(r.field, r.index) else {
+                r.set(&mut later, v).expect(r.path);
+                let p = c.to_engine_over(&later).expect(r.path);
+                assert_eq!(r.get(&p), v, "{} kept from the controller", r.path);
+                continue;
+            };
+            with_field += 1;
+            field.store(v);
             let p = c.unvalidated(&Params::default()).expect(r.path);
             assert_eq!(r.get(&p), v, "{}", r.path);
             for other in engine::params::table::rows().filter(|o| o.path != r.path) {
@@ -439,5 +450,8 @@ mod tests {
                 );
             }
         }
+        // The 66 numbers, flags and counts of fdcc_params at ABI 3 (all but
+        // the tool point): none lost its row.
+        assert_eq!(with_field, 66);
     }
 }

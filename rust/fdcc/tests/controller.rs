@@ -656,18 +656,13 @@ fn a_numerical_failure_keeps_the_last_command() {
 /// the same change through `set_params`; a rejected one changes nothing.
 #[test]
 fn a_parameter_set_by_path_is_the_same_as_set_params() {
-    let model = fdcc::Model::from_urdf(
-        include_str!("../../../robots/ur10.urdf"),
-        "base_link",
-        "tcp",
-    )
-    .unwrap();
-    let q = [0.0, -1.2, 1.5, -1.9, -1.57, 0.0];
+    let model = UR10.model();
+    let q = UR10.q0;
     let push = [10.0, 0.0, 0.0, 0.0, 0.0, 0.0];
     let mut by_path = Controller::new(&model, "tcp", "sensor_link", &Params::default()).unwrap();
     let mut by_struct = by_path.clone();
-    by_path.reset(&q).unwrap();
-    by_struct.reset(&q).unwrap();
+    by_path.reset(q).unwrap();
+    by_struct.reset(q).unwrap();
     by_path.set_param("stiffness/trans_x", 900.0).unwrap();
     by_path.set_param("nullspace/damping", 0.3).unwrap();
     let p = Params {
@@ -679,8 +674,8 @@ fn a_parameter_set_by_path_is_the_same_as_set_params() {
     assert_eq!(by_path.params(), &p);
     assert_eq!(by_path.param("stiffness/trans_x"), Ok(900.0));
     for _ in 0..50 {
-        by_path.update(&q, &push, 0.008).unwrap();
-        by_struct.update(&q, &push, 0.008).unwrap();
+        by_path.update(q, &push, 0.008).unwrap();
+        by_struct.update(q, &push, 0.008).unwrap();
     }
     assert_eq!(by_path.q_command(), by_struct.q_command());
     // Rejected: unknown, out of range, or invalid as a whole.

@@ -424,11 +424,7 @@ mod tests {
         let mut with_field = 0;
         for r in engine::params::table::rows() {
             let mut c = fdcc_params::from(&Params::default());
-            let v = match r.kind {
-                engine::ParamKind::Flag => 1.0 - r.default_value(),
-                _ if r.max.is_finite() => r.max,
-                _ => r.default_value() + 1.0,
-            };
+            let v = r.example_value();
             let mut later = Params::default();
             let Some(field) = c.field(r.field, r.index) else {
                 r.set(&mut later, v).expect(r.path);

@@ -244,14 +244,7 @@ my_cartesian_compliance_controller:
     #[test]
     fn every_row_of_the_table_is_read_by_its_path() {
         for row in fdcc::params::table::rows() {
-            let value = match row.kind {
-                fdcc::ParamKind::Flag => 1.0 - row.default_value(),
-                fdcc::ParamKind::Count => row.default_value() + 1.0,
-                // A small step from the default keeps the set valid (and
-                // a finite value where the default is none).
-                _ if row.default_value().is_infinite() => 2.0,
-                _ => row.default_value() + (0.01 * row.default_value().abs()).max(1e-3),
-            };
+            let value = row.example_value();
             for path in std::iter::once(row.path).chain(row.aliases.iter().copied()) {
                 let text = match row.kind {
                     fdcc::ParamKind::Flag => format!("{}", value == 1.0),

@@ -210,11 +210,7 @@ mod table {
             let mut p = Params::default();
             assert_eq!(p.get(r.path), Ok(r.default_value()));
             // A valid value other than the default: within the range.
-            let v = match r.kind {
-                ParamKind::Flag => 1.0 - r.default_value(),
-                _ if r.max.is_finite() => r.max,
-                _ => r.default_value() + 1.0,
-            };
+            let v = r.example_value();
             p.set(r.path, v).expect(r.path);
             assert_eq!(p.get(r.path), Ok(v), "{}", r.path);
             // Only this row changed.

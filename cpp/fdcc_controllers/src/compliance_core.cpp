@@ -204,18 +204,21 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
   for (const char* axis : kAxes) groups.push_back(std::string("pd_gains/") + axis);
   const std::vector<fdcc::ParamRow> table = fdcc::param_table();
   auto apply = [this](std::string& why) { return apply_live_params(why); };
-  const double huge = std::numeric_limits<double>::max();
   for (const std::string& group : groups) {
     std::vector<ReconfigureGroup::Entry> entries;
     for (const fdcc::ParamRow& row : table) {
       const std::size_t slash = row.path.rfind('/');
       if (row.kind != FDCC_PARAM_NUMBER || slash == std::string::npos || row.path.substr(0, slash) != group) continue;
+      // The live path goes through fdcc_params: a parameter without a field
+      // there (added after ABI 3) is set at start only.
       double value = 0.0;
-      fdcc_params_get(&live_params_, row.path.c_str(), &value);
+      if (fdcc_params_get(&live_params_, row.path.c_str(), &value) != FDCC_OK) continue;
       live_values_.push_back({row.path, value});
       const std::string unit = row.unit.empty() ? "" : " (" + row.unit + ")";
-      entries.push_back({row.path.substr(slash + 1), row.doc + unit, std::max(row.min_value, -huge),
-                         std::min(row.max_value, huge), &live_values_.back().value});
+      // The table's range as it is: rqt_reconfigure scales a slider with an
+      // infinite end (a finite huge one would collapse it).
+      entries.push_back(
+          {row.path.substr(slash + 1), row.doc + unit, row.min_value, row.max_value, &live_values_.back().value});
     }
     reconfigure_.push_back(std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, group), entries, live_mutex_, apply));
   }

@@ -22,11 +22,12 @@ pub struct Links {
 
 /// Keys a ROS controller YAML has that the simulation does not use (the
 /// rest posture is the start posture here).
-const ROS_ONLY: [&str; 7] = [
+const ROS_ONLY: [&str; 8] = [
     "type",
     "joints",
     "target_frame_topic",
     "publish_rate",
+    "ft_sensor_timeout",
     "ft_sensor_wrench_topic",
     "solver/publish_state_feedback",
     "nullspace/posture",
@@ -102,21 +103,37 @@ fn leaf(path: &str, v: &Value, p: &mut Params, links: &mut Links) -> Result<(), 
     Ok(())
 }
 
-/// Reads the mapping `v` at `path` ("" for the top level) into `p` and
-/// `links`, the table's paths as the ROS controllers read them.
-fn read(path: &str, v: &Value, p: &mut Params, links: &mut Links) -> Result<(), String> {
+/// The leaves of the mapping `v` at `path` ("" for the top level), by full
+/// path, in the order of the file (`tcp_offset` is one leaf).
+fn leaves<'a>(path: &str, v: &'a Value, out: &mut Vec<(String, &'a Value)>) -> Result<(), String> {
     for (key, value) in entries(v, path)? {
         let full = if path.is_empty() {
             key
         } else {
             format!("{path}/{key}")
         };
-        if full == "tcp_offset" {
-            p.tcp_offset = tcp_offset(value)?;
-        } else if is_group(&full) {
-            read(&full, value, p, links)?;
+        if full != "tcp_offset" && is_group(&full) {
+            leaves(&full, value, out)?;
         } else {
-            leaf(&full, value, p, links)?;
+            out.push((full, value));
+        }
+    }
+    Ok(())
+}
+
+/// Reads the mapping `v` into `p` and `links`, the table's paths as the ROS
+/// controllers read them: an older alias first, so that the path itself
+/// wins where both are given.
+fn read(v: &Value, p: &mut Params, links: &mut Links) -> Result<(), String> {
+    let mut all = Vec::new();
+    leaves("", v, &mut all)?;
+    let is_alias = |path: &str| fdcc::params::table::find(path).is_some_and(|r| r.path != path);
+    all.sort_by_key(|(path, _)| !is_alias(path));
+    for (path, value) in all {
+        if path == "tcp_offset" {
+            p.tcp_offset = tcp_offset(value)?;
+        } else {
+            leaf(&path, value, p, links)?;
         }
     }
     Ok(())
@@ -137,7 +154,7 @@ pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
     }
     let mut p = Params::default();
     let mut links = Links::default();
-    read("", node, &mut p, &mut links)?;
+    read(node, &mut p, &mut links)?;
     p.validate().map_err(|e| match e.parameter() {
         Some(row) => format!("`{}`: {e}", row.path),
         None => e.to_string(),
@@ -261,6 +278,19 @@ my_cartesian_compliance_controller:
                 let (p, _) = parse(&yaml).unwrap_or_else(|e| panic!("{path}: {e}\n{yaml}"));
                 assert_eq!(row.get(&p), value, "{path}");
             }
+        }
+    }
+
+    /// The path wins over its older alias wherever they stand in the file,
+    /// as in the ROS controllers; keys only the ROS side reads pass.
+    #[test]
+    fn the_path_wins_over_its_alias() {
+        for yaml in [
+            "link_mass: 0.02\nsolver: {forward_dynamics: {link_mass: 0.03}}\nft_sensor_timeout: 0.2",
+            "solver: {forward_dynamics: {link_mass: 0.03}}\nlink_mass: 0.02",
+        ] {
+            let (p, _) = parse(yaml).unwrap();
+            assert_eq!(p.link_mass, 0.02, "{yaml}");
         }
     }
 }

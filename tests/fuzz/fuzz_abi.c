@@ -150,7 +150,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         *fields[which] = next_value(&r, 1000.0);
         p.exact_force_control = next_byte(&r) % 2;
         p.workspace_enabled = next_byte(&r) % 2;
-        s = fdcc_controller_set_params(ctrl, &p);
+        if (next_byte(&r) % 2) {
+          s = fdcc_controller_set_params(ctrl, &p);
+        } else {
+          /* One parameter by its path in the table, any value. */
+          fdcc_param_info info;
+          if (fdcc_param_info_at(next_byte(&r) % fdcc_param_count(), &info) != FDCC_OK) abort();
+          s = fdcc_controller_set_param(ctrl, info.path, next_value(&r, 1000.0));
+          if (s != FDCC_OK && s != FDCC_ERR_INVALID_PARAM) {
+            fprintf(stderr, "set_param %s: %d %s\n", info.path, (int)s, fdcc_last_error());
+            abort();
+          }
+          if (s == FDCC_ERR_INVALID_PARAM && fdcc_last_error_parameter() == NULL) {
+            fprintf(stderr, "a rejected %s names no parameter: %s\n", info.path, fdcc_last_error());
+            abort();
+          }
+        }
         break;
       }
       case 4:

@@ -28,7 +28,9 @@ impl Robot {
     }
 }
 
-fn embedded(name: &str, urdf: &str, rate: f64, q0: &[f64]) -> Robot {
+include!("../../../robots/embedded.rs");
+
+fn embedded((name, urdf, rate, q0): EmbeddedRobot) -> Robot {
     Robot {
         name: name.to_owned(),
         urdf: urdf.to_owned(),
@@ -42,12 +44,7 @@ fn embedded(name: &str, urdf: &str, rate: f64, q0: &[f64]) -> Robot {
 
 /// Universal Robots UR10 at 125 Hz.
 pub fn ur10() -> Robot {
-    embedded(
-        "UR10",
-        include_str!("../../../robots/ur10.urdf"),
-        125.0,
-        &[0.3, -1.2, 1.5, -1.9, -1.57, 0.2],
-    )
+    embedded(EMBEDDED_UR10)
 }
 
 /// UR10 with the tool pointing straight down (for the force experiment).
@@ -60,34 +57,18 @@ pub fn ur10_tool_down() -> Robot {
 
 /// Schunk LWA4P at 100 Hz.
 pub fn lwa4p() -> Robot {
-    embedded(
-        "LWA4P",
-        include_str!("../../../robots/lwa4p.urdf"),
-        100.0,
-        &[0.2, 0.6, 1.4, 0.1, 1.0, 0.1],
-    )
+    embedded(EMBEDDED_LWA4P)
 }
 
 /// KUKA KR16 at 83.3 Hz.
 pub fn kr16() -> Robot {
-    embedded(
-        "KR16",
-        include_str!("../../../robots/kr16.urdf"),
-        83.3,
-        &[0.2, 0.3, -0.3, 0.1, 0.8, 0.1],
-    )
+    embedded(EMBEDDED_KR16)
 }
 
-/// The three robots of the paper.
 /// A generic seven-joint arm (the test suite's `tests/urdf/arm7.urdf`) at
 /// 125 Hz, for the redundancy experiment.
 pub fn arm7() -> Robot {
-    embedded(
-        "7-joint arm",
-        include_str!("../../../tests/urdf/arm7.urdf"),
-        125.0,
-        &[0.3, 0.5, 0.2, -1.2, 0.3, 0.8, 0.1],
-    )
+    embedded(EMBEDDED_ARM7)
 }
 
 /// The robots of the position-step experiment.

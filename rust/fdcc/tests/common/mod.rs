@@ -13,30 +13,21 @@ pub struct Robot {
     pub q0: &'static [f64],
 }
 
-pub const UR10: Robot = Robot {
-    name: "ur10",
-    urdf: include_str!("../../../../robots/ur10.urdf"),
-    rate: 125.0,
-    q0: &[0.3, -1.2, 1.5, -1.9, -1.57, 0.2],
-};
-pub const LWA4P: Robot = Robot {
-    name: "lwa4p",
-    urdf: include_str!("../../../../robots/lwa4p.urdf"),
-    rate: 100.0,
-    q0: &[0.2, 0.6, 1.4, 0.1, 1.0, 0.1],
-};
-pub const KR16: Robot = Robot {
-    name: "kr16",
-    urdf: include_str!("../../../../robots/kr16.urdf"),
-    rate: 83.3,
-    q0: &[0.2, 0.3, -0.3, 0.1, 0.8, 0.1],
-};
-pub const ARM7: Robot = Robot {
-    name: "arm7",
-    urdf: include_str!("../../../../tests/urdf/arm7.urdf"),
-    rate: 125.0,
-    q0: &[0.3, 0.5, 0.2, -1.2, 0.3, 0.8, 0.1],
-};
+include!("../../../../robots/embedded.rs");
+
+const fn embedded((name, urdf, rate, q0): EmbeddedRobot) -> Robot {
+    Robot {
+        name,
+        urdf,
+        rate,
+        q0,
+    }
+}
+
+pub const UR10: Robot = embedded(EMBEDDED_UR10);
+pub const LWA4P: Robot = embedded(EMBEDDED_LWA4P);
+pub const KR16: Robot = embedded(EMBEDDED_KR16);
+pub const ARM7: Robot = embedded(EMBEDDED_ARM7);
 
 pub const ROBOTS: [&Robot; 3] = [&UR10, &LWA4P, &KR16];
 

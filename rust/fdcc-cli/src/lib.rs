@@ -14,4 +14,5 @@ pub mod plot;
 pub mod report;
 pub mod robots;
 pub mod run;
+pub mod self_motion;
 pub mod sim;

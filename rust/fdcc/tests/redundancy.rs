@@ -5,12 +5,15 @@
 #![allow(clippy::unwrap_used)]
 
 mod common;
+// The self-motion helpers of the fdcc program's redundancy experiment: one
+// copy for both.
+#[path = "../../fdcc-cli/src/self_motion.rs"]
+mod self_motion;
 
 use common::{ARM7, NoJump, UR10};
 use fdcc::spatial::{Vec3, log_rotation};
 use fdcc::{Controller, Data, Error, FrameId, Model, Params, Transform};
-use fdcc::{forward_kinematics, frame_pose, jacobian};
-use nalgebra::{DVector, Vector6};
+use fdcc::{forward_kinematics, frame_pose};
 use std::path::PathBuf;
 
 /// A seven-joint chain, its tool link and a start away from singularities
@@ -92,45 +95,22 @@ fn pose_error(pose: &Transform, target: &Transform) -> (f64, f64) {
 fn self_motion(model: &Model, tool: FrameId, q0: &[f64], distance: f64) -> Vec<f64> {
     let target = tool_pose(model, tool, q0);
     let mut data = Data::new(model);
-    let mut q = DVector::from_column_slice(q0);
-    let mut previous: Option<DVector<f64>> = None;
+    let mut q = q0.to_vec();
+    let mut dir = vec![0.0; q.len()];
     let steps = 200;
     for _ in 0..steps {
-        forward_kinematics(model, &mut data, q.as_slice()).unwrap();
-        let j = jacobian(model, &mut data, tool).clone();
-        let eig = (j.transpose() * &j).symmetric_eigen();
-        let (k, _) = eig
-            .eigenvalues
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1.total_cmp(b.1))
-            .unwrap();
-        let mut dir = eig.eigenvectors.column(k).into_owned();
-        if previous.as_ref().is_some_and(|p| p.dot(&dir) < 0.0) {
-            dir = -dir;
+        dir = self_motion::direction(model, &mut data, tool, &q, &dir);
+        for (q, d) in q.iter_mut().zip(&dir) {
+            *q += d * (distance / steps as f64);
         }
-        q += &dir * (distance / steps as f64);
-        previous = Some(dir);
-        for _ in 0..3 {
-            forward_kinematics(model, &mut data, q.as_slice()).unwrap();
-            let pose = frame_pose(model, &data, tool);
-            let e = Vector6::from_iterator(
-                (target.pos - pose.pos).iter().copied().chain(
-                    log_rotation(&(target.rot * pose.rot.transpose()))
-                        .iter()
-                        .copied(),
-                ),
-            );
-            let j = jacobian(model, &mut data, tool).clone();
-            q += j.pseudo_inverse(1e-12).unwrap() * e;
-        }
+        self_motion::onto_pose(model, &mut data, tool, &target, &mut q);
     }
-    let (dp, dr) = pose_error(&tool_pose(model, tool, q.as_slice()), &target);
+    let (dp, dr) = pose_error(&tool_pose(model, tool, &q), &target);
     assert!(
         dp < 1e-10 && dr < 1e-10,
         "self-motion left the pose: {dp} m {dr} rad"
     );
-    q.as_slice().to_vec()
+    q
 }
 
 fn params(stiffness: f64) -> Params {

@@ -1,12 +1,13 @@
 //! Section III-B: a seven-joint arm's elbow pushed and released, with
 //! and without the null-space posture spring.
 
+use fdcc::Params;
 use fdcc::spatial::log_rotation;
-use fdcc::{Params, Transform};
 
 use super::{Figure, Outcome, Panel, Table, cols, metric};
 use crate::cell::{Cell, CellOptions};
 use crate::robots::{self, Robot};
+use crate::self_motion::{direction as self_motion_direction, onto_pose};
 
 /// The posture spring of the redundancy experiment (N m/rad): with the
 /// default joint damping of 0.1 N m s/rad a time constant of 0.2 s.
@@ -18,59 +19,6 @@ pub const POSTURE_STIFFNESS: f64 = 0.5;
 struct RedundancyRun {
     rows: Vec<[f64; 4]>,
     pushed: f64,
-}
-
-/// The arm's self-motion direction at `q`: the unit joint vector the tool
-/// frame's Jacobian maps to zero (the eigenvector of `J^T J` with the
-/// smallest eigenvalue), signed like `previous`.
-fn self_motion_direction(
-    model: &fdcc::Model,
-    data: &mut fdcc::Data,
-    tool: fdcc::FrameId,
-    q: &[f64],
-    previous: &[f64],
-) -> Vec<f64> {
-    if fdcc::forward_kinematics(model, data, q).is_err() {
-        return previous.to_vec();
-    }
-    let j = fdcc::jacobian(model, data, tool);
-    let eig = (j.transpose() * j).symmetric_eigen();
-    let k = (0..eig.eigenvalues.len())
-        .min_by(|a, b| eig.eigenvalues[*a].total_cmp(&eig.eigenvalues[*b]))
-        .unwrap_or(0);
-    let mut dir: Vec<f64> = eig.eigenvectors.column(k).iter().copied().collect();
-    let along: f64 = dir.iter().zip(previous).map(|(a, b)| a * b).sum();
-    if along < 0.0 {
-        dir.iter_mut().for_each(|d| *d = -*d);
-    }
-    dir
-}
-
-/// Newton steps that bring the pose of `tool` at `q` onto `target` (the
-/// self-motion path leaves it by the path's curvature).
-fn onto_pose(
-    model: &fdcc::Model,
-    data: &mut fdcc::Data,
-    tool: fdcc::FrameId,
-    target: &Transform,
-    q: &mut [f64],
-) {
-    for _ in 0..3 {
-        if fdcc::forward_kinematics(model, data, q).is_err() {
-            return;
-        }
-        let pose = fdcc::frame_pose(model, data, tool);
-        let dp = target.pos - pose.pos;
-        let dr = log_rotation(&(target.rot * pose.rot.transpose()));
-        let e = fdcc::spatial::join(&dp, &dr);
-        let j = fdcc::jacobian(model, data, tool);
-        if let Ok(pinv) = j.clone().pseudo_inverse(1e-12) {
-            let step = pinv * e;
-            for (q, s) in q.iter_mut().zip(step.iter()) {
-                *q += s;
-            }
-        }
-    }
 }
 
 /// One run: the tool held at its start pose; from 0.5 s to 1.5 s a hand

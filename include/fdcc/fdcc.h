@@ -28,10 +28,12 @@
  * twist dead-man and the tool offset (`nullspace_stiffness` to
  * `tcp_offset`, appended); `fdcc_controller_set_posture` and
  * `fdcc_controller_set_target_twist`.
- * Since 3, added without a struct change: the parameter table
- * (`fdcc_param_*`, `fdcc_params_set`/`get`,
- * `fdcc_controller_set_param`/`get_param`, `fdcc_last_error_parameter`,
- * `FDCC_ERR_UNKNOWN_PARAM`).
+ * Since 3, added without a struct change (a program that calls them needs
+ * a library that has them): the parameter table (`fdcc_param_*`,
+ * `fdcc_params_set`/`get`, `fdcc_controller_set_param`/`get_param`,
+ * `fdcc_last_error_parameter`, `FDCC_ERR_UNKNOWN_PARAM`), the links of a
+ * configuration (`fdcc_model_from_urdf_with_links`,
+ * `fdcc_model_rigidly_attached`, `fdcc_last_error_link`).
  */
 #define FDCC_ABI_VERSION 3
 

@@ -15,4 +15,5 @@ pub mod report;
 pub mod robots;
 pub mod run;
 pub mod self_motion;
+pub mod servo;
 pub mod sim;

@@ -1,0 +1,130 @@
+//! The stiff-servo arm (`fdcc_cli::servo`): industrial joint position loops
+//! on the URDF's rigid-body dynamics, commands held per cycle. Checked
+//! against closed forms (its static stiffness), and shown to reproduce the
+//! contact bounce that a first-order-lag robot hides.
+#![allow(clippy::unwrap_used)]
+
+use fdcc::spatial::Vec3;
+use fdcc_cli::robots;
+use fdcc_cli::servo::{Press, ServoOptions, StiffServoArm, press};
+
+fn ur10_arm(opts: &ServoOptions) -> (fdcc::Model, fdcc::FrameId, StiffServoArm) {
+    let robot = robots::ur10();
+    let model = robot.model().unwrap();
+    let tcp = model.frame_id("tcp").unwrap();
+    let arm = StiffServoArm::new(&model, tcp, &robot.q0, robot.rate, opts).unwrap();
+    (model, tcp, arm)
+}
+
+/// A held command is reached within a few servo periods, and a constant
+/// force at the tool deflects it by the closed form of a joint-space spring:
+/// `dx = J K^-1 J^T F` with `K = k_p 1` (no gravity: the drives compensate).
+#[test]
+fn the_servo_follows_and_is_as_stiff_as_its_gain() {
+    let opts = ServoOptions::default();
+    let (model, tcp, mut arm) = ur10_arm(&opts);
+    assert!(
+        arm.substeps() >= 40,
+        "{} servo steps per cycle",
+        arm.substeps()
+    );
+    let q0 = arm.q().to_vec();
+    let target: Vec<f64> = q0.iter().map(|q| q + 0.01).collect();
+    for _ in 0..13 {
+        arm.command(&target, &mut |_, _| Vec3::zeros());
+    }
+    let err = arm
+        .q()
+        .iter()
+        .zip(&target)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(err < 1e-5, "0.1 s after a 0.01 rad step: {err} rad off");
+    // A 100 N push along base x at the tool, held for 0.5 s.
+    let (_, _, mut arm) = ur10_arm(&opts);
+    let start = arm.tool_pose().pos;
+    let push = Vec3::new(100.0, 0.0, 0.0);
+    for _ in 0..63 {
+        arm.command(&q0, &mut |_, _| push);
+    }
+    let moved = arm.tool_pose().pos - start;
+    let mut data = fdcc::Data::new(&model);
+    fdcc::forward_kinematics(&model, &mut data, &q0).unwrap();
+    let j = fdcc::jacobian(&model, &mut data, tcp).clone();
+    let jv = j.fixed_rows::<3>(0).into_owned();
+    let expected = &jv * jv.transpose() * nalgebra::Vector3::new(100.0, 0.0, 0.0) / opts.stiffness;
+    let expected = Vec3::new(expected[0], expected[1], expected[2]);
+    assert!(
+        (moved - expected).norm() < 0.05 * expected.norm(),
+        "deflection {moved} against the closed form {expected}"
+    );
+}
+
+/// Contact lost after the first touch, and the largest force after it.
+fn bounce(f: &[(f64, f64)]) -> (Option<f64>, bool, f64) {
+    let Some(i) = f.iter().position(|(_, x)| *x > 1.0) else {
+        return (None, false, 0.0);
+    };
+    let t0 = f[i].0;
+    let lost = f[i..].iter().any(|(t, x)| *t > t0 + 0.2 && *x <= 0.0);
+    let peak = f[i..].iter().map(|(_, x)| *x).fold(0.0, f64::max);
+    (Some(t0), lost, peak)
+}
+
+/// Fig. 8's press (20 N from 5 mm above, k_t = 900 N s/m, UR10 at 125 Hz,
+/// one cycle of dead time) on stiff servos: on a 1e5 N/m surface it rings
+/// and settles, on 1e6 N/m it bounces (contact lost after the first touch,
+/// the force swinging past 100 N), and ten times the damping calms it at
+/// the price of an approach many times slower.
+#[test]
+fn the_papers_press_bounces_on_stiff_servos() {
+    let robot = robots::ur10_tool_down();
+    let params = |d: f64| {
+        let mut p = fdcc::Params::default();
+        p.damping[..3].fill(d);
+        p
+    };
+    let servo = ServoOptions::default();
+    let soft_surface = press(&robot, &params(900.0), &servo, &Press::default()).unwrap();
+    let (touch, lost, _) = bounce(&soft_surface);
+    assert!(
+        touch.is_some() && !lost,
+        "1e5 N/m: {:?}",
+        bounce(&soft_surface)
+    );
+    let last = soft_surface.last().unwrap().1;
+    assert!(
+        (last - 17.4).abs() < 0.5,
+        "settled at {last} N (20 N less the spring's pull)"
+    );
+
+    let stiff = Press {
+        stiffness: 1e6,
+        duration: 2.0,
+        ..Press::default()
+    };
+    let bouncing = press(&robot, &params(900.0), &servo, &stiff).unwrap();
+    let (touch, lost, peak) = bounce(&bouncing);
+    assert!(
+        lost && peak > 100.0,
+        "1e6 N/m: touch {touch:?}, lost {lost}, peak {peak} N"
+    );
+
+    let damped = press(
+        &robot,
+        &params(1e4),
+        &servo,
+        &Press {
+            duration: 6.0,
+            ..stiff
+        },
+    )
+    .unwrap();
+    let (touch_damped, lost, peak) = bounce(&damped);
+    let (touch, touch_damped) = (touch.unwrap(), touch_damped.expect("it touches"));
+    assert!(!lost && peak < 30.0, "damped: lost {lost}, peak {peak} N");
+    assert!(
+        touch_damped > 5.0 * touch,
+        "approach {touch} s against {touch_damped} s"
+    );
+}

@@ -436,15 +436,11 @@ mod tests {
             field.store(v);
             let p = c.unvalidated(&Params::default()).expect(r.path);
             assert_eq!(r.get(&p), v, "{}", r.path);
-            for other in engine::params::table::rows().filter(|o| o.path != r.path) {
-                assert_eq!(
-                    other.get(&p),
-                    other.default_value(),
-                    "{} moved {}",
-                    r.path,
-                    other.path
-                );
-            }
+            // Only this row changed.
+            let moved: Vec<&str> = engine::params::table::non_default(&p)
+                .map(|o| o.path)
+                .collect();
+            assert_eq!(moved, [r.path]);
         }
         // The 66 numbers, flags and counts of fdcc_params at ABI 3 (all but
         // the tool point): none lost its row.

@@ -148,6 +148,11 @@ pub fn at(index: usize) -> Option<&'static ParamInfo> {
     rows().nth(index)
 }
 
+/// The rows whose value in `p` is not their default.
+pub fn non_default(p: &Params) -> impl Iterator<Item = &'static ParamInfo> + '_ {
+    rows().filter(move |r| r.get(p) != r.default_value())
+}
+
 /// The row of `path` (or of an alias), if any. Never allocates.
 pub fn find(path: &str) -> Option<&'static ParamInfo> {
     rows().find(|r| r.is(path))
@@ -241,13 +246,18 @@ macro_rules! axes {
     };
 }
 
-/// Three rows `group/[prefix]x` to `z` of one field.
+/// Three rows `group` + `x`, `y`, `z` (or the three names given) of the
+/// elements `i`, `i + 1`, `i + 2` of one field.
 macro_rules! xyz {
     ($group:literal, $field:ident, $unit:literal, $min:expr, $max:expr, $doc:literal) => {
-        &[
-            row!(number concat!($group, "x"), $field[0], $unit, $min, $max, $doc),
-            row!(number concat!($group, "y"), $field[1], $unit, $min, $max, $doc),
-            row!(number concat!($group, "z"), $field[2], $unit, $min, $max, $doc),
+        xyz!($group, ["x", "y", "z"], $field[0, 1, 2], $unit, $min, $max, $doc)
+    };
+    ($group:literal, [$a:literal, $b:literal, $c:literal], $field:ident[$i:literal, $j:literal, $k:literal],
+     $unit:literal, $min:expr, $max:expr, $doc:literal) => {
+        [
+            row!(number concat!($group, $a), $field[$i], $unit, $min, $max, $doc),
+            row!(number concat!($group, $b), $field[$j], $unit, $min, $max, $doc),
+            row!(number concat!($group, $c), $field[$k], $unit, $min, $max, $doc),
         ]
     };
 }
@@ -303,20 +313,11 @@ static GROUPS: &[&[ParamInfo]] = &[
         row!(number "end_effector/mass", end_effector_mass, "kg", 0.0, INF,
              "End-effector mass m of the virtual model (eq. 7; > 0)"),
     ],
-    &[
-        row!(number "end_effector/inertia/xx", end_effector_inertia[0], "kg m^2", 0.0, INF,
-             "End-effector inertia I about the compliance point, compliance axes (positive definite)"),
-        row!(number "end_effector/inertia/yy", end_effector_inertia[1], "kg m^2", 0.0, INF,
-             "End-effector inertia I about the compliance point, compliance axes (positive definite)"),
-        row!(number "end_effector/inertia/zz", end_effector_inertia[2], "kg m^2", 0.0, INF,
-             "End-effector inertia I about the compliance point, compliance axes (positive definite)"),
-        row!(number "end_effector/inertia/xy", end_effector_inertia[3], "kg m^2", -INF, INF,
-             "Off-diagonal element of the end-effector inertia tensor"),
-        row!(number "end_effector/inertia/xz", end_effector_inertia[4], "kg m^2", -INF, INF,
-             "Off-diagonal element of the end-effector inertia tensor"),
-        row!(number "end_effector/inertia/yz", end_effector_inertia[5], "kg m^2", -INF, INF,
-             "Off-diagonal element of the end-effector inertia tensor"),
-    ],
+    &xyz!("end_effector/inertia/", ["xx", "yy", "zz"], end_effector_inertia[0, 1, 2],
+          "kg m^2", 0.0, INF,
+          "End-effector inertia I about the compliance point, compliance axes (positive definite)"),
+    &xyz!("end_effector/inertia/", ["xy", "xz", "yz"], end_effector_inertia[3, 4, 5],
+          "kg m^2", -INF, INF, "Off-diagonal element of the end-effector inertia tensor"),
     &[
         row!(number "nullspace_damping", nullspace_damping, "N m s/rad", 0.0, INF,
              "Joint damping of the virtual model, implicit (Section III-B)",
@@ -346,7 +347,7 @@ static GROUPS: &[&[ParamInfo]] = &[
     ],
     &[row!(number "tool/mass", tool_mass, "kg", 0.0, INF,
            "Mass of the tool below the sensor, for gravity compensation (0: off)")],
-    xyz!(
+    &xyz!(
         "tool/com_",
         tool_com,
         "m",
@@ -354,7 +355,7 @@ static GROUPS: &[&[ParamInfo]] = &[
         INF,
         "Centre of mass of the tool in the sensor frame"
     ),
-    xyz!(
+    &xyz!(
         "gravity/",
         gravity,
         "m/s^2",
@@ -374,7 +375,7 @@ static GROUPS: &[&[ParamInfo]] = &[
         row!(flag "workspace/enabled", workspace_enabled,
              "The compliance frame's origin cannot leave the workspace box"),
     ],
-    xyz!(
+    &xyz!(
         "workspace/min_",
         workspace_min,
         "m",
@@ -382,7 +383,7 @@ static GROUPS: &[&[ParamInfo]] = &[
         INF,
         "Lower corner of the workspace box, base frame (finite)"
     ),
-    xyz!(
+    &xyz!(
         "workspace/max_",
         workspace_max,
         "m",

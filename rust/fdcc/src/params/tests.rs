@@ -214,15 +214,10 @@ mod table {
             p.set(r.path, v).expect(r.path);
             assert_eq!(p.get(r.path), Ok(v), "{}", r.path);
             // Only this row changed.
-            for other in rows().filter(|o| o.path != r.path) {
-                assert_eq!(
-                    other.get(&p),
-                    other.default_value(),
-                    "{} moved {}",
-                    r.path,
-                    other.path
-                );
-            }
+            let moved: Vec<&str> = crate::params::table::non_default(&p)
+                .map(|o| o.path)
+                .collect();
+            assert_eq!(moved, [r.path]);
         }
         let mut p = Params::default();
         p.set("nullspace/damping", 0.5).expect("an alias");

@@ -26,8 +26,8 @@ namespace {
 /// paths (a group's children are checked, see check_groups).
 const std::vector<std::string> kOwnKeys = {
     "type", "joints", "robot_base_link", "end_effector_link", "compliance_ref_link", "ft_sensor_ref_link",
-    "target_frame_topic", "publish_rate", "ft_sensor_timeout", "tcp_offset", "solver/publish_state_feedback",
-    "nullspace/posture"};
+    "target_frame_topic", "publish_rate", "ft_sensor_timeout", "solver/publish_state_feedback", "nullspace/posture",
+    "tcp_offset/x", "tcp_offset/y", "tcp_offset/z", "tcp_offset/qx", "tcp_offset/qy", "tcp_offset/qz", "tcp_offset/qw"};
 
 /// Every known path: the engine table's rows and their aliases, and ours.
 std::vector<std::string> known_paths(const std::vector<fdcc::ParamRow>& table) {
@@ -113,28 +113,6 @@ class Reader {
     return out;
   }
 
-  /// The children of a mapping (none if absent); throws if it is not a mapping.
-  std::vector<std::string> children(const std::string& key) const {
-    XmlRpc::XmlRpcValue v;
-    std::vector<std::string> names;
-    if (!nh_.getParam(key, v)) return names;
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) throw ConfigError(key, "must be a mapping");
-    for (const auto& child : v) names.push_back(child.first);
-    return names;
-  }
-
-  /// Fails on a child of key that is not one of allowed (typos are errors).
-  void only(const std::string& key, const std::vector<std::string>& allowed) const {
-    for (const std::string& child : children(key)) {
-      if (std::find(allowed.begin(), allowed.end(), child) == allowed.end()) {
-        std::string list;
-        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        throw ConfigError(key + "/" + child, "unknown (expected one of " + list + ")");
-      }
-    }
-  }
-
-
   const ros::NodeHandle& nh() const { return nh_; }
 
  private:
@@ -202,8 +180,8 @@ void check_groups(const ros::NodeHandle& nh, const std::map<std::string, std::se
       const std::size_t slash = name.find('/', start);
       const std::string part = name.substr(start, slash - start);
       const auto group = groups.find(prefix);
-      // Not one of our groups (tcp_offset's keys are read by their own
-      // reader; an unknown top-level name is warned about elsewhere).
+      // Not one of our groups (an unknown top-level name is warned about
+      // elsewhere).
       if (group == groups.end() || (prefix.empty() && !group->second.count(part))) break;
       if (!group->second.count(part)) {
         std::string list;
@@ -219,8 +197,12 @@ void check_groups(const ros::NodeHandle& nh, const std::map<std::string, std::se
 
 /// tcp_offset/{x,y,z,qx,qy,qz,qw}: the tool point in end_effector_link.
 void read_tcp_offset(const Reader& r, Config& c) {
-  r.only("tcp_offset", {"x", "y", "z", "qx", "qy", "qz", "qw"});
-  if (r.children("tcp_offset").empty()) return;
+  // Its keys are checked with every other group's (check_groups); only a
+  // given one makes a tool point.
+  const char* const keys[] = {"x", "y", "z", "qx", "qy", "qz", "qw"};
+  if (std::none_of(std::begin(keys), std::end(keys), [&](const char* k) { return r.has(std::string("tcp_offset/") + k); })) {
+    return;
+  }
   fdcc_pose& t = c.params.tcp_offset;
   r.number("tcp_offset/x", t.position[0]);
   r.number("tcp_offset/y", t.position[1]);

@@ -29,13 +29,15 @@ pub(crate) fn fmt(x: f64) -> String {
 
 /// The rows of the parameter table directly under `group` (e.g.
 /// `stiffness`, `pd_gains/trans_x`) as one flow mapping of their values in
-/// `p`, at `indent`: `  stiffness: {trans_x: 500, ...}`.
-pub(crate) fn table_group(p: &fdcc::Params, group: &str, indent: &str) -> String {
+/// `p`, at `indent`: `  stiffness: {trans_x: 500, ...}`; only those named
+/// in `only`, if it is not empty.
+pub(crate) fn table_group(p: &fdcc::Params, group: &str, indent: &str, only: &[&str]) -> String {
     let prefix = format!("{group}/");
     let parts: Vec<String> = fdcc::params::table::rows()
         .filter_map(|r| {
             let name = r.path.strip_prefix(&prefix)?;
-            (!name.contains('/')).then(|| format!("{name}: {}", fmt(r.get(p))))
+            let wanted = !name.contains('/') && (only.is_empty() || only.contains(&name));
+            wanted.then(|| format!("{name}: {}", fmt(r.get(p))))
         })
         .collect();
     let name = group.rsplit('/').next().unwrap_or(group);
@@ -43,9 +45,9 @@ pub(crate) fn table_group(p: &fdcc::Params, group: &str, indent: &str) -> String
 }
 
 /// One row of the parameter table as `  path: value` (a top-level path).
-pub(crate) fn table_value(p: &fdcc::Params, path: &str) -> String {
-    let value = p.get(path).map_or_else(|e| e.to_string(), fmt);
-    format!("  {path}: {value}\n")
+pub(crate) fn table_value(p: &fdcc::Params, path: &str) -> Result<String, String> {
+    let value = p.get(path).map_err(|e| format!("{path}: {e}"))?;
+    Ok(format!("  {path}: {}\n", fmt(value)))
 }
 
 /// The FDCC YAML of one converted controller, every conversion explained.
@@ -139,32 +141,22 @@ pub fn to_yaml(
         }
     }
     out += "  # kept from FZI: the deflection under a push is F / K\n";
-    out += &table_group(p, "stiffness", "  ");
+    out += &table_group(p, "stiffness", "  ", &[]);
     out += "  # 2 zeta K / omega: FDCC's damper stands for FZI's velocity factor and PD\n";
-    out += &table_group(p, "damping", "  ");
+    out += &table_group(p, "damping", "  ", &[]);
     out += "  # apparent mass K / omega^2 = (m (1 + p) + links) / p (F_in of eq. 8 counts m once\n";
     out += "  # more); x sets m at p = 1, y and z their pd_gains\n";
     out += &format!("  end_effector:\n    mass: {}\n", fmt(p.end_effector_mass));
-    out += &table_group(p, "end_effector/inertia", "    ");
+    out += &table_group(p, "end_effector/inertia", "    ", &[]);
     out += "  pd_gains:\n";
     for axis in AXES {
-        out += &table_group(p, &format!("pd_gains/{axis}"), "    ");
+        out += &table_group(p, &format!("pd_gains/{axis}"), "    ", &[]);
     }
     out += "  # FDCC steps in real time, 20 steps or more per natural period; no iteration count\n";
-    out += &table_group(p, "solver", "  ");
-    out += &table_value(p, "internal_rate");
+    out += &table_group(p, "solver", "  ", &[]);
+    out += &table_value(p, "internal_rate")?;
     out += "  # two orders of magnitude below the end effector\n";
-    out += &table_value(p, "link_mass");
-    let limits = ["spring_force", "spring_torque"];
-    let parts: Vec<String> = limits
-        .iter()
-        .map(|l| {
-            format!(
-                "{l}: {}",
-                fmt(p.get(&format!("limits/{l}")).unwrap_or(f64::NAN))
-            )
-        })
-        .collect();
-    out += &format!("  limits: {{{}}}\n", parts.join(", "));
+    out += &table_value(p, "link_mass")?;
+    out += &table_group(p, "limits", "  ", &["spring_force", "spring_torque"]);
     Ok(out)
 }

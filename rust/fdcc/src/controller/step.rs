@@ -13,7 +13,7 @@ use super::posture::PostureStep;
 use super::state::StepRecord;
 use super::walls::Solved;
 use super::wrenches;
-use crate::spatial::{Mat3, Vec3, Vec6, ang, join, lin};
+use crate::spatial::{Vec3, Vec6, ang, join, lin};
 
 /// The wrenches of stages 2 to 5, compliance axes.
 struct Wrenches {
@@ -49,7 +49,7 @@ impl Controller {
         let rt = self.ws.base_in_reference().rot;
         // 2. to 5.: impedance, admittance, force control, exact force control.
         let twist_c = self.vm.compliance_twist(&self.ws);
-        let w = self.wrenches::<EXTRAS>(&rt, &twist_c);
+        let w = self.wrenches::<EXTRAS>(&twist_c);
         let explicit_c = w.explicit();
         // 6. PD on the net wrench (eq. 13).
         let coriolis_c = ang(&twist_c).cross(&lin(&twist_c));
@@ -79,12 +79,14 @@ impl Controller {
         self.integrate::<EXTRAS>(dt, near_limits);
     }
 
-    /// Stages 2 to 5 at the kinematics in `ws`, with the compliance frame's
-    /// twist `twist_c`.
+    /// Stages 2 to 5 at the kinematics in `ws` (the base's pose in the
+    /// compliance frame: `R^T`, `-R^T p`), with the compliance frame's twist
+    /// `twist_c`.
     #[inline]
-    fn wrenches<const EXTRAS: bool>(&self, rt: &Mat3, twist_c: &Vec6) -> Wrenches {
+    fn wrenches<const EXTRAS: bool>(&self, twist_c: &Vec6) -> Wrenches {
         let p = &self.params;
         let base = self.ws.base_in_reference();
+        let rt = &base.rot;
         // 2. Impedance: spring (eq. 2) and the explicit part of the damper
         // (eq. 3).
         let mut spring =

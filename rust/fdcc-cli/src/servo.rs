@@ -128,8 +128,11 @@ impl StiffServoArm {
         }
         let pose = fdcc::frame_pose(&self.model, &self.data, self.tool);
         let j = fdcc::jacobian(&self.model, &mut self.data, self.tool);
-        let v = j.fixed_rows::<3>(0) * nalgebra::DVector::from_column_slice(&self.qd);
-        (pose, Vec3::new(v[0], v[1], v[2]))
+        let v = j
+            .column_iter()
+            .zip(&self.qd)
+            .fold(Vec3::zeros(), |v, (c, qd)| v + c.fixed_rows::<3>(0) * *qd);
+        (pose, v)
     }
 
     /// Sends one command and runs one control period of the servo loop;

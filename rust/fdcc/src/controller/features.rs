@@ -16,7 +16,8 @@ pub(crate) struct Features {
     pub(crate) speed_cap: bool,
     /// The workspace box.
     pub(crate) walls: bool,
-    /// Any of them.
+    /// Any of them (kept, not derived: the step's choice between its plain
+    /// and its full instantiation reads one flag).
     pub(crate) any: bool,
 }
 

@@ -72,16 +72,18 @@ fn bounce(f: &[(f64, f64)]) -> (Option<f64>, bool, f64) {
 }
 
 /// Fig. 8's press (20 N from 5 mm above, k_t = 900 N s/m, UR10 at 125 Hz,
-/// one cycle of dead time) on stiff servos: on a 1e5 N/m surface it rings
-/// and settles, on 1e6 N/m it bounces (contact lost after the first touch,
-/// the force swinging past 100 N), and ten times the damping calms it at
-/// the price of an approach many times slower.
+/// one cycle of dead time) on stiff servos, without the stabilizer: on a
+/// 1e5 N/m surface it rings and settles, on 1e6 N/m it bounces (contact
+/// lost after the first touch, the force swinging past 100 N), and ten
+/// times the damping calms it at the price of an approach many times
+/// slower.
 #[test]
 fn the_papers_press_bounces_on_stiff_servos() {
     let robot = robots::ur10_tool_down();
     let params = |d: f64| {
         let mut p = fdcc::Params::default();
         p.damping[..3].fill(d);
+        p.stabilizer_enabled = false;
         p
     };
     let servo = ServoOptions::default();
@@ -127,4 +129,45 @@ fn the_papers_press_bounces_on_stiff_servos() {
         touch_damped > 5.0 * touch,
         "approach {touch} s against {touch_damped} s"
     );
+}
+
+/// The same press with the stabilizer (on by default): on 1e6 and 1e7 N/m
+/// it keeps contact after the first touch and settles within 10 % of the
+/// target in a fraction of a second, touching as early as without it.
+#[test]
+fn the_stabilizer_calms_the_press_without_slowing_the_approach() {
+    let robot = robots::ur10_tool_down();
+    let mut on = fdcc::Params::default();
+    on.damping[..3].fill(900.0);
+    let off = fdcc::Params {
+        stabilizer_enabled: false,
+        ..on
+    };
+    let servo = ServoOptions::default();
+    for stiffness in [1e6, 1e7] {
+        let surface = Press {
+            stiffness,
+            duration: 2.0,
+            ..Press::default()
+        };
+        let calm = press(&robot, &on, &servo, &surface).unwrap();
+        let (touch, lost, peak) = bounce(&calm);
+        let (touch_off, _, _) = bounce(&press(&robot, &off, &servo, &surface).unwrap());
+        let touch = touch.expect("it touches");
+        assert!(!lost, "{stiffness} N/m: contact lost (peak {peak} N)");
+        assert!(
+            touch <= touch_off.unwrap() + 1e-9,
+            "{stiffness} N/m: touches at {touch} s, {touch_off:?} s without the stabilizer"
+        );
+        let settled = calm
+            .iter()
+            .rev()
+            .find(|(_, f)| (f - 17.4).abs() > 2.0)
+            .map_or(touch, |(t, _)| *t);
+        assert!(
+            settled - touch < 0.5,
+            "{stiffness} N/m: still off by more than 2 N {} s after the touch",
+            settled - touch
+        );
+    }
 }

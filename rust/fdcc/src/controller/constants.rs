@@ -44,6 +44,10 @@ pub(crate) struct StepConstants {
     pub(crate) kd_dt: [f64; 6],
     /// Whether any derivative gain is non-zero (else the D terms vanish).
     pub(crate) has_kd: bool,
+    /// The damping `D` of eq. 3 per axis, with the stabilizer's scale
+    /// (`damping_scale`) on it.
+    pub(crate) damping: [f64; 6],
+    pub(crate) damping_scale: [f64; 6],
 }
 
 impl StepConstants {
@@ -61,15 +65,18 @@ impl StepConstants {
             kd: [0.0; 6],
             kd_dt: [0.0; 6],
             has_kd: false,
+            damping: [0.0; 6],
+            damping_scale: [1.0; 6],
         }
     }
 
-    pub(crate) fn new(p: &Params, vm: &VirtualModel, dt: f64) -> Self {
+    pub(crate) fn new(p: &Params, vm: &VirtualModel, dt: f64, scale: &[f64; 6]) -> Self {
         let kp = p.pd_p.map(|g| g * p.error_scale);
         let kd = p.pd_d.map(|g| g * p.error_scale);
         let kd_dt = kd.map(|g| g / dt);
         let gain = |i: usize| kp[i] + kd_dt[i];
-        let d = |i: usize| p.damping[i];
+        let damping: [f64; 6] = std::array::from_fn(|i| p.damping[i] * scale[i]);
+        let d = |i: usize| damping[i];
         // The end-effector inertia of eq. 7 plus the damper's implicit share.
         let ee_c = BlockDiagonal {
             lin: Vec3::repeat(p.end_effector_mass) + Vec3::new(d(0), d(1), d(2)) * dt,
@@ -91,6 +98,8 @@ impl StepConstants {
             kd,
             kd_dt,
             has_kd: kd.iter().any(|g| *g != 0.0),
+            damping,
+            damping_scale: *scale,
         }
     }
 }
@@ -103,10 +112,17 @@ impl StepConstants {
     /// damper's implicit share and the D term, where that is a 2 % change
     /// of a small term. Written so that NaN (stale) rebuilds.
     #[inline]
-    pub(crate) fn refresh(&mut self, p: &Params, vm: &VirtualModel, dt: f64, changed: &mut bool) {
+    pub(crate) fn refresh(
+        &mut self,
+        p: &Params,
+        vm: &VirtualModel,
+        dt: f64,
+        scale: &[f64; 6],
+        changed: &mut bool,
+    ) {
         let same_dt = (dt - self.dt).abs() <= STEP_LENGTH_TOLERANCE * self.dt;
         if *changed || !same_dt {
-            *self = Self::new(p, vm, dt);
+            *self = Self::new(p, vm, dt, scale);
             *changed = false;
         }
     }

@@ -16,6 +16,7 @@ mod joint_limits;
 mod null_space;
 mod pd;
 mod posture;
+mod stabilizer;
 mod state;
 mod step;
 mod target;
@@ -38,6 +39,7 @@ use features::Features;
 use joint_limits::JointLimits;
 use pd::PdFilter;
 use posture::Posture;
+use stabilizer::Stabilizer;
 use state::StepRecord;
 use target::Target;
 use walls::Walls;
@@ -84,6 +86,7 @@ pub struct Controller {
     posture: Posture,
     cartesian: CartesianLimits,
     walls: Walls,
+    stabilizer: Stabilizer,
     /// The joint torques of a step (the joint damping), and step 8's
     /// buffers for the speed limit.
     tau: Vec<f64>,
@@ -197,6 +200,7 @@ impl Controller {
             consts: StepConstants::stale(),
             params_changed: false,
             posture: Posture::new(n),
+            stabilizer: Stabilizer::new(n),
             cartesian: CartesianLimits::new(params),
             walls: Walls::new(n),
             tau: zeros(),
@@ -322,6 +326,9 @@ impl Controller {
         self.params_changed = true;
         self.cartesian = CartesianLimits::new(params);
         self.features = Features::new(params, self.model.dof());
+        if !params.stabilizer_enabled {
+            self.stabilizer.clear();
+        }
         Ok(())
     }
 

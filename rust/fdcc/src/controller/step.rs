@@ -39,8 +39,9 @@ impl Controller {
         if !self.kinematics.fresh {
             self.refresh_kinematics();
         }
+        let scale = &self.stabilizer.scale;
         self.consts
-            .refresh(&self.params, &self.vm, dt, &mut self.params_changed);
+            .refresh(&self.params, &self.vm, dt, scale, &mut self.params_changed);
         if EXTRAS && self.target.moving() {
             self.target.advance(dt);
         }
@@ -94,16 +95,9 @@ impl Controller {
         if EXTRAS && self.features.spring_cap {
             spring = wrenches::cap_wrench(spring, &self.cartesian.spring);
         }
-        let damper_explicit = wrenches::damper_explicit(&p.damping, twist_c);
-        // 3. Admittance: the sensor wrench without bias and tool weight,
-        // moved to the compliance point.
-        let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);
-        let mut s = self.sensor.raw - self.sensor.bias;
-        if p.tool_mass != 0.0 {
-            let g = sensor.rot.transpose() * (rt * Vec3::from(p.gravity));
-            s -= wrenches::tool_weight(p.tool_mass, &p.tool_com, &g);
-        }
-        let sensor = wrenches::sensor_at_compliance(&s, &sensor);
+        let damper_explicit = wrenches::damper_explicit(&self.consts.damping, twist_c);
+        // 3. Admittance.
+        let sensor = self.sensor_in_compliance();
         // 4. Force control: the target wrench in compliance axes.
         let target = wrenches::target_in_compliance(&self.target.wrench, p.hand_frame_control, rt);
         // 5. Exact force control (eqs. 9-12).
@@ -116,6 +110,21 @@ impl Controller {
             sensor,
             target,
         }
+    }
+
+    /// The sensor wrench of stage 3 at the kinematics in `ws`: without bias
+    /// and tool weight, moved to the compliance point (compliance axes).
+    #[inline]
+    pub(super) fn sensor_in_compliance(&self) -> Vec6 {
+        let p = &self.params;
+        let rt = &self.ws.base_in_reference().rot;
+        let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);
+        let mut s = self.sensor.raw - self.sensor.bias;
+        if p.tool_mass != 0.0 {
+            let g = sensor.rot.transpose() * (rt * Vec3::from(p.gravity));
+            s -= wrenches::tool_weight(p.tool_mass, &p.tool_com, &g);
+        }
+        wrenches::sensor_at_compliance(&s, &sensor)
     }
 
     /// Stage 7: the forward dynamics of the virtual model (eq. 16) under

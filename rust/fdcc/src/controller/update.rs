@@ -3,8 +3,13 @@
 //! fail.
 
 use super::Controller;
+use super::stabilizer::Observation;
 use crate::error::{Error, Result, all_finite, check_finite, check_input};
 use crate::spatial::{Transform, Vec6};
+
+/// How far (relative) a damping scale may move from the one the step
+/// constants were made with before they are made again.
+const SCALE_TOLERANCE: f64 = 0.01;
 
 impl Controller {
     /// One control cycle: takes the measured joint positions (length n), the
@@ -50,6 +55,9 @@ impl Controller {
             return Ok(());
         }
 
+        if self.params.stabilizer_enabled {
+            self.stabilize(q_measured, period);
+        }
         self.begin_steps(q_measured);
         for _ in 0..steps {
             // The posture spring and the Cartesian limits in a step of their
@@ -114,6 +122,37 @@ impl Controller {
             });
         }
         Ok(())
+    }
+
+    /// The stabilizer's view of this update (see `stabilizer.rs`): the
+    /// sensor wrench and the measured joints' motion, at the kinematics the
+    /// last update ended with. A scale that moved by more than
+    /// [`SCALE_TOLERANCE`] from the one the step constants were made with
+    /// has them made again.
+    fn stabilize(&mut self, q_measured: &[f64], period: f64) {
+        if !self.kinematics.fresh {
+            self.refresh_kinematics();
+        }
+        let wrench = self.sensor_in_compliance();
+        let dx = self
+            .ws
+            .reference_twist_of(self.stabilizer.joint_motion(q_measured));
+        let o = Observation {
+            wrench,
+            q_measured,
+            q_command: &self.joints.q,
+            qd_command: &self.joints.qd,
+            period,
+        };
+        self.stabilizer.observe(&self.params, &o, &dx);
+        let built = &self.consts.damping_scale;
+        let moved = self
+            .stabilizer
+            .scale
+            .iter()
+            .zip(built)
+            .any(|(s, b)| (s - b).abs() > SCALE_TOLERANCE * b);
+        self.params_changed |= moved;
     }
 
     /// Before the steps: the state to go back to, and with
@@ -193,6 +232,7 @@ impl Controller {
         self.joints.q.copy_from_slice(q);
         self.joints.qd.fill(0.0);
         self.pd.clear();
+        self.stabilizer.clear();
         self.refresh_kinematics();
     }
 

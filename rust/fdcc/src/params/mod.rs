@@ -108,6 +108,10 @@ pub struct Params {
     pub tool_mass: f64,
     /// Centre of mass of the tool in the sensor frame (m). Default 0.
     pub tool_com: [f64; 3],
+    /// The share (0 to 1) of the tool's inertial force that is removed from
+    /// the sensor reading, from the virtual model's acceleration
+    /// (docs/architecture.md, "The tool's inertia"). Default 0.
+    pub tool_inertia_compensation: f64,
     /// Gravity in the base frame (m/s^2), used only for the tool gravity
     /// compensation (the virtual model has none). Default `[0, 0, -9.81]`.
     pub gravity: [f64; 3],
@@ -149,6 +153,30 @@ pub struct Params {
     /// the call that set it, then stops (unless called again). Finite and
     /// > 0. Default 0.1.
     pub twist_timeout: f64,
+    /// Whether the contact stabilizer acts (docs/architecture.md, "The
+    /// stabilizer"): along an axis of the compliance frame in contact with
+    /// a surface stiff enough for the loop's delay, it raises the damping
+    /// to what the contact needs. Default true.
+    pub stabilizer_enabled: bool,
+    /// The stabilizer's margin over the edge of stability (>= 1): the
+    /// damping it asks for is `margin * 2 k T / pi` for a contact of
+    /// stiffness `k` and a loop delay `T`. Default 2.
+    pub stabilizer_margin: f64,
+    /// How fast the raised damping relaxes once the contact is gone (s,
+    /// > 0). Default 0.5.
+    pub stabilizer_relax_time: f64,
+    /// The loop's delay `T` (s): dead time, servo lag and the sample hold.
+    /// 0 (default): estimated from how far the measured joints lag the
+    /// command.
+    pub stabilizer_loop_delay: f64,
+    /// The sensor's force noise (N, >= 0): force changes within it are not
+    /// taken as contact. Default 0.5.
+    pub stabilizer_force_noise: f64,
+    /// The sensor's torque noise (N m, >= 0). Default 0.05.
+    pub stabilizer_torque_noise: f64,
+    /// The largest factor the stabilizer raises a damping by (>= 1).
+    /// Default 100.
+    pub stabilizer_max_scale: f64,
     /// The compliance point's pose in the compliance link's frame: a tool
     /// point (TCP) without editing the URDF, as if the URDF had a fixed link
     /// there. The target pose, the spring, the damper, the end-effector
@@ -183,6 +211,7 @@ impl Default for Params {
             max_joint_acceleration: f64::INFINITY,
             tool_mass: 0.0,
             tool_com: [0.0; 3],
+            tool_inertia_compensation: 0.0,
             gravity: [0.0, 0.0, -9.81],
             invert_sensor_wrench: false,
             nullspace_stiffness: 0.0,
@@ -192,6 +221,13 @@ impl Default for Params {
             workspace_max: [1e3; 3],
             workspace_enabled: false,
             twist_timeout: 0.1,
+            stabilizer_enabled: true,
+            stabilizer_margin: 2.0,
+            stabilizer_relax_time: 0.5,
+            stabilizer_loop_delay: 0.0,
+            stabilizer_force_noise: 0.5,
+            stabilizer_torque_noise: 0.05,
+            stabilizer_max_scale: 100.0,
             tcp_offset: Transform::identity(),
         }
     }

@@ -345,8 +345,12 @@ static GROUPS: &[&[ParamInfo]] = &[
         row!(number "twist_timeout", twist_timeout, "s", 0.0, INF,
              "How long a target twist moves the target after it was set (the dead-man; > 0)"),
     ],
-    &[row!(number "tool/mass", tool_mass, "kg", 0.0, INF,
-           "Mass of the tool below the sensor, for gravity compensation (0: off)")],
+    &[
+        row!(number "tool/mass", tool_mass, "kg", 0.0, INF,
+             "Mass of the tool below the sensor, for gravity compensation (0: off)"),
+        row!(number "tool/inertia_compensation", tool_inertia_compensation, "", 0.0, 1.0,
+             "Share of the tool's inertial force removed from the sensor reading"),
+    ],
     &xyz!(
         "tool/com_",
         tool_com,
@@ -391,4 +395,20 @@ static GROUPS: &[&[ParamInfo]] = &[
         INF,
         "Upper corner of the workspace box, base frame (finite, above the lower)"
     ),
+    &[
+        row!(flag "stabilizer/enabled", stabilizer_enabled,
+             "Raise the damping along axes in contact with a surface too stiff for the loop's delay"),
+        row!(number "stabilizer/margin", stabilizer_margin, "", 1.0, INF,
+             "Margin over the edge of stability: the damping asked is margin * 2 k T / pi"),
+        row!(number "stabilizer/relax_time", stabilizer_relax_time, "s", 0.0, INF,
+             "Time constant of the damping's return once the contact is gone (> 0)"),
+        row!(number "stabilizer/loop_delay", stabilizer_loop_delay, "s", 0.0, 1.0,
+             "Delay of the loop: dead time, servo lag, hold (0: estimated from the measured lag)"),
+        row!(number "stabilizer/force_noise", stabilizer_force_noise, "N", 0.0, INF,
+             "Force changes within this are not taken as contact"),
+        row!(number "stabilizer/torque_noise", stabilizer_torque_noise, "N m", 0.0, INF,
+             "Torque changes within this are not taken as contact"),
+        row!(number "stabilizer/max_scale", stabilizer_max_scale, "", 1.0, INF,
+             "Largest factor the stabilizer raises a damping by"),
+    ],
 ];

@@ -158,6 +158,7 @@ impl Params {
         if p.twist_timeout <= 0.0 {
             return Err(invalid("twist_timeout", None, "must be > 0 s"));
         }
+        p.validate_stabilizer()?;
         finite_at_least("tcp_offset", p.tcp_offset.pos.as_slice(), f64::MIN, "")?;
         finite_at_least("tcp_offset", p.tcp_offset.rot.as_slice(), f64::MIN, "")?;
         let r = &p.tcp_offset.rot;
@@ -190,5 +191,67 @@ impl Params {
         let m1 = m[(0, 0)];
         let m2 = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
         m1 > 0.0 && m2 > 0.0 && m.determinant() > 0.0
+    }
+}
+
+impl Params {
+    /// The stabilizer's parameters and the tool's inertia compensation.
+    fn validate_stabilizer(&self) -> Result<()> {
+        let p = self;
+        finite_at_least(
+            "stabilizer_margin",
+            &[p.stabilizer_margin],
+            1.0,
+            "must be >= 1",
+        )?;
+        finite_at_least(
+            "stabilizer_relax_time",
+            &[p.stabilizer_relax_time],
+            0.0,
+            "must be > 0 s",
+        )?;
+        if p.stabilizer_relax_time <= 0.0 {
+            return Err(invalid("stabilizer_relax_time", None, "must be > 0 s"));
+        }
+        finite_at_least(
+            "stabilizer_loop_delay",
+            &[p.stabilizer_loop_delay],
+            0.0,
+            "must be >= 0 s (0: estimated)",
+        )?;
+        if p.stabilizer_loop_delay > 1.0 {
+            return Err(invalid(
+                "stabilizer_loop_delay",
+                None,
+                "must be at most 1 s",
+            ));
+        }
+        finite_at_least(
+            "stabilizer_force_noise",
+            &[p.stabilizer_force_noise],
+            0.0,
+            "must be >= 0 N",
+        )?;
+        finite_at_least(
+            "stabilizer_torque_noise",
+            &[p.stabilizer_torque_noise],
+            0.0,
+            "must be >= 0 N m",
+        )?;
+        finite_at_least(
+            "stabilizer_max_scale",
+            &[p.stabilizer_max_scale],
+            1.0,
+            "must be >= 1",
+        )?;
+        let share = p.tool_inertia_compensation;
+        if !(0.0..=1.0).contains(&share) {
+            return Err(invalid(
+                "tool_inertia_compensation",
+                None,
+                "must be between 0 and 1",
+            ));
+        }
+        Ok(())
     }
 }

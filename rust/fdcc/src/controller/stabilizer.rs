@@ -1,0 +1,202 @@
+//! The contact stabilizer (docs/architecture.md, "The stabilizer").
+//!
+//! A damper `d` pressing through a surface of stiffness `k` around a loop
+//! with the delay `T` (dead time, servo lag and the sample hold) is the
+//! loop `k e^{-sT} / (d s)`: it crosses over at `k / d` with the phase
+//! `-pi/2 - T k / d`, so it is stable only while `d > 2 k T / pi`. The
+//! stabilizer measures the two unknowns online, per axis of the compliance
+//! frame, and raises that axis' damping to `margin * 2 k T / pi` while the
+//! contact lasts:
+//!
+//! - `k`, from how the sensor wrench changes against how the measured pose
+//!   moves between updates (`J (q_m - q_m_prev)`: both sampled together,
+//!   so the loop's delay does not enter). A force that changes without
+//!   motion (a push at rest) or motion without a force change (free space,
+//!   a hand leading the tool) estimates nothing.
+//! - `T`, from how far the measured joints lag the command while the arm
+//!   moves, plus the one period the update itself takes; or as given.
+//!
+//! It acts only where the contact needs more than the user's damping, so
+//! free motion, and a hand moving the tool slower than about `1 / (8 T)`
+//! Hz, are untouched. Once the force along an axis is gone its damping
+//! relaxes back with `relax_time`.
+
+use crate::params::Params;
+use crate::spatial::Vec6;
+
+/// The displacement (m, rad) below which a step's motion says nothing
+/// about the contact's stiffness: it regularises `df dx / (dx^2 + eps^2)`.
+const MOTION_FLOOR: [f64; 2] = [1e-6, 1e-5];
+
+/// The time constant of the lag estimate (s): a few seconds of motion.
+const LAG_MEMORY: f64 = 2.0;
+
+/// The time constant of the stiffness estimate's sums (s): longer than a
+/// hand's tremor (about 10 Hz), whose force leads its motion by a quarter
+/// period and so averages out.
+const STIFFNESS_WINDOW: f64 = 0.1;
+
+/// The stabilizer's state.
+#[derive(Clone, Debug)]
+pub(crate) struct Stabilizer {
+    /// The factor on each axis' damping (1: untouched).
+    pub(crate) scale: [f64; 6],
+    /// The estimated contact stiffness per axis (N/m, N m/rad), and its
+    /// least-squares sums `sum df dx`, `sum dx^2`.
+    stiffness: [f64; 6],
+    force_motion: [f64; 6],
+    motion_motion: [f64; 6],
+    /// The loop gain against the edge of stability, `2 k T / (pi d)`, of
+    /// the axis nearest it (1: at the edge without the stabilizer).
+    pub(crate) index: f64,
+    /// The sensor wrench and the measured joints at the last update, and
+    /// the joints' motion since.
+    last_wrench: Option<Vec6>,
+    last_q: Vec<f64>,
+    motion: Vec<f64>,
+    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading with
+    /// [`LAG_MEMORY`]: their ratio is the time the measured joints lag the
+    /// command by.
+    lag_moment: f64,
+    lag_weight: f64,
+}
+
+/// One update's view of the arm for the stabilizer.
+pub(crate) struct Observation<'a> {
+    /// The sensor wrench at the compliance point, compliance axes.
+    pub(crate) wrench: Vec6,
+    /// The measured joints, the last command and its velocity.
+    pub(crate) q_measured: &'a [f64],
+    pub(crate) q_command: &'a [f64],
+    pub(crate) qd_command: &'a [f64],
+    pub(crate) period: f64,
+}
+
+impl Stabilizer {
+    pub(crate) fn new(dof: usize) -> Self {
+        Self {
+            scale: [1.0; 6],
+            stiffness: [0.0; 6],
+            force_motion: [0.0; 6],
+            motion_motion: [0.0; 6],
+            index: 0.0,
+            last_wrench: None,
+            last_q: vec![0.0; dof],
+            motion: vec![0.0; dof],
+            lag_moment: 0.0,
+            lag_weight: 0.0,
+        }
+    }
+
+    /// Back to untouched (a reset, a re-sync, the stabilizer switched off).
+    pub(crate) fn clear(&mut self) {
+        self.scale = [1.0; 6];
+        self.stiffness = [0.0; 6];
+        self.force_motion = [0.0; 6];
+        self.motion_motion = [0.0; 6];
+        self.index = 0.0;
+        self.last_wrench = None;
+    }
+
+    /// The loop's delay: the one given, else the measured lag (while there
+    /// is no motion to measure it by, one period) plus the update's period.
+    fn loop_delay(&self, p: &Params, period: f64) -> f64 {
+        if p.stabilizer_loop_delay > 0.0 {
+            return p.stabilizer_loop_delay;
+        }
+        let lag = if self.lag_weight > 0.0 {
+            (self.lag_moment / self.lag_weight).clamp(0.0, 1.0)
+        } else {
+            period
+        };
+        lag.max(0.5 * period) + period
+    }
+
+    /// The measured joints' motion since the last update.
+    pub(crate) fn joint_motion(&mut self, q_measured: &[f64]) -> &[f64] {
+        for ((s, m), l) in self.motion.iter_mut().zip(q_measured).zip(&self.last_q) {
+            *s = m - l;
+        }
+        &self.motion
+    }
+
+    /// One update: the lag and the stiffness estimates, and from them the
+    /// damping scales. `dx` is the measured pose's motion since the last
+    /// update in compliance axes (the Jacobian times
+    /// [`Self::joint_motion`]).
+    pub(crate) fn observe(&mut self, p: &Params, o: &Observation<'_>, dx: &Vec6) {
+        let fade = (-o.period / LAG_MEMORY).exp();
+        let (mut moment, mut weight) = (0.0, 0.0);
+        for ((c, m), v) in o.q_command.iter().zip(o.q_measured).zip(o.qd_command) {
+            moment += (c - m) * v;
+            weight += v * v;
+        }
+        self.lag_moment = fade * self.lag_moment + moment;
+        self.lag_weight = fade * self.lag_weight + weight;
+        let delay = self.loop_delay(p, o.period);
+
+        let Some(last) = self.last_wrench else {
+            self.last_wrench = Some(o.wrench);
+            self.last_q.copy_from_slice(o.q_measured);
+            return;
+        };
+        self.last_q.copy_from_slice(o.q_measured);
+        self.last_wrench = Some(o.wrench);
+        let relax = (-o.period / p.stabilizer_relax_time).exp();
+        let window = (-o.period / STIFFNESS_WINDOW).exp();
+        let mut index: f64 = 0.0;
+        for i in 0..6 {
+            let angular = usize::from(i >= 3);
+            let noise = if angular == 1 {
+                p.stabilizer_torque_noise
+            } else {
+                p.stabilizer_force_noise
+            };
+            let f = o.wrench[i];
+            let in_contact = f.abs() > noise;
+            // Least squares of the force's change on the motion, over the
+            // samples in contact only (the approach's do not dilute the
+            // first touch): a surface pushes back against motion into it,
+            // `df = -k dx`, whatever the loop's phase.
+            let (fx, xx) = (&mut self.force_motion[i], &mut self.motion_motion[i]);
+            *fx *= window;
+            *xx *= window;
+            if in_contact && last[i].abs() > noise {
+                let df = shrink(f - last[i], noise);
+                *fx += df * dx[i];
+                *xx += dx[i] * dx[i];
+            }
+            let eps = MOTION_FLOOR[angular];
+            let estimate = (-*fx / (*xx + eps * eps)).max(0.0);
+            let k = &mut self.stiffness[i];
+            *k = if estimate >= *k || !in_contact {
+                // Up at once; out of contact, kept for the next touch.
+                estimate.max(*k * relax)
+            } else {
+                estimate + relax * (*k - estimate)
+            };
+            let d = p.damping[i];
+            let gain = 2.0 * *k * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
+            let needed = if in_contact {
+                index = index.max(gain);
+                (p.stabilizer_margin * gain).clamp(1.0, p.stabilizer_max_scale)
+            } else {
+                // Free motion is never slowed.
+                1.0
+            };
+            let s = &mut self.scale[i];
+            *s = if needed >= *s || !in_contact {
+                needed
+            } else {
+                needed + relax * (*s - needed)
+            };
+        }
+        self.index = index;
+    }
+}
+
+/// `x` moved towards 0 by `by` (and 0 within it): a change within the
+/// noise is no change.
+fn shrink(x: f64, by: f64) -> f64 {
+    x.signum() * (x.abs() - by).max(0.0)
+}

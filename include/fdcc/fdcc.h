@@ -685,6 +685,22 @@ fdcc_status fdcc_controller_command(fdcc_controller *ctrl,
 fdcc_status fdcc_controller_state(fdcc_controller *ctrl, fdcc_state *state_out);
 
 /**
+ * What the contact stabilizer does (parameters `stabilizer/...`): the
+ * factor on each axis' damping, compliance axes, linear first (1.0 =
+ * untouched), and its oscillation index, the loop gain of the contact
+ * nearest the edge of stability against that edge (1: where a press
+ * starts to ring without the stabilizer; 0: no contact). Either output
+ * may be NULL. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `damping_scale_out` NULL or 6 writable doubles;
+ * `oscillation_index_out` NULL or writable.
+ */
+fdcc_status fdcc_controller_stabilizer(fdcc_controller *ctrl,
+                                       double *damping_scale_out,
+                                       double *oscillation_index_out);
+
+/**
  * Test hook for the poisoning contract: makes the next
  * `fdcc_controller_update` panic inside the library, which poisons the
  * controller. Never call it on a robot. Real-time safe.

@@ -331,6 +331,18 @@ class Controller {
     return s;
   }
 
+  /// What the contact stabilizer does: the damping scale per compliance
+  /// axis (1: untouched) and the oscillation index. Real-time safe.
+  struct Stabilizer {
+    std::array<double, 6> damping_scale{{1, 1, 1, 1, 1, 1}};
+    double oscillation_index = 0.0;
+  };
+  Stabilizer stabilizer() const noexcept {
+    Stabilizer s;
+    fdcc_controller_stabilizer(ctrl_.get(), s.damping_scale.data(), &s.oscillation_index);
+    return s;
+  }
+
   /// The current parameters.
   Params params() const {
     Params p{};

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -932,4 +933,86 @@ TEST(Urdf, TheLinkAFailureNamesIsGivenByName) {
   EXPECT_EQ(fdcc_controller_new(m, "tcp", "sensor_link", &p, &c), FDCC_ERR_INVALID_PARAM);
   EXPECT_EQ(fdcc_last_error_link(), nullptr) << "a parameter failure names no link";
   fdcc_model_free(m);
+}
+
+namespace {
+
+// v rotated by the inverse of the unit quaternion [x, y, z, w]: base axes to
+// the frame's axes.
+std::array<double, 3> to_frame(const double q[4], const std::array<double, 3>& v) {
+  const double x = -q[0], y = -q[1], z = -q[2], w = q[3];
+  // t = 2 (u x v), v' = v + w t + u x t, with u = (x, y, z).
+  const double t[3] = {2 * (y * v[2] - z * v[1]), 2 * (z * v[0] - x * v[2]), 2 * (x * v[1] - y * v[0])};
+  return {v[0] + w * t[0] + (y * t[2] - z * t[1]), v[1] + w * t[1] + (z * t[0] - x * t[2]),
+          v[2] + w * t[2] + (x * t[1] - y * t[0])};
+}
+
+// A 20 N press (exact force control) on a 1e6 N/m floor 2 mm below the
+// tool, the robot one cycle behind the command, at 125 Hz: the normal force
+// per cycle after the first touch.
+std::vector<double> press_the_floor(fdcc_model* model, fdcc_controller* ctrl, const double q0[6]) {
+  EXPECT_EQ(fdcc_controller_reset(ctrl, q0, 6), FDCC_OK);
+  EXPECT_EQ(fdcc_controller_set_param(ctrl, "hand_frame_control", 0.0), FDCC_OK);
+  EXPECT_EQ(fdcc_controller_set_param(ctrl, "exact_force_control", 1.0), FDCC_OK);
+  fdcc_pose start{};
+  EXPECT_EQ(fdcc_model_forward_kinematics(model, q0, 6, &start), FDCC_OK);
+  const double floor = start.position[2] - 0.002;
+  fdcc_wrench push{};
+  push.force[2] = -20.0;
+  EXPECT_EQ(fdcc_controller_set_target_wrench(ctrl, &push), FDCC_OK);
+  std::vector<double> measured(q0, q0 + 6), cmd(6), forces;
+  bool touched = false;
+  for (int k = 0; k < 250; ++k) {
+    fdcc_pose at{};
+    EXPECT_EQ(fdcc_model_forward_kinematics(model, measured.data(), 6, &at), FDCC_OK);
+    const double normal = std::max(0.0, 1e6 * (floor - at.position[2]));
+    touched = touched || normal > 1.0;
+    if (touched) forces.push_back(normal);
+    const auto f = to_frame(at.orientation, {0.0, 0.0, normal});
+    fdcc_wrench reading{{f[0], f[1], f[2]}, {0.0, 0.0, 0.0}};
+    EXPECT_EQ(fdcc_controller_update(ctrl, measured.data(), 6, &reading, 0.008, cmd.data(), nullptr), FDCC_OK)
+        << last_error();
+    measured = cmd;
+  }
+  return forces;
+}
+
+}  // namespace
+
+TEST(Stabilizer, ItsStateComesThroughTheCAbiAndItCalmsAStiffPress) {
+  fdcc_model* model = nullptr;
+  fdcc_controller* ctrl = nullptr;
+  ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &model), FDCC_OK) << last_error();
+  const fdcc_params params = fdcc_params_default();
+  ASSERT_EQ(fdcc_controller_new(model, "tcp", "tcp", &params, &ctrl), FDCC_OK) << last_error();
+  const double q0[6] = {0.3, -1.2, 1.5, -1.9, -1.57, 0.2};
+  double scale[6], index = kSentinel;
+  EXPECT_EQ(fdcc_controller_stabilizer(nullptr, scale, &index), FDCC_ERR_NULL);
+  ASSERT_EQ(fdcc_controller_stabilizer(ctrl, nullptr, nullptr), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_stabilizer(ctrl, scale, &index), FDCC_OK);
+  for (double s : scale) EXPECT_EQ(s, 1.0);
+  EXPECT_EQ(index, 0.0);
+  double enabled = 0.0;
+  ASSERT_EQ(fdcc_controller_get_param(ctrl, "stabilizer/enabled", &enabled), FDCC_OK);
+  EXPECT_EQ(enabled, 1.0) << "on by default";
+
+  // Without it the floor throws the tool off again and again.
+  ASSERT_EQ(fdcc_controller_set_param(ctrl, "stabilizer/enabled", 0.0), FDCC_OK);
+  const auto bouncing = press_the_floor(model, ctrl, q0);
+  ASSERT_GT(bouncing.size(), 100u);
+  EXPECT_TRUE(std::any_of(bouncing.begin() + 30, bouncing.end(), [](double f) { return f == 0.0; }))
+      << "expected contact lost after the first touch without the stabilizer";
+
+  ASSERT_EQ(fdcc_controller_set_param(ctrl, "stabilizer/enabled", 1.0), FDCC_OK);
+  const auto calm = press_the_floor(model, ctrl, q0);
+  ASSERT_GT(calm.size(), 100u);
+  EXPECT_TRUE(std::none_of(calm.begin() + 25, calm.end(), [](double f) { return f == 0.0; }))
+      << "contact lost after the first touch with the stabilizer";
+  for (auto f = calm.end() - 50; f != calm.end(); ++f) EXPECT_NEAR(*f, 20.0, 2.0);
+  ASSERT_EQ(fdcc_controller_stabilizer(ctrl, scale, &index), FDCC_OK);
+  EXPECT_GT(index, 1.0) << "a 1e6 N/m floor one cycle away is past the edge";
+  EXPECT_GT(*std::max_element(scale, scale + 6), 2.0);
+  for (double s : scale) EXPECT_GE(s, 1.0);
+  fdcc_controller_free(ctrl);
+  fdcc_model_free(model);
 }

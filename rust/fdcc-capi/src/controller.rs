@@ -522,6 +522,37 @@ pub unsafe extern "C" fn fdcc_controller_state(
     }
 }
 
+/// What the contact stabilizer does (parameters `stabilizer/...`): the
+/// factor on each axis' damping, compliance axes, linear first (1.0 =
+/// untouched), and its oscillation index, the loop gain of the contact
+/// nearest the edge of stability against that edge (1: where a press
+/// starts to ring without the stabilizer; 0: no contact). Either output
+/// may be NULL. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `damping_scale_out` NULL or 6 writable doubles;
+/// `oscillation_index_out` NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_stabilizer(
+    ctrl: *mut fdcc_controller,
+    damping_scale_out: *mut f64,
+    oscillation_index_out: *mut f64,
+) -> fdcc_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_stabilizer", true, |c| {
+            let s = c.inner.stabilizer();
+            if !damping_scale_out.is_null() {
+                output(&s.damping_scale, damping_scale_out);
+            }
+            if !oscillation_index_out.is_null() {
+                *oscillation_index_out = s.oscillation_index;
+            }
+            FDCC_OK
+        })
+    }
+}
+
 /// Test hook for the poisoning contract: makes the next
 /// `fdcc_controller_update` panic inside the library, which poisons the
 /// controller. Never call it on a robot. Real-time safe.

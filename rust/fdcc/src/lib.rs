@@ -47,7 +47,7 @@ mod virtual_dynamics;
 mod virtual_model;
 
 pub use controller::{
-    Controller, ControllerState, MAX_TARGET_SPEED, MAX_TARGET_TURN_RATE, TCP_FRAME,
+    Controller, ControllerState, MAX_TARGET_SPEED, MAX_TARGET_TURN_RATE, StabilizerState, TCP_FRAME,
 };
 pub use data::Data;
 pub use dynamics::{ExternalWrench, aba, crba, rnea};

@@ -24,6 +24,7 @@ mod update;
 mod walls;
 mod wrenches;
 
+pub use stabilizer::StabilizerState;
 pub use state::ControllerState;
 pub use target::{MAX_TARGET_SPEED, MAX_TARGET_TURN_RATE};
 
@@ -224,6 +225,13 @@ impl Controller {
     /// The virtual model (for inspection and oracle tests).
     pub fn virtual_model(&self) -> &VirtualModel {
         &self.vm
+    }
+
+    /// What the contact stabilizer does (`stabilizer/` parameters): the
+    /// damping scale per compliance axis and how near the contact is to the
+    /// edge of stability. Real-time safe.
+    pub fn stabilizer(&self) -> StabilizerState {
+        self.stabilizer.state()
     }
 
     /// Sets the virtual state to `q` at rest, the target pose to the pose

@@ -22,7 +22,7 @@
 //! relaxes back with `relax_time`.
 
 use crate::params::Params;
-use crate::spatial::Vec6;
+use crate::spatial::{Vec6, ang, join, lin};
 
 /// The displacement (m, rad) below which a step's motion says nothing
 /// about the contact's stiffness: it regularises `df dx / (dx^2 + eps^2)`.
@@ -35,6 +35,21 @@ const LAG_MEMORY: f64 = 2.0;
 /// hand's tremor (about 10 Hz), whose force leads its motion by a quarter
 /// period and so averages out.
 const STIFFNESS_WINDOW: f64 = 0.1;
+
+/// What the stabilizer is doing, for [`crate::Controller::stabilizer`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StabilizerState {
+    /// The factor on each axis' damping, compliance axes, linear first
+    /// (1: untouched).
+    pub damping_scale: [f64; 6],
+    /// The loop gain of the contact nearest the edge of stability against
+    /// that edge: `2 k T / (pi d)` with the estimated contact stiffness `k`,
+    /// the loop delay `T` and the user's damping `d`; 1 is where the press
+    /// starts to ring without the stabilizer, 0 is no contact.
+    pub oscillation_index: f64,
+    /// The loop delay the stabilizer works with (s).
+    pub loop_delay: f64,
+}
 
 /// The stabilizer's state.
 #[derive(Clone, Debug)]
@@ -49,6 +64,13 @@ pub(crate) struct Stabilizer {
     /// The loop gain against the edge of stability, `2 k T / (pi d)`, of
     /// the axis nearest it (1: at the edge without the stabilizer).
     pub(crate) index: f64,
+    delay: f64,
+    /// Per axis, the sign of the force the last contact pushed with (0:
+    /// none yet).
+    side: [f64; 6],
+    /// The force the contact will add for the motion already commanded
+    /// but not yet made, compliance axes (see `observe`).
+    pub(crate) anticipated: Vec6,
     /// The sensor wrench and the measured joints at the last update, and
     /// the joints' motion since.
     last_wrench: Option<Vec6>,
@@ -70,6 +92,8 @@ pub(crate) struct Observation<'a> {
     pub(crate) q_command: &'a [f64],
     pub(crate) qd_command: &'a [f64],
     pub(crate) period: f64,
+    /// The compliance frame's virtual twist, compliance axes.
+    pub(crate) twist: Vec6,
 }
 
 impl Stabilizer {
@@ -80,6 +104,9 @@ impl Stabilizer {
             force_motion: [0.0; 6],
             motion_motion: [0.0; 6],
             index: 0.0,
+            delay: 0.0,
+            anticipated: Vec6::zeros(),
+            side: [0.0; 6],
             last_wrench: None,
             last_q: vec![0.0; dof],
             motion: vec![0.0; dof],
@@ -95,6 +122,8 @@ impl Stabilizer {
         self.force_motion = [0.0; 6];
         self.motion_motion = [0.0; 6];
         self.index = 0.0;
+        self.anticipated = Vec6::zeros();
+        self.side = [0.0; 6];
         self.last_wrench = None;
     }
 
@@ -112,6 +141,15 @@ impl Stabilizer {
         lag.max(0.5 * period) + period
     }
 
+    /// What it is doing.
+    pub(crate) fn state(&self) -> StabilizerState {
+        StabilizerState {
+            damping_scale: self.scale,
+            oscillation_index: self.index,
+            loop_delay: self.delay,
+        }
+    }
+
     /// The measured joints' motion since the last update.
     pub(crate) fn joint_motion(&mut self, q_measured: &[f64]) -> &[f64] {
         for ((s, m), l) in self.motion.iter_mut().zip(q_measured).zip(&self.last_q) {
@@ -125,6 +163,48 @@ impl Stabilizer {
     /// update in compliance axes (the Jacobian times
     /// [`Self::joint_motion`]).
     pub(crate) fn observe(&mut self, p: &Params, o: &Observation<'_>, dx: &Vec6) {
+        self.measure_lag(o);
+        let delay = self.loop_delay(p, o.period);
+        self.delay = delay;
+        let last = self.last_wrench.replace(o.wrench);
+        self.last_q.copy_from_slice(o.q_measured);
+        let Some(last) = last else {
+            return;
+        };
+        // The last wrench in this update's axes: a wrench constant in the
+        // base frame (a push, a weight) seen from a turning frame is no
+        // change (`v' = v - dtheta x v`, dtheta the frame's turn, its own
+        // axes).
+        let turn = ang(dx);
+        let last = join(
+            &(lin(&last) - turn.cross(&lin(&last))),
+            &(ang(&last) - turn.cross(&ang(&last))),
+        );
+        let fades = Fades {
+            relax: (-o.period / p.stabilizer_relax_time).exp(),
+            window: (-o.period / STIFFNESS_WINDOW).exp(),
+        };
+        self.index = 0.0;
+        for i in 0..6 {
+            let noise = if i >= 3 {
+                p.stabilizer_torque_noise
+            } else {
+                p.stabilizer_force_noise
+            };
+            let axis = Axis {
+                force: o.wrench[i],
+                change: shrink(o.wrench[i] - last[i], noise),
+                motion: dx[i],
+                noise,
+                floor: MOTION_FLOOR[usize::from(i >= 3)],
+            };
+            let in_contact = self.estimate_stiffness(i, &axis, &fades);
+            self.set_scale(p, i, in_contact, delay, &fades, o);
+        }
+    }
+
+    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading.
+    fn measure_lag(&mut self, o: &Observation<'_>) {
         let fade = (-o.period / LAG_MEMORY).exp();
         let (mut moment, mut weight) = (0.0, 0.0);
         for ((c, m), v) in o.q_command.iter().zip(o.q_measured).zip(o.qd_command) {
@@ -133,66 +213,102 @@ impl Stabilizer {
         }
         self.lag_moment = fade * self.lag_moment + moment;
         self.lag_weight = fade * self.lag_weight + weight;
-        let delay = self.loop_delay(p, o.period);
-
-        let Some(last) = self.last_wrench else {
-            self.last_wrench = Some(o.wrench);
-            self.last_q.copy_from_slice(o.q_measured);
-            return;
-        };
-        self.last_q.copy_from_slice(o.q_measured);
-        self.last_wrench = Some(o.wrench);
-        let relax = (-o.period / p.stabilizer_relax_time).exp();
-        let window = (-o.period / STIFFNESS_WINDOW).exp();
-        let mut index: f64 = 0.0;
-        for i in 0..6 {
-            let angular = usize::from(i >= 3);
-            let noise = if angular == 1 {
-                p.stabilizer_torque_noise
-            } else {
-                p.stabilizer_force_noise
-            };
-            let f = o.wrench[i];
-            let in_contact = f.abs() > noise;
-            // Least squares of the force's change on the motion, over the
-            // samples in contact only (the approach's do not dilute the
-            // first touch): a surface pushes back against motion into it,
-            // `df = -k dx`, whatever the loop's phase.
-            let (fx, xx) = (&mut self.force_motion[i], &mut self.motion_motion[i]);
-            *fx *= window;
-            *xx *= window;
-            if in_contact && last[i].abs() > noise {
-                let df = shrink(f - last[i], noise);
-                *fx += df * dx[i];
-                *xx += dx[i] * dx[i];
-            }
-            let eps = MOTION_FLOOR[angular];
-            let estimate = (-*fx / (*xx + eps * eps)).max(0.0);
-            let k = &mut self.stiffness[i];
-            *k = if estimate >= *k || !in_contact {
-                // Up at once; out of contact, kept for the next touch.
-                estimate.max(*k * relax)
-            } else {
-                estimate + relax * (*k - estimate)
-            };
-            let d = p.damping[i];
-            let gain = 2.0 * *k * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
-            let needed = if in_contact {
-                index = index.max(gain);
-                (p.stabilizer_margin * gain).clamp(1.0, p.stabilizer_max_scale)
-            } else {
-                // Free motion is never slowed.
-                1.0
-            };
-            let s = &mut self.scale[i];
-            *s = if needed >= *s || !in_contact {
-                needed
-            } else {
-                needed + relax * (*s - needed)
-            };
-        }
-        self.index = index;
     }
+
+    /// The contact stiffness along axis `i`; whether the axis is in contact.
+    fn estimate_stiffness(&mut self, i: usize, a: &Axis, fades: &Fades) -> bool {
+        let in_contact = a.force.abs() > a.noise;
+        // Least squares of the force's change on the motion, over the
+        // samples that end in contact only (the approach's do not dilute
+        // the first touch, and a force that vanishes, a sensor's spike or a
+        // tool lifted off, says nothing): a surface pushes back against
+        // motion into it, `df = -k dx`, whatever the loop's phase.
+        let (fx, xx) = (&mut self.force_motion[i], &mut self.motion_motion[i]);
+        *fx *= fades.window;
+        *xx *= fades.window;
+        if in_contact {
+            *fx += a.change * a.motion;
+            *xx += a.motion * a.motion;
+        }
+        // Its lower confidence bound (two standard errors for a force noise
+        // of `noise` per sample): force noise on little motion (a push at
+        // rest, a hand's tremor) is no stiffness.
+        let spread = *xx + a.floor * a.floor;
+        let estimate = (-*fx / spread - 2.0 * a.noise / spread.sqrt()).max(0.0);
+        let k = &mut self.stiffness[i];
+        *k = if estimate >= *k || !in_contact {
+            // Up at once; out of contact, kept for the next touch.
+            estimate.max(*k * fades.relax)
+        } else {
+            estimate + fades.relax * (*k - estimate)
+        };
+        in_contact
+    }
+
+    /// The damping scale and the anticipated force of axis `i`.
+    fn set_scale(
+        &mut self,
+        p: &Params,
+        i: usize,
+        in_contact: bool,
+        delay: f64,
+        fades: &Fades,
+        o: &Observation<'_>,
+    ) {
+        let (k, d) = (self.stiffness[i], p.damping[i]);
+        let gain = 2.0 * k * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
+        if in_contact {
+            self.index = self.index.max(gain);
+            self.side[i] = o.wrench[i].signum();
+        }
+        // Back towards a surface just felt (against the force it pushed
+        // with), the damping it needs holds: a tool that bounced off does
+        // not come back at full speed. Any other motion out of contact is
+        // free motion, never slowed.
+        let towards = self.side[i] * o.twist[i] < 0.0;
+        let needed = if in_contact || towards {
+            (p.stabilizer_margin * gain).clamp(1.0, p.stabilizer_max_scale)
+        } else {
+            1.0
+        };
+        let s = &mut self.scale[i];
+        *s = if needed >= *s || !in_contact {
+            needed
+        } else {
+            needed + fades.relax * (*s - needed)
+        };
+        // The motion already commanded but not yet made, `v L` for the lag
+        // `L` the measured joints trail the command by, will press `k v L`
+        // more into the contact: it is taken as if felt now (a predictor of
+        // the delayed loop), so the command turns back before that force
+        // arrives. It acts on the last update's velocity, so it is kept
+        // below half the damping that acts on this one's, where the
+        // iteration is calm.
+        let lag = (delay - o.period).max(0.0);
+        let anticipation = (k * lag).min(0.5 * d * *s);
+        self.anticipated[i] = if in_contact {
+            -anticipation * o.twist[i]
+        } else {
+            0.0
+        };
+    }
+}
+
+/// One axis of one update.
+struct Axis {
+    /// The force (or torque) now, its change since the last update (less
+    /// the noise), the measured motion, the noise and the motion floor.
+    force: f64,
+    change: f64,
+    motion: f64,
+    noise: f64,
+    floor: f64,
+}
+
+/// The per-update fading factors.
+struct Fades {
+    relax: f64,
+    window: f64,
 }
 
 /// `x` moved towards 0 by `by` (and 0 within it): a change within the

@@ -97,7 +97,7 @@ impl Controller {
         }
         let damper_explicit = wrenches::damper_explicit(&self.consts.damping, twist_c);
         // 3. Admittance.
-        let sensor = self.sensor_in_compliance();
+        let sensor = self.sensor_in_compliance() + self.stabilizer.anticipated;
         // 4. Force control: the target wrench in compliance axes.
         let target = wrenches::target_in_compliance(&self.target.wrench, p.hand_frame_control, rt);
         // 5. Exact force control (eqs. 9-12).

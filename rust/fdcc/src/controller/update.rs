@@ -143,6 +143,7 @@ impl Controller {
             q_command: &self.joints.q,
             qd_command: &self.joints.qd,
             period,
+            twist: self.vm.compliance_twist(&self.ws),
         };
         self.stabilizer.observe(&self.params, &o, &dx);
         let built = &self.consts.damping_scale;

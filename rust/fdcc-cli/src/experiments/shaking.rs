@@ -38,6 +38,41 @@ pub fn shaking(
     let exp = "Fig. 7 shaking";
     progress(&format!("{exp}: KR16"));
     let robot = robots::kr16();
+    let table = shake(&robot, params, opts)?;
+    // The same hand on the controller without the stabilizer: a hand is
+    // no surface, its intentional motion (below 5 Hz) must keep its size.
+    let without = shake(
+        &robot,
+        &Params {
+            stabilizer_enabled: false,
+            ..*params
+        },
+        opts,
+    )?;
+    let slow_motion = |t: &Table, c: &str| {
+        let x = t.column(c);
+        let m = mean(&x);
+        let variance = x.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / x.len() as f64;
+        (variance * (1.0 - high_frequency_share(&x, robot.rate, 5.0))).sqrt()
+    };
+    let hand_change = ["x [mm]", "y [mm]", "z [mm]"]
+        .iter()
+        .map(|c| slow_motion(&table, c) / slow_motion(&without, c) - 1.0)
+        .fold(0.0, |w: f64, r| if r.abs() > w.abs() { r } else { w });
+    let mut out = judge(exp, &robot, params, table)?;
+    out.metrics.push(metric(
+        exp,
+        "KR16",
+        "hand's motion below 5 Hz, stabilizer on vs off",
+        "not damped (within 5 %)",
+        format!("{:+.2} % (worst axis)", hand_change * 100.0),
+        hand_change.abs() <= 0.05,
+    ));
+    Ok(out)
+}
+
+/// The shaking on `robot` with `params`: forces and motion.
+fn shake(robot: &robots::Robot, params: &Params, opts: &CellOptions) -> Result<Table, String> {
     let mut cell = Cell::new(&robot, params, opts)?;
     let start = cell.tool();
     // The hand moves slowly (band-limited, ~1.5 Hz) and trembles (~12 Hz);
@@ -73,6 +108,16 @@ pub fn shaking(
             .rows
             .push(vec![cell.t, f.x, f.y, f.z, d.x, d.y, d.z, acc]);
     }
+    Ok(table)
+}
+
+/// The criteria of the shaking in `table`.
+fn judge(
+    exp: &str,
+    robot: &robots::Robot,
+    params: &Params,
+    table: Table,
+) -> Result<Outcome, String> {
     // The worst axis: the largest share of motion above 5 Hz relative to
     // the force's on the same axis.
     let (mut force_hf, mut motion_hf) = (1.0, 0.0);

@@ -281,12 +281,13 @@ impl Stabilizer {
         // `L` the measured joints trail the command by, will press `k v L`
         // more into the contact: it is taken as if felt now (a predictor of
         // the delayed loop), so the command turns back before that force
-        // arrives. It acts on the last update's velocity, so it is kept
-        // below half the damping that acts on this one's, where the
-        // iteration is calm.
+        // arrives. Only where the contact needs the stabilizer: a soft one
+        // (a hand) is left as it is. It acts on the last update's velocity,
+        // so it is kept below half the damping that acts on this one's,
+        // where the iteration is calm.
         let lag = (delay - o.period).max(0.0);
         let anticipation = (k * lag).min(0.5 * d * *s);
-        self.anticipated[i] = if in_contact {
+        self.anticipated[i] = if in_contact && needed > 1.0 {
             -anticipation * o.twist[i]
         } else {
             0.0

@@ -17,3 +17,4 @@ pub mod run;
 pub mod self_motion;
 pub mod servo;
 pub mod sim;
+pub mod stability;

@@ -83,6 +83,17 @@ enum Command {
     /// Section III-B: a seven-joint arm's elbow pushed and released, with
     /// and without the null-space posture spring.
     Redundancy(RunArgs),
+    /// Stability maps: a 20 N press from 5 mm above a flat surface over its
+    /// stiffness, the dead time and the servo (a lag, or stiff servos) at
+    /// 125 and 500 Hz, for FDCC without and with its stabilizer and the FZI
+    /// reference with the same YAML; and a heavy tool's map.
+    Stability {
+        #[command(flatten)]
+        run: RunArgs,
+        /// A few cells only (seconds instead of a minute).
+        #[arg(long)]
+        quick: bool,
+    },
     /// Print the chain, joints, limits and frames the engine reads from a URDF.
     CheckUrdf {
         /// The URDF file.
@@ -254,6 +265,7 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
         Some(Command::Shaking(a)) => (vec![Experiment::Shaking], a),
         Some(Command::Singularity(a)) => (vec![Experiment::Singularity], a),
         Some(Command::Redundancy(a)) => (vec![Experiment::Redundancy], a),
+        Some(Command::Stability { run, quick }) => return stability(run, *quick),
         Some(Command::CheckUrdf { file, base, tip }) => {
             let xml = std::fs::read_to_string(file)
                 .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
@@ -276,6 +288,36 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
         }
     };
     run_experiments(&which, args)
+}
+
+/// `fdcc stability`: the maps, their CSV files and figures, the counts.
+#[allow(clippy::print_stdout)]
+fn stability(args: &RunArgs, quick: bool) -> Result<bool, String> {
+    let (params, links, yaml) = match &args.params {
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+            let (params, links) =
+                config::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?;
+            (params, links, Some(text))
+        }
+        None => (fdcc::Params::default(), config::Links::default(), None),
+    };
+    let robot = custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)?
+        .unwrap_or_else(robots::ur10_tool_down);
+    let started = std::time::Instant::now();
+    let rep =
+        fdcc_cli::stability::report(&robot, &params, yaml.as_deref(), quick, &args.out, &|m| {
+            println!("{m}")
+        })?;
+    println!("\n{}", report::terminal(&rep.metrics));
+    println!(
+        "wrote {} files to {} in {:.1} s",
+        rep.files.len(),
+        args.out.display(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(rep.metrics.iter().all(|m| m.pass))
 }
 
 /// `fdcc params`: the parameter table, printed or written into README.md.

@@ -11,6 +11,8 @@ use std::collections::VecDeque;
 use fdcc::spatial::{Vec3, Vec6, join, lin};
 use fdcc::{Data, ExternalWrench, FrameId, Model, Transform};
 
+use crate::robots::Robot;
+
 /// The servo and the load.
 #[derive(Clone, Copy, Debug)]
 pub struct ServoOptions {
@@ -20,9 +22,11 @@ pub struct ServoOptions {
     pub damping_ratio: f64,
     /// Dead time (whole control cycles) before a command reaches the servo.
     pub delay: usize,
-    /// The tool's mass below the sensor (kg), a point mass at the tool point:
-    /// the sensor feels its inertial force.
+    /// The tool's mass below the sensor (kg): part of the arm's dynamics,
+    /// and its weight and inertial force are on the sensor.
     pub tool_mass: f64,
+    /// Its centre of mass, along the sensor's z axis from the sensor (m).
+    pub tool_com: f64,
     /// Steps of the servo loop per control cycle (the loop runs much faster
     /// than the controller: 0 picks enough for the stiffness).
     pub substeps: usize,
@@ -35,76 +39,128 @@ impl Default for ServoOptions {
             damping_ratio: 0.7,
             delay: 1,
             tool_mass: 0.0,
+            tool_com: 0.0,
             substeps: 0,
         }
     }
 }
+
+/// Gravity in the base frame (m/s^2): the drives compensate it for the arm
+/// and its payload, the sensor feels the tool's weight.
+pub const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
+
+/// The servo loop's steps per period of the fastest joint loop.
+const STEPS_PER_OSCILLATION: f64 = 20.0;
 
 /// The arm: joint state, the held command and the commands in transit.
 pub struct StiffServoArm {
     model: Model,
     data: Data,
     tool: FrameId,
+    sensor: FrameId,
     /// Control period (s).
     pub period: f64,
     substeps: usize,
     kp: f64,
     kd: Vec<f64>,
     tool_mass: f64,
+    tool_com: Vec3,
     delayed: VecDeque<Vec<f64>>,
     held: Vec<f64>,
     q: Vec<f64>,
     qd: Vec<f64>,
     tau: Vec<f64>,
-    tool_velocity: Vec3,
-    /// The wrench on the tool at the end of the last cycle: the environment's
-    /// force and the tool's inertial force (base axes, at the tool point).
-    pub tool_wrench: Vec6,
+    com_velocity: Vec3,
+    contact: Vec3,
+    reading: [f64; 6],
+}
+
+/// The URDF of `robot` with the tool's mass fixed below its tip, its
+/// centre of mass `com` along the sensor's z from the sensor; the link's
+/// name.
+fn with_tool(
+    robot: &Robot,
+    model: &Model,
+    mass: f64,
+    com: f64,
+) -> Result<(String, String), String> {
+    let name = "fdcc_servo_tool".to_owned();
+    let mut data = Data::new(model);
+    fdcc::forward_kinematics(model, &mut data, &robot.q0).map_err(|e| e.to_string())?;
+    let pose = |link: &str| {
+        model
+            .frame_id(link)
+            .map(|f| fdcc::frame_pose(model, &data, f))
+            .ok_or(format!("no link {link}"))
+    };
+    let (tip, sensor) = (pose(&robot.tip)?, pose(&robot.sensor)?);
+    let c = tip.inverse().compose(&sensor).pos
+        + tip.inverse().compose(&sensor).rot * Vec3::new(0.0, 0.0, com);
+    let link = format!(
+        r#"<link name="{name}"><inertial><origin xyz="{} {} {}" rpy="0 0 0"/><mass value="{mass}"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link><joint name="{name}_joint" type="fixed"><parent link="{}"/><child link="{name}"/></joint></robot>"#,
+        c.x, c.y, c.z, robot.tip
+    );
+    let end = robot
+        .urdf
+        .rfind("</robot>")
+        .ok_or("the URDF has no </robot>")?;
+    Ok((format!("{}{}", &robot.urdf[..end], link), name))
 }
 
 impl StiffServoArm {
-    /// An arm of `model` (its URDF inertias) at rest at `q0`, controlled at
-    /// `rate` Hz, with the environment acting at `tool`.
-    pub fn new(
-        model: &Model,
-        tool: FrameId,
-        q0: &[f64],
-        rate: f64,
-        opts: &ServoOptions,
-    ) -> Result<Self, String> {
-        let mut data = Data::new(model);
-        let h = fdcc::crba(model, &mut data, q0).map_err(|e| e.to_string())?;
+    /// The arm of `robot` (its URDF inertias, and the tool's) at rest at
+    /// its start posture, controlled at `rate` Hz, the environment acting
+    /// at its tip.
+    pub fn new(robot: &Robot, rate: f64, opts: &ServoOptions) -> Result<Self, String> {
+        let plain = robot.model().map_err(|e| e.to_string())?;
+        let model = if opts.tool_mass > 0.0 {
+            let (urdf, tip) = with_tool(robot, &plain, opts.tool_mass, opts.tool_com)?;
+            Model::from_urdf(&urdf, &robot.base, &tip).map_err(|e| e.to_string())?
+        } else {
+            plain
+        };
+        let frame = |name: &str| model.frame_id(name).ok_or(format!("no link {name}"));
+        let (tool, sensor) = (frame(&robot.tip)?, frame(&robot.sensor)?);
+        let q0 = &robot.q0;
+        let mut data = Data::new(&model);
+        let h = fdcc::crba(&model, &mut data, q0).map_err(|e| e.to_string())?;
         let diagonal: Vec<f64> = (0..model.dof()).map(|i| h[(i, i)]).collect();
         let kd = diagonal
             .iter()
             .map(|m| 2.0 * opts.damping_ratio * (opts.stiffness * m).sqrt())
             .collect();
-        // The fastest joint loop's period, resolved by 40 steps at least.
+        // The fastest joint loop's period, resolved by enough steps.
         let lightest = diagonal.iter().cloned().fold(f64::INFINITY, f64::min);
         let omega = (opts.stiffness / lightest).sqrt();
         let substeps = if opts.substeps > 0 {
             opts.substeps
         } else {
-            ((40.0 * omega / (2.0 * std::f64::consts::PI)) / rate).ceil() as usize
+            ((STEPS_PER_OSCILLATION * omega / (2.0 * std::f64::consts::PI)) / rate).ceil() as usize
         };
         let n = model.dof();
-        Ok(Self {
-            model: model.clone(),
+        let mut arm = Self {
+            model,
             data,
             tool,
+            sensor,
             period: 1.0 / rate,
             substeps: substeps.max(1),
             kp: opts.stiffness,
             kd,
             tool_mass: opts.tool_mass,
+            tool_com: Vec3::new(0.0, 0.0, opts.tool_com),
             delayed: std::iter::repeat_n(q0.to_vec(), opts.delay).collect(),
             held: q0.to_vec(),
             q: q0.to_vec(),
             qd: vec![0.0; n],
             tau: vec![0.0; n],
-            tool_velocity: Vec3::zeros(),
-            tool_wrench: Vec6::zeros(),
-        })
+            com_velocity: Vec3::zeros(),
+            contact: Vec3::zeros(),
+            reading: [0.0; 6],
+        };
+        let at_rest = arm.motion();
+        arm.reading = arm.sensor_reading(&at_rest, &Vec3::zeros(), &Vec3::zeros());
+        Ok(arm)
     }
 
     /// The measured joint positions (the encoders).
@@ -119,20 +175,29 @@ impl StiffServoArm {
 
     /// The tool point's pose now.
     pub fn tool_pose(&mut self) -> Transform {
-        self.pose_and_velocity().0
+        self.motion().tool.0
     }
 
-    fn pose_and_velocity(&mut self) -> (Transform, Vec3) {
+    /// The poses and velocities of the tool point, the sensor and the
+    /// tool's centre of mass now.
+    fn motion(&mut self) -> Motion {
         if fdcc::forward_kinematics(&self.model, &mut self.data, &self.q).is_err() {
-            return (Transform::identity(), Vec3::zeros());
+            return Motion::default();
         }
-        let pose = fdcc::frame_pose(&self.model, &self.data, self.tool);
-        let j = fdcc::jacobian(&self.model, &mut self.data, self.tool);
-        let v = j
+        let tool = fdcc::frame_pose(&self.model, &self.data, self.tool);
+        let sensor = fdcc::frame_pose(&self.model, &self.data, self.sensor);
+        let j = fdcc::jacobian(&self.model, &mut self.data, self.sensor);
+        let twist = j
             .column_iter()
             .zip(&self.qd)
-            .fold(Vec3::zeros(), |v, (c, qd)| v + c.fixed_rows::<3>(0) * *qd);
-        (pose, v)
+            .fold(Vec6::zeros(), |v, (c, qd)| v + c * *qd);
+        let (v, w) = (lin(&twist), fdcc::spatial::ang(&twist));
+        let com = sensor.pos + sensor.rot * self.tool_com;
+        Motion {
+            tool: (tool, v + w.cross(&(tool.pos - sensor.pos))),
+            sensor,
+            com: (com, v + w.cross(&(com - sensor.pos))),
+        }
     }
 
     /// Sends one command and runs one control period of the servo loop;
@@ -145,11 +210,12 @@ impl StiffServoArm {
             self.held = next;
         }
         let h = self.period / self.substeps as f64;
+        let mut motion = Motion::default();
         let mut f = Vec3::zeros();
-        let (mut velocity, mut before) = (self.tool_velocity, self.tool_velocity);
+        let mut before = self.com_velocity;
         for _ in 0..self.substeps {
-            let (pose, v) = self.pose_and_velocity();
-            f = force(&pose.pos, &v);
+            motion = self.motion();
+            f = force(&motion.tool.0.pos, &motion.tool.1);
             for (((t, q), qd), (held, kd)) in self
                 .tau
                 .iter_mut()
@@ -178,92 +244,41 @@ impl StiffServoArm {
                 *qd += h * a;
                 *q += h * *qd;
             }
-            before = velocity;
-            velocity = v;
+            before = self.com_velocity;
+            self.com_velocity = motion.com.1;
         }
-        // The tool's inertial force over the last substep, as the sensor
-        // between flange and tool feels it.
-        let accel = (velocity - before) / h;
-        self.tool_velocity = velocity;
-        self.tool_wrench = join(&(f - accel * self.tool_mass), &Vec3::zeros());
+        // The tool's acceleration over the last substep.
+        let accel = (self.com_velocity - before) / h;
+        self.contact = f;
+        self.reading = self.sensor_reading(&motion, &f, &accel);
     }
 
-    /// The environment's and the tool's force on the tool point (base).
-    pub fn tool_force(&self) -> Vec3 {
-        lin(&self.tool_wrench)
+    /// What the sensor between flange and tool measures: the environment's
+    /// force at the tool point, and the tool's weight and inertial force
+    /// at its centre of mass (sensor frame).
+    fn sensor_reading(&self, m: &Motion, contact: &Vec3, accel: &Vec3) -> [f64; 6] {
+        let tool = (Vec3::from(GRAVITY) - accel) * self.tool_mass;
+        let a = crate::sim::to_sensor_frame(contact, &m.tool.0.pos, &m.sensor);
+        let b = crate::sim::to_sensor_frame(&tool, &m.com.0, &m.sensor);
+        std::array::from_fn(|i| a[i] + b[i])
     }
-}
 
-/// One press of the contact experiments: the tool pointing down 5 mm above
-/// a flat surface, a target force along the tool's z from `start` on.
-#[derive(Clone, Copy, Debug)]
-pub struct Press {
-    /// Target force (N), pressing along the tool's z axis.
-    pub force: f64,
-    /// When the target force is set (s).
-    pub start: f64,
-    /// How long the press is simulated (s).
-    pub duration: f64,
-    /// The surface's stiffness (N/m).
-    pub stiffness: f64,
-    /// The surface's damping (N s/m).
-    pub damping: f64,
-}
+    /// The environment's force on the tool point at the end of the last
+    /// cycle (base frame).
+    pub fn contact_force(&self) -> Vec3 {
+        self.contact
+    }
 
-impl Default for Press {
-    fn default() -> Self {
-        Self {
-            force: 20.0,
-            start: 0.2,
-            duration: 3.0,
-            stiffness: 1e5,
-            damping: 300.0,
-        }
+    /// The sensor's reading at the end of the last cycle (sensor frame).
+    pub fn reading(&self) -> [f64; 6] {
+        self.reading
     }
 }
 
-/// The normal force on the tool at every control cycle of a press by the
-/// FDCC controller with `params` on `robot` (its start posture `q0` with the
-/// tool pointing down) with stiff servos: `(t, force)`.
-pub fn press(
-    robot: &crate::robots::Robot,
-    params: &fdcc::Params,
-    servo: &ServoOptions,
-    press: &Press,
-) -> Result<Vec<(f64, f64)>, String> {
-    let model = robot.model().map_err(|e| e.to_string())?;
-    let mut ctrl = fdcc::Controller::new(&model, &robot.tip, &robot.sensor, params)
-        .map_err(|e| e.to_string())?;
-    ctrl.reset(&robot.q0).map_err(|e| e.to_string())?;
-    let frame = |name: &str| model.frame_id(name).ok_or(format!("no link {name}"));
-    let (tcp, sensor) = (frame(&robot.tip)?, frame(&robot.sensor)?);
-    let mut arm = StiffServoArm::new(&model, tcp, &robot.q0, robot.rate, servo)?;
-    let mut kin = crate::sim::Kinematics::new(&model);
-    let start = arm.tool_pose();
-    let z = start.rot.column(2).into_owned();
-    let plane = crate::sim::Plane {
-        point: start.pos + z * 0.005,
-        normal: -z,
-        stiffness: press.stiffness,
-        damping: press.damping,
-        friction: 0.0,
-    };
-    let period = arm.period;
-    let mut out = Vec::new();
-    for k in 0..(press.duration / period).round() as usize {
-        let t = k as f64 * period;
-        let f_d = if t >= press.start { press.force } else { 0.0 };
-        ctrl.set_target_wrench(&[0.0, 0.0, f_d, 0.0, 0.0, 0.0])
-            .map_err(|e| e.to_string())?;
-        let q = arm.q().to_vec();
-        let tool = kin.pose(&q, tcp);
-        let reading =
-            crate::sim::to_sensor_frame(&arm.tool_force(), &tool.pos, &kin.pose(&q, sensor));
-        ctrl.update(&q, &reading, period)
-            .map_err(|e| format!("t = {t:.3} s: {e}"))?;
-        let cmd = ctrl.q_command().to_vec();
-        arm.command(&cmd, &mut |p, v| plane.force(p, v));
-        out.push((t + period, arm.tool_force().dot(&plane.normal)));
-    }
-    Ok(out)
+/// Poses (and velocities, base frame) of one instant.
+#[derive(Clone, Copy, Default)]
+struct Motion {
+    tool: (Transform, Vec3),
+    sensor: Transform,
+    com: (Vec3, Vec3),
 }

@@ -6,14 +6,35 @@
 
 use fdcc::spatial::Vec3;
 use fdcc_cli::robots;
-use fdcc_cli::servo::{Press, ServoOptions, StiffServoArm, press};
+use fdcc_cli::servo::{GRAVITY, ServoOptions, StiffServoArm};
+use fdcc_cli::stability::{Law, Press, RobotModel, run};
 
 fn ur10_arm(opts: &ServoOptions) -> (fdcc::Model, fdcc::FrameId, StiffServoArm) {
     let robot = robots::ur10();
     let model = robot.model().unwrap();
     let tcp = model.frame_id("tcp").unwrap();
-    let arm = StiffServoArm::new(&model, tcp, &robot.q0, robot.rate, opts).unwrap();
+    let arm = StiffServoArm::new(&robot, robot.rate, opts).unwrap();
     (model, tcp, arm)
+}
+
+/// Fig. 8's press on the stiff servos: 20 N from 5 mm above, 125 Hz, one
+/// cycle of dead time; the normal force per cycle.
+fn press(params: &fdcc::Params, stiffness: f64, duration: f64) -> Vec<(f64, f64)> {
+    let p = Press {
+        force: 20.0,
+        gap: 0.005,
+        duration,
+        stiffness,
+        damping: 300.0,
+        rate: 125.0,
+        delay: 1,
+        model: RobotModel::Servo(1e6),
+        tool_mass: 0.0,
+        tool_com: 0.0,
+        step: 0.0,
+    };
+    let tr = run(&robots::ur10_tool_down(), &Law::Fdcc(Box::new(*params)), &p).unwrap();
+    tr.t.into_iter().zip(tr.force).collect()
 }
 
 /// A held command is reached within a few servo periods, and a constant
@@ -79,15 +100,13 @@ fn bounce(f: &[(f64, f64)]) -> (Option<f64>, bool, f64) {
 /// slower.
 #[test]
 fn the_papers_press_bounces_on_stiff_servos() {
-    let robot = robots::ur10_tool_down();
     let params = |d: f64| {
         let mut p = fdcc::Params::default();
         p.damping[..3].fill(d);
         p.stabilizer_enabled = false;
         p
     };
-    let servo = ServoOptions::default();
-    let soft_surface = press(&robot, &params(900.0), &servo, &Press::default()).unwrap();
+    let soft_surface = press(&params(900.0), 1e5, 3.0);
     let (touch, lost, _) = bounce(&soft_surface);
     assert!(
         touch.is_some() && !lost,
@@ -100,28 +119,14 @@ fn the_papers_press_bounces_on_stiff_servos() {
         "settled at {last} N (20 N less the spring's pull)"
     );
 
-    let stiff = Press {
-        stiffness: 1e6,
-        duration: 2.0,
-        ..Press::default()
-    };
-    let bouncing = press(&robot, &params(900.0), &servo, &stiff).unwrap();
+    let bouncing = press(&params(900.0), 1e6, 2.0);
     let (touch, lost, peak) = bounce(&bouncing);
     assert!(
         lost && peak > 100.0,
         "1e6 N/m: touch {touch:?}, lost {lost}, peak {peak} N"
     );
 
-    let damped = press(
-        &robot,
-        &params(1e4),
-        &servo,
-        &Press {
-            duration: 6.0,
-            ..stiff
-        },
-    )
-    .unwrap();
+    let damped = press(&params(1e4), 1e6, 6.0);
     let (touch_damped, lost, peak) = bounce(&damped);
     let (touch, touch_damped) = (touch.unwrap(), touch_damped.expect("it touches"));
     assert!(!lost && peak < 30.0, "damped: lost {lost}, peak {peak} N");
@@ -136,23 +141,16 @@ fn the_papers_press_bounces_on_stiff_servos() {
 /// target in a fraction of a second, touching as early as without it.
 #[test]
 fn the_stabilizer_calms_the_press_without_slowing_the_approach() {
-    let robot = robots::ur10_tool_down();
     let mut on = fdcc::Params::default();
     on.damping[..3].fill(900.0);
     let off = fdcc::Params {
         stabilizer_enabled: false,
         ..on
     };
-    let servo = ServoOptions::default();
     for stiffness in [1e6, 1e7] {
-        let surface = Press {
-            stiffness,
-            duration: 2.0,
-            ..Press::default()
-        };
-        let calm = press(&robot, &on, &servo, &surface).unwrap();
+        let calm = press(&on, stiffness, 2.0);
         let (touch, lost, peak) = bounce(&calm);
-        let (touch_off, _, _) = bounce(&press(&robot, &off, &servo, &surface).unwrap());
+        let (touch_off, _, _) = bounce(&press(&off, stiffness, 2.0));
         let touch = touch.expect("it touches");
         assert!(!lost, "{stiffness} N/m: contact lost (peak {peak} N)");
         assert!(
@@ -168,6 +166,39 @@ fn the_stabilizer_calms_the_press_without_slowing_the_approach() {
             settled - touch < 0.5,
             "{stiffness} N/m: still off by more than 2 N {} s after the touch",
             settled - touch
+        );
+    }
+}
+
+/// At rest, the sensor between flange and tool reads the tool's weight at
+/// its centre of mass: `m g` in sensor axes and `c x m g` about the sensor.
+#[test]
+fn the_sensor_reads_the_tools_weight_at_its_centre_of_mass() {
+    let robot = robots::ur10_tool_down();
+    let (mass, com) = (11.0, 0.32);
+    let opts = ServoOptions {
+        tool_mass: mass,
+        tool_com: com,
+        ..ServoOptions::default()
+    };
+    let mut arm = StiffServoArm::new(&robot, robot.rate, &opts).unwrap();
+    let q0 = robot.q0.clone();
+    arm.command(&q0, &mut |_, _| Vec3::zeros());
+    let model = robot.model().unwrap();
+    let mut data = fdcc::Data::new(&model);
+    fdcc::forward_kinematics(&model, &mut data, arm.q()).unwrap();
+    let sensor = fdcc::frame_pose(&model, &data, model.frame_id(&robot.sensor).unwrap());
+    let weight = sensor.rot.transpose() * Vec3::from(GRAVITY) * mass;
+    let moment = Vec3::new(0.0, 0.0, com).cross(&weight);
+    let r = arm.reading();
+    for i in 0..3 {
+        assert!(
+            (r[i] - weight[i]).abs() < 0.05,
+            "force {r:?} against {weight}"
+        );
+        assert!(
+            (r[i + 3] - moment[i]).abs() < 0.02,
+            "torque {r:?} against {moment}"
         );
     }
 }

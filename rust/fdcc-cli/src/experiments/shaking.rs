@@ -73,7 +73,7 @@ pub fn shaking(
 
 /// The shaking on `robot` with `params`: forces and motion.
 fn shake(robot: &robots::Robot, params: &Params, opts: &CellOptions) -> Result<Table, String> {
-    let mut cell = Cell::new(&robot, params, opts)?;
+    let mut cell = Cell::new(robot, params, opts)?;
     let start = cell.tool();
     // The hand moves slowly (band-limited, ~1.5 Hz) and trembles (~12 Hz);
     // it holds the tool through a grip of 400 N/m and 15 N s/m.

@@ -175,7 +175,7 @@ pub struct Params {
     /// The sensor's torque noise (N m, >= 0). Default 0.05.
     pub stabilizer_torque_noise: f64,
     /// The largest factor the stabilizer raises a damping by (>= 1).
-    /// Default 100.
+    /// Default 1000.
     pub stabilizer_max_scale: f64,
     /// The compliance point's pose in the compliance link's frame: a tool
     /// point (TCP) without editing the URDF, as if the URDF had a fixed link
@@ -227,7 +227,7 @@ impl Default for Params {
             stabilizer_loop_delay: 0.0,
             stabilizer_force_noise: 0.5,
             stabilizer_torque_noise: 0.05,
-            stabilizer_max_scale: 100.0,
+            stabilizer_max_scale: 1000.0,
             tcp_offset: Transform::identity(),
         }
     }

@@ -1,0 +1,127 @@
+//! `fdcc stability` (`fdcc_cli::stability`): the judge on traces whose
+//! verdict is known, and the quick map: with the stabilizer every press up
+//! to 1e6 N/m and two cycles of dead time settles, on both robot models
+//! and rates, touching as early as without it; without it some bounce.
+#![allow(clippy::unwrap_used)]
+
+use fdcc_cli::robots;
+use fdcc_cli::stability::{self, Verdict, judge};
+
+fn trace(f: impl Fn(f64) -> f64) -> (Vec<f64>, Vec<f64>) {
+    let t: Vec<f64> = (1..=1000).map(|k| k as f64 * 0.002).collect();
+    let f = t.iter().map(|t| f(*t)).collect();
+    (t, f)
+}
+
+#[test]
+fn the_judge_tells_settling_ringing_and_bouncing_apart() {
+    // Touch at 0.5 s, an exponential approach to 20 N with 0.05 s.
+    let (t, f) = trace(|t| {
+        if t < 0.5 {
+            0.0
+        } else {
+            20.0 * (1.0 - (-(t - 0.5) / 0.05).exp())
+        }
+    });
+    let v = judge(&t, &f, 20.0);
+    assert_eq!(v.class(), "settled");
+    // Over 1 N after ln(20/19) time constants, within 10 % after ln(10).
+    let touch = 0.5 + 0.05 * (20.0f64 / 19.0).ln();
+    let inside = 0.5 + 0.05 * 10f64.ln();
+    let t0 = v.touch.unwrap();
+    assert!(t0 >= touch && t0 < touch + 0.002, "{v:?}");
+    assert!((t0 + v.settled.unwrap() - inside).abs() <= 0.002, "{v:?}");
+    assert!(v.peak <= 20.0 && !v.lost);
+    // Ringing around the target by 5 N, never leaving contact.
+    let (t, f) = trace(|t| {
+        if t < 0.5 {
+            0.0
+        } else {
+            20.0 + 5.0 * (60.0 * t).sin()
+        }
+    });
+    let v = judge(&t, &f, 20.0);
+    assert_eq!((v.class(), v.lost), ("rings", false));
+    assert!((v.ripple - 10.0).abs() < 0.1, "{v:?}");
+    // Off the surface every 0.1 s.
+    let (t, f) = trace(|t| {
+        if t < 0.5 {
+            0.0
+        } else {
+            (60.0 * (62.8 * t).sin()).max(0.0)
+        }
+    });
+    assert_eq!(judge(&t, &f, 20.0).class(), "bounces");
+    let (t, f) = trace(|_| 0.0);
+    assert_eq!(
+        judge(&t, &f, 20.0),
+        Verdict {
+            touch: None,
+            lost: false,
+            settled: None,
+            peak: 0.0,
+            ripple: 0.0
+        }
+    );
+}
+
+#[test]
+fn the_stabilizer_settles_every_quick_cell_and_without_it_some_bounce() {
+    let dir = std::env::temp_dir().join(format!("fdcc-stability-{}", std::process::id()));
+    let rep = stability::report(
+        &robots::ur10_tool_down(),
+        &fdcc::Params::default(),
+        None,
+        true,
+        &dir,
+        &|_| {},
+    )
+    .unwrap();
+    for name in [
+        "stability_map.csv",
+        "stability_map.png",
+        "stability_map.svg",
+        "tool_map.png",
+        "stability.md",
+    ] {
+        let len = std::fs::metadata(dir.join(name))
+            .map(|m| m.len())
+            .unwrap_or(0);
+        assert!(len > 500, "{name}: {len} bytes");
+    }
+    let on: Vec<_> = rep
+        .surface
+        .iter()
+        .filter(|c| c.law == "FDCC, stabilizer on")
+        .collect();
+    let off: Vec<_> = rep
+        .surface
+        .iter()
+        .filter(|c| c.law == "FDCC, stabilizer off")
+        .collect();
+    assert_eq!(on.len(), 24);
+    for c in &on {
+        assert_eq!(c.verdict.class(), "settled", "{c:?}");
+        let twin = off
+            .iter()
+            .find(|o| {
+                o.model == c.model
+                    && o.rate == c.rate
+                    && o.delay == c.delay
+                    && o.stiffness == c.stiffness
+            })
+            .unwrap();
+        assert!(
+            c.verdict.touch.unwrap() <= twin.verdict.touch.unwrap() + 1e-9,
+            "{c:?} vs {twin:?}"
+        );
+    }
+    assert!(
+        off.iter()
+            .filter(|c| c.verdict.class() == "bounces")
+            .count()
+            >= 6,
+        "without the stabilizer the stiff cells bounce"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -212,7 +212,7 @@ impl StiffServoArm {
         let h = self.period / self.substeps as f64;
         let mut motion = Motion::default();
         let mut f = Vec3::zeros();
-        let mut before = self.com_velocity;
+        let before = self.com_velocity;
         for _ in 0..self.substeps {
             motion = self.motion();
             f = force(&motion.tool.0.pos, &motion.tool.1);
@@ -244,11 +244,12 @@ impl StiffServoArm {
                 *qd += h * a;
                 *q += h * *qd;
             }
-            before = self.com_velocity;
             self.com_velocity = motion.com.1;
         }
-        // The tool's acceleration over the last substep.
-        let accel = (self.com_velocity - before) / h;
+        // The tool's mean acceleration over the cycle: the sensor's
+        // anti-aliasing filter averages the servo's kilohertz transients
+        // (a stiff servo jerks at every new held command) over a sample.
+        let accel = (self.com_velocity - before) / self.period;
         self.contact = f;
         self.reading = self.sensor_reading(&motion, &f, &accel);
     }

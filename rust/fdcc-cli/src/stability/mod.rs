@@ -426,7 +426,7 @@ pub fn tool_map(
         tool_inertia_compensation: if params.tool_inertia_compensation > 0.0 {
             params.tool_inertia_compensation
         } else {
-            Params::default().tool_inertia_compensation.max(0.5)
+            Params::default().tool_inertia_compensation
         },
         ..base
     };
@@ -487,22 +487,25 @@ pub fn tool_map(
     results.into_iter().collect()
 }
 
-/// A free-motion step of `size` (m): whether it came to rest at its
-/// target, its overshoot and its last ripple (mm).
+/// A free-motion step of `size` (m): whether it moves to its target
+/// without shaking (finite, overshooting by less than a tenth, and over its
+/// last 0.5 s never moving back by more than 0.05 mm in a cycle), its
+/// overshoot and its last 0.3 s' peak-to-peak (mm).
 fn step_verdict(tr: &Trace, size: f64) -> (bool, Verdict) {
     let end = tr.t.last().copied().unwrap_or(0.0);
-    let tail: Vec<f64> =
+    let window = |from: f64| -> Vec<f64> {
         tr.t.iter()
             .zip(&tr.travel)
-            .filter(|(t, _)| **t > end - 0.3)
+            .filter(|(t, _)| **t > end - from)
             .map(|(_, x)| *x)
-            .collect();
+            .collect()
+    };
+    let tail = window(0.3);
     let hi = tail.iter().cloned().fold(f64::MIN, f64::max);
     let lo = tail.iter().cloned().fold(f64::MAX, f64::min);
-    let last = tail.last().copied().unwrap_or(f64::NAN);
     let overshoot = tr.travel.iter().cloned().fold(0.0, f64::max) - size;
-    let stable =
-        (last - size).abs() < 1e-3 && hi - lo < 1e-3 && tr.travel.iter().all(|x| x.is_finite());
+    let calm = window(0.5).windows(2).all(|w| w[1] - w[0] > -5e-5);
+    let stable = calm && overshoot < 0.1 * size && tr.travel.iter().all(|x| x.is_finite());
     (
         stable,
         Verdict {

@@ -16,6 +16,9 @@ pub(crate) struct Features {
     pub(crate) speed_cap: bool,
     /// The workspace box.
     pub(crate) walls: bool,
+    /// The compensation of the tool's inertia (a tool mass and a share of
+    /// it to compensate; it acts outside the steps, so not in `any`).
+    pub(crate) tool_inertia: bool,
     /// Any of them (kept, not derived: the step's choice between its plain
     /// and its full instantiation reads one flag).
     pub(crate) any: bool,
@@ -28,7 +31,9 @@ impl Features {
         let spring_cap = on(&p.max_spring_wrench);
         let speed_cap = on(&p.max_cartesian_velocity);
         let walls = p.workspace_enabled;
+        let tool_inertia = p.tool_mass > 0.0 && p.tool_inertia_compensation > 0.0;
         Self {
+            tool_inertia,
             posture,
             spring_cap,
             speed_cap,

@@ -20,6 +20,7 @@ mod stabilizer;
 mod state;
 mod step;
 mod target;
+mod tool_inertia;
 mod update;
 mod walls;
 mod wrenches;
@@ -43,7 +44,54 @@ use posture::Posture;
 use stabilizer::Stabilizer;
 use state::StepRecord;
 use target::Target;
+use tool_inertia::ToolInertia;
 use walls::Walls;
+
+/// The controller's chain (with the `tcp_offset` frame, if any), its
+/// compliance frame and its sensor frame.
+fn chain(
+    model: &Model,
+    compliance_link: &str,
+    sensor_link: &str,
+    params: &Params,
+) -> Result<(Model, FrameId, FrameId)> {
+    let on_chain = |name: &str, role| {
+        model.frame_id(name).ok_or_else(|| Error::LinkNotOnChain {
+            name: name.to_owned(),
+            role,
+        })
+    };
+    let compliance = on_chain(compliance_link, "compliance link")?;
+    // A tool offset is a frame of its own on the compliance link's body.
+    let with_tcp;
+    let (model, compliance) = if params.tcp_offset == Transform::identity() {
+        (model, compliance)
+    } else {
+        with_tcp = model.with_frame(TCP_FRAME, compliance_link, &params.tcp_offset)?;
+        let id = with_tcp
+            .frame_id(TCP_FRAME)
+            .ok_or(Error::Numerical("tcp frame"))?;
+        (&with_tcp, id)
+    };
+    // Looked up in the chain the controller keeps (with the tool frame).
+    on_chain(sensor_link, "sensor link")?;
+    let sensor = model
+        .frame_id(sensor_link)
+        .ok_or(Error::Numerical("sensor frame"))?;
+    Ok((model.clone(), compliance, sensor))
+}
+
+/// The sensor's pose in the compliance frame where both are on one body.
+fn rigid_offset(model: &Model, compliance: FrameId, sensor: FrameId) -> Option<Transform> {
+    let (c, s) = (model.frame(compliance), model.frame(sensor));
+    (c.body == s.body).then(|| c.offset.inverse().compose(&s.offset))
+}
+
+/// The tool's centre of mass (`tool_com`, sensor frame) in the compliance
+/// frame (at the compliance point where the sensor is on another body).
+fn tool_com(sensor_in_compliance: &Option<Transform>, p: &Params) -> Vec3 {
+    sensor_in_compliance.map_or_else(Vec3::zeros, |s| s.pos + s.rot * Vec3::from(p.tool_com))
+}
 
 /// The name of the frame a `tcp_offset` adds to the controller's chain.
 pub const TCP_FRAME: &str = "fdcc_tcp_offset";
@@ -61,6 +109,12 @@ pub struct Controller {
     /// those of `kinematics`.
     ws: VirtualData,
     params: Params,
+    /// The parameters of the virtual model and the step constants: the
+    /// user's, with the tool's inertia on the end effector when it is
+    /// compensated (see `tool_inertia.rs`), and the tool's centre of mass in
+    /// the compliance frame.
+    model_params: Params,
+    sensor_in_compliance: Option<Transform>,
     features: Features,
     /// Virtual joint state: `q` is the position command, `qd` the velocity
     /// command.
@@ -88,6 +142,7 @@ pub struct Controller {
     cartesian: CartesianLimits,
     walls: Walls,
     stabilizer: Stabilizer,
+    tool_inertia: ToolInertia,
     /// The joint torques of a step (the joint damping), and step 8's
     /// buffers for the speed limit.
     tau: Vec<f64>,
@@ -139,30 +194,12 @@ impl Controller {
         params: &Params,
     ) -> Result<Self> {
         params.validate()?;
-        let on_chain = |name: &str, role| {
-            model.frame_id(name).ok_or_else(|| Error::LinkNotOnChain {
-                name: name.to_owned(),
-                role,
-            })
-        };
-        let compliance = on_chain(compliance_link, "compliance link")?;
-        // A tool offset is a frame of its own on the compliance link's body.
-        let with_tcp;
-        let (model, compliance) = if params.tcp_offset == Transform::identity() {
-            (model, compliance)
-        } else {
-            with_tcp = model.with_frame(TCP_FRAME, compliance_link, &params.tcp_offset)?;
-            let id = with_tcp
-                .frame_id(TCP_FRAME)
-                .ok_or(Error::Numerical("tcp frame"))?;
-            (&with_tcp, id)
-        };
-        // Looked up in the chain the controller keeps (with the tool frame).
-        on_chain(sensor_link, "sensor link")?;
-        let sensor = model
-            .frame_id(sensor_link)
-            .ok_or(Error::Numerical("sensor frame"))?;
-        let vm = VirtualModel::new(model, compliance, params)?;
+        let (model, compliance, sensor) = chain(model, compliance_link, sensor_link, params)?;
+        let model = &model;
+        let sensor_in_compliance = rigid_offset(model, compliance, sensor);
+        let model_params =
+            tool_inertia::virtual_params(params, &tool_com(&sensor_in_compliance, params));
+        let vm = VirtualModel::new(model, compliance, &model_params)?;
         let n = model.dof();
         let zeros = || vec![0.0; n];
         let mut c = Self {
@@ -170,6 +207,8 @@ impl Controller {
             ws: VirtualData::new(n),
             vm,
             params: *params,
+            model_params,
+            sensor_in_compliance,
             features: Features::new(params, n),
             joints: VirtualJoints {
                 q: zeros(),
@@ -202,6 +241,7 @@ impl Controller {
             params_changed: false,
             posture: Posture::new(n),
             stabilizer: Stabilizer::new(n),
+            tool_inertia: ToolInertia::default(),
             cartesian: CartesianLimits::new(params),
             walls: Walls::new(n),
             tau: zeros(),
@@ -324,8 +364,12 @@ impl Controller {
             tcp_offset: self.params.tcp_offset,
             ..*params
         };
+        let com = tool_com(&self.sensor_in_compliance, params);
+        let model_params = tool_inertia::virtual_params(params, &com);
+        model_params.validate()?;
         self.params = *params;
-        self.vm.set_params(params);
+        self.model_params = model_params;
+        self.vm.set_params(&self.model_params);
         // In place: set_params is real-time safe.
         for (lim, joint) in self.limits.iter_mut().zip(self.model.joints()) {
             *lim = JointLimits::new(joint, params);
@@ -336,6 +380,9 @@ impl Controller {
         self.features = Features::new(params, self.model.dof());
         if !params.stabilizer_enabled {
             self.stabilizer.clear();
+        }
+        if !self.features.tool_inertia {
+            self.tool_inertia.clear();
         }
         Ok(())
     }

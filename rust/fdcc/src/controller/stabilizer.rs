@@ -127,6 +127,12 @@ impl Stabilizer {
         self.last_wrench = None;
     }
 
+    /// How far the measured joints trail the command (s): the loop's delay
+    /// less the update's period.
+    pub(crate) fn lag(&self, p: &Params, period: f64) -> f64 {
+        self.loop_delay(p, period) - period
+    }
+
     /// The loop's delay: the one given, else the measured lag (while there
     /// is no motion to measure it by, one period) plus the update's period.
     fn loop_delay(&self, p: &Params, period: f64) -> f64 {
@@ -163,7 +169,6 @@ impl Stabilizer {
     /// update in compliance axes (the Jacobian times
     /// [`Self::joint_motion`]).
     pub(crate) fn observe(&mut self, p: &Params, o: &Observation<'_>, dx: &Vec6) {
-        self.measure_lag(o);
         let delay = self.loop_delay(p, o.period);
         self.delay = delay;
         let last = self.last_wrench.replace(o.wrench);
@@ -203,8 +208,9 @@ impl Stabilizer {
         }
     }
 
-    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading.
-    fn measure_lag(&mut self, o: &Observation<'_>) {
+    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading (before
+    /// [`Self::observe`], and for the tool's inertia without it).
+    pub(crate) fn measure_lag(&mut self, o: &Observation<'_>) {
         let fade = (-o.period / LAG_MEMORY).exp();
         let (mut moment, mut weight) = (0.0, 0.0);
         for ((c, m), v) in o.q_command.iter().zip(o.q_measured).zip(o.qd_command) {
@@ -266,8 +272,18 @@ impl Stabilizer {
         // not come back at full speed. Any other motion out of contact is
         // free motion, never slowed.
         let towards = self.side[i] * o.twist[i] < 0.0;
+        // A heavy virtual end effector (a tool's inertia on it) on the
+        // contact is a mass on a spring: critically damped at `2 sqrt(k m)`.
+        let mass = if i < 3 {
+            p.end_effector_mass
+        } else {
+            p.end_effector_inertia[i - 3]
+        };
+        let critical = 2.0 * (k * mass).sqrt() / d.max(f64::MIN_POSITIVE);
         let needed = if in_contact || towards {
-            (p.stabilizer_margin * gain).clamp(1.0, p.stabilizer_max_scale)
+            (p.stabilizer_margin * gain)
+                .max(critical)
+                .clamp(1.0, p.stabilizer_max_scale)
         } else {
             1.0
         };

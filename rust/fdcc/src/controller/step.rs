@@ -40,8 +40,13 @@ impl Controller {
             self.refresh_kinematics();
         }
         let scale = &self.stabilizer.scale;
-        self.consts
-            .refresh(&self.params, &self.vm, dt, scale, &mut self.params_changed);
+        self.consts.refresh(
+            &self.model_params,
+            &self.vm,
+            dt,
+            scale,
+            &mut self.params_changed,
+        );
         if EXTRAS && self.target.moving() {
             self.target.advance(dt);
         }
@@ -123,6 +128,8 @@ impl Controller {
         if p.tool_mass != 0.0 {
             let g = sensor.rot.transpose() * (rt * Vec3::from(p.gravity));
             s -= wrenches::tool_weight(p.tool_mass, &p.tool_com, &g);
+            // The share of its inertial force that is compensated.
+            s += self.tool_inertia.wrench;
         }
         wrenches::sensor_at_compliance(&s, &sensor)
     }

@@ -4,8 +4,9 @@
 
 use super::Controller;
 use super::stabilizer::Observation;
+use super::tool_inertia::point_acceleration;
 use crate::error::{Error, Result, all_finite, check_finite, check_input};
-use crate::spatial::{Transform, Vec6};
+use crate::spatial::{Transform, Vec3, Vec6};
 
 /// How far (relative) a damping scale may move from the one the step
 /// constants were made with before they are made again.
@@ -55,7 +56,7 @@ impl Controller {
             return Ok(());
         }
 
-        if self.params.stabilizer_enabled {
+        if self.params.stabilizer_enabled || self.features.tool_inertia {
             self.stabilize(q_measured, period);
         }
         self.begin_steps(q_measured);
@@ -80,7 +81,21 @@ impl Controller {
             return Err(Error::Numerical("the virtual model's forward dynamics"));
         }
         self.refresh_kinematics();
+        if self.features.tool_inertia {
+            self.record_tool_acceleration();
+        }
         Ok(())
+    }
+
+    /// The tool's centre of mass' acceleration at the end of this update
+    /// (base axes), for the compensation of its inertia.
+    fn record_tool_acceleration(&mut self) {
+        let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);
+        let com = sensor.pos + sensor.rot * Vec3::from(self.params.tool_com);
+        let twist = self.vm.compliance_twist(&self.ws);
+        let a = point_acceleration(&self.last_step.acceleration, &twist, &com);
+        let to_base = self.ws.base_in_reference().rot.transpose();
+        self.tool_inertia.record(to_base * a);
     }
 
     /// The inputs of [`Controller::update`], checked; nothing changes.
@@ -145,7 +160,21 @@ impl Controller {
             period,
             twist: self.vm.compliance_twist(&self.ws),
         };
-        self.stabilizer.observe(&self.params, &o, &dx);
+        self.stabilizer.measure_lag(&o);
+        if self.features.tool_inertia {
+            let lag = self.stabilizer.lag(&self.params, period) / period;
+            let rot = self.vm.frame_in_compliance(&self.ws, self.sensor.frame).rot;
+            let sensor_rot = self.ws.base_in_reference().rot.transpose() * rot;
+            let p = &self.params;
+            let share = p.tool_inertia_compensation * p.tool_mass;
+            self.tool_inertia
+                .prepare(share, &Vec3::from(p.tool_com), &sensor_rot, lag);
+        }
+        if !self.params.stabilizer_enabled {
+            return;
+        }
+        // The virtual model's masses (with a tool's) for the contact's needs.
+        self.stabilizer.observe(&self.model_params, &o, &dx);
         let built = &self.consts.damping_scale;
         let moved = self
             .stabilizer
@@ -234,6 +263,7 @@ impl Controller {
         self.joints.qd.fill(0.0);
         self.pd.clear();
         self.stabilizer.clear();
+        self.tool_inertia.clear();
         self.refresh_kinematics();
     }
 

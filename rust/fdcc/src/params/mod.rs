@@ -109,8 +109,10 @@ pub struct Params {
     /// Centre of mass of the tool in the sensor frame (m). Default 0.
     pub tool_com: [f64; 3],
     /// The share (0 to 1) of the tool's inertial force that is removed from
-    /// the sensor reading, from the virtual model's acceleration
-    /// (docs/architecture.md, "The tool's inertia"). Default 0.
+    /// the sensor reading, from the virtual model's acceleration; above 0 the
+    /// virtual end effector also carries the tool's inertia
+    /// (docs/architecture.md, "The tool's inertia"). Acts only with a
+    /// `tool_mass`. Default 1.
     pub tool_inertia_compensation: f64,
     /// Gravity in the base frame (m/s^2), used only for the tool gravity
     /// compensation (the virtual model has none). Default `[0, 0, -9.81]`.
@@ -211,7 +213,7 @@ impl Default for Params {
             max_joint_acceleration: f64::INFINITY,
             tool_mass: 0.0,
             tool_com: [0.0; 3],
-            tool_inertia_compensation: 0.0,
+            tool_inertia_compensation: 1.0,
             gravity: [0.0, 0.0, -9.81],
             invert_sensor_wrench: false,
             nullspace_stiffness: 0.0,

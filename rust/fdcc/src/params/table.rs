@@ -74,14 +74,21 @@ impl ParamInfo {
     /// A value other than the default that keeps the default parameters
     /// valid (for tests and examples): the other flag, one count more, 2
     /// where the default is `inf`, else the default plus 1 % (at least
-    /// 0.001).
+    /// 0.001), minus where that would leave the range.
     pub fn example_value(&self) -> f64 {
         let d = self.default_value();
         match self.kind {
             ParamKind::Flag => 1.0 - d,
             ParamKind::Count => d + 1.0,
             _ if d.is_infinite() => 2.0,
-            _ => d + (0.01 * d.abs()).max(1e-3),
+            _ => {
+                let step = (0.01 * d.abs()).max(1e-3);
+                if d + step <= self.max {
+                    d + step
+                } else {
+                    d - step
+                }
+            }
         }
     }
 

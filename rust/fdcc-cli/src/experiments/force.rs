@@ -124,6 +124,9 @@ pub fn force(
                 (normal - expected).abs() <= 0.5,
             ));
         }
+        if exact {
+            out.metrics.extend(first_contact(exp, &table, target_force));
+        }
         out.metrics.push(metric(
             exp,
             "UR10",
@@ -149,6 +152,22 @@ pub fn force(
         }
         out.tables.push((format!("fig8_force_{label}"), table));
     }
+    let zoom = first_second(&out.tables);
+    out.tables.push(("fig8_first_contact".to_owned(), zoom));
+    let zi = out.tables.len() - 1;
+    out.figures.push(Figure {
+        file: "fig8_first_contact".to_owned(),
+        title: "Fig. 8: the first second of contact enlarged (stabilizer on)".to_owned(),
+        panels: vec![Panel {
+            title: "normal force from 0.1 s before the first touch".to_owned(),
+            y_label: "force [N]".to_owned(),
+            series: vec![
+                (zi, "normal force, plain [N]".to_owned(), "plain".to_owned()),
+                (zi, "normal force, exact [N]".to_owned(), "exact".to_owned()),
+                (zi, "target [N]".to_owned(), "target".to_owned()),
+            ],
+        }],
+    });
     out.figures.push(Figure {
         file: "fig8_force".to_owned(),
         title: "Force control on a stiff surface, UR10, 20 N target, k_t = 900 Ns/m (Fig. 8)"
@@ -167,4 +186,97 @@ pub fn force(
         ],
     });
     Ok(out)
+}
+
+/// The first contact of the exact force control's press (issue "Calm
+/// contact"): no loss of contact after the first touch, within 10 % of the
+/// target no later than 0.3 s after it, and the peak. The cycle after the
+/// touch was commanded before the touch could be seen (one cycle of dead
+/// time): its force, `k v T` above the touch's, no controller can change,
+/// so the peak is judged from the cycle after it and both are shown.
+fn first_contact(exp: &str, table: &Table, target: f64) -> Vec<super::Metric> {
+    let t = table.column("t [s]");
+    let f = table.column("normal force [N]");
+    // The press lasts until the target force is released at 14 s.
+    let press: Vec<(f64, f64)> = t.into_iter().zip(f).filter(|(t, _)| *t < 13.9).collect();
+    let Some(i) = press.iter().position(|(_, f)| *f > 1.0) else {
+        return vec![metric(
+            exp,
+            "UR10",
+            "first contact",
+            "a touch",
+            "none".to_owned(),
+            false,
+        )];
+    };
+    let t0 = press[i].0;
+    let lost = press[i..].iter().any(|(_, f)| *f <= 0.0);
+    // Until the slide starts at 4 s.
+    let before_slide: Vec<&(f64, f64)> = press[i..].iter().filter(|(t, _)| *t < 4.0).collect();
+    let settled = before_slide
+        .iter()
+        .rposition(|(_, f)| (f - target).abs() > 0.1 * target)
+        .and_then(|k| before_slide.get(k + 1))
+        .map_or(0.0, |(t, _)| t - t0);
+    let peak = |from: usize| press[from..].iter().map(|(_, f)| *f).fold(0.0, f64::max);
+    let (first, after) = (press.get(i + 1).map_or(0.0, |(_, f)| *f), peak(i + 2));
+    vec![
+        metric(
+            exp,
+            "UR10",
+            "contact lost after the first touch, exact",
+            "never (stabilizer)",
+            if lost { "lost" } else { "kept" }.to_owned(),
+            !lost,
+        ),
+        metric(
+            exp,
+            "UR10",
+            "within 10 % of 20 N after the first touch, exact",
+            "<= 0.3 s (stabilizer)",
+            format!("{settled:.3} s"),
+            settled <= 0.3,
+        ),
+        metric(
+            exp,
+            "UR10",
+            "peak force once the controller can act, exact",
+            "<= 1.5 x target (stabilizer)",
+            format!("{after:.1} N (the cycle already commanded: {first:.1} N)"),
+            after <= 1.5 * target,
+        ),
+    ]
+}
+
+/// The first second of contact of both presses, from 0.1 s before the
+/// earlier first touch.
+fn first_second(tables: &[(String, Table)]) -> Table {
+    let force = |k: usize| {
+        tables
+            .get(k)
+            .map(|(_, t)| t.column("normal force [N]"))
+            .unwrap_or_default()
+    };
+    let t = tables
+        .first()
+        .map(|(_, t)| t.column("t [s]"))
+        .unwrap_or_default();
+    let (plain, exact) = (force(0), force(1));
+    let touch = t
+        .iter()
+        .zip(plain.iter().zip(&exact))
+        .find(|(_, (a, b))| **a > 1.0 || **b > 1.0)
+        .map_or(0.0, |(t, _)| *t);
+    let mut table = Table::new(&cols(&[
+        "t [s]",
+        "normal force, plain [N]",
+        "normal force, exact [N]",
+        "target [N]",
+    ]));
+    for (k, t) in t.iter().enumerate() {
+        if *t >= touch - 0.1 && *t <= touch + 1.0 {
+            table.rows.push(vec![*t, plain[k], exact[k], 20.0]);
+        }
+    }
+    table
 }

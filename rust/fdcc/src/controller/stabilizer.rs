@@ -28,6 +28,14 @@ use crate::spatial::{Vec6, ang, join, lin};
 /// about the contact's stiffness: it regularises `df dx / (dx^2 + eps^2)`.
 const MOTION_FLOOR: [f64; 2] = [1e-6, 1e-5];
 
+/// The environment is active along an axis once it did the work of its
+/// noise over this travel (m or rad) on the tool.
+const ACTIVE_TRAVEL: f64 = 1e-4;
+
+/// Motion beyond this many motion floors in an update is new information
+/// on the contact's stiffness.
+const MOVING: f64 = 10.0;
+
 /// The time constant of the lag estimate (s): a few seconds of motion.
 const LAG_MEMORY: f64 = 2.0;
 
@@ -61,6 +69,10 @@ pub(crate) struct Stabilizer {
     stiffness: [f64; 6],
     force_motion: [f64; 6],
     motion_motion: [f64; 6],
+    /// The environment's work on the tool along each axis since the touch,
+    /// and the most it took.
+    work: [f64; 6],
+    took: [f64; 6],
     /// The loop gain against the edge of stability, `2 k T / (pi d)`, of
     /// the axis nearest it (1: at the edge without the stabilizer).
     pub(crate) index: f64,
@@ -103,6 +115,8 @@ impl Stabilizer {
             stiffness: [0.0; 6],
             force_motion: [0.0; 6],
             motion_motion: [0.0; 6],
+            work: [0.0; 6],
+            took: [0.0; 6],
             index: 0.0,
             delay: 0.0,
             anticipated: Vec6::zeros(),
@@ -121,6 +135,8 @@ impl Stabilizer {
         self.stiffness = [0.0; 6];
         self.force_motion = [0.0; 6];
         self.motion_motion = [0.0; 6];
+        self.work = [0.0; 6];
+        self.took = [0.0; 6];
         self.index = 0.0;
         self.anticipated = Vec6::zeros();
         self.side = [0.0; 6];
@@ -198,6 +214,7 @@ impl Stabilizer {
             };
             let axis = Axis {
                 force: o.wrench[i],
+                was_in_contact: last[i].abs() > noise,
                 change: shrink(o.wrench[i] - last[i], noise),
                 motion: dx[i],
                 noise,
@@ -236,6 +253,26 @@ impl Stabilizer {
             *fx += a.change * a.motion;
             *xx += a.motion * a.motion;
         }
+        // The work the environment did on the tool since the touch: a
+        // passive one (a surface, a tool's inertia) can give back no more
+        // than it took, `sum f dx <= 0` (the force at the end of each step);
+        // a hand or a push that moves the tool does work. That is no
+        // surface to stabilize: its axis is left alone.
+        let (work, took) = (&mut self.work[i], &mut self.took[i]);
+        *work = match (in_contact, a.was_in_contact) {
+            (true, true) => *work + a.force * a.motion,
+            // The step into contact: the surface took the tool's work.
+            (true, false) => a.force * a.motion,
+            (false, _) => 0.0,
+        };
+        *took = if in_contact { took.max(-*work) } else { 0.0 };
+        // What a sensor's noise and a tool's inertia (compensated from an
+        // estimate) can make of it: a little, and a share of what the
+        // contact took.
+        if *work > a.noise * ACTIVE_TRAVEL + 0.5 * *took {
+            self.stiffness[i] = 0.0;
+            return false;
+        }
         // Its lower confidence bound (two standard errors for a force noise
         // of `noise` per sample): force noise on little motion (a push at
         // rest, a hand's tremor) is no stiffness.
@@ -245,8 +282,13 @@ impl Stabilizer {
         *k = if estimate >= *k || !in_contact {
             // Up at once; out of contact, kept for the next touch.
             estimate.max(*k * fades.relax)
+        } else if a.motion.abs() > MOVING * a.floor {
+            // Motion that says less (a push that began against the motion,
+            // then moves the tool without changing): the window's estimate.
+            estimate
         } else {
-            estimate + fades.relax * (*k - estimate)
+            // A calm contact says nothing new: what it needed, it needs.
+            *k
         };
         in_contact
     }
@@ -316,6 +358,7 @@ struct Axis {
     /// The force (or torque) now, its change since the last update (less
     /// the noise), the measured motion, the noise and the motion floor.
     force: f64,
+    was_in_contact: bool,
     change: f64,
     motion: f64,
     noise: f64,

@@ -411,7 +411,8 @@ pub struct ToolCell {
 /// The heavy-tool map: tools of `masses` (kg) with their centre of mass
 /// `coms` (m) from the sensor, on stiff servos at the robot's rate with
 /// one cycle of dead time, in free motion and pressing; FDCC with the
-/// stabilizer, without and with the tool's inertia compensated.
+/// stabilizer, without and with the tool's inertia compensated (the
+/// user's share, or all of it).
 pub fn tool_map(
     robot: &Robot,
     params: &Params,
@@ -426,7 +427,7 @@ pub fn tool_map(
         tool_inertia_compensation: if params.tool_inertia_compensation > 0.0 {
             params.tool_inertia_compensation
         } else {
-            Params::default().tool_inertia_compensation
+            1.0
         },
         ..base
     };

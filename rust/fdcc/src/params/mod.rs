@@ -112,7 +112,8 @@ pub struct Params {
     /// the sensor reading, from the virtual model's acceleration; above 0 the
     /// virtual end effector also carries the tool's inertia
     /// (docs/architecture.md, "The tool's inertia"). Acts only with a
-    /// `tool_mass`. Default 1.
+    /// `tool_mass`. Default 0 (the tool's weight only, as the paper's
+    /// model); 1 for a tool heavier than the virtual end effector.
     pub tool_inertia_compensation: f64,
     /// Gravity in the base frame (m/s^2), used only for the tool gravity
     /// compensation (the virtual model has none). Default `[0, 0, -9.81]`.
@@ -213,7 +214,7 @@ impl Default for Params {
             max_joint_acceleration: f64::INFINITY,
             tool_mass: 0.0,
             tool_com: [0.0; 3],
-            tool_inertia_compensation: 1.0,
+            tool_inertia_compensation: 0.0,
             gravity: [0.0, 0.0, -9.81],
             invert_sensor_wrench: false,
             nullspace_stiffness: 0.0,

@@ -84,6 +84,7 @@ struct ParamRow {
   bool live = false;                 ///< may change while the controller runs
   int32_t kind = FDCC_PARAM_NUMBER;  ///< FDCC_PARAM_NUMBER, _FLAG or _COUNT
   std::vector<std::string> aliases;  ///< older paths of the same parameter
+  const char* c_path = nullptr;      ///< path, static in the library (for real-time calls)
 };
 
 /// The whole parameter table, in its order. Not real-time safe (allocates).
@@ -94,6 +95,7 @@ inline std::vector<ParamRow> param_table() {
     detail::check(fdcc_param_info_at(i, &info));
     ParamRow row;
     row.path = info.path;
+    row.c_path = info.path;
     row.unit = info.unit;
     row.doc = info.doc;
     row.min_value = info.min_value;

@@ -16,6 +16,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 
 #include <memory>
+#include <mutex>
 #include <pluginlib/class_loader.hpp>
 
 #include "ros_test_support.h"
@@ -385,6 +386,74 @@ TEST(Force, TheForceControllerMovesAlongTheTargetWrench) {
   EXPECT_GT(along, 8e-3);
   EXPECT_LT(along, 20e-3);
   EXPECT_LT(norm(sub(d, {dir[0] * along, dir[1] * along, dir[2] * along})), 0.1 * along) << "moves along the force";
+}
+
+/// The force controller pressing 10 N on a 2e5 N/m floor 3 mm ahead of the
+/// tool (the sensor's reading computed each cycle from the simulated arm
+/// and sent as a message): without the stabilizer the floor throws the tool
+/// off again and again; with it (on by default) the press settles within
+/// 10 % of the target, and <ns>/stabilizer says which axis it damped.
+std::vector<double> press_the_floor(const std::string& ns, bool stabilizer, std::vector<double>* scales) {
+  copy_params("/cartesian_force_controller", ns);
+  ros::param::set(ns + "/stabilizer/enabled", stabilizer);
+  Cell cell("fdcc_controllers/CartesianForceController", ns);
+  EXPECT_TRUE(cell.init()) << g_log->all();
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 10);
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::WrenchStamped>("target_wrench", 1);
+  std::mutex mutex;
+  ros::Subscriber state = cell.nh().subscribe<std_msgs::Float64MultiArray>(
+      "stabilizer", 10, [&](const std_msgs::Float64MultiArray::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (msg->data.size() == 7) scales->assign(msg->data.begin(), msg->data.end());
+      });
+  EXPECT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0; }, 5.0));
+  const fdcc_pose start = cell.tip();
+  const Vec3 down = axis(start, 2);
+  std::vector<double> forces;
+  auto publish_reading = [&] {
+    const fdcc_pose tip = cell.tip();
+    const double depth = dot(sub(position(tip), position(start)), down) - 0.003;
+    const double normal = depth > 0.0 ? 2e5 * depth : 0.0;
+    forces.push_back(normal);
+    // The floor pushes back against `down`, at the tcp; in sensor axes,
+    // with its moment about the sensor.
+    const fdcc_pose s = cell.link("sensor_link");
+    const Vec3 f = {-down[0] * normal, -down[1] * normal, -down[2] * normal};
+    const Vec3 r = sub(position(tip), position(s));
+    const Vec3 m = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+    const Vec3 f_s = {dot(f, axis(s, 0)), dot(f, axis(s, 1)), dot(f, axis(s, 2))};
+    const Vec3 m_s = {dot(m, axis(s, 0)), dot(m, axis(s, 1)), dot(m, axis(s, 2))};
+    sensor.publish(wrench_msg(f_s, m_s, "sensor_link"));
+  };
+  cell.start();
+  publish_when_connected(target, wrench_msg({0, 0, 10.0}, {0, 0, 0}, ""));
+  cell.run(3.0, publish_reading);
+  return forces;
+}
+
+TEST(Contact, APressOnAStiffFloorSettlesWithTheStabilizerAndBouncesWithout) {
+  std::vector<double> scales;
+  const std::vector<double> off = press_the_floor("/press_off", false, &scales);
+  auto touch = [](const std::vector<double>& f) {
+    return std::find_if(f.begin(), f.end(), [](double x) { return x > 1.0; }) - f.begin();
+  };
+  const std::ptrdiff_t t_off = touch(off);
+  ASSERT_LT(t_off, 150) << "no touch within 1.2 s";
+  EXPECT_TRUE(std::any_of(off.begin() + t_off + 40, off.end(), [](double f) { return f == 0.0; }))
+      << "without the stabilizer the floor should throw the tool off";
+
+  scales.clear();
+  const std::vector<double> on = press_the_floor("/press_on", true, &scales);
+  const std::ptrdiff_t t_on = touch(on);
+  std::string trace;
+  for (std::size_t i = t_on; i < on.size() && i < static_cast<std::size_t>(t_on) + 120; ++i) trace += std::to_string(static_cast<int>(on[i])) + " ";
+  ASSERT_LT(t_on, 150) << "no touch within 1.2 s";
+  EXPECT_TRUE(std::none_of(on.begin() + t_on + 40, on.end(), [](double f) { return f == 0.0; }))
+      << "contact lost after the first touch with the stabilizer: " << trace;
+  for (auto f = on.end() - 125; f != on.end(); ++f) EXPECT_NEAR(*f, 10.0, 1.0) << "the last second's force (N)";
+  ASSERT_TRUE(wait_for([&] { return scales.size() == 7; }, 2.0)) << "nothing on <ns>/stabilizer";
+  EXPECT_GT(*std::max_element(scales.begin(), scales.begin() + 3), 2.0) << "a damped translation axis";
+  EXPECT_GT(scales[6], 1.0) << "past the edge of stability without it";
 }
 
 TEST(BadConfigurations, EachFailsInitWithItsParameterNamed) {

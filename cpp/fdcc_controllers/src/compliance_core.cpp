@@ -189,6 +189,7 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("current_pose", 3);
   twist_pub_ = nh.advertise<geometry_msgs::TwistStamped>("current_twist", 3);
   wrench_pub_ = nh.advertise<geometry_msgs::WrenchStamped>("net_wrench", 3);
+  stabilizer_pub_ = nh.advertise<std_msgs::Float64MultiArray>("stabilizer", 3);
   add_reconfigure(nh);
   publish_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate), &ComplianceCore::on_publish_timer, this);
 }
@@ -199,7 +200,7 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
   // (flags such as workspace/enabled, which the double-only groups cannot
   // serve, and the rest are read at start).
   std::vector<std::string> groups = {"damping", "end_effector", "end_effector/inertia", "nullspace", "limits",
-                                     "workspace"};
+                                     "workspace", "stabilizer", "tool"};
   if (config_.mode != Mode::kForce) groups.insert(groups.begin(), "stiffness");
   for (const char* axis : kAxes) groups.push_back(std::string("pd_gains/") + axis);
   const std::vector<fdcc::ParamRow> table = fdcc::param_table();
@@ -209,16 +210,25 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
     for (const fdcc::ParamRow& row : table) {
       const std::size_t slash = row.path.rfind('/');
       if (row.kind != FDCC_PARAM_NUMBER || slash == std::string::npos || row.path.substr(0, slash) != group) continue;
-      // The live path goes through fdcc_params: a parameter without a field
-      // there (added after ABI 3) is set at start only.
+      // The live path goes through fdcc_params; a parameter without a field
+      // there (added after ABI 3) through fdcc_controller_set_param, from
+      // the controller's value.
       double value = 0.0;
-      if (fdcc_params_get(&live_params_, row.path.c_str(), &value) != FDCC_OK) continue;
-      live_values_.push_back({row.path, value});
+      double* edited = nullptr;
+      if (fdcc_params_get(&live_params_, row.path.c_str(), &value) == FDCC_OK) {
+        live_values_.push_back({row.path, value});
+        edited = &live_values_.back().value;
+      } else if (extra_rows_.size() < kMaxExtraParams && !std::isnan(ctrl_->param(row.c_path))) {
+        extra_values_.push_back({row.path, ctrl_->param(row.c_path)});
+        extra_rows_.push_back({row.c_path, row.min_value, row.max_value});
+        edited = &extra_values_.back().value;
+      } else {
+        continue;
+      }
       const std::string unit = row.unit.empty() ? "" : " (" + row.unit + ")";
       // The table's range as it is: rqt_reconfigure scales a slider with an
       // infinite end (a finite huge one would collapse it).
-      entries.push_back(
-          {row.path.substr(slash + 1), row.doc + unit, row.min_value, row.max_value, &live_values_.back().value});
+      entries.push_back({row.path.substr(slash + 1), row.doc + unit, row.min_value, row.max_value, edited});
     }
     reconfigure_.push_back(std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, group), entries, live_mutex_, apply));
   }
@@ -238,9 +248,23 @@ bool ComplianceCore::apply_live_params(std::string& why) {
     why = fdcc_last_error();
     return false;
   }
+  // The rest within their rows' ranges (the engine checks the rest when it
+  // takes them: a rejection is counted and reported by the timer).
+  ExtraParams extra{};
+  for (const LiveValue& v : extra_values_) {
+    const ExtraRow& row = extra_rows_[extra.n];
+    if (!(v.value >= row.min_value && v.value <= row.max_value)) {
+      why = v.path + " = " + std::to_string(v.value) + " is outside its range";
+      return false;
+    }
+    extra.path[extra.n] = row.path;
+    extra.value[extra.n] = v.value;
+    ++extra.n;
+  }
   live_params_ = next;
   std::lock_guard<std::mutex> lock(callback_mutex_);
   params_in_.write(live_params_);
+  if (extra.n > 0) extra_in_.write(extra);
   return true;
 }
 
@@ -411,6 +435,21 @@ void ComplianceCore::report_measurements() {
   }
 }
 
+void ComplianceCore::publish_stabilizer() {
+  StabilizerSample stab{};
+  if (!stabilizer_out_.read(stab)) return;
+  // data: the damping scale per compliance axis (trans_x .. rot_z; 1 is
+  // untouched), then the oscillation index.
+  std_msgs::Float64MultiArray msg;
+  msg.layout.dim.resize(1);
+  msg.layout.dim[0].label = "damping_scale_trans_x_to_rot_z_then_oscillation_index";
+  msg.layout.dim[0].size = 7;
+  msg.layout.dim[0].stride = 7;
+  msg.data.assign(stab.scale.begin(), stab.scale.end());
+  msg.data.push_back(stab.index);
+  stabilizer_pub_.publish(msg);
+}
+
 void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   report_measurements();
   // Measurement rejections are reported above, by joint; the rest here.
@@ -433,6 +472,10 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
     ROS_INFO("%s: ft_sensor_wrench is back", ns_.c_str());
   }
   sensor_reported_stale_ = stale;
+  if (rejected_extras_.exchange(0) > 0) {
+    ROS_WARN("%s: the controller rejected a reconfigured parameter; it keeps the last value", ns_.c_str());
+  }
+  publish_stabilizer();
   fdcc_state s{};
   if (!state_out_.read(s)) return;
   const tf2::Transform compliance = to_tf(s.pose);
@@ -519,6 +562,14 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
                                    double* qd_cmd) noexcept {
   fdcc_params p;
   if (params_in_.read(p)) ctrl_->set_params(p);  // validated by the callback
+  ExtraParams extra;
+  if (extra_in_.read(extra)) {
+    for (std::size_t i = 0; i < extra.n; ++i) {
+      if (ctrl_->set_param(extra.path[i], extra.value[i]) != FDCC_OK) {
+        rejected_extras_.fetch_add(1, std::memory_order_relaxed);
+      }
+    }
+  }
   fdcc_pose pose;
   if (target_pose_.read(pose)) ctrl_->set_target_pose(pose);
   fdcc_wrench wrench;
@@ -561,6 +612,10 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
       if (ctrl_->tare() == FDCC_OK) tares_done_.store(requested, std::memory_order_release);
     }
     state_out_.write(ctrl_->state());
+    StabilizerSample stab{};
+    if (fdcc_controller_stabilizer(ctrl_->get(), stab.scale.data(), &stab.index) == FDCC_OK) {
+      stabilizer_out_.write(stab);
+    }
   }
   write_commands(q_cmd, qd_cmd);
   return status;

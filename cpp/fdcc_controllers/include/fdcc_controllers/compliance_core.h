@@ -80,6 +80,21 @@ class ComplianceCore {
     std::array<double, kMaxPostureJoints> q;
     std::size_t n;
   };
+  /// Parameters without an fdcc_params field (added after ABI 3, e.g.
+  /// stabilizer/margin), live: the table's path (static in the library)
+  /// and the value, set with fdcc_controller_set_param.
+  static constexpr std::size_t kMaxExtraParams = 16;
+  struct ExtraParams {
+    std::array<const char*, kMaxExtraParams> path;
+    std::array<double, kMaxExtraParams> value;
+    std::size_t n;
+  };
+  /// What the stabilizer does: the damping scale per compliance axis and
+  /// the oscillation index.
+  struct StabilizerSample {
+    std::array<double, 6> scale;
+    double index;
+  };
   /// A target twist message: [v; w], base axes or the target's own.
   struct TwistRequest {
     double twist[6];
@@ -97,6 +112,7 @@ class ComplianceCore {
   void on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg);
   bool on_taring(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void on_publish_timer(const ros::TimerEvent& event);
+  void publish_stabilizer();
   void publish_net_wrench(const fdcc_state& s, const tf2::Transform& compliance, const ros::Time& stamp);
   std::optional<tf2::Transform> base_from(const std::string& frame, std::string& why);
   void write_commands(double* q_cmd, double* qd_cmd) noexcept;
@@ -118,12 +134,15 @@ class ComplianceCore {
   LatestValue<fdcc_wrench> target_wrench_;
   LatestValue<SensorSample> sensor_in_;
   LatestValue<fdcc_params> params_in_;
+  LatestValue<ExtraParams> extra_in_;
   LatestValue<PostureRequest> posture_in_;
   LatestValue<TwistRequest> twist_in_;
   std::atomic<std::uint32_t> tare_requests_{0};
   std::atomic<std::uint32_t> tares_done_{0};
   // update() -> non-real-time.
   LatestValue<fdcc_state> state_out_;
+  LatestValue<StabilizerSample> stabilizer_out_;
+  std::atomic<std::uint64_t> rejected_extras_{0};
   std::atomic<std::uint64_t> failed_updates_{0};
   std::atomic<fdcc_status> last_failure_{FDCC_OK};
   std::atomic<bool> sensor_stale_{false};
@@ -148,12 +167,20 @@ class ComplianceCore {
     double value;
   };
   std::deque<LiveValue> live_values_;
+  /// The live values of rows without an fdcc_params field, and their
+  /// static paths and ranges.
+  struct ExtraRow {
+    const char* path;
+    double min_value, max_value;
+  };
+  std::deque<LiveValue> extra_values_;
+  std::vector<ExtraRow> extra_rows_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::vector<ros::Subscriber> subscribers_;
   ros::ServiceServer taring_;
-  ros::Publisher pose_pub_, twist_pub_, wrench_pub_;
+  ros::Publisher pose_pub_, twist_pub_, wrench_pub_, stabilizer_pub_;
   ros::Timer publish_timer_;
   std::uint64_t failures_reported_ = 0;
   std::atomic<std::uint64_t> measurement_rejections_{0};

@@ -64,15 +64,13 @@ pub struct StabilizerState {
 pub(crate) struct Stabilizer {
     /// The factor on each axis' damping (1: untouched).
     pub(crate) scale: [f64; 6],
-    /// The estimated contact stiffness per axis (N/m, N m/rad), and its
-    /// least-squares sums `sum df dx`, `sum dx^2`.
+    /// The estimated contact stiffness per axis (N/m, N m/rad), and what it
+    /// is estimated from, per axis, for the force against this update's
+    /// motion and against the last one's.
     stiffness: [f64; 6],
-    force_motion: [f64; 6],
-    motion_motion: [f64; 6],
-    /// The environment's work on the tool along each axis since the touch,
-    /// and the most it took.
-    work: [f64; 6],
-    took: [f64; 6],
+    regressions: [[Regression; 6]; 2],
+    /// Each axis' motion in the last update.
+    last_motion: Vec6,
     /// The loop gain against the edge of stability, `2 k T / (pi d)`, of
     /// the axis nearest it (1: at the edge without the stabilizer).
     pub(crate) index: f64,
@@ -113,10 +111,8 @@ impl Stabilizer {
         Self {
             scale: [1.0; 6],
             stiffness: [0.0; 6],
-            force_motion: [0.0; 6],
-            motion_motion: [0.0; 6],
-            work: [0.0; 6],
-            took: [0.0; 6],
+            regressions: [[Regression::default(); 6]; 2],
+            last_motion: Vec6::zeros(),
             index: 0.0,
             delay: 0.0,
             anticipated: Vec6::zeros(),
@@ -133,10 +129,8 @@ impl Stabilizer {
     pub(crate) fn clear(&mut self) {
         self.scale = [1.0; 6];
         self.stiffness = [0.0; 6];
-        self.force_motion = [0.0; 6];
-        self.motion_motion = [0.0; 6];
-        self.work = [0.0; 6];
-        self.took = [0.0; 6];
+        self.regressions = [[Regression::default(); 6]; 2];
+        self.last_motion = Vec6::zeros();
         self.index = 0.0;
         self.anticipated = Vec6::zeros();
         self.side = [0.0; 6];
@@ -160,7 +154,7 @@ impl Stabilizer {
         } else {
             period
         };
-        lag.max(0.5 * period) + period
+        lag.max(0.5 * period) + 2.0 * period
     }
 
     /// What it is doing.
@@ -217,12 +211,14 @@ impl Stabilizer {
                 was_in_contact: last[i].abs() > noise,
                 change: shrink(o.wrench[i] - last[i], noise),
                 motion: dx[i],
+                previous_motion: self.last_motion[i],
                 noise,
                 floor: MOTION_FLOOR[usize::from(i >= 3)],
             };
             let in_contact = self.estimate_stiffness(i, &axis, &fades);
             self.set_scale(p, i, in_contact, delay, &fades, o);
         }
+        self.last_motion = *dx;
     }
 
     /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading (before
@@ -246,38 +242,47 @@ impl Stabilizer {
         // the first touch, and a force that vanishes, a sensor's spike or a
         // tool lifted off, says nothing): a surface pushes back against
         // motion into it, `df = -k dx`, whatever the loop's phase.
-        let (fx, xx) = (&mut self.force_motion[i], &mut self.motion_motion[i]);
-        *fx *= fades.window;
-        *xx *= fades.window;
-        if in_contact {
-            *fx += a.change * a.motion;
-            *xx += a.motion * a.motion;
+        // Against the motion of this update and of the last: a sensor a
+        // sample late (a reading sent over a topic) pairs each force with
+        // the motion before.
+        let motions = [a.motion, a.previous_motion];
+        let mut estimate: f64 = 0.0;
+        let mut active = true;
+        for (lag, dx) in motions.iter().enumerate() {
+            let r = &mut self.regressions[lag][i];
+            r.fx *= fades.window;
+            r.xx *= fades.window;
+            if in_contact {
+                r.fx += a.change * dx;
+                r.xx += dx * dx;
+            }
+            // The work the environment did on the tool since the touch: a
+            // passive one (a surface, a tool's inertia) gives back no more
+            // than it took, `sum f dx <= 0` (the force at the end of each
+            // step); a hand or a push that moves the tool does work. Only
+            // work on both pairings counts.
+            r.work = match (in_contact, a.was_in_contact) {
+                (true, true) => r.work + a.force * dx,
+                // The step into contact: the surface took the tool's work.
+                (true, false) => a.force * dx,
+                (false, _) => 0.0,
+            };
+            r.took = if in_contact { r.took.max(-r.work) } else { 0.0 };
+            // What a sensor's noise and a tool's inertia (compensated from
+            // an estimate) can make of it: a little, and a share of what the
+            // contact took.
+            active &= r.work > a.noise * ACTIVE_TRAVEL + 0.5 * r.took;
+            // The estimate's lower confidence bound (two standard errors for
+            // a force noise of `noise` per sample): force noise on little
+            // motion (a push at rest, a hand's tremor) is no stiffness.
+            let spread = r.xx + a.floor * a.floor;
+            estimate = estimate.max(-r.fx / spread - 2.0 * a.noise / spread.sqrt());
         }
-        // The work the environment did on the tool since the touch: a
-        // passive one (a surface, a tool's inertia) can give back no more
-        // than it took, `sum f dx <= 0` (the force at the end of each step);
-        // a hand or a push that moves the tool does work. That is no
-        // surface to stabilize: its axis is left alone.
-        let (work, took) = (&mut self.work[i], &mut self.took[i]);
-        *work = match (in_contact, a.was_in_contact) {
-            (true, true) => *work + a.force * a.motion,
-            // The step into contact: the surface took the tool's work.
-            (true, false) => a.force * a.motion,
-            (false, _) => 0.0,
-        };
-        *took = if in_contact { took.max(-*work) } else { 0.0 };
-        // What a sensor's noise and a tool's inertia (compensated from an
-        // estimate) can make of it: a little, and a share of what the
-        // contact took.
-        if *work > a.noise * ACTIVE_TRAVEL + 0.5 * *took {
+        if active {
+            // No surface to stabilize: the axis is left alone.
             self.stiffness[i] = 0.0;
             return false;
         }
-        // Its lower confidence bound (two standard errors for a force noise
-        // of `noise` per sample): force noise on little motion (a push at
-        // rest, a hand's tremor) is no stiffness.
-        let spread = *xx + a.floor * a.floor;
-        let estimate = (-*fx / spread - 2.0 * a.noise / spread.sqrt()).max(0.0);
         let k = &mut self.stiffness[i];
         *k = if estimate >= *k || !in_contact {
             // Up at once; out of contact, kept for the next touch.
@@ -361,8 +366,19 @@ struct Axis {
     was_in_contact: bool,
     change: f64,
     motion: f64,
+    previous_motion: f64,
     noise: f64,
     floor: f64,
+}
+
+/// A stiffness estimate's sums, `sum df dx` and `sum dx^2` (fading), and
+/// the environment's work on the tool since the touch and the most it took.
+#[derive(Clone, Copy, Debug, Default)]
+struct Regression {
+    fx: f64,
+    xx: f64,
+    work: f64,
+    took: f64,
 }
 
 /// The per-update fading factors.

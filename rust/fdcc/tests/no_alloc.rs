@@ -169,6 +169,32 @@ fn ten_thousand_updates_allocate_nothing() {
             q.copy_from_slice(c.q_command());
             std::hint::black_box(c.state());
         }
+        // A press on a stiff floor with a heavy tool: the stabilizer and the
+        // tool's inertia at work, and set live through the table's paths.
+        c.reset(&q).expect("reset");
+        c.set_params(&Params {
+            hand_frame_control: false,
+            tool_mass: 2.0,
+            tool_inertia_compensation: 1.0,
+            ..base
+        })
+        .expect("press params");
+        c.set_param("stabilizer/margin", 2.5).expect("live margin");
+        let floor = c.state().pose.pos.z - 0.002;
+        let _ = c.set_target_wrench(&[0.0, 0.0, -20.0, 0.0, 0.0, 0.0]);
+        let mut damped: f64 = 1.0;
+        for _ in 0..500 {
+            let pose = c.state().pose;
+            let up = Vec3::new(0.0, 0.0, 1e6 * (floor - pose.pos.z).max(0.0));
+            let f = pose.rot.transpose() * up;
+            // The tool's weight on top, as the sensor (at the tool) sees it.
+            let w = pose.rot.transpose() * Vec3::new(0.0, 0.0, -2.0 * 9.81);
+            c.update(&q, &[f.x + w.x, f.y + w.y, f.z + w.z, 0.0, 0.0, 0.0], 0.008)
+                .expect("press");
+            q.copy_from_slice(c.q_command());
+            let s = c.stabilizer();
+            damped = s.damping_scale.iter().fold(damped, |m, x| m.max(*x));
+        }
         c.reset(&q).expect("reset");
         // The braking curve at a position limit, and a start beyond one.
         planar
@@ -187,6 +213,11 @@ fn ten_thousand_updates_allocate_nothing() {
             "it reached the other limit: {pq:?}"
         );
         let n = ALLOCATIONS.swap(0, Ordering::SeqCst);
+        assert!(
+            damped > 2.0,
+            "{}: the press engaged the stabilizer ({damped})",
+            robot.name
+        );
         assert_eq!(
             n, 0,
             "{}: {n} heap allocations on the real-time path",

@@ -237,11 +237,11 @@ impl Stabilizer {
     /// The contact stiffness along axis `i`; whether the axis is in contact.
     fn estimate_stiffness(&mut self, i: usize, a: &Axis, fades: &Fades) -> bool {
         let in_contact = a.force.abs() > a.noise;
-        // Least squares of the force's change on the motion, over the
-        // samples that end in contact only (the approach's do not dilute
-        // the first touch, and a force that vanishes, a sensor's spike or a
-        // tool lifted off, says nothing): a surface pushes back against
-        // motion into it, `df = -k dx`, whatever the loop's phase.
+        // Least squares of the force's change on the motion, over the steps
+        // in contact from start to end only (the approach's do not dilute
+        // the contact, and a force that vanishes, a sensor's spike or a tool
+        // lifted off, says nothing): a surface pushes back against motion
+        // into it, `df = -k dx`, whatever the loop's phase.
         // Against the motion of this update and of the last: a sensor a
         // sample late (a reading sent over a topic) pairs each force with
         // the motion before.
@@ -252,7 +252,7 @@ impl Stabilizer {
             let r = &mut self.regressions[lag][i];
             r.fx *= fades.window;
             r.xx *= fades.window;
-            if in_contact {
+            if in_contact && a.was_in_contact {
                 r.fx += a.change * dx;
                 r.xx += dx * dx;
             }
@@ -282,6 +282,13 @@ impl Stabilizer {
             // No surface to stabilize: the axis is left alone.
             self.stiffness[i] = 0.0;
             return false;
+        }
+        if in_contact && !a.was_in_contact {
+            // The step into contact: its force came from only part of its
+            // motion (the rest was free), so `|df| / |dx|` is the least the
+            // surface can be; the steps after it tell the rest.
+            let dx = a.motion.abs().max(a.floor);
+            estimate = estimate.max((a.change.abs() - 2.0 * a.noise) / dx);
         }
         let k = &mut self.stiffness[i];
         *k = if estimate >= *k || !in_contact {

@@ -1,0 +1,206 @@
+//! The contact stabilizer (`stabilizer/` parameters): its estimate of a
+//! floor's stiffness against the closed form of the damping it asks for,
+//! the no-jump rule while it works, and what it must leave alone: free
+//! motion (bit for bit) and a push at rest.
+#![allow(clippy::unwrap_used)]
+
+mod common;
+
+use common::UR10;
+use fdcc::spatial::Vec3;
+use fdcc::{Controller, Model, Params, Transform};
+
+const PERIOD: f64 = 0.008;
+
+/// The UR10 pressing along its tool's z onto a floor `gap` ahead of the tool
+/// with stiffness `k`, the robot one cycle behind the command (it is where
+/// the last command put it); the sensor at `sensor_link` reads the floor's
+/// force at the tcp. Returns the command of every update.
+struct Press {
+    model: Model,
+    data: fdcc::Data,
+    tcp: fdcc::FrameId,
+    sensor: fdcc::FrameId,
+    start: Transform,
+}
+
+impl Press {
+    fn new() -> Self {
+        let model = UR10.model();
+        let mut data = fdcc::Data::new(&model);
+        let tcp = model.frame_id("tcp").unwrap();
+        let sensor = model.frame_id("sensor_link").unwrap();
+        fdcc::forward_kinematics(&model, &mut data, UR10.q0).unwrap();
+        let start = fdcc::frame_pose(&model, &data, tcp);
+        Self {
+            model,
+            data,
+            tcp,
+            sensor,
+            start,
+        }
+    }
+
+    /// The sensor's reading at `q` for a floor of stiffness `k`, `gap`
+    /// along the start's tool z, and the normal force.
+    fn reading(&mut self, q: &[f64], k: f64, gap: f64) -> ([f64; 6], f64) {
+        fdcc::forward_kinematics(&self.model, &mut self.data, q).unwrap();
+        let tool = fdcc::frame_pose(&self.model, &self.data, self.tcp);
+        let s = fdcc::frame_pose(&self.model, &self.data, self.sensor);
+        let z = self.start.rot.column(2).into_owned();
+        let depth = (tool.pos - self.start.pos).dot(&z) - gap;
+        let normal = (k * depth).max(0.0);
+        let f = -z * normal;
+        let m = (tool.pos - s.pos).cross(&f);
+        let (f, m) = (s.rot.transpose() * f, s.rot.transpose() * m);
+        ([f.x, f.y, f.z, m.x, m.y, m.z], normal)
+    }
+
+    /// `updates` cycles of a 20 N press; the commands and normal forces.
+    fn run(
+        &mut self,
+        c: &mut Controller,
+        k: f64,
+        updates: usize,
+    ) -> (Vec<Vec<f64>>, Vec<Vec<f64>>, Vec<f64>) {
+        c.set_target_wrench(&[0.0, 0.0, 20.0, 0.0, 0.0, 0.0])
+            .unwrap();
+        let mut q = UR10.q0.to_vec();
+        let (mut commands, mut velocities, mut forces) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..updates {
+            let (reading, normal) = self.reading(&q, k, 0.002);
+            c.update(&q, &reading, PERIOD).unwrap();
+            q.copy_from_slice(c.q_command());
+            commands.push(q.clone());
+            velocities.push(c.qd_command().to_vec());
+            forces.push(normal);
+        }
+        (commands, velocities, forces)
+    }
+}
+
+fn params() -> Params {
+    let mut p = Params::default();
+    p.damping[..3].fill(900.0);
+    p.exact_force_control = true;
+    p
+}
+
+/// In a calm contact the damping along the floor's normal is the closed
+/// form `margin * 2 k T / (pi d)` for the floor's stiffness `k`: with a
+/// sensor of 0.05 N noise the estimate is within a tenth of it (its lower
+/// confidence bound, two standard errors of that noise on the motion seen,
+/// is a few per cent), and the oscillation index is `2 k T / (pi d)`.
+#[test]
+fn on_a_floor_it_asks_for_the_damping_of_the_closed_form() {
+    let mut press = Press::new();
+    let (k, delay) = (1e5, 0.024);
+    let p = Params {
+        stabilizer_loop_delay: delay,
+        stabilizer_force_noise: 0.05,
+        ..params()
+    };
+    let mut c = UR10.controller(&p);
+    let (_, _, forces) = press.run(&mut c, k, 250);
+    let last = forces.last().copied().unwrap();
+    assert!((last - 20.0).abs() < 0.5, "it presses 20 N: {last}");
+    let s = c.stabilizer();
+    let edge = 2.0 * k * delay / (std::f64::consts::PI * 900.0);
+    assert!(
+        (s.oscillation_index / edge - 1.0).abs() < 0.1,
+        "index {} against 2 k T / (pi d) = {edge}",
+        s.oscillation_index
+    );
+    // The floor's normal is the compliance frame's z (the tool's).
+    let expected = p.stabilizer_margin * edge;
+    assert!(
+        (s.damping_scale[2] / expected - 1.0).abs() < 0.1,
+        "{:?} against {expected} along z",
+        s.damping_scale
+    );
+    assert!((s.loop_delay - delay).abs() < 1e-12);
+    for (i, x) in s.damping_scale.iter().enumerate() {
+        assert!(*x >= 1.0 && (i == 2 || *x < 1.5), "axis {i}: {x}");
+    }
+}
+
+/// A 1e6 N/m floor with tight joint limits: while the stabilizer works, no
+/// command moves further than its limits allow in a period.
+#[test]
+fn while_it_works_no_command_jumps() {
+    let mut press = Press::new();
+    let (v, a) = (0.4, 4.0);
+    let p = Params {
+        max_joint_velocity: v,
+        max_joint_acceleration: a,
+        ..params()
+    };
+    let mut c = UR10.controller(&p);
+    let (q, qd, forces) = press.run(&mut c, 1e6, 300);
+    assert!(forces.iter().any(|f| *f > 1.0), "it touches");
+    assert!(c.stabilizer().damping_scale[2] > 2.0);
+    let mut prev_q = UR10.q0.to_vec();
+    let mut prev_qd = vec![0.0; 6];
+    for (qk, qdk) in q.iter().zip(&qd) {
+        for j in 0..6 {
+            assert!((qk[j] - prev_q[j]).abs() <= v * PERIOD * (1.0 + 1e-9) + 1e-12);
+            assert!((qdk[j] - prev_qd[j]).abs() <= a * PERIOD * (1.0 + 1e-9) + 1e-12);
+        }
+        prev_q.clone_from(qk);
+        prev_qd.clone_from(qdk);
+    }
+}
+
+/// Free motion (a 50 mm step of the target, no force) is the same bit for
+/// bit with and without the stabilizer, which stays at 1.
+#[test]
+fn free_motion_is_untouched() {
+    let run = |on: bool| {
+        let mut c = UR10.controller(&Params {
+            stabilizer_enabled: on,
+            ..Params::default()
+        });
+        let start = c.state().pose;
+        let target = Transform::new(start.rot, start.pos + Vec3::new(0.05, 0.0, 0.0));
+        c.set_target_pose(&target).unwrap();
+        let mut q = UR10.q0.to_vec();
+        let mut out = Vec::new();
+        for _ in 0..400 {
+            c.update(&q, &[0.0; 6], PERIOD).unwrap();
+            q.copy_from_slice(c.q_command());
+            out.extend_from_slice(&q);
+            if on {
+                assert_eq!(c.stabilizer().damping_scale, [1.0; 6]);
+            }
+        }
+        out
+    };
+    assert_eq!(run(true), run(false));
+}
+
+/// A constant 10 N push that starts with the arm at rest moves the tool as
+/// without the stabilizer (F / c = 20 mm on the default 500 N/m): a push
+/// is no surface.
+#[test]
+fn a_push_at_rest_is_no_surface() {
+    let run = |on: bool| {
+        let mut c = UR10.controller(&Params {
+            stabilizer_enabled: on,
+            ..Params::default()
+        });
+        let start = c.state().pose.pos;
+        let mut q = UR10.q0.to_vec();
+        for _ in 0..500 {
+            c.update(&q, &[0.0, 0.0, 10.0, 0.0, 0.0, 0.0], PERIOD)
+                .unwrap();
+            q.copy_from_slice(c.q_command());
+        }
+        (c.state().pose.pos - start).norm()
+    };
+    let (on, off) = (run(true), run(false));
+    assert!((off - 0.02).abs() < 1e-3, "without: {off} m");
+    assert!(
+        (on / off - 1.0).abs() < 0.01,
+        "with {on} m, without {off} m"
+    );
+}

@@ -93,6 +93,12 @@ class FdccStep {
     }
     q_ = bench::start_configuration(n_);
     cmd_.resize(n_);
+    // FDCC_BENCH_STABILIZER=0: the step without the contact stabilizer, to
+    // count what it costs.
+    const char* stabilizer = std::getenv("FDCC_BENCH_STABILIZER");
+    if (stabilizer != nullptr && std::string(stabilizer) == "0") {
+      fdcc_controller_set_param(ctrl_, "stabilizer/enabled", 0.0);
+    }
     fdcc_controller_reset(ctrl_, q_.data(), n_);
   }
   ~FdccStep() {

@@ -71,6 +71,8 @@ pub(crate) struct Stabilizer {
     regressions: [[Regression; 6]; 2],
     /// Each axis' motion in the last update.
     last_motion: Vec6,
+    /// The fading factors of the last period.
+    cached: Fades,
     /// The loop gain against the edge of stability, `2 k T / (pi d)`, of
     /// the axis nearest it (1: at the edge without the stabilizer).
     pub(crate) index: f64,
@@ -113,6 +115,7 @@ impl Stabilizer {
             stiffness: [0.0; 6],
             regressions: [[Regression::default(); 6]; 2],
             last_motion: Vec6::zeros(),
+            cached: Fades::new(f64::NAN, f64::NAN),
             index: 0.0,
             delay: 0.0,
             anticipated: Vec6::zeros(),
@@ -195,10 +198,7 @@ impl Stabilizer {
             &(lin(&last) - turn.cross(&lin(&last))),
             &(ang(&last) - turn.cross(&ang(&last))),
         );
-        let fades = Fades {
-            relax: (-o.period / p.stabilizer_relax_time).exp(),
-            window: (-o.period / STIFFNESS_WINDOW).exp(),
-        };
+        let fades = self.fades(p, o.period);
         self.index = 0.0;
         for i in 0..6 {
             let noise = if i >= 3 {
@@ -221,10 +221,20 @@ impl Stabilizer {
         self.last_motion = *dx;
     }
 
+    /// The fading factors for `period`, made again only when it or the
+    /// relax time changed.
+    fn fades(&mut self, p: &Params, period: f64) -> Fades {
+        let c = &self.cached;
+        if c.period != period || c.relax_time != p.stabilizer_relax_time {
+            self.cached = Fades::new(period, p.stabilizer_relax_time);
+        }
+        self.cached
+    }
+
     /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading (before
     /// [`Self::observe`], and for the tool's inertia without it).
-    pub(crate) fn measure_lag(&mut self, o: &Observation<'_>) {
-        let fade = (-o.period / LAG_MEMORY).exp();
+    pub(crate) fn measure_lag(&mut self, p: &Params, o: &Observation<'_>) {
+        let fade = self.fades(p, o.period).lag;
         let (mut moment, mut weight) = (0.0, 0.0);
         for ((c, m), v) in o.q_command.iter().zip(o.q_measured).zip(o.qd_command) {
             moment += (c - m) * v;
@@ -275,8 +285,10 @@ impl Stabilizer {
             // The estimate's lower confidence bound (two standard errors for
             // a force noise of `noise` per sample): force noise on little
             // motion (a push at rest, a hand's tremor) is no stiffness.
-            let spread = r.xx + a.floor * a.floor;
-            estimate = estimate.max(-r.fx / spread - 2.0 * a.noise / spread.sqrt());
+            if r.fx < 0.0 {
+                let spread = r.xx + a.floor * a.floor;
+                estimate = estimate.max(-r.fx / spread - 2.0 * a.noise / spread.sqrt());
+            }
         }
         if active {
             // No surface to stabilize: the axis is left alone.
@@ -333,7 +345,11 @@ impl Stabilizer {
         } else {
             p.end_effector_inertia[i - 3]
         };
-        let critical = 2.0 * (k * mass).sqrt() / d.max(f64::MIN_POSITIVE);
+        let critical = if k > 0.0 {
+            2.0 * (k * mass).sqrt() / d.max(f64::MIN_POSITIVE)
+        } else {
+            0.0
+        };
         let needed = if in_contact || towards {
             (p.stabilizer_margin * gain)
                 .max(critical)
@@ -388,10 +404,27 @@ struct Regression {
     took: f64,
 }
 
-/// The per-update fading factors.
+/// The per-update fading factors, and the period and relax time they are
+/// for (three exponentials an update otherwise).
+#[derive(Clone, Copy, Debug)]
 struct Fades {
     relax: f64,
     window: f64,
+    lag: f64,
+    period: f64,
+    relax_time: f64,
+}
+
+impl Fades {
+    fn new(period: f64, relax_time: f64) -> Self {
+        Self {
+            relax: (-period / relax_time).exp(),
+            window: (-period / STIFFNESS_WINDOW).exp(),
+            lag: (-period / LAG_MEMORY).exp(),
+            period,
+            relax_time,
+        }
+    }
 }
 
 /// `x` moved towards 0 by `by` (and 0 within it): a change within the

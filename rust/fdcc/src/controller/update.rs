@@ -160,7 +160,7 @@ impl Controller {
             period,
             twist: self.vm.compliance_twist(&self.ws),
         };
-        self.stabilizer.measure_lag(&o);
+        self.stabilizer.measure_lag(&self.params, &o);
         if self.features.tool_inertia {
             let lag = self.stabilizer.lag(&self.params, period) / period;
             let rot = self.vm.frame_in_compliance(&self.ws, self.sensor.frame).rot;

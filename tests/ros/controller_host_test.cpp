@@ -393,7 +393,8 @@ TEST(Force, TheForceControllerMovesAlongTheTargetWrench) {
 /// and sent as a message): without the stabilizer the floor throws the tool
 /// off again and again; with it (on by default) the press settles within
 /// 10 % of the target, and <ns>/stabilizer says which axis it damped.
-std::vector<double> press_the_floor(const std::string& ns, bool stabilizer, std::vector<double>* scales) {
+std::vector<double> press_the_floor(const std::string& ns, bool stabilizer, std::vector<double>* scales,
+                                    const std::function<void(Cell&)>& before_start = {}) {
   copy_params("/cartesian_force_controller", ns);
   ros::param::set(ns + "/stabilizer/enabled", stabilizer);
   Cell cell("fdcc_controllers/CartesianForceController", ns);
@@ -425,6 +426,7 @@ std::vector<double> press_the_floor(const std::string& ns, bool stabilizer, std:
     const Vec3 m_s = {dot(m, axis(s, 0)), dot(m, axis(s, 1)), dot(m, axis(s, 2))};
     sensor.publish(wrench_msg(f_s, m_s, "sensor_link"));
   };
+  if (before_start) before_start(cell);
   cell.start();
   publish_when_connected(target, wrench_msg({0, 0, 10.0}, {0, 0, 0}, ""));
   cell.run(3.0, publish_reading);
@@ -454,6 +456,39 @@ TEST(Contact, APressOnAStiffFloorSettlesWithTheStabilizerAndBouncesWithout) {
   ASSERT_TRUE(wait_for([&] { return scales.size() == 7; }, 2.0)) << "nothing on <ns>/stabilizer";
   EXPECT_GT(*std::max_element(scales.begin(), scales.begin() + 3), 2.0) << "a damped translation axis";
   EXPECT_GT(scales[6], 1.0) << "past the edge of stability without it";
+}
+
+/// The stabilizer's rows are live in dynamic_reconfigure: a margin below 1
+/// is rejected, a largest scale of 1.5 holds in the press (the floor then
+/// throws the tool off).
+TEST(Contact, TheStabilizersParametersAreLive) {
+  std::vector<double> scales;
+  const std::vector<double> f = press_the_floor("/press_reconfigure", true, &scales, [](Cell& cell) {
+    ros::ServiceClient set =
+        cell.nh().serviceClient<dynamic_reconfigure::Reconfigure>("stabilizer/set_parameters");
+    ASSERT_TRUE(set.waitForExistence(ros::Duration(5.0)));
+    auto request = [&](const char* name, double value) {
+      dynamic_reconfigure::Reconfigure srv;
+      dynamic_reconfigure::DoubleParameter d;
+      d.name = name;
+      d.value = value;
+      srv.request.config.doubles.push_back(d);
+      EXPECT_TRUE(set.call(srv));
+      for (const auto& echoed : srv.response.config.doubles) {
+        if (echoed.name == name) return echoed.value;
+      }
+      return std::nan("");
+    };
+    EXPECT_EQ(request("margin", 0.5), 2.0) << "a margin below 1 is rejected, the old one stays";
+    EXPECT_EQ(request("max_scale", 1.5), 1.5);
+  });
+  ASSERT_TRUE(wait_for([&] { return scales.size() == 7; }, 2.0)) << "nothing on <ns>/stabilizer";
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_LE(scales[i], 1.5 + 1e-9) << "axis " << i;
+  const auto first = std::find_if(f.begin(), f.end(), [](double x) { return x > 1.0; });
+  ASSERT_NE(first, f.end());
+  EXPECT_TRUE(std::any_of(first + std::min<std::ptrdiff_t>(40, f.end() - first), f.end(),
+                          [](double x) { return x == 0.0; }))
+      << "held at 1.5 times the damping the floor throws the tool off";
 }
 
 TEST(BadConfigurations, EachFailsInitWithItsParameterNamed) {

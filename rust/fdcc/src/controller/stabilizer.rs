@@ -295,10 +295,13 @@ impl Stabilizer {
             self.stiffness[i] = 0.0;
             return false;
         }
-        if in_contact && !a.was_in_contact {
-            // The step into contact: its force came from only part of its
-            // motion (the rest was free), so `|df| / |dx|` is the least the
-            // surface can be; the steps after it tell the rest.
+        let entering = a.force * a.motion < 0.0 && a.motion.abs() > MOVING * a.floor;
+        if in_contact && !a.was_in_contact && entering {
+            // The step into contact, moving into it: its force came from
+            // only part of its motion (the rest was free), so `|df| / |dx|`
+            // is the least the surface can be; the steps after it tell the
+            // rest. (A force that appears at rest, a sensor's spike or a
+            // push, is no surface.)
             let dx = a.motion.abs().max(a.floor);
             estimate = estimate.max((a.change.abs() - 2.0 * a.noise) / dx);
         }

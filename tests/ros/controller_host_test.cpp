@@ -370,6 +370,35 @@ TEST(Sensor, APushDeflectsByForceOverStiffnessAndTaringRemovesABias) {
   EXPECT_LT(norm(sub(position(cell.tip()), position(start))), 0.5e-3) << "back at the target after taring";
 }
 
+/// Twenty sensor messages a cycle, ten of 20 N then ten of 0 N along the
+/// sensor's z: averaged (the default) the controller feels their mean, 10
+/// N, and yields 10 / 500 = 20 mm; with ft_sensor_averaging false it takes
+/// the newest, mostly 0 N.
+double yield_to_twenty_messages_a_cycle(const std::string& ns, bool averaging) {
+  copy_params(kExampleNs, ns);
+  ros::param::set(ns + "/ft_sensor_averaging", averaging);
+  Cell cell("fdcc_controllers/CartesianComplianceController", ns);
+  EXPECT_TRUE(cell.init()) << g_log->all();
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 100);
+  EXPECT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0; }, 5.0));
+  const fdcc_pose start = cell.tip();
+  cell.start();
+  const Vec3 push_dir = axis(cell.link("sensor_link"), 2);
+  cell.run(4.0, [&] {
+    for (int i = 0; i < 20; ++i) sensor.publish(wrench_msg({0, 0, i < 10 ? 20.0 : 0.0}, {0, 0, 0}, "sensor_link"));
+    // Let them arrive before the update, as a sensor's messages between two
+    // control cycles do.
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  });
+  return dot(sub(position(cell.tip()), position(start)), push_dir);
+}
+
+TEST(Sensor, EachUpdateTakesTheMeanOfTheMessagesSinceTheLast) {
+  EXPECT_NEAR(yield_to_twenty_messages_a_cycle("/averaged", true), 10.0 / 500.0, 3e-3)
+      << "the mean of the cycle's messages (m)";
+  EXPECT_LT(yield_to_twenty_messages_a_cycle("/newest", false), 8e-3) << "the newest message, mostly 0 N (m)";
+}
+
 TEST(Force, TheForceControllerMovesAlongTheTargetWrench) {
   copy_params("/cartesian_force_controller", "/force");
   Cell cell("fdcc_controllers/CartesianForceController", "/force");

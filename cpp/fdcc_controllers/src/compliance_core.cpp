@@ -182,7 +182,9 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
   }
   if (mode != Mode::kMotion) {
     subscribers_.push_back(nh.subscribe("target_wrench", 3, &ComplianceCore::on_target_wrench, this));
-    subscribers_.push_back(nh.subscribe("ft_sensor_wrench", 3, &ComplianceCore::on_sensor_wrench, this));
+    // Deep enough for a 7 kHz sensor and a 125 Hz cycle: every message of a
+    // cycle goes into its mean (ft_sensor_averaging).
+    subscribers_.push_back(nh.subscribe("ft_sensor_wrench", 64, &ComplianceCore::on_sensor_wrench, this));
     taring_ = nh.advertiseService("signal_taring", &ComplianceCore::on_taring, this);
   }
   subscribers_.push_back(nh.subscribe("posture", 3, &ComplianceCore::on_posture, this));
@@ -336,8 +338,17 @@ void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstP
                       frame.c_str(), config_.ft_sensor_ref_link.c_str());
     return;
   }
+  const fdcc_wrench w = to_fdcc(msg->wrench);
   std::lock_guard<std::mutex> lock(callback_mutex_);
-  sensor_in_.write(SensorSample{to_fdcc(msg->wrench), ros::Time::now().toSec()});
+  SensorSample& s = sensor_totals_;
+  s.wrench = w;
+  s.received = ros::Time::now().toSec();
+  for (int i = 0; i < 3; ++i) {
+    s.total[i] += w.force[i];
+    s.total[i + 3] += w.torque[i];
+  }
+  ++s.count;
+  sensor_in_.write(s);
 }
 
 void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
@@ -586,7 +597,17 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
       ctrl_->set_posture(posture.q.data());
     }
   }
-  sensor_in_.read(sensor_);
+  if (sensor_in_.read(sensor_) && config_.ft_sensor_averaging && sensor_.count > used_count_ + 1) {
+    // More than one message since the last update: their mean (a box
+    // filter before the decimation to the control rate).
+    const double n = static_cast<double>(sensor_.count - used_count_);
+    for (int i = 0; i < 3; ++i) {
+      sensor_.wrench.force[i] = (sensor_.total[i] - used_total_[i]) / n;
+      sensor_.wrench.torque[i] = (sensor_.total[i + 3] - used_total_[i + 3]) / n;
+    }
+  }
+  used_total_ = sensor_.total;
+  used_count_ = sensor_.count;
   const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
   fdcc_wrench measured{};
   if (config_.mode != Mode::kMotion) {

@@ -26,7 +26,8 @@ namespace {
 /// paths (a group's children are checked, see check_groups).
 const std::vector<std::string> kOwnKeys = {
     "type", "joints", "robot_base_link", "end_effector_link", "compliance_ref_link", "ft_sensor_ref_link",
-    "target_frame_topic", "publish_rate", "ft_sensor_timeout", "solver/publish_state_feedback", "nullspace/posture",
+    "target_frame_topic", "publish_rate", "ft_sensor_timeout", "ft_sensor_averaging", "solver/publish_state_feedback",
+    "nullspace/posture",
     "tcp_offset/x", "tcp_offset/y", "tcp_offset/z", "tcp_offset/qx", "tcp_offset/qy", "tcp_offset/qz", "tcp_offset/qw"};
 
 /// Every known path: the engine table's rows and their aliases, and ours.
@@ -289,6 +290,8 @@ Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::
   if (r.number("ft_sensor_timeout", c.ft_sensor_timeout) && !(c.ft_sensor_timeout > 0.0)) {
     throw ConfigError("ft_sensor_timeout", "must be > 0 s");
   }
+  int32_t averaging = 1;
+  if (r.flag("ft_sensor_averaging", averaging)) c.ft_sensor_averaging = averaging != 0;
   const std::vector<fdcc::ParamRow> table = fdcc::param_table();
   const auto groups = groups_of(known_paths(table));
   check_groups(nh, groups);

@@ -72,6 +72,11 @@ class ComplianceCore {
   struct SensorSample {
     fdcc_wrench wrench;
     double received;  // ros::Time seconds
+    /// Every message's wrench summed since the start, and how many: the
+    /// update takes the mean of those since the one before from the
+    /// difference (wait-free: one snapshot, no reset across threads).
+    std::array<double, 6> total;
+    std::uint64_t count;
   };
   /// A rest posture for the null-space spring, in chain order; n == 0: back
   /// to the default (the posture at start).
@@ -127,6 +132,9 @@ class ComplianceCore {
   // Real-time side buffers, sized in init().
   std::vector<double> q_, q_cmd_, qd_cmd_;
   SensorSample sensor_{};
+  SensorSample sensor_totals_{};       // the callback's running totals (callback_mutex_)
+  std::array<double, 6> used_total_{};  // what update() consumed so far
+  std::uint64_t used_count_ = 0;
 
   // Non-real-time -> update().
   std::mutex callback_mutex_;  // serialises the writers of the buffers below

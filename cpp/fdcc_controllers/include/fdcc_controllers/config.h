@@ -47,6 +47,10 @@ struct Config {
   std::string target_frame_topic = "target_frame";
   double publish_rate = 100.0;      ///< Hz, current_pose/current_twist (and the nodelet's commands)
   double ft_sensor_timeout = 0.1;   ///< s without a sensor message before it counts as zero
+  /// Each update takes the mean of the sensor messages that arrived since
+  /// the last one (a box filter before the decimation to the control rate),
+  /// not only the newest.
+  bool ft_sensor_averaging = true;
   fdcc_params params{};             ///< engine parameters (validated)
   /// Table parameters without a field in fdcc_params (added after ABI 3),
   /// by path: set on the controller when it is made.

@@ -220,9 +220,9 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
       if (fdcc_params_get(&live_params_, row.path.c_str(), &value) == FDCC_OK) {
         live_values_.push_back({row.path, value});
         edited = &live_values_.back().value;
-      } else if (extra_rows_.size() < kMaxExtraParams && !std::isnan(ctrl_->param(row.c_path))) {
-        extra_values_.push_back({row.path, ctrl_->param(row.c_path)});
-        extra_rows_.push_back({row.c_path, row.min_value, row.max_value});
+      } else if (const double now = ctrl_->param(row.c_path);
+                 extra_values_.size() < kMaxExtraParams && !std::isnan(now)) {
+        extra_values_.push_back({row.path, now, row.c_path, row.min_value, row.max_value});
         edited = &extra_values_.back().value;
       } else {
         continue;
@@ -253,13 +253,12 @@ bool ComplianceCore::apply_live_params(std::string& why) {
   // The rest within their rows' ranges (the engine checks the rest when it
   // takes them: a rejection is counted and reported by the timer).
   ExtraParams extra{};
-  for (const LiveValue& v : extra_values_) {
-    const ExtraRow& row = extra_rows_[extra.n];
-    if (!(v.value >= row.min_value && v.value <= row.max_value)) {
+  for (const ExtraValue& v : extra_values_) {
+    if (!(v.value >= v.min_value && v.value <= v.max_value)) {
       why = v.path + " = " + std::to_string(v.value) + " is outside its range";
       return false;
     }
-    extra.path[extra.n] = row.path;
+    extra.path[extra.n] = v.c_path;
     extra.value[extra.n] = v.value;
     ++extra.n;
   }

@@ -290,19 +290,24 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
     run_experiments(&which, args)
 }
 
+/// The `--params` YAML (the defaults without one): the parameters, the
+/// links it names, and its text.
+fn read_params(
+    path: Option<&std::path::Path>,
+) -> Result<(fdcc::Params, config::Links, Option<String>), String> {
+    let Some(p) = path else {
+        return Ok((fdcc::Params::default(), config::Links::default(), None));
+    };
+    let text =
+        std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+    let (params, links) = config::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?;
+    Ok((params, links, Some(text)))
+}
+
 /// `fdcc stability`: the maps, their CSV files and figures, the counts.
 #[allow(clippy::print_stdout)]
 fn stability(args: &RunArgs, quick: bool) -> Result<bool, String> {
-    let (params, links, yaml) = match &args.params {
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-            let (params, links) =
-                config::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?;
-            (params, links, Some(text))
-        }
-        None => (fdcc::Params::default(), config::Links::default(), None),
-    };
+    let (params, links, yaml) = read_params(args.params.as_deref())?;
     let robot = custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)?
         .unwrap_or_else(robots::ur10_tool_down);
     let started = std::time::Instant::now();
@@ -337,14 +342,7 @@ fn params_table(update_readme: bool) -> Result<(), String> {
 /// The experiments `which` with the options `args`; whether all passed.
 #[allow(clippy::print_stdout)]
 fn run_experiments(which: &[Experiment], args: &RunArgs) -> Result<bool, String> {
-    let (params, links) = match &args.params {
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-            config::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?
-        }
-        None => (fdcc::Params::default(), config::Links::default()),
-    };
+    let (params, links, _) = read_params(args.params.as_deref())?;
     let robots = match custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)? {
         Some(r) => vec![r],
         None => robots::all(),

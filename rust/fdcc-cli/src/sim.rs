@@ -61,6 +61,11 @@ impl PositionRobot {
         &self.q
     }
 
+    /// The measured joint positions one cycle ago.
+    pub fn q_previous(&self) -> &[f64] {
+        &self.q_prev
+    }
+
     /// Joint velocities over the last cycle.
     pub fn qd(&self) -> Vec<f64> {
         self.q

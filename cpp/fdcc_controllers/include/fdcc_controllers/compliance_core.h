@@ -175,14 +175,15 @@ class ComplianceCore {
     double value;
   };
   std::deque<LiveValue> live_values_;
-  /// The live values of rows without an fdcc_params field, and their
-  /// static paths and ranges.
-  struct ExtraRow {
-    const char* path;
+  /// The live values of rows without an fdcc_params field, with their
+  /// static paths (for fdcc_controller_set_param) and ranges.
+  struct ExtraValue {
+    std::string path;
+    double value;
+    const char* c_path;
     double min_value, max_value;
   };
-  std::deque<LiveValue> extra_values_;
-  std::vector<ExtraRow> extra_rows_;
+  std::deque<ExtraValue> extra_values_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

@@ -97,6 +97,15 @@ pub struct Outcome {
     pub metrics: Vec<Metric>,
 }
 
+/// The series of `columns` of the first table, each labelled by its name's
+/// first `label` characters (`Fx [N]` -> `Fx`).
+pub(crate) fn labelled(columns: &[&str], label: usize) -> Vec<(usize, String, String)> {
+    columns
+        .iter()
+        .map(|c| (0, (*c).to_owned(), c[..label].to_owned()))
+        .collect()
+}
+
 pub(crate) fn cols(names: &[&str]) -> Vec<String> {
     names.iter().map(|s| (*s).to_owned()).collect()
 }

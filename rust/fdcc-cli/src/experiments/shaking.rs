@@ -2,7 +2,7 @@
 
 use fdcc::Params;
 
-use super::{Figure, Outcome, Panel, Table, cols, max_abs, mean, metric};
+use super::{Figure, Outcome, Panel, Table, cols, labelled, max_abs, mean, metric};
 use crate::cell::{Cell, CellOptions};
 use crate::robots::{self};
 use crate::sim::{BandLimitedNoise, to_sensor_frame};
@@ -183,18 +183,12 @@ fn out_shaking(
             Panel {
                 title: "(a) forces on the end effector".to_owned(),
                 y_label: "force [N]".to_owned(),
-                series: ["Fx [N]", "Fy [N]", "Fz [N]"]
-                    .iter()
-                    .map(|c| (0, (*c).to_owned(), c[..2].to_owned()))
-                    .collect(),
+                series: labelled(&["Fx [N]", "Fy [N]", "Fz [N]"], 2),
             },
             Panel {
                 title: "(b) resulting motion of the end effector".to_owned(),
                 y_label: "displacement [mm]".to_owned(),
-                series: ["x [mm]", "y [mm]", "z [mm]"]
-                    .iter()
-                    .map(|c| (0, (*c).to_owned(), c[..1].to_owned()))
-                    .collect(),
+                series: labelled(&["x [mm]", "y [mm]", "z [mm]"], 1),
             },
         ],
     });

@@ -3,7 +3,7 @@
 use fdcc::Params;
 use fdcc::spatial::{Vec3, log_rotation};
 
-use super::{Figure, Outcome, Panel, Table, max_abs, metric};
+use super::{Figure, Outcome, Panel, Table, labelled, max_abs, metric};
 use crate::cell::{Cell, CellOptions};
 use crate::robots::{self};
 use crate::sim::{BandLimitedNoise, to_sensor_frame};
@@ -100,10 +100,7 @@ pub fn singularity(
             Panel {
                 title: "(c) applied forces on the end effector".to_owned(),
                 y_label: "force [N]".to_owned(),
-                series: ["Fx [N]", "Fy [N]", "Fz [N]"]
-                    .iter()
-                    .map(|c| (0, (*c).to_owned(), c[..2].to_owned()))
-                    .collect(),
+                series: labelled(&["Fx [N]", "Fy [N]", "Fz [N]"], 2),
             },
             Panel {
                 title: "(d) measured joint positions".to_owned(),

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{Cell, Grid, RobotModel, ToolCell, model_name};
+use super::{Cell, Grid, RobotModel, ToolCell, first_seen, model_name};
 
 const SETTLED: RGBColor = RGBColor(90, 170, 90);
 const RINGS: RGBColor = RGBColor(235, 190, 60);
@@ -179,12 +179,7 @@ pub fn draw_surface_map(
     grid: &Grid,
     damping: &dyn Fn(&str, f64) -> Option<f64>,
 ) -> Result<Vec<PathBuf>, String> {
-    let mut laws: Vec<&'static str> = Vec::new();
-    for c in cells {
-        if !laws.contains(&c.law) {
-            laws.push(c.law);
-        }
-    }
+    let laws = first_seen(cells.iter().map(|c| c.law));
     let columns: Vec<String> = grid.stiffness.iter().map(|k| format!("{k:.0e}")).collect();
     let mut rows = Vec::new();
     let mut keys = Vec::new();
@@ -268,12 +263,7 @@ pub fn draw_tool_map(
 ) -> Result<Vec<PathBuf>, String> {
     let columns: Vec<String> = masses.iter().map(|m| format!("{m} kg")).collect();
     let rows: Vec<String> = coms.iter().map(|c| format!("{c} m")).collect();
-    let mut laws: Vec<&'static str> = Vec::new();
-    for c in cells {
-        if !laws.contains(&c.law) {
-            laws.push(c.law);
-        }
-    }
+    let laws = first_seen(cells.iter().map(|c| c.law));
     let mut classes: Vec<Classes<'_>> = Vec::new();
     let mut titles = Vec::new();
     for &law in &laws {

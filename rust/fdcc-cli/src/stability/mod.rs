@@ -184,6 +184,17 @@ pub struct Cell {
     pub verdict: Verdict,
 }
 
+/// The distinct items, in the order they first come.
+pub(crate) fn first_seen<T: PartialEq>(items: impl Iterator<Item = T>) -> Vec<T> {
+    let mut out = Vec::new();
+    for x in items {
+        if !out.contains(&x) {
+            out.push(x);
+        }
+    }
+    out
+}
+
 /// Runs `jobs` on every core, results in order.
 fn parallel<J: Sync, R: Send>(jobs: &[J], f: impl Fn(&J) -> R + Sync) -> Vec<R> {
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
@@ -317,14 +328,7 @@ pub fn table(cells: &[Cell]) -> Table {
 /// it.
 pub fn surface_metrics(cells: &[Cell]) -> Vec<Metric> {
     let mut out = Vec::new();
-    let laws: Vec<&str> = {
-        let mut v: Vec<&str> = cells.iter().map(|c| c.law).collect();
-        v.dedup();
-        v.sort();
-        v.dedup();
-        v
-    };
-    for law in laws {
+    for law in first_seen(cells.iter().map(|c| c.law)) {
         let mine: Vec<&Cell> = cells.iter().filter(|c| c.law == law).collect();
         let count = |class: &str| mine.iter().filter(|c| c.verdict.class() == class).count();
         out.push(Metric {

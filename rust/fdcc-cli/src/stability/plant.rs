@@ -119,7 +119,7 @@ impl Arm {
                 let q = l.arm.q().to_vec();
                 let (t, s) = (l.kin.pose(&q, l.tcp), l.kin.pose(&q, l.sensor));
                 let period = l.arm.period;
-                let before = l.kin.pose(&arm_previous(&l.arm), l.tcp);
+                let before = l.kin.pose(l.arm.q_previous(), l.tcp);
                 l.contact = plane.force(&t.pos, &((t.pos - before.pos) / period));
                 let com = s.pos + s.rot * Vec3::new(0.0, 0.0, tool.1);
                 let accel = (com - 2.0 * l.last[1] + l.last[0]) / (period * period);
@@ -131,16 +131,6 @@ impl Arm {
             }
         }
     }
-}
-
-/// The lag robot's joints one cycle ago.
-fn arm_previous(arm: &PositionRobot) -> Vec<f64> {
-    let qd = arm.qd();
-    arm.q()
-        .iter()
-        .zip(qd)
-        .map(|(q, v)| q - v * arm.period)
-        .collect()
 }
 
 /// The FZI reference in a press: its target and the push (base frame).

@@ -194,16 +194,21 @@ impl Controller {
         params: &Params,
     ) -> Result<Self> {
         params.validate()?;
-        let (model, compliance, sensor) = chain(model, compliance_link, sensor_link, params)?;
-        let model = &model;
+        let (chain_model, compliance, sensor) = chain(model, compliance_link, sensor_link, params)?;
+        let model = &chain_model;
         let sensor_in_compliance = rigid_offset(model, compliance, sensor);
         let model_params =
             tool_inertia::virtual_params(params, &tool_com(&sensor_in_compliance, params));
         let vm = VirtualModel::new(model, compliance, &model_params)?;
         let n = model.dof();
         let zeros = || vec![0.0; n];
+        let limits = model
+            .joints()
+            .iter()
+            .map(|j| JointLimits::new(j, params))
+            .collect();
         let mut c = Self {
-            model: model.clone(),
+            model: chain_model,
             ws: VirtualData::new(n),
             vm,
             params: *params,
@@ -216,11 +221,7 @@ impl Controller {
                 q_backup: zeros(),
                 qd_backup: zeros(),
             },
-            limits: model
-                .joints()
-                .iter()
-                .map(|j| JointLimits::new(j, params))
-                .collect(),
+            limits,
             band_span: f64::NAN,
             kinematics: Kinematics {
                 fresh: false,

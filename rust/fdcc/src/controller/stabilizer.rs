@@ -99,10 +99,8 @@ pub(crate) struct Stabilizer {
 pub(crate) struct Observation<'a> {
     /// The sensor wrench at the compliance point, compliance axes.
     pub(crate) wrench: Vec6,
-    /// The measured joints, the last command and its velocity.
+    /// The measured joints and the period.
     pub(crate) q_measured: &'a [f64],
-    pub(crate) q_command: &'a [f64],
-    pub(crate) qd_command: &'a [f64],
     pub(crate) period: f64,
     /// The compliance frame's virtual twist, compliance axes.
     pub(crate) twist: Vec6,
@@ -231,12 +229,20 @@ impl Stabilizer {
         self.cached
     }
 
-    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading (before
+    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading, for the
+    /// last command `q_cmd` and its velocity `qd_cmd` (before
     /// [`Self::observe`], and for the tool's inertia without it).
-    pub(crate) fn measure_lag(&mut self, p: &Params, o: &Observation<'_>) {
-        let fade = self.fades(p, o.period).lag;
+    pub(crate) fn measure_lag(
+        &mut self,
+        p: &Params,
+        q_cmd: &[f64],
+        q_measured: &[f64],
+        qd_cmd: &[f64],
+        period: f64,
+    ) {
+        let fade = self.fades(p, period).lag;
         let (mut moment, mut weight) = (0.0, 0.0);
-        for ((c, m), v) in o.q_command.iter().zip(o.q_measured).zip(o.qd_command) {
+        for ((c, m), v) in q_cmd.iter().zip(q_measured).zip(qd_cmd) {
             moment += (c - m) * v;
             weight += v * v;
         }

@@ -148,31 +148,30 @@ impl Controller {
         if !self.kinematics.fresh {
             self.refresh_kinematics();
         }
-        let wrench = self.sensor_in_compliance();
+        let j = &self.joints;
+        self.stabilizer
+            .measure_lag(&self.params, &j.q, q_measured, &j.qd, period);
+        // The reading the stabilizer judges is the one with the last
+        // update's share of the tool's inertia.
+        let wrench = self
+            .params
+            .stabilizer_enabled
+            .then(|| self.sensor_in_compliance());
+        if self.features.tool_inertia {
+            self.prepare_tool_inertia(period);
+        }
+        let Some(wrench) = wrench else {
+            return;
+        };
         let dx = self
             .ws
             .reference_twist_of(self.stabilizer.joint_motion(q_measured));
         let o = Observation {
             wrench,
             q_measured,
-            q_command: &self.joints.q,
-            qd_command: &self.joints.qd,
             period,
             twist: self.vm.compliance_twist(&self.ws),
         };
-        self.stabilizer.measure_lag(&self.params, &o);
-        if self.features.tool_inertia {
-            let lag = self.stabilizer.lag(&self.params, period) / period;
-            let rot = self.vm.frame_in_compliance(&self.ws, self.sensor.frame).rot;
-            let sensor_rot = self.ws.base_in_reference().rot.transpose() * rot;
-            let p = &self.params;
-            let share = p.tool_inertia_compensation * p.tool_mass;
-            self.tool_inertia
-                .prepare(share, &Vec3::from(p.tool_com), &sensor_rot, lag);
-        }
-        if !self.params.stabilizer_enabled {
-            return;
-        }
         // The virtual model's masses (with a tool's) for the contact's needs.
         self.stabilizer.observe(&self.model_params, &o, &dx);
         let built = &self.consts.damping_scale;
@@ -183,6 +182,18 @@ impl Controller {
             .zip(built)
             .any(|(s, b)| (s - b).abs() > SCALE_TOLERANCE * b);
         self.params_changed |= moved;
+    }
+
+    /// This update's share of the tool's inertial force (see
+    /// `tool_inertia.rs`), from the virtual acceleration one lag ago.
+    fn prepare_tool_inertia(&mut self, period: f64) {
+        let lag = self.stabilizer.lag(&self.params, period) / period;
+        let rot = self.vm.frame_in_compliance(&self.ws, self.sensor.frame).rot;
+        let sensor_rot = self.ws.base_in_reference().rot.transpose() * rot;
+        let p = &self.params;
+        let share = p.tool_inertia_compensation * p.tool_mass;
+        self.tool_inertia
+            .prepare(share, &Vec3::from(p.tool_com), &sensor_rot, lag);
     }
 
     /// Before the steps: the state to go back to, and with

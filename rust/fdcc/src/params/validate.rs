@@ -26,6 +26,15 @@ fn finite_at_least(field: &'static str, v: &[f64], min: f64, reason: &'static st
     Ok(())
 }
 
+/// A finite value above 0; `reason` says so.
+fn finite_positive(field: &'static str, v: f64, reason: &'static str) -> Result<()> {
+    finite_at_least(field, &[v], 0.0, reason)?;
+    if v <= 0.0 {
+        return Err(invalid(field, None, reason));
+    }
+    Ok(())
+}
+
 /// A limit where 0 and `inf` mean none: NaN and negative values are errors.
 fn limit_or_off(field: &'static str, v: &[f64]) -> Result<()> {
     match v.iter().position(|x| x.is_nan() || *x < 0.0) {
@@ -71,15 +80,7 @@ impl Params {
                 "must be > 0 (massless links make the dynamics singular)",
             ));
         }
-        finite_at_least(
-            "end_effector_mass",
-            &[p.end_effector_mass],
-            0.0,
-            "must be > 0",
-        )?;
-        if p.end_effector_mass <= 0.0 {
-            return Err(invalid("end_effector_mass", None, "must be > 0"));
-        }
+        finite_positive("end_effector_mass", p.end_effector_mass, "must be > 0")?;
         finite_at_least(
             "end_effector_inertia",
             &p.end_effector_inertia,
@@ -154,10 +155,7 @@ impl Params {
         limit_or_off("max_spring_wrench", &p.max_spring_wrench)?;
         finite_at_least("workspace_min", &p.workspace_min, f64::MIN, "")?;
         finite_at_least("workspace_max", &p.workspace_max, f64::MIN, "")?;
-        finite_at_least("twist_timeout", &[p.twist_timeout], 0.0, "must be > 0 s")?;
-        if p.twist_timeout <= 0.0 {
-            return Err(invalid("twist_timeout", None, "must be > 0 s"));
-        }
+        finite_positive("twist_timeout", p.twist_timeout, "must be > 0 s")?;
         p.validate_stabilizer()?;
         finite_at_least("tcp_offset", p.tcp_offset.pos.as_slice(), f64::MIN, "")?;
         finite_at_least("tcp_offset", p.tcp_offset.rot.as_slice(), f64::MIN, "")?;
@@ -204,15 +202,11 @@ impl Params {
             1.0,
             "must be >= 1",
         )?;
-        finite_at_least(
+        finite_positive(
             "stabilizer_relax_time",
-            &[p.stabilizer_relax_time],
-            0.0,
+            p.stabilizer_relax_time,
             "must be > 0 s",
         )?;
-        if p.stabilizer_relax_time <= 0.0 {
-            return Err(invalid("stabilizer_relax_time", None, "must be > 0 s"));
-        }
         finite_at_least(
             "stabilizer_loop_delay",
             &[p.stabilizer_loop_delay],

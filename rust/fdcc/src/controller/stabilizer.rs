@@ -71,6 +71,8 @@ pub(crate) struct Stabilizer {
     regressions: [[Regression; 6]; 2],
     /// Each axis' motion in the last update.
     last_motion: Vec6,
+    /// Whether an axis was in contact since the last `clear`.
+    touched: bool,
     /// The fading factors of the last period.
     cached: Fades,
     /// The loop gain against the edge of stability, `2 k T / (pi d)`, of
@@ -113,6 +115,7 @@ impl Stabilizer {
             stiffness: [0.0; 6],
             regressions: [[Regression::default(); 6]; 2],
             last_motion: Vec6::zeros(),
+            touched: false,
             cached: Fades::new(f64::NAN, f64::NAN),
             index: 0.0,
             delay: 0.0,
@@ -132,6 +135,7 @@ impl Stabilizer {
         self.stiffness = [0.0; 6];
         self.regressions = [[Regression::default(); 6]; 2];
         self.last_motion = Vec6::zeros();
+        self.touched = false;
         self.index = 0.0;
         self.anticipated = Vec6::zeros();
         self.side = [0.0; 6];
@@ -197,6 +201,21 @@ impl Stabilizer {
             &(ang(&last) - turn.cross(&ang(&last))),
         );
         let fades = self.fades(p, o.period);
+        // Until an axis first touches, every sum, estimate and scale is
+        // exactly where the loop below would leave it: free motion skips it.
+        let touching = (0..6).any(|i| {
+            let noise = if i >= 3 {
+                p.stabilizer_torque_noise
+            } else {
+                p.stabilizer_force_noise
+            };
+            o.wrench[i].abs() > noise || last[i].abs() > noise
+        });
+        self.touched |= touching;
+        if !self.touched {
+            self.last_motion = *dx;
+            return;
+        }
         self.index = 0.0;
         for i in 0..6 {
             let noise = if i >= 3 {

@@ -133,6 +133,12 @@ impl VirtualModel {
         self.chain.kinematics(ws, q, qd);
     }
 
+    /// The velocity pass of [`Self::kinematics`] again, for other joint
+    /// velocities at the same poses.
+    pub(crate) fn velocities(&self, ws: &mut VirtualData, qd: &[f64]) {
+        self.chain.velocities(ws, qd);
+    }
+
     /// The links' point masses.
     pub(crate) fn links(&self) -> &PointMassLinks {
         &self.links

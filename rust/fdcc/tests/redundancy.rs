@@ -141,7 +141,7 @@ fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
             "{}: the push moved a joint {away} rad",
             arm.name
         );
-        for stiffness in [0.0, 0.5] {
+        for stiffness in [0.0, 0.5, 5.0, 20.0] {
             let mut c =
                 Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
             c.reset(&arm.q0).unwrap();

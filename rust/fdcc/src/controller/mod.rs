@@ -155,9 +155,46 @@ pub struct Controller {
 #[derive(Clone, Debug)]
 struct VirtualJoints {
     q: Vec<f64>,
+    /// The joint velocities: the rate the positions move at, which step 8
+    /// limits and the command reports.
     qd: Vec<f64>,
     q_backup: Vec<f64>,
     qd_backup: Vec<f64>,
+    /// With the posture spring: the share of the self-motion's curvature
+    /// that semi-implicit Euler moves the positions by one step late (half
+    /// a step of its acceleration, `dt delta / 2`); the dynamics see `qd`
+    /// plus this (docs/architecture.md, "The posture spring"). Zero, and
+    /// `curved` false, without the spring.
+    curvature: Vec<f64>,
+    curvature_backup: Vec<f64>,
+    curved: bool,
+    curved_backup: bool,
+    /// `qd + curvature`, for the dynamics.
+    dynamic: Vec<f64>,
+}
+
+impl VirtualJoints {
+    /// The joint velocities the virtual model's dynamics see (after
+    /// [`VirtualJoints::refresh_dynamic`]).
+    #[inline]
+    fn dynamic(&self) -> &[f64] {
+        if self.curved { &self.dynamic } else { &self.qd }
+    }
+
+    #[inline]
+    fn refresh_dynamic(&mut self) {
+        if self.curved {
+            for ((w, v), c) in self.dynamic.iter_mut().zip(&self.qd).zip(&self.curvature) {
+                *w = v + c;
+            }
+        }
+    }
+
+    /// Drops the curvature share (a re-sync, a new state, the spring off).
+    fn straighten(&mut self) {
+        self.curvature.fill(0.0);
+        self.curved = false;
+    }
 }
 
 /// Where the steps' kinematics are taken. With `sync_to_measured`: the
@@ -220,6 +257,11 @@ impl Controller {
                 qd: zeros(),
                 q_backup: zeros(),
                 qd_backup: zeros(),
+                curvature: zeros(),
+                curvature_backup: zeros(),
+                curved: false,
+                curved_backup: false,
+                dynamic: zeros(),
             },
             limits,
             band_span: f64::NAN,
@@ -379,6 +421,9 @@ impl Controller {
         self.params_changed = true;
         self.cartesian = CartesianLimits::new(params);
         self.features = Features::new(params, self.model.dof());
+        if !self.features.posture {
+            self.joints.straighten();
+        }
         if !params.stabilizer_enabled {
             self.stabilizer.clear();
         }

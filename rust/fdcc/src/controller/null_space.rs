@@ -23,7 +23,7 @@
 // Eliminations and factorisations read as indices; iterators would hide them.
 #![allow(clippy::needless_range_loop)]
 
-use crate::spatial::Vec3;
+use crate::spatial::{Vec3, Vec6};
 use crate::virtual_dynamics::{PointMassLinks, VirtualData};
 
 /// A row of the (scaled) Jacobian whose part orthogonal to the rows before
@@ -52,8 +52,14 @@ pub(crate) struct NullSpace {
     beta: Vec<f64>,
     /// The spring's joint accelerations (or the null-space velocity).
     qdd: Vec<f64>,
-    /// The null space's dimension at the last `prepare`.
+    /// The null space's dimension at the last `prepare`, the Jacobian's
+    /// rank and the scale of its linear rows.
     m: usize,
+    rank: usize,
+    scale: f64,
+    /// The curvature's joint accelerations of the last
+    /// [`NullSpace::add_curvature`].
+    curvature: Vec<f64>,
 }
 
 impl NullSpace {
@@ -68,6 +74,9 @@ impl NullSpace {
             beta: vec![0.0; n],
             qdd: vec![0.0; n],
             m: 0,
+            rank: 0,
+            scale: 1.0,
+            curvature: vec![0.0; n],
         }
     }
 
@@ -160,6 +169,62 @@ impl NullSpace {
         Some(&self.qdd)
     }
 
+    /// Adds to `ws.qdd`, and returns, the joint accelerations the self-motion's curvature
+    /// takes: `delta` with `J delta = -dvp`, the least-norm one (it lies in
+    /// the row space of `J`, spanned by the orthonormal rows `U` of
+    /// [`NullSpace::prepare`]). `dvp` is the compliance body's
+    /// velocity-product acceleration at the whole joint velocity minus the
+    /// one without the self-motion (reference coordinates, about its
+    /// origin): the joints must take this path so that the compliance frame
+    /// does not follow the curved self-motion. With `delta = U^T y` and
+    /// `L = J_s U^T` (`J_s` the Jacobian with its linear rows scaled, 6 x
+    /// rank) this is `L^T L y = -L^T D dvp`; the least-norm solution does
+    /// not depend on the scaling `D` where `J` has full rank.
+    pub(crate) fn add_curvature(&mut self, ws: &mut VirtualData, dvp: &Vec6) -> &[f64] {
+        let (n, rank) = (self.n, self.rank);
+        self.curvature.fill(0.0);
+        if rank == 0 {
+            return &self.curvature;
+        }
+        let b = ws.reference_body();
+        let mut l = [0.0; 36];
+        let mut rhs = [0.0; 6];
+        for r in 0..6 {
+            let row_scale = if r < 3 { self.scale } else { 1.0 };
+            for k in 0..rank {
+                let u = &self.a[k * n..(k + 1) * n];
+                let mut x = 0.0;
+                for c in 0..=b {
+                    x += ws.joint_motion(c).0[r] * u[c];
+                }
+                l[r * rank + k] = x * row_scale;
+            }
+            let target = -dvp[r] * row_scale;
+            for k in 0..rank {
+                rhs[k] += l[r * rank + k] * target;
+            }
+        }
+        let mut g = [0.0; 36];
+        for k in 0..rank {
+            for j in 0..=k {
+                g[k * rank + j] = (0..6).map(|r| l[r * rank + k] * l[r * rank + j]).sum();
+            }
+        }
+        if !cholesky_solve(&mut g[..rank * rank], &mut rhs[..rank], rank) {
+            return &self.curvature;
+        }
+        for k in 0..rank {
+            let y = rhs[k];
+            for (d, u) in self.curvature.iter_mut().zip(&self.a[k * n..(k + 1) * n]) {
+                *d += u * y;
+            }
+        }
+        for (a, d) in ws.qdd.iter_mut().zip(&self.curvature) {
+            *a += d;
+        }
+        &self.curvature
+    }
+
     /// `qdd += Z beta`.
     fn combine(&mut self) {
         let n = self.n;
@@ -190,6 +255,8 @@ impl NullSpace {
         let scale = if reach > 0.0 { 1.0 / reach } else { 1.0 };
         self.load_jacobian(ws, b, scale);
         let rank = self.orthonormal_rows();
+        self.rank = rank;
+        self.scale = scale;
         self.complete_basis(rank)
     }
 

@@ -3,10 +3,11 @@
 //! (computed by [`NullSpace`]) added to the step's, scaled as a whole where
 //! a joint's limits bind.
 
-use crate::controller::joint_limits::{JointLimits, between};
+use crate::controller::joint_limits::JointLimits;
 use crate::controller::null_space::NullSpace;
 use crate::error::Result;
 use crate::model::Model;
+use crate::spatial::Vec6;
 use crate::virtual_dynamics::{PointMassLinks, VirtualData};
 
 /// The rest posture and the spring's buffers.
@@ -16,9 +17,11 @@ pub(crate) struct Posture {
     /// re-sync sets it to where the arm is).
     pub(crate) rest: Vec<f64>,
     pub(crate) is_set: bool,
-    null_space: NullSpace,
+    pub(crate) null_space: NullSpace,
     /// `q - rest` per joint, the shorter way round where a joint wraps.
     error: Vec<f64>,
+    /// The joint velocities without their self-motion (the null-space part).
+    range: Vec<f64>,
 }
 
 /// What the posture stage reads of the step.
@@ -40,6 +43,7 @@ impl Posture {
             is_set: false,
             null_space: NullSpace::new(n),
             error: vec![0.0; n],
+            range: vec![0.0; n],
         }
     }
 
@@ -76,13 +80,26 @@ impl Posture {
         self.null_space.prepare(ws) > 0
     }
 
-    /// The joint damping torques with the null-space velocity left out: the
-    /// spring damps it, projected, so that it does not push the tool.
-    pub(crate) fn damping_torques(&mut self, tau: &mut [f64], qd: &[f64], damping: f64) {
+    /// The joint velocities `qd` without their self-motion: what the
+    /// virtual model's dynamics see while the spring is on (its velocity
+    /// products and the joint damping; the spring damps the self-motion,
+    /// projected, so that it does not push the tool). After
+    /// [`Posture::prepare`].
+    pub(crate) fn range_velocity(&mut self, qd: &[f64]) -> &[f64] {
         let null = self.null_space.null_velocity(qd);
-        for ((t, v), vn) in tau.iter_mut().zip(qd).zip(null) {
-            *t = -damping * (v - vn);
+        for ((r, v), vn) in self.range.iter_mut().zip(qd).zip(null) {
+            *r = v - vn;
         }
+        &self.range
+    }
+
+    /// The self-motion's own share of the joint accelerations, added to
+    /// `ws.qdd` after a forward dynamics run without it: the path its
+    /// curvature takes (see [`NullSpace::add_curvature`]). `dvp` is the
+    /// compliance body's velocity-product acceleration with the self-motion
+    /// minus the one without. Returns them.
+    pub(crate) fn add_curvature(&mut self, ws: &mut VirtualData, dvp: &Vec6) -> &[f64] {
+        self.null_space.add_curvature(ws, dvp)
     }
 
     /// Adds the spring's acceleration (in the null space of the compliance
@@ -110,29 +127,55 @@ impl Posture {
             return;
         };
         let dt = s.dt;
-        let mut share = 1.0_f64;
+        // The shares of the spring's acceleration that keep every joint
+        // within its limits form an interval; a negative share brakes the
+        // self-motion, which a joint at its velocity limit needs to keep
+        // following the self-motion's curved path (cut alone, it would move
+        // the tool).
+        let mut span = Share::WHOLE;
         let joints = s.limits.iter().zip(s.qd);
         for ((lim, qd), (qdd, extra)) in joints.zip(ws.qdd.iter().zip(posture)) {
-            share = share
-                .min(room_for(qd + qdd * dt, extra * dt, lim.velocity))
-                .min(room_for(*qdd, *extra, lim.acceleration));
+            span.keep(qd + qdd * dt, extra * dt, lim.velocity);
+            span.keep(*qdd, *extra, lim.acceleration);
         }
+        let share = span.largest();
         for (qdd, extra) in ws.qdd.iter_mut().zip(posture) {
             *qdd += share * extra;
         }
     }
 }
 
-/// The largest share `s` in [0, 1] of `extra` with `|base + s extra| <=
-/// limit` (0 if `base` alone is beyond it).
-#[inline]
-fn room_for(base: f64, extra: f64, limit: f64) -> f64 {
-    let room = if extra > 0.0 {
-        (limit - base) / extra
-    } else if extra < 0.0 {
-        (limit + base) / -extra
-    } else {
-        1.0
-    };
-    between(room, 0.0, 1.0)
+/// The shares `s` of the spring's acceleration allowed so far: an interval
+/// within [-1, 1], empty when `lo > hi`.
+#[derive(Clone, Copy)]
+struct Share {
+    lo: f64,
+    hi: f64,
+}
+
+impl Share {
+    const WHOLE: Self = Self { lo: -1.0, hi: 1.0 };
+
+    /// Keeps the shares with `|base + s extra| <= limit`.
+    #[inline]
+    fn keep(&mut self, base: f64, extra: f64, limit: f64) {
+        if extra == 0.0 {
+            if !(base.abs() <= limit) {
+                // Nothing the spring does changes this joint: leave it to
+                // step 8's limits, as without the spring.
+                return;
+            }
+            return;
+        }
+        let (a, b) = ((-limit - base) / extra, (limit - base) / extra);
+        let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+        self.lo = self.lo.max(lo);
+        self.hi = self.hi.min(hi);
+    }
+
+    /// The largest allowed share, or 0 (the spring left out) if none is.
+    #[inline]
+    fn largest(&self) -> f64 {
+        if self.lo <= self.hi { self.hi } else { 0.0 }
+    }
 }

@@ -7,7 +7,7 @@
 //! target twist may act in this step: the plain step pays no branch for
 //! them.
 
-use super::Controller;
+use super::{Controller, VirtualJoints};
 use super::joint_limits::{SpeedCap, integrate};
 use super::posture::PostureStep;
 use super::state::StepRecord;
@@ -146,9 +146,19 @@ impl Controller {
     fn dynamics<const EXTRAS: bool>(&mut self, dt: f64, control_c: &Vec6) -> Vec6 {
         let d = self.params.nullspace_damping;
         let posture = EXTRAS && self.features.posture && self.posture.prepare(&self.ws);
+        // With the posture spring the dynamics run without the self-motion
+        // (the null-space velocity): its velocity products are left out, so
+        // they cannot reach the compliance frame, and the joints' path along
+        // its curvature is added afterwards (docs/architecture.md, "The
+        // posture spring").
+        let mut with_self_motion = Vec6::zeros();
         if posture {
-            self.posture
-                .damping_torques(&mut self.tau, &self.joints.qd, d);
+            with_self_motion = *self.ws.reference_a_vp();
+            let range = self.posture.range_velocity(self.joints.dynamic());
+            self.vm.velocities(&mut self.ws, range);
+            for (t, v) in self.tau.iter_mut().zip(range) {
+                *t = -d * v;
+            }
         } else {
             for (t, v) in self.tau.iter_mut().zip(&self.joints.qd) {
                 *t = -d * v;
@@ -164,6 +174,12 @@ impl Controller {
             self.walls.remember_solved(&self.ws);
         }
         if posture {
+            let dvp = with_self_motion - self.ws.reference_a_vp();
+            let delta = self.posture.add_curvature(&mut self.ws, &dvp);
+            bend(&mut self.joints, &mut self.ws.qdd, delta, dt);
+            // The spring's implicit terms and its share within the limits
+            // on the rate the positions move at (`ws.qdd` is now what step
+            // 8 integrates).
             let q = if self.kinematics.at_measured {
                 &self.kinematics.q
             } else {
@@ -179,6 +195,8 @@ impl Controller {
                 dt,
             };
             self.posture.accelerate(&mut self.ws, &step);
+        } else if EXTRAS && self.joints.curved {
+            self.joints.straighten();
         }
         if !walls {
             return a_c;
@@ -212,4 +230,22 @@ impl Controller {
         }
         self.kinematics.fresh = false;
     }
+}
+
+/// Semi-implicit Euler moves the positions by the whole of a step's
+/// acceleration, where the exact path moves them by half of it: on the
+/// curvature acceleration `delta` of a fast self-motion that difference
+/// moves the compliance frame (by `dt^2 J delta / 2` a step). So the
+/// positions take only half of `delta` in the step it arises, and the
+/// velocity the dynamics see keeps the other half, `dt delta / 2`, as the
+/// joints' `curvature`: the joint velocities (the rate the positions move
+/// at, which step 8 limits) accelerate by `qdd + (c_old - c_new) / dt`.
+#[inline]
+fn bend(j: &mut VirtualJoints, qdd: &mut [f64], delta: &[f64], dt: f64) {
+    for ((a, c), d) in qdd.iter_mut().zip(j.curvature.iter_mut()).zip(delta) {
+        let new = 0.5 * dt * d;
+        *a += (*c - new) / dt;
+        *c = new;
+    }
+    j.curved = true;
 }

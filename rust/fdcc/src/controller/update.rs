@@ -76,6 +76,8 @@ impl Controller {
             let j = &mut self.joints;
             j.q.copy_from_slice(&j.q_backup);
             j.qd.copy_from_slice(&j.qd_backup);
+            j.curvature.copy_from_slice(&j.curvature_backup);
+            j.curved = j.curved_backup;
             self.pd.clear();
             self.refresh_kinematics();
             return Err(Error::Numerical("the virtual model's forward dynamics"));
@@ -203,6 +205,8 @@ impl Controller {
         let j = &mut self.joints;
         j.q_backup.copy_from_slice(&j.q);
         j.qd_backup.copy_from_slice(&j.qd);
+        j.curvature_backup.copy_from_slice(&j.curvature);
+        j.curved_backup = j.curved;
         if self.params.sync_to_measured {
             // The model is where the arm is: its kinematics, the spring, the
             // damper and the sensor's transform are those of the measured
@@ -272,6 +276,7 @@ impl Controller {
     pub(super) fn sync_to(&mut self, q: &[f64]) {
         self.joints.q.copy_from_slice(q);
         self.joints.qd.fill(0.0);
+        self.joints.straighten();
         self.pd.clear();
         self.stabilizer.clear();
         self.tool_inertia.clear();
@@ -285,14 +290,15 @@ impl Controller {
 
     /// The kinematics of the virtual state.
     pub(super) fn refresh_kinematics(&mut self) {
+        self.joints.refresh_dynamic();
         let (k, j) = (&mut self.kinematics, &self.joints);
         if k.at_measured {
             for ((kq, q), o) in k.q.iter_mut().zip(&j.q).zip(&k.measured_offset) {
                 *kq = q + o;
             }
-            self.vm.kinematics(&mut self.ws, &k.q, &j.qd);
+            self.vm.kinematics(&mut self.ws, &k.q, j.dynamic());
         } else {
-            self.vm.kinematics(&mut self.ws, &j.q, &j.qd);
+            self.vm.kinematics(&mut self.ws, &j.q, j.dynamic());
         }
         k.fresh = true;
     }

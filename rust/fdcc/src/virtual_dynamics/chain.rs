@@ -316,6 +316,16 @@ impl AlignedChain {
             rot = turn_about_z(&m, s, c);
             body.store_pose(&rot, &pos, joint.kind);
         }
+        ws.reference_body = b;
+        self.velocities(ws, qd);
+    }
+
+    /// The velocity pass of [`Self::kinematics`] alone, at the poses it
+    /// left in `ws`: the velocities and accelerations at zero `qdd` for the
+    /// joint velocities `qd`. The posture spring runs it again with the
+    /// self-motion taken out of `qd` (`controller/posture.rs`).
+    pub(crate) fn velocities(&self, ws: &mut VirtualData, qd: &[f64]) {
+        let b = self.reference_body;
         // Velocities and accelerations at zero qdd, from the base, of each
         // body's origin p_i as a point (where its link's mass is): p_i is a
         // point of the parent as well, so with r = p_i - p_{i-1} and the
@@ -348,7 +358,6 @@ impl AlignedChain {
             body.acc = acc;
             previous = body.pos;
         }
-        ws.reference_body = b;
         ws.reference_velocity = ws.bodies[b].spatial_velocity();
         ws.reference_a_vp = ws.bodies[b].spatial_a_vp();
     }

@@ -100,6 +100,13 @@ impl VirtualData {
         &self.reference_velocity
     }
 
+    /// The reference body's velocity-product acceleration (its spatial
+    /// acceleration at zero `qdd`, reference coordinates, about the
+    /// reference origin) after the kinematics.
+    pub(crate) fn reference_a_vp(&self) -> &Vec6 {
+        &self.reference_a_vp
+    }
+
     /// The body carrying the reference frame: the joints up to it move the
     /// reference frame, the ones after it do not.
     pub(crate) fn reference_body(&self) -> usize {

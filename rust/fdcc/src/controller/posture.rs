@@ -160,11 +160,8 @@ impl Share {
     #[inline]
     fn keep(&mut self, base: f64, extra: f64, limit: f64) {
         if extra == 0.0 {
-            if !(base.abs() <= limit) {
-                // Nothing the spring does changes this joint: leave it to
-                // step 8's limits, as without the spring.
-                return;
-            }
+            // Nothing the spring does changes this joint: step 8's limits
+            // act on it as without the spring.
             return;
         }
         let (a, b) = ((-limit - base) / extra, (limit - base) / extra);

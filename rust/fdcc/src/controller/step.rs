@@ -7,12 +7,12 @@
 //! target twist may act in this step: the plain step pays no branch for
 //! them.
 
-use super::{Controller, VirtualJoints};
 use super::joint_limits::{SpeedCap, integrate};
 use super::posture::PostureStep;
 use super::state::StepRecord;
 use super::walls::Solved;
 use super::wrenches;
+use super::{Controller, VirtualJoints};
 use crate::spatial::{Vec3, Vec6, ang, join, lin};
 
 /// The wrenches of stages 2 to 5, compliance axes.

@@ -126,10 +126,12 @@ fn params(stiffness: f64) -> Params {
     }
 }
 
-/// The elbow pushed along the self-motion returns to the rest posture with
-/// the spring (0.5 N m/rad: a time constant of nullspace_damping / K = 0.2 s),
-/// and stays pushed without it; the tool stays within 0.1 mm and 0.1 mrad of
-/// its target all along; the no-jump rule holds.
+/// The elbow pushed 0.4 rad along the self-motion returns to the rest
+/// posture with the spring (0.5 N m/rad: a time constant of
+/// nullspace_damping / K = 0.2 s; 5 and 20 N m/rad: as fast as the joints'
+/// velocity limits let it), and stays pushed without it; the tool stays
+/// within 0.1 mm and 0.1 mrad of its target at every update; the no-jump
+/// rule holds.
 #[test]
 fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
     for arm in arms() {
@@ -178,6 +180,172 @@ fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
                 assert!(left > 0.5 * away, "{name}: the elbow came back by itself");
             }
         }
+    }
+}
+
+/// 10 N on the tool while the elbow returns: the tool yields as it does
+/// without the spring (with the elbow left pushed), within 0.1 mm and 0.1
+/// mrad at every update, and settles at F/K.
+#[test]
+fn a_pushed_tool_yields_as_without_the_spring_while_the_elbow_returns() {
+    let push = [0.0, 10.0, 0.0, 0.0, 0.0, 0.0];
+    for arm in arms() {
+        let tool = arm.model.frame_id(arm.tool).unwrap();
+        let pushed = self_motion(&arm.model, tool, &arm.q0, 0.4);
+        let run = |stiffness: f64| {
+            let mut c =
+                Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
+            c.reset(&arm.q0).unwrap();
+            let target = *c.target_pose();
+            c.set_virtual_state(&pushed, &[0.0; 7]).unwrap();
+            let mut rule = NoJump::new(&c);
+            let mut poses = Vec::new();
+            for _ in 0..500 {
+                let q = c.q_command().to_vec();
+                c.update(&q, &push, 0.008).unwrap();
+                rule.check(&c, &q, 0.008).unwrap();
+                poses.push(tool_pose(&arm.model, tool, c.q_command()));
+            }
+            (target, poses, c.q_command().to_vec())
+        };
+        let (target, free, _) = run(0.0);
+        for stiffness in [5.0, 20.0] {
+            let (_, sprung, q) = run(stiffness);
+            let (mut worst_p, mut worst_r) = (0.0_f64, 0.0_f64);
+            for (a, b) in free.iter().zip(&sprung) {
+                let (dp, dr) = pose_error(b, a);
+                worst_p = worst_p.max(dp);
+                worst_r = worst_r.max(dr);
+            }
+            let name = arm.name;
+            eprintln!(
+                "{name} K={stiffness}: pushed tool within {worst_p:.2e} m {worst_r:.2e} rad of the run without the spring"
+            );
+            assert!(
+                worst_p < 1e-4 && worst_r < 1e-4,
+                "{name} K={stiffness}: the spring moved the pushed tool"
+            );
+            // The push is along the tool's y axis: F/K there, in base axes.
+            let end = sprung.last().unwrap();
+            let yielded = target.rot.transpose() * (end.pos - target.pos);
+            let expected = push[1] / params(stiffness).stiffness[1];
+            assert!(
+                (yielded.y - expected).abs() < 0.01 * expected,
+                "{name}: yielded {yielded} for F/K = {expected}"
+            );
+            assert!(
+                common::max_diff(&q, &arm.q0) < 0.05,
+                "{name}: the elbow did not come back while pushed"
+            );
+        }
+    }
+}
+
+/// The self-motion's velocity products do not reach the tool: with the
+/// spring on, a step from joint velocities with a self-motion accelerates
+/// the compliance frame as a step without the spring from the same
+/// velocities with the self-motion taken out (to rounding). Without the
+/// compensation the links' Coriolis and centrifugal forces of a fast
+/// self-motion change it by far more (1.5 rad/s along the unit self-motion).
+#[test]
+fn the_self_motion_does_not_change_the_tools_acceleration() {
+    for arm in arms() {
+        let tool = arm.model.frame_id(arm.tool).unwrap();
+        let mut data = Data::new(&arm.model);
+        let dir = self_motion::direction(&arm.model, &mut data, tool, &arm.q0, &[0.0; 7]);
+        // A tool motion, and a fast self-motion on top.
+        let range = [0.2, -0.1, 0.15, 0.1, -0.2, 0.1, 0.05];
+        let mut data = Data::new(&arm.model);
+        forward_kinematics(&arm.model, &mut data, &arm.q0).unwrap();
+        let j = fdcc::jacobian(&arm.model, &mut data, tool);
+        let along: f64 = range.iter().zip(&dir).map(|(a, b)| a * b).sum();
+        let range: Vec<f64> = range.iter().zip(&dir).map(|(r, d)| r - along * d).collect();
+        let self_motion: Vec<f64> = dir.iter().map(|d| 1.5 * d).collect();
+        let both: Vec<f64> = range.iter().zip(&self_motion).map(|(a, b)| a + b).collect();
+        let twist = |v: &[f64]| j.clone() * nalgebra::DVector::from_column_slice(v);
+        assert!(
+            (twist(&both) - twist(&range)).norm() < 1e-12,
+            "{}: not a self-motion",
+            arm.name
+        );
+        let run = |stiffness: f64, qd: &[f64]| {
+            let mut c =
+                Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
+            c.reset(&arm.q0).unwrap();
+            c.set_virtual_state(&arm.q0, qd).unwrap();
+            let q = c.q_command().to_vec();
+            c.update(&q, &[2.0, -1.0, 3.0, 0.0, 0.1, 0.0], 0.001)
+                .unwrap();
+            c.state().acceleration
+        };
+        let plain = run(0.0, &range);
+        let sprung = run(20.0, &both);
+        let uncompensated = run(0.0, &both);
+        let scale = plain.norm();
+        let name = arm.name;
+        eprintln!(
+            "{name}: tool acceleration {:.3e} apart with the spring, {:.3e} without it (of {scale:.3e})",
+            (sprung - plain).norm(),
+            (uncompensated - plain).norm()
+        );
+        assert!(
+            (sprung - plain).norm() <= 1e-9 * scale,
+            "{name}: {plain} vs {sprung}"
+        );
+        assert!(
+            (uncompensated - plain).norm() > 1e-4 * scale,
+            "{name}: the self-motion should push an uncompensated tool"
+        );
+    }
+}
+
+/// The no-jump rule with a stiff spring towards a rest posture far away
+/// (not reachable by the self-motion: the spring pulls against the tool's
+/// target), tight joint limits, a moving target and pushes.
+#[test]
+fn a_stiff_spring_to_a_far_posture_keeps_the_no_jump_rule() {
+    for arm in arms() {
+        let mut p = params(20.0);
+        p.max_joint_velocity = 1.0;
+        p.max_joint_acceleration = 4.0;
+        let mut c = Controller::new(&arm.model, arm.tool, arm.tool, &p).unwrap();
+        c.reset(&arm.q0).unwrap();
+        let mut rest = arm.q0.clone();
+        for (i, r) in rest.iter_mut().enumerate() {
+            *r += if i % 2 == 0 { 0.8 } else { -0.6 };
+        }
+        let limits: Vec<(f64, f64)> = c
+            .model()
+            .joints()
+            .iter()
+            .map(|j| (j.lower, j.upper))
+            .collect();
+        for (r, (lo, hi)) in rest.iter_mut().zip(&limits) {
+            *r = r.clamp(lo + 0.05, hi - 0.05);
+        }
+        c.set_posture(Some(&rest)).unwrap();
+        let start = *c.target_pose();
+        let mut rule = NoJump::new(&c);
+        for k in 0..600 {
+            let t = k as f64 * 0.008;
+            let mut target = start;
+            target.pos += Vec3::new(0.05 * (2.0 * t).sin(), 0.03 * (3.0 * t).cos() - 0.03, 0.0);
+            c.set_target_pose(&target).unwrap();
+            let w = [
+                0.0,
+                0.0,
+                if (k / 100) % 2 == 0 { 15.0 } else { 0.0 },
+                0.0,
+                0.0,
+                0.0,
+            ];
+            let q = c.q_command().to_vec();
+            c.update(&q, &w, 0.008).unwrap();
+            rule.check(&c, &q, 0.008)
+                .unwrap_or_else(|e| panic!("{} update {k}: {e}", arm.name));
+            assert!(c.q_command().iter().all(|x| x.is_finite()));
+        }
+        assert_eq!(rule.checked, 600, "{}", arm.name);
     }
 }
 

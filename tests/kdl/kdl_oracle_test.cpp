@@ -436,21 +436,34 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
   KDL::Jacobian kj(n);
   KDL::ChainJntToJacSolver(vchain).JntToJac(to_kdl(in.q), kj);
   const Eigen::MatrixXd J = kj.data;
-  KDL::Twist jdqd;
+  const Eigen::Map<const Eigen::VectorXd> qd(in.qd.data(), n);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd Jpinv = J.completeOrthogonalDecomposition().pseudoInverse();
+  const Eigen::MatrixXd null_projector = I - Jpinv * J;  // orthogonal, onto null(J)
+  // The posture spring (chains of more than six joints): the dynamics run on
+  // the joint velocities without their self-motion (the null-space part), so
+  // its Coriolis and centrifugal terms do not reach the tool.
+  const bool posture = p.nullspace_stiffness > 0 && n > 6;
+  const Eigen::VectorXd qd_dyn = posture ? Eigen::VectorXd(qd - null_projector * qd) : Eigen::VectorXd(qd);
+  std::vector<double> qd_dyn_v(qd_dyn.data(), qd_dyn.data() + n);
   KDL::ChainJntToJacDotSolver jdot(vchain);
   jdot.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);
-  jdot.JntToJacDot(KDL::JntArrayVel(to_kdl(in.q), to_kdl(in.qd)), jdqd);
-  Vec6 jdot_qd;
-  jdot_qd << jdqd.vel.x(), jdqd.vel.y(), jdqd.vel.z(), jdqd.rot.x(), jdqd.rot.y(), jdqd.rot.z();
+  auto jdot_times = [&](const std::vector<double>& v) {
+    KDL::Twist t;
+    jdot.JntToJacDot(KDL::JntArrayVel(to_kdl(in.q), to_kdl(v)), t);
+    Vec6 out;
+    out << t.vel.x(), t.vel.y(), t.vel.z(), t.rot.x(), t.rot.y(), t.rot.z();
+    return out;
+  };
+  const Vec6 jdot_qd = jdot_times(qd_dyn_v);
   KDL::ChainDynParam dyn(vchain, KDL::Vector::Zero());
   KDL::JntSpaceInertiaMatrix H(n);
   dyn.JntToMass(to_kdl(in.q), H);
   KDL::JntArray C(n);
-  dyn.JntToCoriolis(to_kdl(in.q), to_kdl(in.qd), C);
+  dyn.JntToCoriolis(to_kdl(in.q), to_kdl(qd_dyn_v), C);
 
   const Eigen::Matrix3d R = eigen_rot(x.M), Rs = eigen_rot(xs.M);
   const Mat6 R6 = blockdiag(R, R);
-  const Eigen::Map<const Eigen::VectorXd> qd(in.qd.data(), n);
   const Vec6 twist = J * qd;
   auto diag = [](const double* v) { return Vec6(Eigen::Map<const Vec6>(v)).asDiagonal().toDenseMatrix(); };
   // Eq. 2: spring on the pose error (rotation as the log of R_d R^T, base axes).
@@ -488,21 +501,22 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
     kimp(i) = kp(i) + p.pd_d[i] * p.error_scale / dt;
   }
   const Mat6 K = R6 * kimp.asDiagonal() * M * R6.transpose();
-  // Joint damping tau = -d (qd + dt qdd) on every joint (Section III-B).
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  // Joint damping tau = -d (qd + dt qdd) on every joint (Section III-B);
+  // with the posture spring on the velocity without the self-motion (the
+  // spring damps that, through its term below).
   const Eigen::MatrixXd A = H.data + J.transpose() * K * J + p.nullspace_damping * dt * I;
-  // The posture spring (chains of more than six joints): the joint damping
-  // then acts on the velocity outside the null space here, and on the
-  // null-space velocity through the posture term below.
-  const bool posture = p.nullspace_stiffness > 0 && n > 6;
-  const Eigen::MatrixXd Jpinv = J.completeOrthogonalDecomposition().pseudoInverse();
-  const Eigen::MatrixXd null_projector = I - Jpinv * J;  // orthogonal, onto null(J)
-  const Eigen::VectorXd damped = posture ? Eigen::VectorXd(qd - null_projector * qd) : Eigen::VectorXd(qd);
   const Eigen::VectorXd b =
       J.transpose() * (R6 * kp.asDiagonal() * R6.transpose() * explicit_part - K * jdot_qd) - C.data -
-      p.nullspace_damping * damped;
+      p.nullspace_damping * qd_dyn;
   Eigen::VectorXd qdd = A.partialPivLu().solve(b);
   if (posture) {
+    // The self-motion's curvature: the joints must accelerate by
+    // -J^+ (Jdot qd - Jdot qd_dyn) for the tool not to follow its curved
+    // path. Semi-implicit Euler would move the positions by all of it in
+    // this step, the exact path by half; from a fresh state the step
+    // integrates half (the other half stays in the velocity the dynamics
+    // see next).
+    qdd += -0.5 * Jpinv * (jdot_times(in.qd) - jdot_qd);
     // tau_p = -K (e + dt qd + dt^2 qdd) - d qd through Khatib's dynamically
     // consistent null-space projector N^T = 1 - J^T (J H^-1 J^T)^-1 J H^-1,
     // with H the step's whole implicit system matrix plus the spring's

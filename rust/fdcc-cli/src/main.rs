@@ -80,8 +80,9 @@ enum Command {
     Shaking(RunArgs),
     /// Fig. 10: pulled into singularity (LWA4P).
     Singularity(RunArgs),
-    /// Section III-B: a seven-joint arm's elbow pushed and released, with
-    /// and without the null-space posture spring.
+    /// Section III-B: a seven-joint arm's elbow pushed and released,
+    /// without the null-space posture spring, with a soft (0.5 N m/rad) and
+    /// a stiff (20 N m/rad) one.
     Redundancy(RunArgs),
     /// Stability maps: a 20 N press from 5 mm above a flat surface over its
     /// stiffness, the dead time and the servo (a lag, or stiff servos) at

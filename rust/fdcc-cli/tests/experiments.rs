@@ -187,9 +187,21 @@ fn a_pushed_elbow_stays_without_the_posture_spring_and_returns_with_it() {
             .iter()
             .all(|e| *e < 0.01)
     );
+    // The stiff spring: back within 0.1 s of the release (the joints'
+    // velocity limits set the pace), the tool as still.
+    let stiff = t.column("posture error stiff spring [rad]");
+    assert!(*stiff.last().unwrap() < 1e-3, "with a stiff spring too");
+    assert!(
+        window(t, "posture error stiff spring [rad]", 1.7, 1.8)
+            .iter()
+            .all(|e| *e < 1e-3),
+        "the stiff spring returns the elbow at once"
+    );
     for column in [
         "tool error spring [mm]",
         "tool rotation error spring [mrad]",
+        "tool error stiff spring [mm]",
+        "tool rotation error stiff spring [mrad]",
     ] {
         let worst = t.column(column).iter().fold(0.0_f64, |m, v| m.max(*v));
         assert!(worst < 0.1, "{column}: {worst}");

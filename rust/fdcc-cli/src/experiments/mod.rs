@@ -8,7 +8,7 @@ mod singularity;
 mod steps;
 
 pub use force::force;
-pub use redundancy::{POSTURE_STIFFNESS, redundancy};
+pub use redundancy::{POSTURE_STIFFNESS, STIFF_POSTURE_STIFFNESS, redundancy};
 pub use shaking::{high_frequency_share, shaking};
 pub use singularity::singularity;
 pub use steps::steps;

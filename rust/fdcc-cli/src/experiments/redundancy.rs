@@ -1,5 +1,5 @@
-//! Section III-B: a seven-joint arm's elbow pushed and released, with
-//! and without the null-space posture spring.
+//! Section III-B: a seven-joint arm's elbow pushed and released, without
+//! the null-space posture spring, with a soft one and with a stiff one.
 
 use fdcc::Params;
 use fdcc::spatial::log_rotation;
@@ -12,6 +12,10 @@ use crate::self_motion::{direction as self_motion_direction, onto_pose};
 /// The posture spring of the redundancy experiment (N m/rad): with the
 /// default joint damping of 0.1 N m s/rad a time constant of 0.2 s.
 pub const POSTURE_STIFFNESS: f64 = 0.5;
+
+/// A stiff posture spring (N m/rad): a time constant of 5 ms, so the elbow
+/// returns as fast as the joints' velocity limits let it.
+pub const STIFF_POSTURE_STIFFNESS: f64 = 20.0;
 
 /// What one run of the redundancy experiment recorded per cycle: time, the
 /// joints' distance from the rest posture (rad), and the commanded tool's
@@ -116,6 +120,14 @@ pub fn redundancy(
         },
         opts,
     )?;
+    let stiff = redundancy_run(
+        &robot,
+        &Params {
+            nullspace_stiffness: STIFF_POSTURE_STIFFNESS,
+            ..*params
+        },
+        opts,
+    )?;
     let mut table = Table::new(&cols(&[
         "t [s]",
         "posture error free [rad]",
@@ -124,11 +136,14 @@ pub fn redundancy(
         "tool error spring [mm]",
         "tool rotation error free [mrad]",
         "tool rotation error spring [mrad]",
+        "posture error stiff spring [rad]",
+        "tool error stiff spring [mm]",
+        "tool rotation error stiff spring [mrad]",
     ]));
-    for (a, b) in free.rows.iter().zip(&sprung.rows) {
-        table
-            .rows
-            .push(vec![a[0], a[1], b[1], a[2], b[2], a[3], b[3]]);
+    for ((a, b), c) in free.rows.iter().zip(&sprung.rows).zip(&stiff.rows) {
+        table.rows.push(vec![
+            a[0], a[1], b[1], a[2], b[2], a[3], b[3], c[1], c[2], c[3],
+        ]);
     }
     let last = |r: &RedundancyRun| r.rows.last().map_or(f64::NAN, |row| row[1]);
     let worst = |r: &RedundancyRun, i: usize| r.rows.iter().fold(0.0_f64, |m, row| m.max(row[i]));
@@ -157,6 +172,22 @@ pub fn redundancy(
         format!("{:.4} mm, {:.4} mrad", worst(&sprung, 2), worst(&sprung, 3)),
         worst(&sprung, 2) < 0.1 && worst(&sprung, 3) < 0.1,
     ));
+    out.metrics.push(metric(
+        exp,
+        &robot.name,
+        "pushed elbow, stiff posture spring (20 N m/rad): left after 3.5 s",
+        "(not in the paper)",
+        format!("{:.2e} of {:.3} rad", last(&stiff), stiff.pushed),
+        last(&stiff) < 1e-3 && stiff.pushed > 0.1,
+    ));
+    out.metrics.push(metric(
+        exp,
+        &robot.name,
+        "tool off its target, stiff posture spring",
+        "(not in the paper)",
+        format!("{:.4} mm, {:.4} mrad", worst(&stiff, 2), worst(&stiff, 3)),
+        worst(&stiff, 2) < 0.1 && worst(&stiff, 3) < 0.1,
+    ));
     out.tables.push(("redundancy_posture".to_owned(), table));
     out.figures.push(Figure {
         file: "redundancy_posture".to_owned(),
@@ -179,6 +210,11 @@ pub fn redundancy(
                         "posture error spring [rad]".to_owned(),
                         format!("posture spring {POSTURE_STIFFNESS} N m/rad"),
                     ),
+                    (
+                        0,
+                        "posture error stiff spring [rad]".to_owned(),
+                        format!("posture spring {STIFF_POSTURE_STIFFNESS} N m/rad"),
+                    ),
                 ],
             },
             Panel {
@@ -193,7 +229,33 @@ pub fn redundancy(
                     (
                         0,
                         "tool error spring [mm]".to_owned(),
-                        "posture spring".to_owned(),
+                        format!("posture spring {POSTURE_STIFFNESS} N m/rad"),
+                    ),
+                    (
+                        0,
+                        "tool error stiff spring [mm]".to_owned(),
+                        format!("posture spring {STIFF_POSTURE_STIFFNESS} N m/rad"),
+                    ),
+                ],
+            },
+            Panel {
+                title: "commanded tool's rotation from its target".to_owned(),
+                y_label: "tool rotation error [mrad]".to_owned(),
+                series: vec![
+                    (
+                        0,
+                        "tool rotation error free [mrad]".to_owned(),
+                        "no posture spring".to_owned(),
+                    ),
+                    (
+                        0,
+                        "tool rotation error spring [mrad]".to_owned(),
+                        format!("posture spring {POSTURE_STIFFNESS} N m/rad"),
+                    ),
+                    (
+                        0,
+                        "tool rotation error stiff spring [mrad]".to_owned(),
+                        format!("posture spring {STIFF_POSTURE_STIFFNESS} N m/rad"),
                     ),
                 ],
             },

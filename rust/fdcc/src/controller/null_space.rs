@@ -57,6 +57,10 @@ pub(crate) struct NullSpace {
     m: usize,
     rank: usize,
     scale: f64,
+    /// The Gram-Schmidt coefficients: row `r` of the scaled Jacobian is
+    /// `sum_k coef[6 r + k] u_k` over the orthonormal rows `u_k` (6 x rank,
+    /// lower triangular where the rank is 6).
+    coef: [f64; 36],
     /// The curvature's joint accelerations of the last
     /// [`NullSpace::add_curvature`].
     curvature: Vec<f64>,
@@ -76,6 +80,7 @@ impl NullSpace {
             m: 0,
             rank: 0,
             scale: 1.0,
+            coef: [0.0; 36],
             curvature: vec![0.0; n],
         }
     }
@@ -169,54 +174,57 @@ impl NullSpace {
         Some(&self.qdd)
     }
 
-    /// Adds to `ws.qdd`, and returns, the joint accelerations the self-motion's curvature
-    /// takes: `delta` with `J delta = -dvp`, the least-norm one (it lies in
-    /// the row space of `J`, spanned by the orthonormal rows `U` of
-    /// [`NullSpace::prepare`]). `dvp` is the compliance body's
-    /// velocity-product acceleration at the whole joint velocity minus the
-    /// one without the self-motion (reference coordinates, about its
-    /// origin): the joints must take this path so that the compliance frame
-    /// does not follow the curved self-motion. With `delta = U^T y` and
-    /// `L = J_s U^T` (`J_s` the Jacobian with its linear rows scaled, 6 x
-    /// rank) this is `L^T L y = -L^T D dvp`; the least-norm solution does
-    /// not depend on the scaling `D` where `J` has full rank.
+    /// Adds to `ws.qdd`, and returns, the joint accelerations the
+    /// self-motion's curvature takes: `delta` with `J delta = -dvp`, the
+    /// least-norm one (it lies in the row space of `J`, spanned by the
+    /// orthonormal rows `U` of [`NullSpace::prepare`]). `dvp` is the
+    /// compliance body's velocity-product acceleration at the whole joint
+    /// velocity minus the one without the self-motion (reference
+    /// coordinates, about its origin): the joints must take this path so
+    /// that the compliance frame does not follow the curved self-motion.
+    /// With `delta = U^T y` and the Gram-Schmidt coefficients `L` (`J_s = L
+    /// U`, `J_s` the Jacobian with its linear rows scaled by `D`) this is `L
+    /// y = -D dvp`, a forward substitution at full rank; the least-norm
+    /// solution does not depend on the scaling there.
     pub(crate) fn add_curvature(&mut self, ws: &mut VirtualData, dvp: &Vec6) -> &[f64] {
         let (n, rank) = (self.n, self.rank);
         self.curvature.fill(0.0);
         if rank == 0 {
             return &self.curvature;
         }
-        let b = ws.reference_body();
-        let mut l = [0.0; 36];
+        // J_s delta = D (-dvp) with J_s = L U and delta = U^T y: L y = rhs.
+        let l = &self.coef;
         let mut rhs = [0.0; 6];
-        for r in 0..6 {
-            let row_scale = if r < 3 { self.scale } else { 1.0 };
-            for k in 0..rank {
-                let u = &self.a[k * n..(k + 1) * n];
-                let mut x = 0.0;
-                for c in 0..=b {
-                    x += ws.joint_motion(c).0[r] * u[c];
+        for (r, x) in rhs.iter_mut().enumerate() {
+            *x = -dvp[r] * if r < 3 { self.scale } else { 1.0 };
+        }
+        let mut y = [0.0; 6];
+        if rank == 6 {
+            // L is lower triangular: forward substitution.
+            for r in 0..6 {
+                let mut s = rhs[r];
+                for k in 0..r {
+                    s -= l[6 * r + k] * y[k];
                 }
-                l[r * rank + k] = x * row_scale;
+                y[r] = s / l[6 * r + r];
             }
-            let target = -dvp[r] * row_scale;
+        } else {
+            // A singular chain: least squares, L^T L y = L^T rhs.
+            let mut g = [0.0; 36];
             for k in 0..rank {
-                rhs[k] += l[r * rank + k] * target;
+                for j in 0..=k {
+                    g[k * rank + j] = (0..6).map(|r| l[6 * r + k] * l[6 * r + j]).sum();
+                }
+                y[k] = (0..6).map(|r| l[6 * r + k] * rhs[r]).sum();
+            }
+            if !cholesky_solve(&mut g[..rank * rank], &mut y[..rank], rank) {
+                return &self.curvature;
             }
         }
-        let mut g = [0.0; 36];
         for k in 0..rank {
-            for j in 0..=k {
-                g[k * rank + j] = (0..6).map(|r| l[r * rank + k] * l[r * rank + j]).sum();
-            }
-        }
-        if !cholesky_solve(&mut g[..rank * rank], &mut rhs[..rank], rank) {
-            return &self.curvature;
-        }
-        for k in 0..rank {
-            let y = rhs[k];
+            let yk = y[k];
             for (d, u) in self.curvature.iter_mut().zip(&self.a[k * n..(k + 1) * n]) {
-                *d += u * y;
+                *d += u * yk;
             }
         }
         for (a, d) in ws.qdd.iter_mut().zip(&self.curvature) {
@@ -286,6 +294,7 @@ impl NullSpace {
         let a = &mut self.a[..6 * n];
         // The rows, orthonormal, packed at the top.
         let mut rank = 0;
+        self.coef = [0.0; 36];
         for r in 0..6 {
             let (done, rest) = a.split_at_mut(r * n);
             let row = &mut rest[..n];
@@ -293,6 +302,7 @@ impl NullSpace {
             for k in 0..rank {
                 let u = &done[k * n..(k + 1) * n];
                 let along = dot(u, row);
+                self.coef[6 * r + k] = along;
                 for (x, u) in row.iter_mut().zip(u) {
                     *x -= along * u;
                 }
@@ -301,7 +311,9 @@ impl NullSpace {
             // What is left of a row within the rank tolerance of what it
             // was is rounding (NaN never counts).
             if left > RANK_TOLERANCE * RANK_TOLERANCE * before && left > 0.0 {
-                let inv = 1.0 / left.sqrt();
+                let norm = left.sqrt();
+                self.coef[6 * r + rank] = norm;
+                let inv = 1.0 / norm;
                 for x in row.iter_mut() {
                     *x *= inv;
                 }

@@ -1,0 +1,286 @@
+//! `fdcc.Controller` and `fdcc.State`: the FDCC controller over numpy
+//! arrays, call for call the C ABI's `fdcc_controller_*` (same checks, same
+//! statuses as exceptions, bit-identical commands; python/tests).
+
+use numpy::PyArray1;
+use pyo3::prelude::*;
+
+use crate::arrays::{out, read, read_fixed, read_into};
+use crate::errors::{NoCommandError, NonFiniteError, OrRaise};
+use crate::model::{Model, Pose as Pair, pose_arrays};
+use crate::params::Params;
+
+/// How far from unit length a target quaternion may be before it is
+/// rejected (then normalised), as the C ABI's `fdcc_pose`.
+const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
+
+/// The controller for one chain: call `reset(q)` with the measured joints,
+/// then `update(q_measured, wrench, period)` every control cycle and send
+/// the joint position command it returns. A rejected call raises and
+/// changes nothing: the last good command holds (`command()`).
+#[pyclass(module = "fdcc")]
+pub struct Controller {
+    inner: fdcc::Controller,
+    /// The measured joints of an update, copied while the GIL is held.
+    q: Vec<f64>,
+}
+
+#[pymethods]
+impl Controller {
+    /// A controller on `model` whose compliance frame is `compliance_link`
+    /// and whose force-torque sensor is `sensor_link` (defaults: the links
+    /// `params` read from a YAML named, else the model's tip).
+    #[new]
+    #[pyo3(signature = (model, compliance_link = None, sensor_link = None, params = None))]
+    fn new(
+        model: &Model,
+        compliance_link: Option<&str>,
+        sensor_link: Option<&str>,
+        params: Option<&Params>,
+    ) -> PyResult<Self> {
+        let default = Params::default_params();
+        let params = params.unwrap_or(&default);
+        let links = params.yaml_links();
+        let compliance = compliance_link
+            .map(str::to_owned)
+            .or_else(|| links.compliance.clone())
+            .unwrap_or_else(|| model.inner.tip_name().to_owned());
+        let sensor = sensor_link
+            .map(str::to_owned)
+            .or_else(|| links.sensor.clone())
+            .unwrap_or_else(|| compliance.clone());
+        let inner =
+            fdcc::Controller::new(&model.inner, &compliance, &sensor, &params.inner).or_raise()?;
+        let n = inner.model().dof();
+        Ok(Self {
+            inner,
+            q: vec![0.0; n],
+        })
+    }
+
+    /// Number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.inner.model().dof()
+    }
+
+    /// Starts from the measured joints `q` (rad or m) at rest: the target
+    /// pose is where the compliance frame is.
+    fn reset(&mut self, q: &Bound<'_, PyAny>) -> PyResult<()> {
+        let q = read("q", q, self.dof())?;
+        self.inner.reset(&q).or_raise()
+    }
+
+    /// Sets the virtual joints and their velocities (the command).
+    fn set_state(&mut self, q: &Bound<'_, PyAny>, qd: &Bound<'_, PyAny>) -> PyResult<()> {
+        let n = self.dof();
+        let (q, qd) = (read("q", q, n)?, read("qd", qd, n)?);
+        self.inner.set_virtual_state(&q, &qd).or_raise()
+    }
+
+    /// One control cycle: the measured joints `q_measured`, the sensor's
+    /// wrench `[fx, fy, fz, tx, ty, tz]` (N, N m, sensor frame) and the
+    /// cycle's period (s). Returns `(q_cmd, qd_cmd)`, the joint position
+    /// and velocity command. The GIL is released while the controller steps.
+    fn update<'py>(
+        &mut self,
+        py: Python<'py>,
+        q_measured: &Bound<'py, PyAny>,
+        wrench: &Bound<'py, PyAny>,
+        period: f64,
+    ) -> PyResult<Pair<'py>> {
+        read_into("q_measured", q_measured, &mut self.q)?;
+        let w = read_fixed::<6>("sensor_wrench", wrench)?;
+        let (inner, q) = (&mut self.inner, &self.q);
+        py.detach(|| inner.update(q, &w, period)).or_raise()?;
+        Ok((
+            out(py, self.inner.q_command()),
+            out(py, self.inner.qd_command()),
+        ))
+    }
+
+    /// The last good command `(q_cmd, qd_cmd)`; `NoCommandError` before the
+    /// first reset, state or accepted update.
+    fn command<'py>(&self, py: Python<'py>) -> PyResult<Pair<'py>> {
+        if !self.inner.has_command() {
+            return Err(NoCommandError::new_err(
+                "no command yet: the controller was neither reset nor updated successfully",
+            ));
+        }
+        Ok((
+            out(py, self.inner.q_command()),
+            out(py, self.inner.qd_command()),
+        ))
+    }
+
+    /// The target pose of the compliance frame in the base frame: position
+    /// (m) and quaternion `[x, y, z, w]` (normalised; one further than 1e-3
+    /// from unit length raises `NonFiniteError`).
+    fn set_target_pose(
+        &mut self,
+        position: &Bound<'_, PyAny>,
+        quaternion_xyzw: &Bound<'_, PyAny>,
+    ) -> PyResult<()> {
+        let p = read_fixed::<3>("position", position)?;
+        let q = read_fixed::<4>("quaternion_xyzw", quaternion_xyzw)?;
+        if !p.iter().chain(&q).all(|v| v.is_finite()) {
+            return Err(NonFiniteError::new_err("pose contains NaN or infinity"));
+        }
+        let pose = fdcc::Transform::from_position_quaternion(p, q, QUATERNION_NORM_TOLERANCE)
+            .ok_or_else(|| {
+                NonFiniteError::new_err("pose orientation is not a unit quaternion (x, y, z, w)")
+            })?;
+        self.inner.set_target_pose(&pose).or_raise()
+    }
+
+    /// The target pose `(position[3], quaternion_xyzw[4])`.
+    fn target_pose<'py>(&self, py: Python<'py>) -> Pair<'py> {
+        pose_arrays(py, self.inner.target_pose())
+    }
+
+    /// The target wrench `[fx, fy, fz, tx, ty, tz]` (N, N m; base frame, or
+    /// the compliance frame with `hand_frame_control`).
+    fn set_target_wrench(&mut self, wrench: &Bound<'_, PyAny>) -> PyResult<()> {
+        let w = read_fixed::<6>("target_wrench", wrench)?;
+        self.inner.set_target_wrench(&w).or_raise()
+    }
+
+    /// A target twist `[vx, vy, vz, wx, wy, wz]` (m/s, rad/s) that moves the
+    /// target pose; base axes unless `in_compliance_frame`.
+    #[pyo3(signature = (twist, in_compliance_frame = false))]
+    fn set_target_twist(
+        &mut self,
+        twist: &Bound<'_, PyAny>,
+        in_compliance_frame: bool,
+    ) -> PyResult<()> {
+        let t = read_fixed::<6>("target_twist", twist)?;
+        self.inner
+            .set_target_twist(&t, in_compliance_frame)
+            .or_raise()
+    }
+
+    /// The posture spring's rest posture, or None for the default (the
+    /// posture at each reset).
+    fn set_posture(&mut self, q_rest: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        match q_rest {
+            None => self.inner.set_posture(None).or_raise(),
+            Some(q) => {
+                let q = read("posture", q, self.dof())?;
+                self.inner.set_posture(Some(&q)).or_raise()
+            }
+        }
+    }
+
+    /// The rest posture.
+    #[getter]
+    fn posture<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        out(py, self.inner.posture())
+    }
+
+    /// Takes the sensor's current reading as its bias.
+    fn tare(&mut self) {
+        self.inner.tare();
+    }
+
+    /// The compliance frame's state after the last update.
+    fn state(&self) -> State {
+        State {
+            inner: self.inner.state(),
+        }
+    }
+
+    /// The parameters (a copy).
+    #[getter]
+    fn params(&self) -> Params {
+        Params::of(*self.inner.params())
+    }
+
+    /// Replaces the parameters.
+    fn set_params(&mut self, params: &Params) -> PyResult<()> {
+        self.inner.set_params(&params.inner).or_raise()
+    }
+
+    /// Sets one parameter by its path, as `fdcc_controller_set_param`.
+    fn set_param(&mut self, path: &str, value: f64) -> PyResult<()> {
+        self.inner.set_param(path, value).or_raise()
+    }
+
+    /// One parameter by its path.
+    fn get_param(&self, path: &str) -> PyResult<f64> {
+        self.inner.param(path).or_raise()
+    }
+
+    /// The stabilizer: `(damping_scale[6], oscillation_index)`.
+    fn stabilizer<'py>(&self, py: Python<'py>) -> (Bound<'py, PyArray1<f64>>, f64) {
+        let s = self.inner.stabilizer();
+        (out(py, &s.damping_scale), s.oscillation_index)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("fdcc.Controller({} joints)", self.dof())
+    }
+}
+
+/// The compliance frame after an update: base frame, `[linear; angular]`.
+#[pyclass(module = "fdcc", frozen)]
+pub struct State {
+    inner: fdcc::ControllerState,
+}
+
+#[pymethods]
+impl State {
+    /// Position (m).
+    #[getter]
+    fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let p = &self.inner.pose.pos;
+        out(py, &[p.x, p.y, p.z])
+    }
+
+    /// Orientation, quaternion `[x, y, z, w]`.
+    #[getter]
+    fn orientation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let q = self.inner.pose.quaternion();
+        out(py, &[q.i, q.j, q.k, q.w])
+    }
+
+    /// Twist (m/s, rad/s).
+    #[getter]
+    fn twist<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        out(py, self.inner.twist.as_slice())
+    }
+
+    /// Acceleration (m/s^2, rad/s^2).
+    #[getter]
+    fn acceleration<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        out(py, self.inner.acceleration.as_slice())
+    }
+
+    /// The net wrench of eq. 8 (N, N m).
+    #[getter]
+    fn net_wrench<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        out(py, self.inner.net_wrench.as_slice())
+    }
+
+    /// The sensor wrench at the compliance point (N, N m).
+    #[getter]
+    fn sensor_wrench<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        out(py, self.inner.sensor_wrench.as_slice())
+    }
+
+    /// The spring wrench of eq. 2 (N, N m).
+    #[getter]
+    fn spring_wrench<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        out(py, self.inner.spring_wrench.as_slice())
+    }
+
+    /// The PD's control wrench of eq. 13 (N, N m).
+    #[getter]
+    fn control_wrench<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        out(py, self.inner.control_wrench.as_slice())
+    }
+
+    fn __repr__(&self) -> String {
+        let p = &self.inner.pose.pos;
+        format!("fdcc.State(position=[{:.6}, {:.6}, {:.6}])", p.x, p.y, p.z)
+    }
+}

@@ -12,13 +12,19 @@
 #    find_package, KDL oracle), the C ABI tests under valgrind memcheck, and
 #    a second build of everything under AddressSanitizer +
 #    UndefinedBehaviorSanitizer;
-# 5. the ABI check against abi/ (tests/abi/check.sh; abigail-tools), and
+# 5. the Python module (tests/python/run.sh): the wheel built with maturin
+#    and checked (auditwheel, import time), installed in a fresh venv, its
+#    pytest suite (bit identity with the C ABI, bad input, the no-jump
+#    rule, the MuJoCo experiments; PyPI: maturin, auditwheel, pytest,
+#    numpy, mujoco, matplotlib), the README's `pip install ./python` and
+#    example, and the call cost against the C ABI's;
+# 6. the ABI check against abi/ (tests/abi/check.sh; abigail-tools), and
 #    the Debian packages built for glibc 2.27 (Zig and cargo-zigbuild from
 #    PyPI, into ~/.cache/fdcc), checked with lintian, installed on this
 #    machine, used without cargo (examples, the program, the catkin
 #    package) and removed; packages of theirs installed before are put back
 #    (tests/packages/run.sh; lintian, dpkg-dev, dpkg-repack, file, python3-venv);
-# 6. a bounded libFuzzer run of the URDF loader and of ABI call sequences
+# 7. a bounded libFuzzer run of the URDF loader and of ABI call sequences
 #    (tests/fuzz/run.sh; clang, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -82,6 +88,9 @@ cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON -D
 cmake --build build/ci
 # The ROS tests run one at a time (RUN_SERIAL); the rest two at a time.
 ctest --test-dir build/ci --output-on-failure -j2
+
+section "Python: the wheel, its tests (C ABI identity, MuJoCo), the README's example"
+bash tests/python/run.sh build/ci
 
 section "ABI: libfdcc against the baseline in abi/ (libabigail)"
 bash tests/abi/check.sh build/ci

@@ -1,0 +1,221 @@
+"""A position-controlled arm in MuJoCo, driven by fdcc: the project's second
+simulator (the first is the `fdcc` program's own cell, rust/fdcc-cli).
+
+What it models, as industrial joints behave:
+
+- one joint position servo per joint: a MuJoCo position actuator with a
+  stiff loop (``kp`` 1e6 N m/rad by default), critically damped on the
+  joint's inertia, on joints with a geared motor's reflected inertia
+  (``armature``); the physics steps 20 times per period of the fastest
+  joint loop;
+- the command of each control cycle is held for the whole cycle and
+  applied after a dead time of ``delay`` cycles;
+- a force-torque sensor between the flange and the tool (the URDF's
+  ``sensor_link`` and ``tcp``, 0.8 kg on the UR10), read every physics
+  step and averaged over the control cycle, as an anti-aliasing filter
+  does; the cell sets the controller's ``tool/mass`` and ``tool/com`` from
+  the MuJoCo model;
+- optionally a stiff table below the tool point (``Table``).
+
+The wrench handed to the controller is the environment's on the tool plus
+the tool's weight and inertial force, as a real sensor measures it; the
+controller removes the weight (``tool/mass``, ``tool/com``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import mujoco
+import numpy as np
+
+import fdcc
+
+
+def full_inertia(m: "mujoco.MjModel", d: "mujoco.MjData") -> np.ndarray:
+    """The joint-space inertia (MuJoCo 3 and 4 spell mj_fullM differently)."""
+    out = np.zeros((m.nv, m.nv))
+    try:
+        mujoco.mj_fullM(m, d, out)
+    except TypeError:
+        mujoco.mj_fullM(m, out, d.qM)
+    return out
+
+
+@dataclass
+class Table:
+    """A flat surface at height ``z`` (base frame, m) under the tool point:
+    a penalty spring and damper on the tool point's depth below it, with
+    Coulomb friction (regularised below 1 mm/s), applied every physics step.
+    Its stiffness is in N/m, which MuJoCo's own soft contacts do not offer
+    (their solref is an acceleration, scaled by the effective mass)."""
+
+    z: float
+    stiffness: float = 1e5  # N/m
+    damping: float = 300.0  # N s/m
+    friction: float = 0.2
+
+
+@dataclass
+class CellOptions:
+    rate: float = 125.0  # control rate, Hz
+    kp: float = 1e6  # joint loop stiffness, N m/rad
+    armature: float = 0.1  # reflected motor inertia, kg m^2
+    delay: int = 1  # dead time, control cycles
+    steps_per_loop_period: int = 20
+    table: Optional[Table] = None
+
+
+@dataclass
+class Log:
+    t: List[float] = field(default_factory=list)
+    tool: List[np.ndarray] = field(default_factory=list)  # tool point, base frame
+    command: List[np.ndarray] = field(default_factory=list)  # commanded tool point
+    contact: List[float] = field(default_factory=list)  # table's normal force, N
+    sensor: List[np.ndarray] = field(default_factory=list)  # the averaged reading
+
+
+class Cell:
+    """The arm of ``urdf`` (base ``base_link``, sensor ``sensor_link``, tool
+    point ``tcp``) in MuJoCo, at ``q0``, under an fdcc controller with
+    ``params``."""
+
+    def __init__(self, urdf: str, q0, params: fdcc.Params, options: CellOptions = CellOptions()):
+        self.o = options
+        spec = mujoco.MjSpec.from_file(urdf)
+        # Keep the URDF's fixed links as bodies: the sensor sits between
+        # tool0 and sensor_link, the tool point is tcp.
+        spec.compiler.fusestatic = False
+        self.model_fdcc = fdcc.Model.from_urdf_file(urdf, base="base_link", tip="tcp")
+        names = self.model_fdcc.joint_names
+        for j in spec.joints:
+            j.armature = options.armature
+        spec.body("sensor_link").add_site(name="ft", pos=[0, 0, 0])
+        tool = spec.body("tcp")
+        tool.add_site(name="tool_point", pos=[0, 0, 0])
+        spec.add_sensor(name="force", type=mujoco.mjtSensor.mjSENS_FORCE,
+                        objtype=mujoco.mjtObj.mjOBJ_SITE, objname="ft")
+        spec.add_sensor(name="torque", type=mujoco.mjtSensor.mjSENS_TORQUE,
+                        objtype=mujoco.mjtObj.mjOBJ_SITE, objname="ft")
+        for name in names:
+            spec.add_actuator(
+                name=name,
+                target=name,
+                trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                gaintype=mujoco.mjtGain.mjGAIN_FIXED,
+                biastype=mujoco.mjtBias.mjBIAS_AFFINE,
+                gainprm=[options.kp] + [0] * 9,
+                biasprm=[0, -options.kp, 0] + [0] * 7,
+            )
+        spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        m = spec.compile()
+        d = mujoco.MjData(m)
+        d.qpos[:] = q0
+        mujoco.mj_forward(m, d)
+        # Critical damping of each joint loop on its inertia; the step from
+        # the fastest loop.
+        inertia = np.diag(full_inertia(m, d))
+        kv = 2.0 * np.sqrt(options.kp * inertia)
+        for i in range(m.nu):
+            m.actuator_biasprm[i, 2] = -kv[i]
+        period = 1.0 / options.rate
+        fastest = math.sqrt(options.kp / inertia.min())
+        loop_period = 2 * math.pi / fastest
+        self.substeps = max(1, math.ceil(period / (loop_period / options.steps_per_loop_period)))
+        m.opt.timestep = period / self.substeps
+        d.ctrl[:] = q0
+        self.m, self.d = m, d
+        self.period = period
+        # The tool below the sensor (sensor_link and tcp of the URDF), for
+        # the controller's gravity compensation.
+        sensor = m.body("sensor_link").id
+        site = d.site("ft")
+        params = params.copy()
+        params["tool/mass"] = float(m.body_subtreemass[sensor])
+        com = site.xmat.reshape(3, 3).T @ (d.subtree_com[sensor] - site.xpos)
+        for axis, v in zip("xyz", com):
+            params[f"tool/com_{axis}"] = float(v)
+        params["gravity/z"] = float(m.opt.gravity[2])
+        self.tool_mass, self.tool_com = params["tool/mass"], com
+        self.ctrl = fdcc.Controller(self.model_fdcc, "tcp", "sensor_link", params)
+        self.ctrl.reset(np.array(q0, dtype=float))
+        self.pending = [np.array(q0, dtype=float)] * options.delay
+        self.reading = np.zeros(6)
+        self.t = 0.0
+        self.log = Log()
+        self._force = m.sensor("force").adr[0]
+        self._torque = m.sensor("torque").adr[0]
+        self._tcp = m.body("tcp").id
+        self._contact = 0.0
+
+    def q(self) -> np.ndarray:
+        return self.d.qpos[: self.m.nu].copy()
+
+    def tool_point(self) -> np.ndarray:
+        return self.d.site("tool_point").xpos.copy()
+
+    def contact_force(self) -> float:
+        """The table's normal force on the tool at the last physics step, N."""
+        return self._contact
+
+    def _table_force(self) -> None:
+        """The table's force on the tool point, into ``xfrc_applied`` (at the
+        tcp body's centre of mass: the force and its moment)."""
+        t = self.o.table
+        self.d.xfrc_applied[self._tcp] = 0.0
+        self._contact = 0.0
+        if t is None:
+            return
+        site = self.d.site("tool_point")
+        p = site.xpos
+        depth = t.z - p[2]
+        if depth <= 0.0:
+            return
+        v = np.zeros(6)
+        mujoco.mj_objectVelocity(self.m, self.d, mujoco.mjtObj.mjOBJ_SITE, site.id, v, 0)
+        vel = v[3:]
+        normal = max(0.0, t.stiffness * depth - t.damping * vel[2])
+        tangential = np.array([vel[0], vel[1], 0.0])
+        speed = np.linalg.norm(tangential)
+        friction = -t.friction * normal * tangential / max(speed, 1e-3)
+        f = friction + np.array([0.0, 0.0, normal])
+        com = self.d.xipos[self._tcp]
+        self.d.xfrc_applied[self._tcp, :3] = f
+        self.d.xfrc_applied[self._tcp, 3:] = np.cross(p - com, f)
+        self._contact = normal
+
+    def _sensor_sample(self) -> np.ndarray:
+        # MuJoCo's force and torque sensors give what the parent (tool0)
+        # exerts on sensor_link's subtree, in the site's frame; a sensor
+        # reads what the tool exerts on the flange: the opposite.
+        s = self.d.sensordata
+        return -np.concatenate([s[self._force:self._force + 3], s[self._torque:self._torque + 3]])
+
+    def step(self) -> None:
+        """One control cycle: the controller's update on the measured joints
+        and the last cycle's mean reading, then the physics over the cycle
+        with the command of ``delay`` cycles ago held."""
+        q_cmd, _ = self.ctrl.update(self.q(), self.reading, self.period)
+        self.pending.append(q_cmd)
+        self.d.ctrl[:] = self.pending.pop(0)
+        acc = np.zeros(6)
+        for _ in range(self.substeps):
+            self._table_force()
+            mujoco.mj_step(self.m, self.d)
+            acc += self._sensor_sample()
+        self.reading = acc / self.substeps
+        self.t += self.period
+        pos, _ = self.model_fdcc.forward_kinematics(q_cmd)
+        self.log.t.append(self.t)
+        self.log.tool.append(self.tool_point())
+        self.log.command.append(pos)
+        self.log.contact.append(self.contact_force())
+        self.log.sensor.append(self.reading.copy())
+
+
+UR10 = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "robots" / "ur10.urdf")
+
+# The UR10 with its tool pointing down (the paper's Fig. 8 posture).
+UR10_TOOL_DOWN = [0.0, -1.9, 1.9, -math.pi / 2, -math.pi / 2, 0.0]

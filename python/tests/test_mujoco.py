@@ -1,0 +1,62 @@
+"""The paper's experiments in MuJoCo (python/examples) against their
+criteria: Fig. 9's steps within 1 mm of the linear model at its 95 % time,
+a push that yields F/K, Fig. 8's press at exactly 20 N within 1 N while
+sliding, and a policy loop that streams targets. Each example writes its
+figure into the report directory."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+# mujoco is a test dependency: without it these fail to import, not skip.
+import mujoco  # noqa: E402,F401
+
+import fig8_press_slide  # noqa: E402
+import fig9_steps  # noqa: E402
+import policy  # noqa: E402
+import push  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def report(root) -> Path:
+    out = Path(os.environ.get("FDCC_MUJOCO_REPORT", root / "build" / "mujoco-report"))
+    out.mkdir(parents=True, exist_ok=True)
+    return out
+
+
+def figure(path: Path):
+    assert path.exists() and path.stat().st_size > 20_000, path
+
+
+def test_fig9_steps_follow_the_linear_model(report):
+    r = fig9_steps.run(str(report))
+    for axis, v in r.items():
+        assert abs(v["at_t95"] - v["model_at_t95"]) < 1e-3, (axis, v["at_t95"], v["model_at_t95"])
+        assert v["overshoot"] < 0.5e-3, axis
+        assert abs(v["final"] - fig9_steps.STEP) < 1e-3, axis
+        assert v["cross"] < 3e-3, axis
+    figure(report / "fig9_steps_mujoco.png")
+
+
+def test_a_push_yields_by_f_over_k(report):
+    r = push.run(str(report))
+    assert abs(r["yielded"] - r["expected"]) < 0.02 * r["expected"], r["yielded"]
+    assert r["back"] < 1e-3
+    figure(report / "push_mujoco.png")
+
+
+def test_fig8_presses_exactly_20_n_while_sliding(report):
+    r = fig8_press_slide.run(str(report))
+    assert r["worst_while_sliding"] < 1.0, r["worst_while_sliding"]
+    assert abs(r["mean_settled"] - 20.0) < 0.5
+    assert not r["lost_after_touch"]
+    assert r["slid"] > 0.9 * fig8_press_slide.SLIDE
+    figure(report / "fig8_press_slide_mujoco.png")
+
+
+def test_a_policy_loop_streams_targets():
+    r = policy.run(laps=1)
+    assert r["worst_lag"] < 0.01

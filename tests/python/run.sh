@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The Python module (python/, rust/fdcc-py): builds the wheel with maturin,
+# checks it (auditwheel: its platform tag and that it needs no library
+# outside the manylinux set; the import's cost with python -X importtime),
+# installs it in a fresh virtual environment and runs the pytest suite
+# (python/tests: the bit identity with the C ABI, bad input, the no-jump
+# rule, the MuJoCo experiments); then the README's set-up command (pip
+# install ./python in a fresh venv) and its example as written; last the
+# call cost against the C ABI's, same run, into BUILD/measured/.
+#
+# Usage: tests/python/run.sh BUILD   (a CMake build directory with libfdcc.so)
+# Debian's Python (the pyenv one breaks nothing here, but one interpreter
+# for every venv keeps the run reproducible); PyPI: maturin, auditwheel,
+# pytest, numpy, mujoco, matplotlib.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+BUILD=$(cd "${1:?usage: tests/python/run.sh BUILD}" && pwd)
+PY=/usr/bin/python3
+WORK=build/python
+rm -rf "$WORK"
+mkdir -p "$WORK" "$BUILD/measured"
+
+"$PY" -m venv "$WORK/build-venv"
+"$WORK/build-venv/bin/pip" install -q --disable-pip-version-check "maturin>=1.9,<2" auditwheel
+(cd python && ../"$WORK"/build-venv/bin/maturin build --release --locked -q -o ../"$WORK"/wheels)
+wheel=$(ls "$WORK"/wheels/fdcc-*.whl)
+echo "python: built $(basename "$wheel") ($(du -k "$wheel" | cut -f1) KiB)"
+# The wheel links only what every manylinux system has.
+"$WORK/build-venv/bin/auditwheel" show "$wheel" | tee "$WORK/auditwheel.txt"
+grep -q 'consistent with the following platform tag' "$WORK/auditwheel.txt"
+if grep -A20 'The wheel references external' "$WORK/auditwheel.txt" | grep -q '\.so'; then
+  echo "python: the wheel needs a library outside the manylinux policy" >&2
+  exit 1
+fi
+
+"$PY" -m venv "$WORK/test-venv"
+V="$WORK/test-venv/bin"
+"$V/pip" install -q --disable-pip-version-check "$wheel" pytest mujoco matplotlib
+# The import's cost (microseconds, cumulative, of the package itself).
+(cd "$WORK" && test-venv/bin/python -X importtime -c "import fdcc" 2> importtime.txt)
+awk -F'|' '/ fdcc$/ {gsub(/ /, "", $2); print "python: import fdcc takes " $2 " us (python -X importtime, cumulative)"}' \
+  "$WORK/importtime.txt"
+# From outside the source tree: the installed wheel is what is tested.
+(cd "$WORK" && FDCC_LIBRARY="$BUILD/libfdcc.so" FDCC_MUJOCO_REPORT="$PWD/mujoco-report" \
+  test-venv/bin/pytest -q -p no:cacheprovider ../../python/tests)
+
+# The README: one command installs it in a fresh venv; its example runs.
+"$PY" -m venv "$WORK/readme-venv"
+"$WORK/readme-venv/bin/pip" install -q --disable-pip-version-check ./python
+"$WORK/readme-venv/bin/python" tests/python/readme_example.py README.md
+
+# The call cost, from Python and through the C ABI, one after the other.
+cc -O2 -Wall -Wextra -Werror -std=c99 -D_POSIX_C_SOURCE=199309L -Iinclude python/benches/update_cost.c \
+  -L"$BUILD" -lfdcc -Wl,-rpath,"$BUILD" -o "$WORK/update_cost"
+{
+  echo "# one update call, $(date -u +%Y-%m-%d), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+  "$WORK/update_cost" robots/ur10.urdf
+  "$V/python" python/benches/update_cost.py robots/ur10.urdf
+} | tee "$BUILD/measured/python_update_cost.txt"

@@ -9,9 +9,10 @@
 # call cost against the C ABI's, same run, into BUILD/measured/.
 #
 # Usage: tests/python/run.sh BUILD   (a CMake build directory with libfdcc.so)
+# The wheel is linked by Zig (PyPI ziglang) for manylinux2014 (glibc 2.17).
 # Debian's Python (the pyenv one breaks nothing here, but one interpreter
 # for every venv keeps the run reproducible); PyPI: maturin, auditwheel,
-# pytest, numpy, mujoco, matplotlib.
+# ziglang, pytest, numpy, mujoco, matplotlib.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD=$(cd "${1:?usage: tests/python/run.sh BUILD}" && pwd)
@@ -21,14 +22,17 @@ rm -rf "$WORK"
 mkdir -p "$WORK" "$BUILD/measured"
 
 "$PY" -m venv "$WORK/build-venv"
-"$WORK/build-venv/bin/pip" install -q --disable-pip-version-check "maturin>=1.9,<2" auditwheel
-(cd python && ../"$WORK"/build-venv/bin/maturin build --release --locked -q -o ../"$WORK"/wheels)
+"$WORK/build-venv/bin/pip" install -q --disable-pip-version-check "maturin>=1.9,<2" auditwheel ziglang
+# Linked by Zig against glibc 2.17 (manylinux2014): the wheel installs on
+# every Linux a ROS 1 cell runs (Ubuntu 18.04 has glibc 2.27).
+(cd python && PATH="$PWD/../$WORK/build-venv/bin:$PATH" ../"$WORK"/build-venv/bin/maturin build \
+  --release --locked -q --zig --compatibility manylinux_2_17 -o ../"$WORK"/wheels)
 wheel=$(ls "$WORK"/wheels/fdcc-*.whl)
 echo "python: built $(basename "$wheel") ($(du -k "$wheel" | cut -f1) KiB)"
-# The wheel links only what every manylinux system has.
+# The wheel links only what every manylinux2014 system has.
 "$WORK/build-venv/bin/auditwheel" show "$wheel" | tee "$WORK/auditwheel.txt"
-grep -q 'consistent with the following platform tag' "$WORK/auditwheel.txt"
-if grep -A20 'The wheel references external' "$WORK/auditwheel.txt" | grep -q '\.so'; then
+grep -q 'consistent with the following platform tag: "manylinux_2_17_x86_64"' "$WORK/auditwheel.txt"
+if grep -q 'external shared libraries are required' "$WORK/auditwheel.txt"; then
   echo "python: the wheel needs a library outside the manylinux policy" >&2
   exit 1
 fi

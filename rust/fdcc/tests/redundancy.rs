@@ -75,6 +75,16 @@ fn arms() -> Vec<Arm> {
     ]
 }
 
+impl Arm {
+    /// A controller with the tool as compliance and sensor frame, reset at
+    /// `q0`.
+    fn controller(&self, p: &Params) -> Controller {
+        let mut c = Controller::new(&self.model, self.tool, self.tool, p).unwrap();
+        c.reset(&self.q0).unwrap();
+        c
+    }
+}
+
 fn tool_pose(model: &Model, tool: FrameId, q: &[f64]) -> Transform {
     let mut data = Data::new(model);
     forward_kinematics(model, &mut data, q).unwrap();
@@ -144,9 +154,7 @@ fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
             arm.name
         );
         for stiffness in [0.0, 0.5, 5.0, 20.0] {
-            let mut c =
-                Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
-            c.reset(&arm.q0).unwrap();
+            let mut c = arm.controller(&params(stiffness));
             let target = *c.target_pose();
             assert_eq!(
                 c.posture(),
@@ -193,9 +201,7 @@ fn a_pushed_tool_yields_as_without_the_spring_while_the_elbow_returns() {
         let tool = arm.model.frame_id(arm.tool).unwrap();
         let pushed = self_motion(&arm.model, tool, &arm.q0, 0.4);
         let run = |stiffness: f64| {
-            let mut c =
-                Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
-            c.reset(&arm.q0).unwrap();
+            let mut c = arm.controller(&params(stiffness));
             let target = *c.target_pose();
             c.set_virtual_state(&pushed, &[0.0; 7]).unwrap();
             let mut rule = NoJump::new(&c);
@@ -269,9 +275,7 @@ fn the_self_motion_does_not_change_the_tools_acceleration() {
             arm.name
         );
         let run = |stiffness: f64, qd: &[f64]| {
-            let mut c =
-                Controller::new(&arm.model, arm.tool, arm.tool, &params(stiffness)).unwrap();
-            c.reset(&arm.q0).unwrap();
+            let mut c = arm.controller(&params(stiffness));
             c.set_virtual_state(&arm.q0, qd).unwrap();
             let q = c.q_command().to_vec();
             c.update(&q, &[2.0, -1.0, 3.0, 0.0, 0.1, 0.0], 0.001)
@@ -308,8 +312,7 @@ fn a_stiff_spring_to_a_far_posture_keeps_the_no_jump_rule() {
         let mut p = params(20.0);
         p.max_joint_velocity = 1.0;
         p.max_joint_acceleration = 4.0;
-        let mut c = Controller::new(&arm.model, arm.tool, arm.tool, &p).unwrap();
-        c.reset(&arm.q0).unwrap();
+        let mut c = arm.controller(&p);
         let mut rest = arm.q0.clone();
         for (i, r) in rest.iter_mut().enumerate() {
             *r += if i % 2 == 0 { 0.8 } else { -0.6 };

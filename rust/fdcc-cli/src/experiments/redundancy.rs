@@ -156,38 +156,28 @@ pub fn redundancy(
         format!("{:.3} of {:.3} rad", last(&free), free.pushed),
         last(&free) > 0.8 * free.pushed,
     ));
-    out.metrics.push(metric(
-        exp,
-        &robot.name,
-        "pushed elbow, posture spring: left after 3.5 s",
-        "(not in the paper)",
-        format!("{:.2e} of {:.3} rad", last(&sprung), sprung.pushed),
-        last(&sprung) < 1e-3 && sprung.pushed > 0.1,
-    ));
-    out.metrics.push(metric(
-        exp,
-        &robot.name,
-        "tool off its target, posture spring",
-        "(not in the paper)",
-        format!("{:.4} mm, {:.4} mrad", worst(&sprung, 2), worst(&sprung, 3)),
-        worst(&sprung, 2) < 0.1 && worst(&sprung, 3) < 0.1,
-    ));
-    out.metrics.push(metric(
-        exp,
-        &robot.name,
-        "pushed elbow, stiff posture spring (20 N m/rad): left after 3.5 s",
-        "(not in the paper)",
-        format!("{:.2e} of {:.3} rad", last(&stiff), stiff.pushed),
-        last(&stiff) < 1e-3 && stiff.pushed > 0.1,
-    ));
-    out.metrics.push(metric(
-        exp,
-        &robot.name,
-        "tool off its target, stiff posture spring",
-        "(not in the paper)",
-        format!("{:.4} mm, {:.4} mrad", worst(&stiff, 2), worst(&stiff, 3)),
-        worst(&stiff, 2) < 0.1 && worst(&stiff, 3) < 0.1,
-    ));
+    let stiff_spring = format!("stiff posture spring ({STIFF_POSTURE_STIFFNESS} N m/rad)");
+    for (run, spring, short) in [
+        (&sprung, "posture spring", "posture spring"),
+        (&stiff, stiff_spring.as_str(), "stiff posture spring"),
+    ] {
+        out.metrics.push(metric(
+            exp,
+            &robot.name,
+            &format!("pushed elbow, {spring}: left after 3.5 s"),
+            "(not in the paper)",
+            format!("{:.2e} of {:.3} rad", last(run), run.pushed),
+            last(run) < 1e-3 && run.pushed > 0.1,
+        ));
+        out.metrics.push(metric(
+            exp,
+            &robot.name,
+            &format!("tool off its target, {short}"),
+            "(not in the paper)",
+            format!("{:.4} mm, {:.4} mrad", worst(run, 2), worst(run, 3)),
+            worst(run, 2) < 0.1 && worst(run, 3) < 0.1,
+        ));
+    }
     out.tables.push(("redundancy_posture".to_owned(), table));
     out.figures.push(Figure {
         file: "redundancy_posture".to_owned(),

@@ -17,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fdcc  # noqa: E402
-from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell, CellOptions, Table  # noqa: E402
+from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell, CellOptions, Table, pyplot, save  # noqa: E402
 
 FORCE = 20.0  # N
 SLIDE = 0.20  # m
@@ -90,12 +90,7 @@ def rotation(q) -> np.ndarray:
 
 
 def plot(r: dict, out: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out.mkdir(parents=True, exist_ok=True)
+    plt = pyplot()
     fig, (a, b) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
     a.plot(r["t"], r["force"], label="contact force (MuJoCo)")
     a.axhline(FORCE, color="grey", ls="--", lw=0.8, label="target 20 N")
@@ -110,9 +105,7 @@ def plot(r: dict, out: Path) -> None:
     b.set_xlabel("time [s]")
     b.legend(fontsize=8)
     b.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "fig8_press_slide_mujoco.png", dpi=110)
-    plt.close(fig)
+    save(fig, out, "fig8_press_slide_mujoco.png")
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fdcc  # noqa: E402
-from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell  # noqa: E402
+from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell, pyplot, save  # noqa: E402
 
 STEP = 0.05  # m
 START = 0.5  # s
@@ -99,12 +99,7 @@ def run(out_dir: str | None = None) -> dict:
 
 
 def plot(results: dict, out: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out.mkdir(parents=True, exist_ok=True)
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(9, 4.5))
     for axis, r in results.items():
         ax.plot(r["t"], r["along"] * 1e3, label=f"{axis}: MuJoCo, stiff servos")
@@ -117,9 +112,7 @@ def plot(results: dict, out: Path) -> None:
     ax.set_title("Fig. 9: 50 mm target steps, UR10 in MuJoCo (fdcc from Python)")
     ax.grid(True, alpha=0.3)
     ax.legend(ncol=3, fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "fig9_steps_mujoco.png", dpi=110)
-    plt.close(fig)
+    save(fig, out, "fig9_steps_mujoco.png")
 
 
 if __name__ == "__main__":

@@ -219,3 +219,24 @@ UR10 = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "robots" 
 
 # The UR10 with its tool pointing down (the paper's Fig. 8 posture).
 UR10_TOOL_DOWN = [0.0, -1.9, 1.9, -math.pi / 2, -math.pi / 2, 0.0]
+
+
+def pyplot():
+    """matplotlib's pyplot without a display."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save(fig, out, name: str) -> None:
+    """Writes ``fig`` as ``out/name`` and closes it."""
+    from pathlib import Path
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(out / name, dpi=110)
+    pyplot().close(fig)

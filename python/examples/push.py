@@ -14,7 +14,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fdcc  # noqa: E402
-from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell  # noqa: E402
+from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell, pyplot, save  # noqa: E402
 
 FORCE = 10.0  # N
 PUSH = (0.5, 4.5)  # s
@@ -61,12 +61,7 @@ def run(out_dir: str | None = None) -> dict:
 
 
 def plot(r: dict, out: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out.mkdir(parents=True, exist_ok=True)
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(9, 4))
     for i, axis in enumerate("xyz"):
         ax.plot(r["t"], r["x"][:, i] * 1e3, label=f"tool {axis}")
@@ -77,9 +72,7 @@ def plot(r: dict, out: Path) -> None:
     ax.set_title("A 10 N push on the UR10's tool in MuJoCo: it yields by F/K")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "push_mujoco.png", dpi=110)
-    plt.close(fig)
+    save(fig, out, "push_mujoco.png")
 
 
 if __name__ == "__main__":

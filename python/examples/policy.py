@@ -41,8 +41,8 @@ def run(laps: int = 2) -> dict:
         target = policy(k * cell.period, centre)
         cell.ctrl.set_target_pose(target, quat)
         cell.step()
-        state = cell.ctrl.state()
-        errors.append(np.linalg.norm(state.position - target))
+        # Where the tool is in MuJoCo, not where the controller's model is.
+        errors.append(np.linalg.norm(cell.tool_point() - target))
     errors = np.array(errors)
     return {"worst_lag": float(errors.max()), "last_lap_mean": float(errors[-round(LAP / cell.period):].mean())}
 

@@ -46,6 +46,12 @@ class InvalidPeriodError(Error):
 class NumericalError(Error):
     """The dynamics produced a non-finite result; rolled back (FDCC_ERR_NUMERICAL)."""
 
+class PanicError(Error):
+    """A panic inside the library (a bug); the controller is poisoned until reset() (FDCC_ERR_PANIC)."""
+
+class PoisonedError(Error):
+    """The controller is poisoned by an earlier panic until reset() (FDCC_ERR_POISONED)."""
+
 class MeasurementError(Error):
     """A joint state that cannot be true; the last command holds (FDCC_ERR_MEASUREMENT)."""
 
@@ -165,7 +171,7 @@ class Controller:
     def target_pose(self) -> Tuple[Vector, Vector]: ...
     def set_target_wrench(self, wrench: ArrayLike) -> None:
         """N, N m; base frame (compliance frame with hand_frame_control)."""
-    def set_target_twist(self, twist: ArrayLike, in_compliance_frame: bool = False) -> None:
+    def set_target_twist(self, twist: ArrayLike, in_compliance_frame: object = False) -> None:
         """m/s, rad/s; moves the target pose."""
     def set_posture(self, q_rest: Optional[ArrayLike]) -> None:
         """The posture spring's rest posture; None: the posture at each reset."""
@@ -179,5 +185,7 @@ class Controller:
     def set_params(self, params: Params) -> None: ...
     def set_param(self, path: str, value: float) -> None: ...
     def get_param(self, path: str) -> float: ...
+    def _panic_next_update(self) -> None:
+        """Test hook: the next update panics inside the library."""
     def stabilizer(self) -> Tuple[Vector, float]:
         """(damping_scale[6], oscillation_index)."""

@@ -87,6 +87,7 @@ class CAbi:
             "fdcc_controller_update": ([p, d, sz, ctypes.POINTER(Wrench), ctypes.c_double, d, d], i32),
             "fdcc_controller_command": ([p, d, d, sz], i32),
             "fdcc_controller_state": ([p, ctypes.POINTER(State)], i32),
+            "fdcc_controller_stabilizer": ([p, d, d], i32),
             "fdcc_last_error": ([], ctypes.c_char_p),
         }
         for name, (args, res) in sig.items():

@@ -151,6 +151,11 @@ def test_params_from_the_ros_yaml(tmp_path):
     assert "stiffnes" in str(e.value)
     with pytest.raises(fdcc.InvalidParamError):
         fdcc.Params.from_yaml("stiffness: {trans_x: -3}\n")
+    # A mistyped path is a missing file, not YAML.
+    with pytest.raises(fdcc.InvalidParamError, match="no such file"):
+        fdcc.Params.from_yaml(str(tmp_path / "missing.yaml"))
+    with pytest.raises(fdcc.InvalidParamError, match="no such file"):
+        fdcc.Params.from_yaml(tmp_path / "missing.txt")
     # The controller takes the YAML's links when none are given.
     urdf, base, tip, _, q0 = arm("ur10")
     c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), params=p)
@@ -211,3 +216,30 @@ def test_a_push_yields_by_f_over_k():
     tool_x = np.array([1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w)])
     moved = c.state().position - start
     np.testing.assert_allclose(moved @ tool_x, 10.0 / 500.0, rtol=1e-3)
+
+
+def test_a_panic_poisons_the_controller_until_reset():
+    urdf, base, tip, sensor, q0 = arm("ur10")
+    c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)
+    c.reset(q0)
+    q, _ = c.update(q0, np.zeros(6), 0.008)
+    c._panic_next_update()
+    with pytest.raises(fdcc.PanicError) as e:
+        c.update(q, np.zeros(6), 0.008)
+    assert e.value.status == 11 and isinstance(e.value, fdcc.Error)
+    for call in (lambda: c.update(q, np.zeros(6), 0.008), lambda: c.set_target_wrench(np.zeros(6)), c.tare):
+        with pytest.raises(fdcc.PoisonedError) as e:
+            call()
+        assert e.value.status == 12
+    np.testing.assert_array_equal(c.command()[0], q, "the last good command is still there to send")
+    c.reset(q)
+    c.update(q, np.zeros(6), 0.008)
+
+
+def test_flags_are_any_truth_value():
+    urdf, base, tip, sensor, q0 = arm("ur10")
+    c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)
+    c.reset(q0)
+    for flag in (1, 0, True, np.bool_(True)):
+        c.set_target_twist([0.01, 0, 0, 0, 0, 0], flag)
+    c.set_target_twist([0.0] * 6)

@@ -106,6 +106,15 @@ def test_the_same_calls_give_bit_identical_commands_and_statuses(name):
             if k == 200:
                 p.call(lambda: p.py.set_param("stiffness/trans_y", 900.0),
                        lambda: lib.fdcc_controller_set_param(p.ctrl, b"stiffness/trans_y", 900.0))
+            if k == 240:
+                # A new virtual state (the command jumps there on both).
+                qs, qds = q + 0.01, np.full(p.n, 0.05)
+                p.call(lambda: p.py.set_state(qs, qds),
+                       lambda: lib.fdcc_controller_set_state(p.ctrl, doubles(qs), doubles(qds), p.n))
+                q = qs
+            if k == 280 and name == "arm7":
+                p.call(lambda: p.py.set_posture(None),
+                       lambda: lib.fdcc_controller_set_posture(p.ctrl, None, 0))
             # Bad input, each rejected by both with the same status; the
             # next good update continues from the same state on both sides.
             bad = {
@@ -148,6 +157,10 @@ def test_the_same_calls_give_bit_identical_commands_and_statuses(name):
         assert lib.fdcc_controller_state(p.ctrl, ctypes.byref(cs)) == 0
         assert s.position.tobytes() == np.array(cs.pose.position[:]).tobytes()
         assert s.net_wrench.tobytes() == np.array(cs.net_wrench[:]).tobytes()
+        scale, index = p.py.stabilizer()
+        c_scale, c_index = (ctypes.c_double * 6)(), ctypes.c_double()
+        assert lib.fdcc_controller_stabilizer(p.ctrl, c_scale, ctypes.byref(c_index)) == 0
+        assert scale.tobytes() == np.array(c_scale[:]).tobytes() and index == c_index.value
     finally:
         p.close()
 

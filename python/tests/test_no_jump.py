@@ -17,11 +17,11 @@ def check_rule(name: str, settings: dict, seed: int):
     params = fdcc.Params(settings)
     c = fdcc.Controller(model, tip, sensor, params)
     c.reset(q0)
-    _, _, vel, acc = model.joint_limits()
+    lower, upper, vel, acc = model.joint_limits()
     vmax = np.minimum(vel, params["max_joint_velocity"])
     amax = np.minimum(acc, params["max_joint_acceleration"])
     rng = np.random.default_rng(seed)
-    q_prev, _ = c.command()
+    q_prev, qd_prev = c.command()
     rate_prev = np.zeros(model.dof)
     period_prev = 0.0
     start, quat = c.target_pose()
@@ -36,7 +36,7 @@ def check_rule(name: str, settings: dict, seed: int):
             q_meas = q_meas.copy()
             q_meas[k % model.dof] = np.nan
         try:
-            q, _ = c.update(q_meas, w, period)
+            q, qd = c.update(q_meas, w, period)
         except fdcc.NonFiniteError:
             rejected += 1
             np.testing.assert_array_equal(c.command()[0], q_prev)
@@ -45,8 +45,14 @@ def check_rule(name: str, settings: dict, seed: int):
         assert np.all(np.abs(q - q_prev) <= vmax * period * (1 + 1e-9) + 1e-12), k
         span = 0.5 * (period + period_prev) + 0.001
         assert np.all(np.abs(rate - rate_prev) <= amax * span * (1 + 1e-9) + 1e-9), k
-        assert np.all(np.isfinite(q))
-        q_prev, rate_prev, period_prev = q, rate, period
+        assert np.all(np.isfinite(q)) and np.all(np.isfinite(qd))
+        # The velocity command: within its limit, changing at most by the
+        # acceleration limit over the period.
+        assert np.all(np.abs(qd) <= vmax * (1 + 1e-12)), k
+        assert np.all(np.abs(qd - qd_prev) <= amax * period * (1 + 1e-9) + 1e-9 + np.maximum(np.abs(qd_prev) - vmax, 0)), k
+        # Never further out of the position limits.
+        assert np.all((q <= np.maximum(upper, q_prev)) & (q >= np.minimum(lower, q_prev))), k
+        q_prev, rate_prev, period_prev, qd_prev = q, rate, period, qd
     assert rejected > 10
 
 

@@ -411,9 +411,53 @@ Eigen::Vector3d without_parallel(const Eigen::Vector3d& v, const Eigen::Vector3d
   return n2 > 0 ? Eigen::Vector3d(v - d * (v.dot(d) / n2)) : v;
 }
 
+// Near a singularity the engine fades the self-motion's curvature out
+// (docs/architecture.md, "The posture spring"): by the smallest share of its
+// length a row of the Jacobian keeps against the rows before it (compliance
+// axes, the linear rows divided by the chain's reach: the largest distance
+// of a joint's origin from the compliance point), against max(0.02, 4 dt
+// |qd_n|); full from 2.5 times that.
+double curvature_weight(const KDL::Chain& chain, const std::vector<double>& q, const Eigen::MatrixXd& J,
+                        const Eigen::Matrix3d& R, const Eigen::VectorXd& qd_null, double dt) {
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::Frame tip;
+  fk.JntToCart(to_kdl(q), tip);
+  double reach = 0;
+  KDL::Frame f = KDL::Frame::Identity();
+  size_t j = 0;
+  for (const auto& seg : chain.segments) {
+    if (seg.getJoint().getType() != KDL::Joint::Fixed) {
+      reach = std::max(reach, (f * seg.getJoint().JointOrigin() - tip.p).Norm());
+      f = f * seg.pose(q[j++]);
+    } else {
+      f = f * seg.pose(0.0);
+    }
+  }
+  Eigen::MatrixXd a(6, J.cols());
+  a.topRows<3>() = R.transpose() * J.topRows<3>() / reach;
+  a.bottomRows<3>() = R.transpose() * J.bottomRows<3>();
+  double kappa = 1;
+  std::vector<Eigen::RowVectorXd> done;
+  for (int r = 0; r < 6; ++r) {
+    Eigen::RowVectorXd row = a.row(r);
+    const double before = row.squaredNorm();
+    for (const auto& u : done) row -= u.dot(row) * u;
+    const double left = row.squaredNorm();
+    if (left > 1e-18 * before && left > 0) {
+      kappa = std::min(kappa, std::sqrt(left / before));
+      done.push_back(row / std::sqrt(left));
+    }
+  }
+  const double fade = std::max(0.02, 4 * dt * qd_null.norm());
+  return std::clamp((kappa - fade) / (1.5 * fade), 0.0, 1.0);
+}
+
 struct StepInput {
   std::vector<double> q, qd, vmax;
   std::vector<double> rest;  // the posture spring's rest posture
+  // The share of the self-motion's curvature the last step carried in the
+  // velocity the dynamics see (zero from a fresh state).
+  std::vector<double> carried;
   std::vector<std::pair<double, double>> lim;  // position limits (+-inf where none)
   KDL::Frame target;
   Vec6 sensor, target_wrench;  // sensor frame; compliance or base frame
@@ -423,7 +467,8 @@ struct StepInput {
 // history): the net wrench, the PD, and (H + J^T R K M R^T J) qdd = ... solved
 // with the joint-space matrices of KDL, then semi-implicit Euler.
 void reference_step(const KDL::Chain& chain, const std::string& sensor_link, const fdcc_params& p, double dt,
-                    const StepInput& in, std::vector<double>* q_out, std::vector<double>* qd_out) {
+                    const StepInput& in, std::vector<double>* q_out, std::vector<double>* qd_out,
+                    std::vector<double>* carried_out = nullptr) {
   const size_t n = chain.getNrOfJoints();
   const KDL::Chain vchain = virtual_chain(chain, chain.segments.back().getName(), p);
   KDL::ChainFkSolverPos_recursive fk(vchain);
@@ -436,7 +481,13 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
   KDL::Jacobian kj(n);
   KDL::ChainJntToJacSolver(vchain).JntToJac(to_kdl(in.q), kj);
   const Eigen::MatrixXd J = kj.data;
+  // qd: the rate the positions move at; the dynamics see qd plus the
+  // carried curvature share.
   const Eigen::Map<const Eigen::VectorXd> qd(in.qd.data(), n);
+  const Eigen::VectorXd carried =
+      in.carried.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(n)) : Eigen::Map<const Eigen::VectorXd>(in.carried.data(), n);
+  const Eigen::VectorXd w = qd + carried;
+  std::vector<double> w_v(w.data(), w.data() + n);
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd Jpinv = J.completeOrthogonalDecomposition().pseudoInverse();
   const Eigen::MatrixXd null_projector = I - Jpinv * J;  // orthogonal, onto null(J)
@@ -444,7 +495,7 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
   // the joint velocities without their self-motion (the null-space part), so
   // its Coriolis and centrifugal terms do not reach the tool.
   const bool posture = p.nullspace_stiffness > 0 && n > 6;
-  const Eigen::VectorXd qd_dyn = posture ? Eigen::VectorXd(qd - null_projector * qd) : Eigen::VectorXd(qd);
+  const Eigen::VectorXd qd_dyn = posture ? Eigen::VectorXd(w - null_projector * w) : Eigen::VectorXd(w);
   std::vector<double> qd_dyn_v(qd_dyn.data(), qd_dyn.data() + n);
   KDL::ChainJntToJacDotSolver jdot(vchain);
   jdot.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);
@@ -464,7 +515,7 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
 
   const Eigen::Matrix3d R = eigen_rot(x.M), Rs = eigen_rot(xs.M);
   const Mat6 R6 = blockdiag(R, R);
-  const Vec6 twist = J * qd;
+  const Vec6 twist = J * w;
   auto diag = [](const double* v) { return Vec6(Eigen::Map<const Vec6>(v)).asDiagonal().toDenseMatrix(); };
   // Eq. 2: spring on the pose error (rotation as the log of R_d R^T, base axes).
   Vec6 error;
@@ -510,13 +561,19 @@ void reference_step(const KDL::Chain& chain, const std::string& sensor_link, con
       p.nullspace_damping * qd_dyn;
   Eigen::VectorXd qdd = A.partialPivLu().solve(b);
   if (posture) {
-    // The self-motion's curvature: the joints must accelerate by
-    // -J^+ (Jdot qd - Jdot qd_dyn) for the tool not to follow its curved
+    // The self-motion's curvature: the joints must accelerate by delta =
+    // -J^+ (Jdot w - Jdot qd_dyn) for the tool not to follow its curved
     // path. Semi-implicit Euler would move the positions by all of it in
-    // this step, the exact path by half; from a fresh state the step
-    // integrates half (the other half stays in the velocity the dynamics
-    // see next).
-    qdd += -0.5 * Jpinv * (jdot_times(in.qd) - jdot_qd);
+    // this step, the exact path by half: the positions' rate takes half of
+    // it (and gives up the share the last step carried), the other half
+    // is carried in the velocity the dynamics see next.
+    const Eigen::VectorXd delta =
+        -curvature_weight(vchain, in.q, J, R, null_projector * w, dt) * Jpinv * (jdot_times(w_v) - jdot_qd);
+    qdd += 0.5 * delta + carried / dt;
+    if (carried_out != nullptr) {
+      carried_out->resize(n);
+      for (size_t i = 0; i < n; ++i) (*carried_out)[i] = 0.5 * dt * delta(i);
+    }
     // tau_p = -K (e + dt qd + dt^2 qdd) - d qd through Khatib's dynamically
     // consistent null-space projector N^T = 1 - J^T (J H^-1 J^T)^-1 J H^-1,
     // with H the step's whole implicit system matrix plus the spring's
@@ -632,6 +689,27 @@ TEST(KdlOracle, OneFullFdccStepMatchesAnIndependentImplementation) {
         const std::string ctx = state_text(r.name + "/" + c.name, in.q);
         compare("fdcc step q", q_cmd, q_ref, ctx);
         compare("fdcc step qd", qd_cmd, qd_ref, ctx);
+        if (c.p.nullspace_stiffness > 0 && n > 6 && k % 4 != 3) {
+          // A second step from there, with the curvature share the first
+          // one carried (the stabilizer off: it may act from the second
+          // update on, and is not what this checks).
+          ASSERT_EQ(fdcc_controller_set_param(ctrl, "stabilizer/enabled", 0.0), FDCC_OK);
+          StepInput next = in;
+          next.q = q_ref;
+          next.qd = qd_ref;
+          std::vector<double> carried;
+          std::vector<double> q1, qd1;
+          reference_step(l.chain, "sensor_link", c.p, dt, in, &q1, &qd1, &carried);
+          next.carried = carried;
+          std::vector<double> q_cmd2(n), qd_cmd2(n);
+          ASSERT_EQ(fdcc_controller_update(ctrl, q_cmd.data(), n, &sensor, dt, q_cmd2.data(), qd_cmd2.data()), FDCC_OK)
+              << fdcc_last_error();
+          std::vector<double> q_ref2, qd_ref2;
+          reference_step(l.chain, "sensor_link", c.p, dt, next, &q_ref2, &qd_ref2);
+          compare("fdcc 2nd step q", q_cmd2, q_ref2, ctx);
+          compare("fdcc 2nd step qd", qd_cmd2, qd_ref2, ctx);
+          ASSERT_EQ(fdcc_controller_set_param(ctrl, "stabilizer/enabled", 1.0), FDCC_OK);
+        }
       }
       fdcc_controller_free(ctrl);
     }

@@ -22,7 +22,8 @@ rm -rf "$WORK"
 mkdir -p "$WORK" "$BUILD/measured"
 
 "$PY" -m venv "$WORK/build-venv"
-"$WORK/build-venv/bin/pip" install -q --disable-pip-version-check "maturin>=1.9,<2" auditwheel ziglang
+# Pinned: a new Zig has broken Rust's linking through it before.
+"$WORK/build-venv/bin/pip" install -q --disable-pip-version-check maturin==1.16.0 auditwheel==6.8.2 ziglang==0.17.1
 # Linked by Zig against glibc 2.17 (manylinux2014): the wheel installs on
 # every Linux a ROS 1 cell runs (Ubuntu 18.04 has glibc 2.27).
 (cd python && PATH="$PWD/../$WORK/build-venv/bin:$PATH" ../"$WORK"/build-venv/bin/maturin build \
@@ -31,8 +32,10 @@ wheel=$(ls "$WORK"/wheels/fdcc-*.whl)
 echo "python: built $(basename "$wheel") ($(du -k "$wheel" | cut -f1) KiB)"
 # The wheel links only what every manylinux2014 system has.
 "$WORK/build-venv/bin/auditwheel" show "$wheel" | tee "$WORK/auditwheel.txt"
-grep -q 'consistent with the following platform tag: "manylinux_2_17_x86_64"' "$WORK/auditwheel.txt"
-if grep -q 'external shared libraries are required' "$WORK/auditwheel.txt"; then
+# (auditwheel wraps its lines: joined first.)
+tr -s ' \n' ' ' < "$WORK/auditwheel.txt" > "$WORK/auditwheel-joined.txt"
+grep -q 'consistent with the following platform tag: "manylinux_2_17_x86_64"' "$WORK/auditwheel-joined.txt"
+if grep -q 'external shared libraries are required' "$WORK/auditwheel-joined.txt"; then
   echo "python: the wheel needs a library outside the manylinux policy" >&2
   exit 1
 fi

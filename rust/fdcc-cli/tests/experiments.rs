@@ -203,8 +203,11 @@ fn a_pushed_elbow_stays_without_the_posture_spring_and_returns_with_it() {
         "tool error stiff spring [mm]",
         "tool rotation error stiff spring [mrad]",
     ] {
+        // 0.1 mm / 0.1 mrad is the criterion; 0.02 guards the
+        // compensation (6 um / 3 urad measured, 60 um / 120 urad without
+        // the discrete curvature).
         let worst = t.column(column).iter().fold(0.0_f64, |m, v| m.max(*v));
-        assert!(worst < 0.1, "{column}: {worst}");
+        assert!(worst < 0.02, "{column}: {worst}");
     }
 }
 

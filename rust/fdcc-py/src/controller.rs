@@ -6,7 +6,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 
 use crate::arrays::{out, read, read_fixed, read_into};
-use crate::errors::{NoCommandError, NonFiniteError, OrRaise};
+use crate::errors::{NoCommandError, NonFiniteError, OrRaise, PanicError, PoisonedError};
 use crate::model::{Model, Pose as Pair, pose_arrays};
 use crate::params::Params;
 
@@ -23,6 +23,47 @@ pub struct Controller {
     inner: fdcc::Controller,
     /// The measured joints of an update, copied while the GIL is held.
     q: Vec<f64>,
+    /// A panic inside a call poisoned the controller (as the C ABI's):
+    /// every call but `reset`, `command`, `state` and the getters raises
+    /// `PoisonedError` until a `reset`.
+    poisoned: bool,
+    /// Test hook: the next update panics inside the library.
+    panic_next_update: bool,
+}
+
+/// The exception of a caught panic.
+fn panicked() -> PyErr {
+    PanicError::new_err(
+        "a panic inside the controller (a bug in fdcc: please report it); it is poisoned until reset()",
+    )
+}
+
+impl Controller {
+    /// `PoisonedError` on a poisoned controller.
+    fn check_poison(&self) -> PyResult<()> {
+        if self.poisoned {
+            return Err(PoisonedError::new_err(
+                "the controller is poisoned by an earlier panic until reset()",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Runs `f` on an unpoisoned controller, a panic caught (it poisons it).
+    fn guarded<T>(
+        &mut self,
+        f: impl FnOnce(&mut fdcc::Controller) -> fdcc::Result<T>,
+    ) -> PyResult<T> {
+        self.check_poison()?;
+        let inner = &mut self.inner;
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(inner))) {
+            Ok(r) => r.or_raise(),
+            Err(_) => {
+                self.poisoned = true;
+                Err(panicked())
+            }
+        }
+    }
 }
 
 #[pymethods]
@@ -55,6 +96,8 @@ impl Controller {
         Ok(Self {
             inner,
             q: vec![0.0; n],
+            poisoned: false,
+            panic_next_update: false,
         })
     }
 
@@ -68,14 +111,16 @@ impl Controller {
     /// pose is where the compliance frame is.
     fn reset(&mut self, q: &Bound<'_, PyAny>) -> PyResult<()> {
         let q = read("q", q, self.dof())?;
-        self.inner.reset(&q).or_raise()
+        // A reset is what clears a poisoned controller.
+        self.poisoned = false;
+        self.guarded(|c| c.reset(&q))
     }
 
     /// Sets the virtual joints and their velocities (the command).
     fn set_state(&mut self, q: &Bound<'_, PyAny>, qd: &Bound<'_, PyAny>) -> PyResult<()> {
         let n = self.dof();
         let (q, qd) = (read("q", q, n)?, read("qd", qd, n)?);
-        self.inner.set_virtual_state(&q, &qd).or_raise()
+        self.guarded(|c| c.set_virtual_state(&q, &qd))
     }
 
     /// One control cycle: the measured joints `q_measured`, the sensor's
@@ -89,10 +134,26 @@ impl Controller {
         wrench: &Bound<'py, PyAny>,
         period: f64,
     ) -> PyResult<Pair<'py>> {
+        self.check_poison()?;
         read_into("q_measured", q_measured, &mut self.q)?;
         let w = read_fixed::<6>("sensor_wrench", wrench)?;
         let (inner, q) = (&mut self.inner, &self.q);
-        py.detach(|| inner.update(q, &w, period)).or_raise()?;
+        let panic_now = std::mem::take(&mut self.panic_next_update);
+        let stepped = py.detach(|| {
+            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                if panic_now {
+                    panic!("fdcc testing: Controller._panic_next_update");
+                }
+                inner.update(q, &w, period)
+            }))
+        });
+        match stepped {
+            Ok(r) => r.or_raise()?,
+            Err(_) => {
+                self.poisoned = true;
+                return Err(panicked());
+            }
+        }
         Ok((
             out(py, self.inner.q_command()),
             out(py, self.inner.qd_command()),
@@ -130,7 +191,7 @@ impl Controller {
             .ok_or_else(|| {
                 NonFiniteError::new_err("pose orientation is not a unit quaternion (x, y, z, w)")
             })?;
-        self.inner.set_target_pose(&pose).or_raise()
+        self.guarded(|c| c.set_target_pose(&pose))
     }
 
     /// The target pose `(position[3], quaternion_xyzw[4])`.
@@ -142,31 +203,34 @@ impl Controller {
     /// the compliance frame with `hand_frame_control`).
     fn set_target_wrench(&mut self, wrench: &Bound<'_, PyAny>) -> PyResult<()> {
         let w = read_fixed::<6>("target_wrench", wrench)?;
-        self.inner.set_target_wrench(&w).or_raise()
+        self.guarded(|c| c.set_target_wrench(&w))
     }
 
     /// A target twist `[vx, vy, vz, wx, wy, wz]` (m/s, rad/s) that moves the
-    /// target pose; base axes unless `in_compliance_frame`.
-    #[pyo3(signature = (twist, in_compliance_frame = false))]
+    /// target pose; base axes unless `in_compliance_frame` (any truth
+    /// value, as the C ABI's int flag).
+    #[pyo3(signature = (twist, in_compliance_frame = None))]
     fn set_target_twist(
         &mut self,
         twist: &Bound<'_, PyAny>,
-        in_compliance_frame: bool,
+        in_compliance_frame: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let t = read_fixed::<6>("target_twist", twist)?;
-        self.inner
-            .set_target_twist(&t, in_compliance_frame)
-            .or_raise()
+        let local = match in_compliance_frame {
+            Some(flag) => flag.is_truthy()?,
+            None => false,
+        };
+        self.guarded(|c| c.set_target_twist(&t, local))
     }
 
     /// The posture spring's rest posture, or None for the default (the
     /// posture at each reset).
     fn set_posture(&mut self, q_rest: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
         match q_rest {
-            None => self.inner.set_posture(None).or_raise(),
+            None => self.guarded(|c| c.set_posture(None)),
             Some(q) => {
                 let q = read("posture", q, self.dof())?;
-                self.inner.set_posture(Some(&q)).or_raise()
+                self.guarded(|c| c.set_posture(Some(&q)))
             }
         }
     }
@@ -178,8 +242,11 @@ impl Controller {
     }
 
     /// Takes the sensor's current reading as its bias.
-    fn tare(&mut self) {
-        self.inner.tare();
+    fn tare(&mut self) -> PyResult<()> {
+        self.guarded(|c| {
+            c.tare();
+            Ok(())
+        })
     }
 
     /// The compliance frame's state after the last update.
@@ -197,17 +264,24 @@ impl Controller {
 
     /// Replaces the parameters.
     fn set_params(&mut self, params: &Params) -> PyResult<()> {
-        self.inner.set_params(&params.inner).or_raise()
+        self.guarded(|c| c.set_params(&params.inner))
     }
 
     /// Sets one parameter by its path, as `fdcc_controller_set_param`.
     fn set_param(&mut self, path: &str, value: f64) -> PyResult<()> {
-        self.inner.set_param(path, value).or_raise()
+        self.guarded(|c| c.set_param(path, value))
     }
 
     /// One parameter by its path.
     fn get_param(&self, path: &str) -> PyResult<f64> {
         self.inner.param(path).or_raise()
+    }
+
+    /// Test hook, as the C ABI's `fdcc_testing_panic_next_update`: the next
+    /// update panics inside the library (raises `PanicError` and poisons the
+    /// controller).
+    fn _panic_next_update(&mut self) {
+        self.panic_next_update = true;
     }
 
     /// The stabilizer: `(damping_scale[6], oscillation_index)`.

@@ -64,6 +64,18 @@ create_exception!(
 );
 create_exception!(
     fdcc,
+    PanicError,
+    Error,
+    "A panic inside the library (a bug); the controller is poisoned until reset()."
+);
+create_exception!(
+    fdcc,
+    PoisonedError,
+    Error,
+    "The controller is poisoned by an earlier panic until reset()."
+);
+create_exception!(
+    fdcc,
     MeasurementError,
     Error,
     "A joint state that cannot be true; the last command holds."
@@ -82,7 +94,7 @@ create_exception!(
 );
 
 /// The classes and their C ABI status codes.
-fn classes(py: Python<'_>) -> [(&'static str, Bound<'_, pyo3::types::PyType>, i32); 13] {
+fn classes(py: Python<'_>) -> [(&'static str, Bound<'_, pyo3::types::PyType>, i32); 15] {
     [
         ("Error", py.get_type::<Error>(), -1),
         ("SizeError", py.get_type::<SizeError>(), 2),
@@ -98,6 +110,8 @@ fn classes(py: Python<'_>) -> [(&'static str, Bound<'_, pyo3::types::PyType>, i3
         ("InvalidParamError", py.get_type::<InvalidParamError>(), 8),
         ("InvalidPeriodError", py.get_type::<InvalidPeriodError>(), 9),
         ("NumericalError", py.get_type::<NumericalError>(), 10),
+        ("PanicError", py.get_type::<PanicError>(), 11),
+        ("PoisonedError", py.get_type::<PoisonedError>(), 12),
         ("MeasurementError", py.get_type::<MeasurementError>(), 15),
         ("NoCommandError", py.get_type::<NoCommandError>(), 16),
         ("UnknownParamError", py.get_type::<UnknownParamError>(), 17),

@@ -74,15 +74,26 @@ impl Params {
     /// naming them.
     #[staticmethod]
     fn from_yaml(path_or_text: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let text = if let Ok(path) = path_or_text.extract::<std::path::PathBuf>()
-            && !path.as_os_str().is_empty()
-            && path.is_file()
-        {
-            std::fs::read_to_string(&path).map_err(|e| {
+        // A str is a path if a file is there, or if it reads like one (one
+        // line ending in .yaml or .yml: a typo in a path is then "no such
+        // file", not a YAML error about its text); other str are YAML.
+        let text: Option<String> = path_or_text.extract().ok();
+        let looks_like_path = text
+            .as_deref()
+            .is_none_or(|t| !t.contains('\n') && (t.ends_with(".yaml") || t.ends_with(".yml")));
+        let path: Option<std::path::PathBuf> = path_or_text.extract().ok();
+        let text = match (path, text) {
+            (Some(path), _) if path.is_file() => std::fs::read_to_string(&path).map_err(|e| {
                 InvalidParamError::new_err(format!("cannot read {}: {e}", path.display()))
-            })?
-        } else {
-            path_or_text.extract::<String>()?
+            })?,
+            (Some(path), _) if looks_like_path => {
+                return Err(InvalidParamError::new_err(format!(
+                    "no such file: {}",
+                    path.display()
+                )));
+            }
+            (_, Some(text)) => text,
+            _ => path_or_text.extract::<String>()?,
         };
         let (inner, links) = config::parse(&text).map_err(InvalidParamError::new_err)?;
         Ok(Self { inner, links })

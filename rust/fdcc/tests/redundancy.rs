@@ -178,8 +178,11 @@ fn a_pushed_elbow_returns_to_the_rest_posture_and_the_tool_stays() {
             eprintln!(
                 "{name} K={stiffness}: posture error {left:.2e} rad after 6 s, tool within {worst_p:.2e} m {worst_r:.2e} rad"
             );
+            // 0.1 mm / 0.1 mrad is the bound; the compensation holds
+            // it to 11 um / 5 urad, and 30 um / 30 urad catches a regression
+            // (arm7 moved 60 um / 120 urad without the discrete curvature).
             assert!(
-                worst_p < 1e-4 && worst_r < 1e-4,
+                worst_p < 3e-5 && worst_r < 3e-5,
                 "{name} K={stiffness}: tool moved"
             );
             if stiffness > 0.0 {
@@ -228,7 +231,7 @@ fn a_pushed_tool_yields_as_without_the_spring_while_the_elbow_returns() {
                 "{name} K={stiffness}: pushed tool within {worst_p:.2e} m {worst_r:.2e} rad of the run without the spring"
             );
             assert!(
-                worst_p < 1e-4 && worst_r < 1e-4,
+                worst_p < 3e-5 && worst_r < 3e-5,
                 "{name} K={stiffness}: the spring moved the pushed tool"
             );
             // The push is along the tool's y axis: F/K there, in base axes.
@@ -350,6 +353,48 @@ fn a_stiff_spring_to_a_far_posture_keeps_the_no_jump_rule() {
         }
         assert_eq!(rule.checked, 600, "{}", arm.name);
     }
+}
+
+/// Into a singularity (the arm pulled straight, its tool target out of
+/// reach, the Jacobian's smallest singular value down to 1e-10) with a
+/// stiff spring towards a far posture: every update is accepted, finite,
+/// and keeps the no-jump rule. (The curvature's fade near singularities,
+/// `NullSpace::add_curvature`, is a guard this arm does not need: here the
+/// curvature stays bounded without it too.)
+#[test]
+fn a_stiff_spring_through_a_singularity_stays_finite() {
+    let model = ARM7.model();
+    let q0 = [0.1, 0.3, 0.1, 0.25, 0.1, 0.3, 0.1];
+    let mut p = params(20.0);
+    p.max_joint_velocity = 3.0;
+    let mut c = Controller::new(&model, "tcp", "tcp", &p).unwrap();
+    c.reset(&q0).unwrap();
+    c.set_posture(Some(&[0.8, 0.3, -0.7, 0.25, 0.9, 0.3, -0.6]))
+        .unwrap();
+    let tool = model.frame_id("tcp").unwrap();
+    let mut target = *c.target_pose();
+    target.pos.z += 0.5;
+    c.set_target_pose(&target).unwrap();
+    let mut rule = NoJump::new(&c);
+    let mut data = Data::new(&model);
+    let mut closest = f64::INFINITY;
+    for k in 0..1500 {
+        let q = c.q_command().to_vec();
+        c.update(&q, &[0.0; 6], 0.008)
+            .unwrap_or_else(|e| panic!("update {k}: {e}"));
+        rule.check(&c, &q, 0.008)
+            .unwrap_or_else(|e| panic!("update {k}: {e}"));
+        assert!(c.q_command().iter().all(|v| v.is_finite()));
+        forward_kinematics(&model, &mut data, c.q_command()).unwrap();
+        let j = fdcc::jacobian(&model, &mut data, tool).clone();
+        let sigma = j.svd(false, false).singular_values.min();
+        closest = closest.min(sigma);
+    }
+    eprintln!("arm7: smallest singular value of the tool's Jacobian on the way {closest:.2e}");
+    assert!(
+        closest < 0.02,
+        "the arm did not come near its singularity ({closest})"
+    );
 }
 
 /// Dynamic consistency: from a posture away from the rest one, a step with

@@ -421,8 +421,10 @@ impl Controller {
         self.params_changed = true;
         self.cartesian = CartesianLimits::new(params);
         self.features = Features::new(params, self.model.dof());
-        if !self.features.posture {
+        if !self.features.posture && self.joints.curved {
+            // The dynamics' velocity changes: the kinematics are stale.
             self.joints.straighten();
+            self.kinematics.fresh = false;
         }
         if !params.stabilizer_enabled {
             self.stabilizer.clear();

@@ -31,6 +31,12 @@ use crate::virtual_dynamics::{PointMassLinks, VirtualData};
 /// singular there, and the lost direction joins the null space.
 const RANK_TOLERANCE: f64 = 1e-9;
 
+/// Where the self-motion's curvature fades out (see
+/// [`NullSpace::add_curvature`]): below this share of its length a row of
+/// the Jacobian keeps against the rows before it, the chain counts as near
+/// a singularity, and the curvature is off at it, full from 2.5 times it.
+const CURVATURE_FADE: f64 = 0.02;
+
 /// The buffers of the posture spring for a chain of `n` joints, allocated
 /// once.
 #[derive(Clone, Debug)]
@@ -57,6 +63,12 @@ pub(crate) struct NullSpace {
     m: usize,
     rank: usize,
     scale: f64,
+    /// The smallest share of its length a row kept against the rows before
+    /// it (1: orthogonal rows; near 0: near a singularity).
+    conditioning: f64,
+    /// `|Z^T qd|` at the last [`NullSpace::null_velocity`]: the
+    /// self-motion's speed (rad/s).
+    null_speed: f64,
     /// The Gram-Schmidt coefficients: row `r` of the scaled Jacobian is
     /// `sum_k coef[6 r + k] u_k` over the orthonormal rows `u_k` (6 x rank,
     /// lower triangular where the rank is 6).
@@ -81,6 +93,8 @@ impl NullSpace {
             rank: 0,
             scale: 1.0,
             coef: [0.0; 36],
+            conditioning: 1.0,
+            null_speed: 0.0,
             curvature: vec![0.0; n],
         }
     }
@@ -104,6 +118,7 @@ impl NullSpace {
         for k in 0..self.m {
             self.beta[k] = dot(&self.z[k * n..(k + 1) * n], qd);
         }
+        self.null_speed = dot(&self.beta[..self.m], &self.beta[..self.m]).sqrt();
         self.qdd.fill(0.0);
         self.combine();
         &self.qdd
@@ -186,10 +201,22 @@ impl NullSpace {
     /// U`, `J_s` the Jacobian with its linear rows scaled by `D`) this is `L
     /// y = -D dvp`, a forward substitution at full rank; the least-norm
     /// solution does not depend on the scaling there.
-    pub(crate) fn add_curvature(&mut self, ws: &mut VirtualData, dvp: &Vec6) -> &[f64] {
+    ///
+    /// Near a singularity `delta` grows as `|qd_n|^2 / sigma` with the
+    /// Jacobian's smallest singular value `sigma`, and carried half a step
+    /// in the velocity (`controller/step.rs`, `bend`) it feeds back on
+    /// itself with a gain of about `dt |qd_n| / sigma`. So it fades out
+    /// where a row keeps less than `fade = max(CURVATURE_FADE, 4 dt
+    /// |qd_n|)` of its length against the rows before it (linearly, from
+    /// 2.5 `fade` down): there the tool drifts by the first-order error of
+    /// the self-motion's path, as without the compensation, and nothing
+    /// grows. `dt` is the step's length.
+    pub(crate) fn add_curvature(&mut self, ws: &mut VirtualData, dvp: &Vec6, dt: f64) -> &[f64] {
         let (n, rank) = (self.n, self.rank);
         self.curvature.fill(0.0);
-        if rank == 0 {
+        let fade = CURVATURE_FADE.max(4.0 * dt * self.null_speed);
+        let weight = ((self.conditioning - fade) / (1.5 * fade)).clamp(0.0, 1.0);
+        if rank == 0 || weight == 0.0 {
             return &self.curvature;
         }
         // J_s delta = D (-dvp) with J_s = L U and delta = U^T y: L y = rhs.
@@ -222,7 +249,7 @@ impl NullSpace {
             }
         }
         for k in 0..rank {
-            let yk = y[k];
+            let yk = weight * y[k];
             for (d, u) in self.curvature.iter_mut().zip(&self.a[k * n..(k + 1) * n]) {
                 *d += u * yk;
             }
@@ -295,6 +322,7 @@ impl NullSpace {
         // The rows, orthonormal, packed at the top.
         let mut rank = 0;
         self.coef = [0.0; 36];
+        self.conditioning = 1.0;
         for r in 0..6 {
             let (done, rest) = a.split_at_mut(r * n);
             let row = &mut rest[..n];
@@ -313,6 +341,7 @@ impl NullSpace {
             if left > RANK_TOLERANCE * RANK_TOLERANCE * before && left > 0.0 {
                 let norm = left.sqrt();
                 self.coef[6 * r + rank] = norm;
+                self.conditioning = self.conditioning.min((left / before).sqrt());
                 let inv = 1.0 / norm;
                 for x in row.iter_mut() {
                     *x *= inv;

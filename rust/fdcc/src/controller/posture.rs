@@ -98,8 +98,8 @@ impl Posture {
     /// curvature takes (see [`NullSpace::add_curvature`]). `dvp` is the
     /// compliance body's velocity-product acceleration with the self-motion
     /// minus the one without. Returns them.
-    pub(crate) fn add_curvature(&mut self, ws: &mut VirtualData, dvp: &Vec6) -> &[f64] {
-        self.null_space.add_curvature(ws, dvp)
+    pub(crate) fn add_curvature(&mut self, ws: &mut VirtualData, dvp: &Vec6, dt: f64) -> &[f64] {
+        self.null_space.add_curvature(ws, dvp, dt)
     }
 
     /// Adds the spring's acceleration (in the null space of the compliance
@@ -128,7 +128,8 @@ impl Posture {
         };
         let dt = s.dt;
         // The shares of the spring's acceleration that keep every joint
-        // within its limits form an interval; a negative share brakes the
+        // within its limits form an interval; a negative share (the spring's
+        // null-space acceleration reversed for the step) slows the
         // self-motion, which a joint at its velocity limit needs to keep
         // following the self-motion's curved path (cut alone, it would move
         // the tool).

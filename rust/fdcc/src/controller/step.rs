@@ -175,7 +175,7 @@ impl Controller {
         }
         if posture {
             let dvp = with_self_motion - self.ws.reference_a_vp();
-            let delta = self.posture.add_curvature(&mut self.ws, &dvp);
+            let delta = self.posture.add_curvature(&mut self.ws, &dvp, dt);
             bend(&mut self.joints, &mut self.ws.qdd, delta, dt);
             // The spring's implicit terms and its share within the limits
             // on the rate the positions move at (`ws.qdd` is now what step

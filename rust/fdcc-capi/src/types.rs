@@ -269,9 +269,6 @@ impl fdcc_params {
     }
 }
 
-/// Quaternions this far from unit length are rejected rather than normalised.
-const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
-
 impl fdcc_pose {
     pub(crate) fn from_transform(t: &engine::Transform) -> Self {
         let q = t.quaternion();
@@ -298,7 +295,7 @@ impl fdcc_pose {
         engine::Transform::from_position_quaternion(
             self.position,
             self.orientation,
-            QUATERNION_NORM_TOLERANCE,
+            engine::Transform::QUATERNION_NORM_TOLERANCE,
         )
         .ok_or_else(|| {
             fail(

@@ -10,10 +10,6 @@ use crate::errors::{NoCommandError, NonFiniteError, OrRaise, PanicError, Poisone
 use crate::model::{Model, Pose as Pair, pose_arrays};
 use crate::params::Params;
 
-/// How far from unit length a target quaternion may be before it is
-/// rejected (then normalised), as the C ABI's `fdcc_pose`.
-const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
-
 /// The controller for one chain: call `reset(q)` with the measured joints,
 /// then `update(q_measured, wrench, period)` every control cycle and send
 /// the joint position command it returns. A rejected call raises and
@@ -31,11 +27,18 @@ pub struct Controller {
     panic_next_update: bool,
 }
 
-/// The exception of a caught panic.
-fn panicked() -> PyErr {
-    PanicError::new_err(
-        "a panic inside the controller (a bug in fdcc: please report it); it is poisoned until reset()",
-    )
+/// `f`, a panic caught: it sets `poisoned` and raises `PanicError`, as the
+/// C ABI's `with_controller`. Needs no GIL (the errors are built lazily).
+fn caught<T>(poisoned: &mut bool, f: impl FnOnce() -> fdcc::Result<T>) -> PyResult<T> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
+        Ok(r) => r.or_raise(),
+        Err(_) => {
+            *poisoned = true;
+            Err(PanicError::new_err(
+                "a panic inside the controller (a bug in fdcc: please report it); it is poisoned until reset()",
+            ))
+        }
+    }
 }
 
 impl Controller {
@@ -56,13 +59,7 @@ impl Controller {
     ) -> PyResult<T> {
         self.check_poison()?;
         let inner = &mut self.inner;
-        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(inner))) {
-            Ok(r) => r.or_raise(),
-            Err(_) => {
-                self.poisoned = true;
-                Err(panicked())
-            }
-        }
+        caught(&mut self.poisoned, || f(inner))
     }
 }
 
@@ -137,23 +134,16 @@ impl Controller {
         self.check_poison()?;
         read_into("q_measured", q_measured, &mut self.q)?;
         let w = read_fixed::<6>("sensor_wrench", wrench)?;
-        let (inner, q) = (&mut self.inner, &self.q);
         let panic_now = std::mem::take(&mut self.panic_next_update);
-        let stepped = py.detach(|| {
-            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let (inner, q, poisoned) = (&mut self.inner, &self.q, &mut self.poisoned);
+        py.detach(|| {
+            caught(poisoned, || {
                 if panic_now {
                     panic!("fdcc testing: Controller._panic_next_update");
                 }
                 inner.update(q, &w, period)
-            }))
-        });
-        match stepped {
-            Ok(r) => r.or_raise()?,
-            Err(_) => {
-                self.poisoned = true;
-                return Err(panicked());
-            }
-        }
+            })
+        })?;
         Ok((
             out(py, self.inner.q_command()),
             out(py, self.inner.qd_command()),
@@ -187,10 +177,14 @@ impl Controller {
         if !p.iter().chain(&q).all(|v| v.is_finite()) {
             return Err(NonFiniteError::new_err("pose contains NaN or infinity"));
         }
-        let pose = fdcc::Transform::from_position_quaternion(p, q, QUATERNION_NORM_TOLERANCE)
-            .ok_or_else(|| {
-                NonFiniteError::new_err("pose orientation is not a unit quaternion (x, y, z, w)")
-            })?;
+        let pose = fdcc::Transform::from_position_quaternion(
+            p,
+            q,
+            fdcc::Transform::QUATERNION_NORM_TOLERANCE,
+        )
+        .ok_or_else(|| {
+            NonFiniteError::new_err("pose orientation is not a unit quaternion (x, y, z, w)")
+        })?;
         self.guarded(|c| c.set_target_pose(&pose))
     }
 

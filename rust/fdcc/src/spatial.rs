@@ -203,6 +203,10 @@ impl Transform {
         self.rot * p + self.pos
     }
 
+    /// How far from unit length a quaternion given through the C ABI or
+    /// Python may be before it is rejected rather than normalised.
+    pub const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
+
     /// The transform with position `pos` and orientation the quaternion
     /// `[x, y, z, w]`, normalised; `None` unless every value is finite and
     /// the quaternion's length is within `tolerance` of 1.

@@ -164,30 +164,36 @@ struct VirtualJoints {
     /// that semi-implicit Euler moves the positions by one step late (half
     /// a step of its acceleration, `dt delta / 2`); the dynamics see `qd`
     /// plus this (docs/architecture.md, "The posture spring"). Zero, and
-    /// `curved` false, without the spring.
+    /// `curved` false, without the spring and after a failed update.
     curvature: Vec<f64>,
-    curvature_backup: Vec<f64>,
     curved: bool,
-    curved_backup: bool,
     /// `qd + curvature`, for the dynamics.
     dynamic: Vec<f64>,
 }
 
 impl VirtualJoints {
-    /// The joint velocities the virtual model's dynamics see (after
-    /// [`VirtualJoints::refresh_dynamic`]).
+    /// The joint velocities the virtual model's dynamics saw at the last
+    /// `Controller::refresh_kinematics`.
     #[inline]
     fn dynamic(&self) -> &[f64] {
         if self.curved { &self.dynamic } else { &self.qd }
     }
 
+    /// The state to go back to if the update's steps fail.
     #[inline]
-    fn refresh_dynamic(&mut self) {
-        if self.curved {
-            for ((w, v), c) in self.dynamic.iter_mut().zip(&self.qd).zip(&self.curvature) {
-                *w = v + c;
-            }
-        }
+    fn backup(&mut self) {
+        self.q_backup.copy_from_slice(&self.q);
+        self.qd_backup.copy_from_slice(&self.qd);
+    }
+
+    /// Back to the state of [`VirtualJoints::backup`]. The curvature share
+    /// is dropped rather than kept: it is a small correction of the
+    /// dynamics' velocity (no command moves by it), and keeping a copy
+    /// would cost every update.
+    fn restore(&mut self) {
+        self.q.copy_from_slice(&self.q_backup);
+        self.qd.copy_from_slice(&self.qd_backup);
+        self.straighten();
     }
 
     /// Drops the curvature share (a re-sync, a new state, the spring off).
@@ -258,9 +264,7 @@ impl Controller {
                 q_backup: zeros(),
                 qd_backup: zeros(),
                 curvature: zeros(),
-                curvature_backup: zeros(),
                 curved: false,
-                curved_backup: false,
                 dynamic: zeros(),
             },
             limits,

@@ -37,7 +37,11 @@ impl Controller {
         // 1. Pose and twist of the compliance frame from the virtual state
         // (the ones the last update ended with, if q and qd did not change).
         if !self.kinematics.fresh {
-            self.refresh_kinematics();
+            if EXTRAS {
+                self.refresh_kinematics();
+            } else {
+                self.refresh_kinematics_at::<false>();
+            }
         }
         let scale = &self.stabilizer.scale;
         self.consts.refresh(
@@ -151,18 +155,16 @@ impl Controller {
         // they cannot reach the compliance frame, and the joints' path along
         // its curvature is added afterwards (docs/architecture.md, "The
         // posture spring").
-        let mut with_self_motion = Vec6::zeros();
-        if posture {
-            with_self_motion = *self.ws.reference_a_vp();
+        let with_self_motion = *self.ws.reference_a_vp();
+        let damped: &[f64] = if posture {
             let range = self.posture.range_velocity(self.joints.dynamic());
             self.vm.velocities(&mut self.ws, range);
-            for (t, v) in self.tau.iter_mut().zip(range) {
-                *t = -d * v;
-            }
+            range
         } else {
-            for (t, v) in self.tau.iter_mut().zip(&self.joints.qd) {
-                *t = -d * v;
-            }
+            &self.joints.qd
+        };
+        for (t, v) in self.tau.iter_mut().zip(damped) {
+            *t = -d * v;
         }
         let armature = d * dt;
         let ee = &self.consts.ee;

@@ -73,11 +73,7 @@ impl Controller {
         // The positions are enough: step 8 makes q non-finite whenever qd
         // is (q + v dt): its limits compare, and let NaN through.
         if !all_finite(&self.joints.q) {
-            let j = &mut self.joints;
-            j.q.copy_from_slice(&j.q_backup);
-            j.qd.copy_from_slice(&j.qd_backup);
-            j.curvature.copy_from_slice(&j.curvature_backup);
-            j.curved = j.curved_backup;
+            self.joints.restore();
             self.pd.clear();
             self.refresh_kinematics();
             return Err(Error::Numerical("the virtual model's forward dynamics"));
@@ -202,11 +198,7 @@ impl Controller {
     /// `sync_to_measured` the kinematics moved to the measured joints.
     #[inline]
     fn begin_steps(&mut self, q_measured: &[f64]) {
-        let j = &mut self.joints;
-        j.q_backup.copy_from_slice(&j.q);
-        j.qd_backup.copy_from_slice(&j.qd);
-        j.curvature_backup.copy_from_slice(&j.curvature);
-        j.curved_backup = j.curved;
+        self.joints.backup();
         if self.params.sync_to_measured {
             // The model is where the arm is: its kinematics, the spring, the
             // damper and the sensor's transform are those of the measured
@@ -217,7 +209,12 @@ impl Controller {
             // measured joints did, a jump by the lag), and one that does
             // not follow at all is re-synced by `resync_tolerance`.
             let k = &mut self.kinematics;
-            for ((o, m), q) in k.measured_offset.iter_mut().zip(q_measured).zip(&j.q) {
+            for ((o, m), q) in k
+                .measured_offset
+                .iter_mut()
+                .zip(q_measured)
+                .zip(&self.joints.q)
+            {
                 *o = m - q;
             }
             k.at_measured = true;
@@ -289,16 +286,37 @@ impl Controller {
     }
 
     /// The kinematics of the virtual state.
+    #[inline(always)]
     pub(super) fn refresh_kinematics(&mut self) {
-        self.joints.refresh_dynamic();
-        let (k, j) = (&mut self.kinematics, &self.joints);
+        if self.joints.curved {
+            self.refresh_kinematics_at::<true>();
+        } else {
+            self.refresh_kinematics_at::<false>();
+        }
+    }
+
+    /// The kinematics of the virtual state, `CURVED` if the velocities the
+    /// dynamics see carry the posture spring's curvature share (only a step
+    /// with the optional features can have one: the plain step asks for
+    /// `false` without looking).
+    #[inline(always)]
+    pub(super) fn refresh_kinematics_at<const CURVED: bool>(&mut self) {
+        let (k, j) = (&mut self.kinematics, &mut self.joints);
+        let qd: &[f64] = if CURVED {
+            for ((w, v), c) in j.dynamic.iter_mut().zip(&j.qd).zip(&j.curvature) {
+                *w = v + c;
+            }
+            &j.dynamic
+        } else {
+            &j.qd
+        };
         if k.at_measured {
             for ((kq, q), o) in k.q.iter_mut().zip(&j.q).zip(&k.measured_offset) {
                 *kq = q + o;
             }
-            self.vm.kinematics(&mut self.ws, &k.q, j.dynamic());
+            self.vm.kinematics(&mut self.ws, &k.q, qd);
         } else {
-            self.vm.kinematics(&mut self.ws, &j.q, j.dynamic());
+            self.vm.kinematics(&mut self.ws, &j.q, qd);
         }
         k.fresh = true;
     }

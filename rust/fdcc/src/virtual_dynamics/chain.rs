@@ -324,6 +324,7 @@ impl AlignedChain {
     /// left in `ws`: the velocities and accelerations at zero `qdd` for the
     /// joint velocities `qd`. The posture spring runs it again with the
     /// self-motion taken out of `qd` (`controller/posture.rs`).
+    #[inline]
     pub(crate) fn velocities(&self, ws: &mut VirtualData, qd: &[f64]) {
         let b = self.reference_body;
         // Velocities and accelerations at zero qdd, from the base, of each

@@ -8,6 +8,11 @@ What it models, as industrial joints behave:
   joint's inertia, on joints with a geared motor's reflected inertia
   (``armature``); the physics steps 20 times per period of the fastest
   joint loop;
+- the drives compensate the arm's own weight (MuJoCo's ``gravcomp`` on the
+  links up to the flange), not the tool's: a servo deflects under the
+  tool's weight and under every press, by the torque over its stiffness;
+- the physics settles for ``settle`` seconds with the first command held
+  before the controller starts, as a robot that has stood still;
 - the command of each control cycle is held for the whole cycle and
   applied after a dead time of ``delay`` cycles;
 - a force-torque sensor between the flange and the tool (the URDF's
@@ -15,7 +20,12 @@ What it models, as industrial joints behave:
   step and averaged over the control cycle, as an anti-aliasing filter
   does; the cell sets the controller's ``tool/mass`` and ``tool/com`` from
   the MuJoCo model;
-- optionally a stiff table below the tool point (``Table``).
+- optionally a stiff table below the tool point (``Table``), either as a
+  penalty spring and damper the cell applies (``contact="penalty"``) or as
+  MuJoCo's own soft contact between a small sphere at the tool point and a
+  plane (``contact="mujoco"``), matched to the same static stiffness;
+- optionally a heavy tool (``CellOptions.tool_mass``, its centre of mass at
+  the tool point).
 
 The wrench handed to the controller is the environment's on the tool plus
 the tool's weight and inertial force, as a real sensor measures it; the
@@ -46,16 +56,32 @@ def full_inertia(m: "mujoco.MjModel", d: "mujoco.MjData") -> np.ndarray:
 
 @dataclass
 class Table:
-    """A flat surface at height ``z`` (base frame, m) under the tool point:
-    a penalty spring and damper on the tool point's depth below it, with
-    Coulomb friction (regularised below 1 mm/s), applied every physics step.
-    Its stiffness is in N/m, which MuJoCo's own soft contacts do not offer
-    (their solref is an acceleration, scaled by the effective mass)."""
+    """A flat surface at height ``z`` (base frame, m) under the tool point.
+
+    ``contact="penalty"``: a spring and damper on the tool point's depth
+    below it, with Coulomb friction (regularised below 1 mm/s), applied
+    every physics step.
+
+    ``contact="mujoco"``: MuJoCo's own frictionless soft contact (a sphere
+    of radius ``SPHERE`` at the tool point on a plane). Its solref is an
+    acceleration, not N/m: with the impedance ``d`` (solimp) MuJoCo solves
+    ``a1 + d (b v + k r) = (1 - d) a0`` in the contact's direction, a
+    mass-spring of static stiffness ``m d k / (1 - d)`` on the apparent mass
+    ``m / (1 - d)``, ``m`` the effective mass at the contact. The cell sets
+    ``k`` and ``b`` so that the static stiffness and damping are
+    ``stiffness`` and ``damping``; the apparent mass during contact is then
+    ``1 / (1 - d)`` times the arm's, a contact that rings slower than the
+    penalty one (the two differ, and both must be calm)."""
 
     z: float
     stiffness: float = 1e5  # N/m
     damping: float = 300.0  # N s/m
     friction: float = 0.2
+    contact: str = "penalty"  # or "mujoco"
+    impedance: float = 0.95  # MuJoCo's solimp d (its default dmax)
+
+
+SPHERE = 0.002  # m, the radius of the tool point's contact sphere
 
 
 @dataclass
@@ -66,6 +92,10 @@ class CellOptions:
     delay: int = 1  # dead time, control cycles
     steps_per_loop_period: int = 20
     table: Optional[Table] = None
+    # A heavy tool: the tool body's (tcp) mass with its centre of mass at the
+    # tool point; None keeps the URDF's.
+    tool_mass: Optional[float] = None
+    settle: float = 0.5  # s
 
 
 @dataclass
@@ -73,7 +103,10 @@ class Log:
     t: List[float] = field(default_factory=list)
     tool: List[np.ndarray] = field(default_factory=list)  # tool point, base frame
     command: List[np.ndarray] = field(default_factory=list)  # commanded tool point
-    contact: List[float] = field(default_factory=list)  # table's normal force, N
+    contact: List[float] = field(default_factory=list)  # table's normal force, N (last physics step)
+    contact_mean: List[float] = field(default_factory=list)  # its mean over the cycle
+    contact_min: List[float] = field(default_factory=list)  # and its least and most
+    contact_max: List[float] = field(default_factory=list)
     sensor: List[np.ndarray] = field(default_factory=list)  # the averaged reading
 
 
@@ -92,9 +125,32 @@ class Cell:
         names = self.model_fdcc.joint_names
         for j in spec.joints:
             j.armature = options.armature
+        if options.tool_mass is not None:
+            tcp = spec.body("tcp")
+            tcp.explicitinertial = True
+            tcp.mass = options.tool_mass
+            tcp.ipos = [0.0, 0.0, 0.0]
+            # A compact 5 kg block: 0.1 m cube's inertia.
+            tcp.inertia = [options.tool_mass * 0.01 / 6.0] * 3
+        table = options.table
+        mujoco_contact = table is not None and table.contact == "mujoco"
+        if table is not None and table.contact not in ("penalty", "mujoco"):
+            raise ValueError(f"unknown contact model {table.contact!r}")
+        for g in spec.geoms:
+            g.contype, g.conaffinity = 0, 0
+        tool_bodies = {"sensor_link", "tcp"}
+        for b in spec.bodies:
+            if b.name not in tool_bodies and b.name != "world":
+                b.gravcomp = 1.0
         spec.body("sensor_link").add_site(name="ft", pos=[0, 0, 0])
         tool = spec.body("tcp")
         tool.add_site(name="tool_point", pos=[0, 0, 0])
+        if mujoco_contact:
+            # Frictionless (condim 1); only the sphere and the plane collide.
+            tool.add_geom(name="tool_sphere", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[SPHERE, 0, 0],
+                          pos=[0, 0, 0], contype=1, conaffinity=0, condim=1, mass=0.0, density=0.0)
+            spec.worldbody.add_geom(name="table", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[2, 2, 0.01],
+                                    pos=[0, 0, table.z - SPHERE], contype=0, conaffinity=1, condim=1)
         spec.add_sensor(name="force", type=mujoco.mjtSensor.mjSENS_FORCE,
                         objtype=mujoco.mjtObj.mjOBJ_SITE, objname="ft")
         spec.add_sensor(name="torque", type=mujoco.mjtSensor.mjSENS_TORQUE,
@@ -122,12 +178,36 @@ class Cell:
             m.actuator_biasprm[i, 2] = -kv[i]
         period = 1.0 / options.rate
         fastest = math.sqrt(options.kp / inertia.min())
+        # The table's own frequency on the tool point's effective mass
+        # (along z, base frame) may be the fastest.
+        self.effective_mass = effective_mass(m, d, m.site("tool_point").id)
+        if table is not None:
+            fastest = max(fastest, math.sqrt(table.stiffness / self.effective_mass))
+        if mujoco_contact:
+            # MuJoCo's regulariser is R = (1 - d) / d * A, A its estimate of
+            # the contact's inverse effective mass; the static stiffness
+            # comes out as k / (d R) (measured: contact_grid.py --check):
+            # read R with the plane raised into the tool for one forward
+            # pass, then k = d R stiffness, b = d R damping.
+            dd = table.impedance
+            plane = m.geom("table").id
+            for name in ("tool_sphere", "table"):
+                m.geom(name).solimp[:] = [dd, dd, 0.001, 0.5, 2.0]
+            m.geom_pos[plane, 2] = d.site("tool_point").xpos[2]
+            mujoco.mj_forward(m, d)
+            regulariser = float(d.efc_R[0])
+            m.geom_pos[plane, 2] = table.z - SPHERE
+            mujoco.mj_forward(m, d)
+            for name in ("tool_sphere", "table"):
+                m.geom(name).solref[:] = [-table.stiffness * regulariser * dd, -table.damping * regulariser * dd]
         loop_period = 2 * math.pi / fastest
         self.substeps = max(1, math.ceil(period / (loop_period / options.steps_per_loop_period)))
         m.opt.timestep = period / self.substeps
         d.ctrl[:] = q0
         self.m, self.d = m, d
         self.period = period
+        for _ in range(round(options.settle / m.opt.timestep)):
+            mujoco.mj_step(m, d)
         # The tool below the sensor (sensor_link and tcp of the URDF), for
         # the controller's gravity compensation.
         sensor = m.body("sensor_link").id
@@ -149,6 +229,8 @@ class Cell:
         self._torque = m.sensor("torque").adr[0]
         self._tcp = m.body("tcp").id
         self._contact = 0.0
+        self._mujoco_contact = mujoco_contact
+        self._table_geom = m.geom("table").id if mujoco_contact else -1
 
     def q(self) -> np.ndarray:
         return self.d.qpos[: self.m.nu].copy()
@@ -166,7 +248,7 @@ class Cell:
         t = self.o.table
         self.d.xfrc_applied[self._tcp] = 0.0
         self._contact = 0.0
-        if t is None:
+        if t is None or self._mujoco_contact:
             return
         site = self.d.site("tool_point")
         p = site.xpos
@@ -193,19 +275,42 @@ class Cell:
         s = self.d.sensordata
         return -np.concatenate([s[self._force:self._force + 3], s[self._torque:self._torque + 3]])
 
-    def step(self) -> None:
+    def _mujoco_contact_force(self) -> float:
+        """The normal force of MuJoCo's contacts with the table in the
+        physics step just made."""
+        total = 0.0
+        f = np.zeros(6)
+        for i in range(self.d.ncon):
+            c = self.d.contact[i]
+            if self._table_geom in (c.geom1, c.geom2):
+                mujoco.mj_contactForce(self.m, self.d, i, f)
+                total += f[0]
+        return total
+
+    def step(self, frozen: bool = False) -> None:
         """One control cycle: the controller's update on the measured joints
         and the last cycle's mean reading, then the physics over the cycle
-        with the command of ``delay`` cycles ago held."""
-        q_cmd, _ = self.ctrl.update(self.q(), self.reading, self.period)
+        with the command of ``delay`` cycles ago held. ``frozen``: no
+        update, the last command holds (the physics alone)."""
+        if frozen:
+            q_cmd = self.pending[-1] if self.pending else self.d.ctrl.copy()
+        else:
+            q_cmd, _ = self.ctrl.update(self.q(), self.reading, self.period)
         self.pending.append(q_cmd)
         self.d.ctrl[:] = self.pending.pop(0)
         acc = np.zeros(6)
-        for _ in range(self.substeps):
+        forces = np.zeros(self.substeps)
+        for k in range(self.substeps):
             self._table_force()
             mujoco.mj_step(self.m, self.d)
+            if self._mujoco_contact:
+                self._contact = self._mujoco_contact_force()
+            forces[k] = self._contact
             acc += self._sensor_sample()
         self.reading = acc / self.substeps
+        self.log.contact_mean.append(float(forces.mean()))
+        self.log.contact_min.append(float(forces.min()))
+        self.log.contact_max.append(float(forces.max()))
         self.t += self.period
         pos, _ = self.model_fdcc.forward_kinematics(q_cmd)
         self.log.t.append(self.t)
@@ -213,6 +318,17 @@ class Cell:
         self.log.command.append(pos)
         self.log.contact.append(self.contact_force())
         self.log.sensor.append(self.reading.copy())
+
+
+def effective_mass(m: "mujoco.MjModel", d: "mujoco.MjData", site: int) -> float:
+    """The mass the site meets along the base z axis: ``1 / (J M^-1 J^T)``
+    of its translational Jacobian's z row."""
+    jac = np.zeros((3, m.nv))
+    mujoco.mj_jacSite(m, d, jac, None, site)
+    row = jac[2:3].copy()
+    x = np.zeros((1, m.nv))
+    mujoco.mj_solveM(m, d, x, row)
+    return float(1.0 / (row @ x.T)[0, 0])
 
 
 UR10 = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "robots" / "ur10.urdf")

@@ -14,7 +14,17 @@
 //!   motion (a push at rest) or motion without a force change (free space,
 //!   a hand leading the tool) estimates nothing.
 //! - `T`, from how far the measured joints lag the command while the arm
-//!   moves, plus the one period the update itself takes; or as given.
+//!   moves, plus the one period the update itself takes; or as given. The
+//!   lag is the covariance of the gap between command and measurement with
+//!   the command's velocity: a servo's static deflection (the command ahead
+//!   of the measured joints under gravity or a press) is a constant gap and
+//!   drops out, where a plain `sum gap v / sum v^2` read it as motion still
+//!   to come.
+//! - the servo's own compliance, from how the gap (less its lag share)
+//!   grows with the force in contact: the command meets the surface through
+//!   the servo, a spring in series, so the loop's stiffness is
+//!   `k / (1 + k c)`. A compliant servo on a stiff surface is a soft loop
+//!   that needs nothing; judged on the surface alone it was over-damped.
 //!
 //! It acts only where the contact needs more than the user's damping, so
 //! free motion, and a hand moving the tool slower than about `1 / (8 T)`
@@ -39,6 +49,10 @@ const MOVING: f64 = 10.0;
 /// The time constant of the lag estimate (s): a few seconds of motion.
 const LAG_MEMORY: f64 = 2.0;
 
+/// The least variance of the joints' velocity ((rad/s)^2, summed over the
+/// joints) the lag is estimated from.
+const LAG_MIN_SPREAD: f64 = 1e-6;
+
 /// The time constant of the stiffness estimate's sums (s): longer than a
 /// hand's tremor (about 10 Hz), whose force leads its motion by a quarter
 /// period and so averages out.
@@ -62,8 +76,12 @@ pub struct StabilizerState {
 /// The stabilizer's state.
 #[derive(Clone, Debug)]
 pub(crate) struct Stabilizer {
-    /// The factor on each axis' damping (1: untouched).
+    /// The factor on each axis' damping (1: untouched), and what the
+    /// surface alone needs.
     pub(crate) scale: [f64; 6],
+    surface_scale: [f64; 6],
+    /// The surface stiffness behind `surface_scale` (relaxing with it).
+    surface_stiffness: [f64; 6],
     /// The estimated contact stiffness per axis (N/m, N m/rad), and what it
     /// is estimated from, per axis, for the force against this update's
     /// motion and against the last one's.
@@ -90,11 +108,23 @@ pub(crate) struct Stabilizer {
     last_wrench: Option<Vec6>,
     last_q: Vec<f64>,
     motion: Vec<f64>,
-    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading with
-    /// [`LAG_MEMORY`]: their ratio is the time the measured joints lag the
-    /// command by.
+    /// `sum (q_cmd - q_m) qd_cmd`, `sum qd_cmd^2`, the count, and per
+    /// joint `sum (q_cmd - q_m)` and `sum qd_cmd`, fading with
+    /// [`LAG_MEMORY`]: the covariance over the variance is the time the
+    /// measured joints lag the command by.
     lag_moment: f64,
     lag_weight: f64,
+    lag_count: f64,
+    lag_gap: Vec<f64>,
+    lag_velocity: Vec<f64>,
+    /// That time (s), or NaN while the command has not varied enough.
+    lag_estimate: f64,
+    /// Per axis, the gap between the command and the measured pose less
+    /// its lag share at the last update out of contact, and the sums of the
+    /// deflection's regression on the force, `sum g f` and `sum f^2`
+    /// (fading): the servo's compliance.
+    last_gap: Vec6,
+    compliance: [Regression; 6],
 }
 
 /// One update's view of the arm for the stabilizer.
@@ -106,12 +136,17 @@ pub(crate) struct Observation<'a> {
     pub(crate) period: f64,
     /// The compliance frame's virtual twist, compliance axes.
     pub(crate) twist: Vec6,
+    /// The gap between the last command and the measured joints, as a
+    /// displacement of the compliance frame (compliance axes).
+    pub(crate) gap: Vec6,
 }
 
 impl Stabilizer {
     pub(crate) fn new(dof: usize) -> Self {
         Self {
             scale: [1.0; 6],
+            surface_scale: [1.0; 6],
+            surface_stiffness: [0.0; 6],
             stiffness: [0.0; 6],
             regressions: [[Regression::default(); 6]; 2],
             last_motion: Vec6::zeros(),
@@ -126,12 +161,20 @@ impl Stabilizer {
             motion: vec![0.0; dof],
             lag_moment: 0.0,
             lag_weight: 0.0,
+            lag_count: 0.0,
+            lag_gap: vec![0.0; dof],
+            lag_velocity: vec![0.0; dof],
+            lag_estimate: f64::NAN,
+            last_gap: Vec6::zeros(),
+            compliance: [Regression::default(); 6],
         }
     }
 
     /// Back to untouched (a reset, a re-sync, the stabilizer switched off).
     pub(crate) fn clear(&mut self) {
         self.scale = [1.0; 6];
+        self.surface_scale = [1.0; 6];
+        self.surface_stiffness = [0.0; 6];
         self.stiffness = [0.0; 6];
         self.regressions = [[Regression::default(); 6]; 2];
         self.last_motion = Vec6::zeros();
@@ -140,6 +183,7 @@ impl Stabilizer {
         self.anticipated = Vec6::zeros();
         self.side = [0.0; 6];
         self.last_wrench = None;
+        self.compliance = [Regression::default(); 6];
     }
 
     /// How far the measured joints trail the command (s): the loop's delay
@@ -154,12 +198,17 @@ impl Stabilizer {
         if p.stabilizer_loop_delay > 0.0 {
             return p.stabilizer_loop_delay;
         }
-        let lag = if self.lag_weight > 0.0 {
-            (self.lag_moment / self.lag_weight).clamp(0.0, 1.0)
-        } else {
+        self.measured_lag(period).max(0.5 * period) + 2.0 * period
+    }
+
+    /// How far the measured joints trail the command, as estimated (while
+    /// there is no motion to estimate it by, one period).
+    fn measured_lag(&self, period: f64) -> f64 {
+        if self.lag_estimate.is_nan() {
             period
-        };
-        lag.max(0.5 * period) + 2.0 * period
+        } else {
+            self.lag_estimate
+        }
     }
 
     /// What it is doing.
@@ -177,6 +226,49 @@ impl Stabilizer {
             *s = m - l;
         }
         &self.motion
+    }
+
+    /// The gap between the last command and the measured joints (in the
+    /// buffer [`Self::joint_motion`] uses: one at a time).
+    pub(crate) fn joint_gap(&mut self, q_cmd: &[f64], q_measured: &[f64]) -> &[f64] {
+        for ((s, m), c) in self.motion.iter_mut().zip(q_measured).zip(q_cmd) {
+            *s = c - m;
+        }
+        &self.motion
+    }
+
+    /// Before any contact, an update whose wrench and the last one are
+    /// within the noise on every axis: nothing to observe, only the wrench
+    /// and the joints to remember (free motion pays for no Jacobian
+    /// product). Whether it was such an update.
+    pub(crate) fn quiet(
+        &mut self,
+        p: &Params,
+        wrench: &Vec6,
+        q_measured: &[f64],
+        period: f64,
+    ) -> bool {
+        if self.touched {
+            return false;
+        }
+        let within = |w: &Vec6| {
+            (0..6).all(|i| {
+                let noise = if i >= 3 {
+                    p.stabilizer_torque_noise
+                } else {
+                    p.stabilizer_force_noise
+                };
+                w[i].abs() <= noise
+            })
+        };
+        if !within(wrench) || !self.last_wrench.as_ref().is_none_or(within) {
+            return false;
+        }
+        self.delay = self.loop_delay(p, period);
+        self.last_wrench = Some(*wrench);
+        self.last_q.copy_from_slice(q_measured);
+        self.last_motion = Vec6::zeros();
+        true
     }
 
     /// One update: the lag and the stiffness estimates, and from them the
@@ -212,8 +304,12 @@ impl Stabilizer {
             o.wrench[i].abs() > noise || last[i].abs() > noise
         });
         self.touched |= touching;
+        // The gap less its lag share: the servo's deflection.
+        let deflection = o.gap - o.twist * self.measured_lag(o.period);
         if !self.touched {
             self.last_motion = *dx;
+            // The deflection before any contact, for `series_share`.
+            self.last_gap = deflection;
             return;
         }
         self.index = 0.0;
@@ -233,9 +329,31 @@ impl Stabilizer {
                 floor: MOTION_FLOOR[usize::from(i >= 3)],
             };
             let in_contact = self.estimate_stiffness(i, &axis, &fades);
-            self.set_scale(p, i, in_contact, delay, &fades, o);
+            let compliance = self.servo_compliance(i, &axis, deflection[i], &fades);
+            self.set_scale(p, i, in_contact, delay, compliance, &fades, o);
         }
         self.last_motion = *dx;
+    }
+
+    /// The compliance `c` of the servo along axis `i` (m/N, rad/(N m)), by
+    /// least squares of the deflection `g` (the gap less its lag
+    /// share) since the last update out of contact on the force, over the
+    /// updates in contact (a servo yields by `g - g_0 = -c f`). Levels,
+    /// not changes: the servo's compliance is what it is under a steady
+    /// press; a contact's ringing changes the force quicker than the
+    /// servo's deflection can follow (the arm's inertia is between them).
+    fn servo_compliance(&mut self, i: usize, a: &Axis, deflection: f64, fades: &Fades) -> f64 {
+        let r = &mut self.compliance[i];
+        r.fx *= fades.window;
+        r.xx *= fades.window;
+        if a.force.abs() > a.noise {
+            r.fx += (deflection - self.last_gap[i]) * a.force;
+            r.xx += a.force * a.force;
+        } else {
+            // Out of contact: the deflection the press starts from.
+            self.last_gap[i] = deflection;
+        }
+        (-r.fx / (r.xx + a.noise * a.noise)).max(0.0)
     }
 
     /// The fading factors for `period`, made again only when it or the
@@ -248,9 +366,13 @@ impl Stabilizer {
         self.cached
     }
 
-    /// `sum (q_cmd - q_m) qd_cmd` and `sum qd_cmd^2`, fading, for the
-    /// last command `q_cmd` and its velocity `qd_cmd` (before
-    /// [`Self::observe`], and for the tool's inertia without it).
+    /// The lag's sums, fading, for the last command `q_cmd` and its
+    /// velocity `qd_cmd` (before [`Self::observe`], and for the tool's
+    /// inertia without it), and from them the lag: the covariance of the
+    /// gap `q_cmd - q_m` with the velocity over the velocity's variance.
+    /// A constant gap (a servo's deflection under a steady load) has no
+    /// covariance with anything; while the velocity has varied by less than
+    /// [`LAG_MIN_SPREAD`] there is no estimate.
     pub(crate) fn measure_lag(
         &mut self,
         p: &Params,
@@ -261,12 +383,27 @@ impl Stabilizer {
     ) {
         let fade = self.fades(p, period).lag;
         let (mut moment, mut weight) = (0.0, 0.0);
-        for ((c, m), v) in q_cmd.iter().zip(q_measured).zip(qd_cmd) {
-            moment += (c - m) * v;
+        let count = fade * self.lag_count + 1.0;
+        let (mut cross, mut square) = (0.0, 0.0);
+        let sums = self.lag_gap.iter_mut().zip(self.lag_velocity.iter_mut());
+        for (((c, m), v), (sg, sv)) in q_cmd.iter().zip(q_measured).zip(qd_cmd).zip(sums) {
+            let gap = c - m;
+            moment += gap * v;
             weight += v * v;
+            *sg = fade * *sg + gap;
+            *sv = fade * *sv + v;
+            cross += *sg * *sv;
+            square += *sv * *sv;
         }
         self.lag_moment = fade * self.lag_moment + moment;
         self.lag_weight = fade * self.lag_weight + weight;
+        self.lag_count = count;
+        let spread = self.lag_weight - square / count;
+        self.lag_estimate = if spread > LAG_MIN_SPREAD * count {
+            ((self.lag_moment - cross / count) / spread).clamp(0.0, 1.0)
+        } else {
+            f64::NAN
+        };
     }
 
     /// The contact stiffness along axis `i`; whether the axis is in contact.
@@ -352,13 +489,13 @@ impl Stabilizer {
         i: usize,
         in_contact: bool,
         delay: f64,
+        compliance: f64,
         fades: &Fades,
         o: &Observation<'_>,
     ) {
         let (k, d) = (self.stiffness[i], p.damping[i]);
         let gain = 2.0 * k * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
         if in_contact {
-            self.index = self.index.max(gain);
             self.side[i] = o.wrench[i].signum();
         }
         // Back towards a surface just felt (against the force it pushed
@@ -385,12 +522,27 @@ impl Stabilizer {
         } else {
             1.0
         };
-        let s = &mut self.scale[i];
-        *s = if needed >= *s || !in_contact {
-            needed
+        // What the surface needs holds and relaxes as it did; the servo's
+        // share of the loop acts at once (it is learnt within a few
+        // updates of the touch, when the surface's need is at its highest).
+        let held = &mut self.surface_scale[i];
+        let held_k = &mut self.surface_stiffness[i];
+        (*held, *held_k) = if needed >= *held || !in_contact {
+            (needed, k)
         } else {
-            needed + fades.relax * (*s - needed)
+            (
+                needed + fades.relax * (*held - needed),
+                k + fades.relax * (*held_k - k),
+            )
         };
+        // The share `1 / (1 + k c)` of the surface's stiffness `k` that the
+        // command meets through the servo, a spring in series.
+        let series = 1.0 / (1.0 + *held_k * compliance);
+        if in_contact {
+            self.index = self.index.max(gain * series);
+        }
+        let s = &mut self.scale[i];
+        *s = 1.0 + (*held - 1.0) * series;
         // The motion already commanded but not yet made, `v L` for the lag
         // `L` the measured joints trail the command by, will press `k v L`
         // more into the contact: it is taken as if felt now (a predictor of
@@ -400,7 +552,7 @@ impl Stabilizer {
         // so it is kept below half the damping that acts on this one's,
         // where the iteration is calm.
         let lag = (delay - o.period).max(0.0);
-        let anticipation = (k * lag).min(0.5 * d * *s);
+        let anticipation = (k * series * lag).min(0.5 * d * *s);
         self.anticipated[i] = if in_contact && needed > 1.0 {
             -anticipation * o.twist[i]
         } else {

@@ -161,14 +161,24 @@ impl Controller {
         let Some(wrench) = wrench else {
             return;
         };
+        if self
+            .stabilizer
+            .quiet(&self.params, &wrench, q_measured, period)
+        {
+            return;
+        }
         let dx = self
             .ws
             .reference_twist_of(self.stabilizer.joint_motion(q_measured));
+        let gap = self
+            .ws
+            .reference_twist_of(self.stabilizer.joint_gap(&self.joints.q, q_measured));
         let o = Observation {
             wrench,
             q_measured,
             period,
             twist: self.vm.compliance_twist(&self.ws),
+            gap,
         };
         // The virtual model's masses (with a tool's) for the contact's needs.
         self.stabilizer.observe(&self.model_params, &o, &dx);

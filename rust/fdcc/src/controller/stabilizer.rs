@@ -76,11 +76,9 @@ pub struct StabilizerState {
 /// The stabilizer's state.
 #[derive(Clone, Debug)]
 pub(crate) struct Stabilizer {
-    /// The factor on each axis' damping (1: untouched), and what the
-    /// surface alone needs.
+    /// The factor on each axis' damping (1: untouched).
     pub(crate) scale: [f64; 6],
-    surface_scale: [f64; 6],
-    /// The surface stiffness behind `surface_scale` (relaxing with it).
+    /// The surface stiffness the scale is made for (relaxing in contact).
     surface_stiffness: [f64; 6],
     /// The estimated contact stiffness per axis (N/m, N m/rad), and what it
     /// is estimated from, per axis, for the force against this update's
@@ -145,7 +143,6 @@ impl Stabilizer {
     pub(crate) fn new(dof: usize) -> Self {
         Self {
             scale: [1.0; 6],
-            surface_scale: [1.0; 6],
             surface_stiffness: [0.0; 6],
             stiffness: [0.0; 6],
             regressions: [[Regression::default(); 6]; 2],
@@ -173,7 +170,6 @@ impl Stabilizer {
     /// Back to untouched (a reset, a re-sync, the stabilizer switched off).
     pub(crate) fn clear(&mut self) {
         self.scale = [1.0; 6];
-        self.surface_scale = [1.0; 6];
         self.surface_stiffness = [0.0; 6];
         self.stiffness = [0.0; 6];
         self.regressions = [[Regression::default(); 6]; 2];
@@ -494,7 +490,6 @@ impl Stabilizer {
         o: &Observation<'_>,
     ) {
         let (k, d) = (self.stiffness[i], p.damping[i]);
-        let gain = 2.0 * k * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
         if in_contact {
             self.side[i] = o.wrench[i].signum();
         }
@@ -503,6 +498,22 @@ impl Stabilizer {
         // not come back at full speed. Any other motion out of contact is
         // free motion, never slowed.
         let towards = self.side[i] * o.twist[i] < 0.0;
+        // The stiffness the damping is made for: up at once; in contact it
+        // relaxes to a lower estimate with `relax_time` (what a contact
+        // needed to be calm, it needs while it stays calm).
+        let held = &mut self.surface_stiffness[i];
+        *held = if k >= *held || !in_contact {
+            k
+        } else {
+            k + fades.relax * (*held - k)
+        };
+        // The command meets the surface through the servo, a spring in
+        // series: the loop's stiffness is `k / (1 + k c)`.
+        let k_loop = *held / (1.0 + *held * compliance);
+        let gain = 2.0 * k_loop * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
+        if in_contact {
+            self.index = self.index.max(gain);
+        }
         // A heavy virtual end effector (a tool's inertia on it) on the
         // contact is a mass on a spring: critically damped at `2 sqrt(k m)`.
         let mass = if i < 3 {
@@ -510,11 +521,7 @@ impl Stabilizer {
         } else {
             p.end_effector_inertia[i - 3]
         };
-        let critical = if k > 0.0 {
-            2.0 * (k * mass).sqrt() / d.max(f64::MIN_POSITIVE)
-        } else {
-            0.0
-        };
+        let critical = 2.0 * (k_loop * mass).sqrt() / d.max(f64::MIN_POSITIVE);
         let needed = if in_contact || towards {
             (p.stabilizer_margin * gain)
                 .max(critical)
@@ -522,27 +529,7 @@ impl Stabilizer {
         } else {
             1.0
         };
-        // What the surface needs holds and relaxes as it did; the servo's
-        // share of the loop acts at once (it is learnt within a few
-        // updates of the touch, when the surface's need is at its highest).
-        let held = &mut self.surface_scale[i];
-        let held_k = &mut self.surface_stiffness[i];
-        (*held, *held_k) = if needed >= *held || !in_contact {
-            (needed, k)
-        } else {
-            (
-                needed + fades.relax * (*held - needed),
-                k + fades.relax * (*held_k - k),
-            )
-        };
-        // The share `1 / (1 + k c)` of the surface's stiffness `k` that the
-        // command meets through the servo, a spring in series.
-        let series = 1.0 / (1.0 + *held_k * compliance);
-        if in_contact {
-            self.index = self.index.max(gain * series);
-        }
-        let s = &mut self.scale[i];
-        *s = 1.0 + (*held - 1.0) * series;
+        self.scale[i] = needed;
         // The motion already commanded but not yet made, `v L` for the lag
         // `L` the measured joints trail the command by, will press `k v L`
         // more into the contact: it is taken as if felt now (a predictor of
@@ -552,7 +539,7 @@ impl Stabilizer {
         // so it is kept below half the damping that acts on this one's,
         // where the iteration is calm.
         let lag = (delay - o.period).max(0.0);
-        let anticipation = (k * series * lag).min(0.5 * d * *s);
+        let anticipation = (k_loop * lag).min(0.5 * d * needed);
         self.anticipated[i] = if in_contact && needed > 1.0 {
             -anticipation * o.twist[i]
         } else {

@@ -131,7 +131,7 @@ class Cell:
             tcp.mass = options.tool_mass
             tcp.ipos = [0.0, 0.0, 0.0]
             # A compact 5 kg block: 0.1 m cube's inertia.
-            tcp.inertia = [options.tool_mass * 0.01 / 6.0] * 3
+            tcp.fullinertia = [options.tool_mass * 0.01 / 6.0] * 3 + [0.0] * 3
         table = options.table
         mujoco_contact = table is not None and table.contact == "mujoco"
         if table is not None and table.contact not in ("penalty", "mujoco"):

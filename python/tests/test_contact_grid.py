@@ -1,0 +1,105 @@
+"""The contact grid in MuJoCo (python/examples/contact_grid.py), its part
+for CI: the compliant (2e4 N m/rad) and stiff (1e6 N m/rad) joint servo rows
+at 125 Hz, surfaces 1e4 to 1e6 N/m, dead time 0 to 2 cycles, MuJoCo's own
+contact and the penalty spring, the stabilizer on and off (72 presses). The
+whole grid (288 presses, 500 Hz and 1e7 N/m too) is
+``python python/examples/contact_grid.py``; docs/contact.md has its table."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import contact_grid as grid
+from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell, CellOptions, Table
+
+
+@pytest.fixture(scope="module")
+def results():
+    cases = grid.grid(servos=(2e4, 1e6), surfaces=(1e4, 1e5, 1e6), rates=(125.0,))
+    out = grid.run_all(cases, processes=2)
+    report = Path(os.environ.get("FDCC_MUJOCO_REPORT", Path(__file__).resolve().parents[2] / "build" / "mujoco-report"))
+    grid.write(out, report)
+    return {c: v for c, v, _ in out}
+
+
+def verdicts(results, **match):
+    return {c: v for c, v in results.items() if all(getattr(c, k) == x for k, x in match.items())}
+
+
+@pytest.mark.parametrize("surface", [1e4, 1e5, 1e6, 1e7])
+def test_mujocos_contact_is_as_stiff_as_the_surface_it_stands_for(surface):
+    # A steady 20 N press on MuJoCo's own contact: the depth is F / k.
+    p = grid.params(grid.Case(2e4, surface, 0, 125.0, "mujoco", False))
+    probe = Cell(UR10, UR10_TOOL_DOWN, p)
+    table = Table(z=float(probe.tool_point()[2]) - grid.GAP, stiffness=surface, friction=0.0, contact="mujoco",
+                  impedance=grid.IMPEDANCE)
+    cell = Cell(UR10, UR10_TOOL_DOWN, p, CellOptions(kp=2e4, table=table))
+    cell.ctrl.set_target_wrench([0.0, 0.0, grid.FORCE, 0.0, 0.0, 0.0])
+    for _ in range(int(4.0 * 125)):
+        cell.step()
+    depth = table.z - cell.tool_point()[2]
+    force = cell.log.contact_mean[-1]
+    assert abs(force - grid.FORCE) < 0.01 * grid.FORCE, force
+    assert abs(force / depth - surface) < 0.01 * surface, (force / depth, surface)
+
+
+def test_the_frozen_command_holds_still_on_mujocos_contact():
+    # Friction off: with the commands frozen in contact MuJoCo's own
+    # contact settles by itself (no chatter of its own to blame on the
+    # controller).
+    case = grid.Case(1e6, 1e6, 1, 125.0, "mujoco", True)
+    cell = grid.cell_for(case)
+    cell.ctrl.set_target_wrench([0.0, 0.0, grid.FORCE, 0.0, 0.0, 0.0])
+    for _ in range(250):
+        cell.step()
+    for _ in range(125):
+        cell.step(frozen=True)
+    last = np.array(cell.log.contact_mean[-60:])
+    assert last.min() > 0.0 and np.ptp(last) < 0.05, (last.min(), np.ptp(last))
+
+
+def test_a_compliant_servo_is_calm_everywhere_with_and_without_the_stabilizer(results):
+    for c, v in verdicts(results, servo=2e4).items():
+        assert v.calm, (c, v)
+
+
+def test_the_stabilizer_calms_every_stiff_servo_press_on_the_penalty_surface(results):
+    on = verdicts(results, servo=1e6, contact="penalty", stabilizer=True)
+    off = verdicts(results, servo=1e6, contact="penalty", stabilizer=False)
+    calm_on = sum(v.calm for v in on.values())
+    # Without it most of these presses bounce.
+    assert sum(v.calm for v in off.values()) <= 6, off
+    # One marginal cell (1e6 N/m, no dead time) rings by 1.5 N: docs/contact.md.
+    assert calm_on >= 8, on
+    for c, v in on.items():
+        assert not v.lost and abs(v.mean - grid.FORCE) < grid.BAND, (c, v)
+
+
+def test_with_the_stabilizer_no_press_loses_contact_or_force_that_it_kept_without(results):
+    # Do no harm, cell by cell: contact lost only where it is lost without
+    # the stabilizer too, the steady force no further from 20 N, the first
+    # impact no harder (10 %); settling no later on the penalty surface
+    # (a cycle and 50 ms of slack). docs/contact.md lists the MuJoCo-contact
+    # cells that settle later (the stiff servo on 1e4 N/m).
+    for c, on in results.items():
+        if not c.stabilizer:
+            continue
+        off = results[grid.Case(c.servo, c.surface, c.delay, c.rate, c.contact, False, c.tool_mass, c.impedance)]
+        assert not (on.lost and not off.lost), (c, on, off)
+        assert abs(on.mean - grid.FORCE) <= abs(off.mean - grid.FORCE) + 0.15, (c, on, off)
+        assert on.peak <= 1.1 * off.peak, (c, on, off)
+        if c.contact == "penalty":
+            assert on.settle <= off.settle + 1.0 / c.rate + 0.05, (c, on, off)
+
+
+def test_the_grid_writes_its_table_and_figure(results):
+    report = Path(os.environ.get("FDCC_MUJOCO_REPORT", Path(__file__).resolve().parents[2] / "build" / "mujoco-report"))
+    text = (report / "contact_grid.md").read_text()
+    assert "| 2e+04 | 125 | mujoco | on |" in text
+    assert (report / "contact_grid.png").stat().st_size > 20_000
+    rows = (report / "contact_grid.csv").read_text().splitlines()
+    assert len(rows) == 1 + len(results)

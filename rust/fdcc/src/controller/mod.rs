@@ -13,6 +13,7 @@ mod cartesian_limits;
 mod constants;
 mod features;
 mod joint_limits;
+mod lag;
 mod null_space;
 mod pd;
 mod posture;

@@ -31,6 +31,7 @@
 //! Hz, are untouched. Once the force along an axis is gone its damping
 //! relaxes back with `relax_time`.
 
+use super::lag::LagEstimate;
 use crate::params::Params;
 use crate::spatial::{Vec6, ang, join, lin};
 
@@ -48,10 +49,6 @@ const MOVING: f64 = 10.0;
 
 /// The time constant of the lag estimate (s): a few seconds of motion.
 const LAG_MEMORY: f64 = 2.0;
-
-/// The least variance of the joints' velocity ((rad/s)^2, summed over the
-/// joints) the lag is estimated from.
-const LAG_MIN_SPREAD: f64 = 1e-6;
 
 /// The time constant of the stiffness estimate's sums (s): longer than a
 /// hand's tremor (about 10 Hz), whose force leads its motion by a quarter
@@ -106,23 +103,16 @@ pub(crate) struct Stabilizer {
     last_wrench: Option<Vec6>,
     last_q: Vec<f64>,
     motion: Vec<f64>,
-    /// `sum (q_cmd - q_m) qd_cmd`, `sum qd_cmd^2`, the count, and per
-    /// joint `sum (q_cmd - q_m)` and `sum qd_cmd`, fading with
-    /// [`LAG_MEMORY`]: the covariance over the variance is the time the
-    /// measured joints lag the command by.
-    lag_moment: f64,
-    lag_weight: f64,
-    lag_count: f64,
-    lag_gap: Vec<f64>,
-    lag_velocity: Vec<f64>,
-    /// That time (s), or NaN while the command has not varied enough.
-    lag_estimate: f64,
+    /// How far the measured joints trail the command, fading with
+    /// [`LAG_MEMORY`].
+    lag: LagEstimate,
     /// Per axis, the gap between the command and the measured pose less
     /// its lag share at the last update out of contact, and the sums of the
     /// deflection's regression on the force, `sum g f` and `sum f^2`
     /// (fading): the servo's compliance.
     last_gap: Vec6,
     compliance: [Regression; 6],
+    servo_compliance: [f64; 6],
 }
 
 /// One update's view of the arm for the stabilizer.
@@ -156,14 +146,10 @@ impl Stabilizer {
             last_wrench: None,
             last_q: vec![0.0; dof],
             motion: vec![0.0; dof],
-            lag_moment: 0.0,
-            lag_weight: 0.0,
-            lag_count: 0.0,
-            lag_gap: vec![0.0; dof],
-            lag_velocity: vec![0.0; dof],
-            lag_estimate: f64::NAN,
+            lag: LagEstimate::new(dof),
             last_gap: Vec6::zeros(),
             compliance: [Regression::default(); 6],
+            servo_compliance: [0.0; 6],
         }
     }
 
@@ -180,6 +166,7 @@ impl Stabilizer {
         self.side = [0.0; 6];
         self.last_wrench = None;
         self.compliance = [Regression::default(); 6];
+        self.servo_compliance = [0.0; 6];
     }
 
     /// How far the measured joints trail the command (s): the loop's delay
@@ -200,11 +187,7 @@ impl Stabilizer {
     /// How far the measured joints trail the command, as estimated (while
     /// there is no motion to estimate it by, one period).
     fn measured_lag(&self, period: f64) -> f64 {
-        if self.lag_estimate.is_nan() {
-            period
-        } else {
-            self.lag_estimate
-        }
+        self.lag.value().unwrap_or(period)
     }
 
     /// What it is doing.
@@ -325,20 +308,20 @@ impl Stabilizer {
                 floor: MOTION_FLOOR[usize::from(i >= 3)],
             };
             let in_contact = self.estimate_stiffness(i, &axis, &fades);
-            let compliance = self.servo_compliance(i, &axis, deflection[i], &fades);
-            self.set_scale(p, i, in_contact, delay, compliance, &fades, o);
+            self.estimate_compliance(i, &axis, deflection[i], &fades);
+            self.set_scale(p, i, in_contact, delay, &fades, o);
         }
         self.last_motion = *dx;
     }
 
-    /// The compliance `c` of the servo along axis `i` (m/N, rad/(N m)), by
+    /// The servo's compliance `c` along axis `i` (m/N, rad/(N m)), by
     /// least squares of the deflection `g` (the gap less its lag
     /// share) since the last update out of contact on the force, over the
     /// updates in contact (a servo yields by `g - g_0 = -c f`). Levels,
     /// not changes: the servo's compliance is what it is under a steady
     /// press; a contact's ringing changes the force quicker than the
     /// servo's deflection can follow (the arm's inertia is between them).
-    fn servo_compliance(&mut self, i: usize, a: &Axis, deflection: f64, fades: &Fades) -> f64 {
+    fn estimate_compliance(&mut self, i: usize, a: &Axis, deflection: f64, fades: &Fades) {
         let r = &mut self.compliance[i];
         r.fx *= fades.window;
         r.xx *= fades.window;
@@ -349,7 +332,7 @@ impl Stabilizer {
             // Out of contact: the deflection the press starts from.
             self.last_gap[i] = deflection;
         }
-        (-r.fx / (r.xx + a.noise * a.noise)).max(0.0)
+        self.servo_compliance[i] = (-r.fx / (r.xx + a.noise * a.noise)).max(0.0);
     }
 
     /// The fading factors for `period`, made again only when it or the
@@ -362,13 +345,9 @@ impl Stabilizer {
         self.cached
     }
 
-    /// The lag's sums, fading, for the last command `q_cmd` and its
+    /// The lag estimate's update for the last command `q_cmd` and its
     /// velocity `qd_cmd` (before [`Self::observe`], and for the tool's
-    /// inertia without it), and from them the lag: the covariance of the
-    /// gap `q_cmd - q_m` with the velocity over the velocity's variance.
-    /// A constant gap (a servo's deflection under a steady load) has no
-    /// covariance with anything; while the velocity has varied by less than
-    /// [`LAG_MIN_SPREAD`] there is no estimate.
+    /// inertia without it).
     pub(crate) fn measure_lag(
         &mut self,
         p: &Params,
@@ -378,28 +357,7 @@ impl Stabilizer {
         period: f64,
     ) {
         let fade = self.fades(p, period).lag;
-        let (mut moment, mut weight) = (0.0, 0.0);
-        let count = fade * self.lag_count + 1.0;
-        let (mut cross, mut square) = (0.0, 0.0);
-        let sums = self.lag_gap.iter_mut().zip(self.lag_velocity.iter_mut());
-        for (((c, m), v), (sg, sv)) in q_cmd.iter().zip(q_measured).zip(qd_cmd).zip(sums) {
-            let gap = c - m;
-            moment += gap * v;
-            weight += v * v;
-            *sg = fade * *sg + gap;
-            *sv = fade * *sv + v;
-            cross += *sg * *sv;
-            square += *sv * *sv;
-        }
-        self.lag_moment = fade * self.lag_moment + moment;
-        self.lag_weight = fade * self.lag_weight + weight;
-        self.lag_count = count;
-        let spread = self.lag_weight - square / count;
-        self.lag_estimate = if spread > LAG_MIN_SPREAD * count {
-            ((self.lag_moment - cross / count) / spread).clamp(0.0, 1.0)
-        } else {
-            f64::NAN
-        };
+        self.lag.add(fade, q_cmd, q_measured, qd_cmd);
     }
 
     /// The contact stiffness along axis `i`; whether the axis is in contact.
@@ -485,7 +443,6 @@ impl Stabilizer {
         i: usize,
         in_contact: bool,
         delay: f64,
-        compliance: f64,
         fades: &Fades,
         o: &Observation<'_>,
     ) {
@@ -509,7 +466,7 @@ impl Stabilizer {
         };
         // The command meets the surface through the servo, a spring in
         // series: the loop's stiffness is `k / (1 + k c)`.
-        let k_loop = *held / (1.0 + *held * compliance);
+        let k_loop = *held / (1.0 + *held * self.servo_compliance[i]);
         let gain = 2.0 * k_loop * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
         if in_contact {
             self.index = self.index.max(gain);

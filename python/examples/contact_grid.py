@@ -48,6 +48,10 @@ RIPPLE = 1.0  # N
 SETTLED = (1.0, 3.0)  # s after the touch
 KEEP_CONTACT = 0.2  # s after the touch
 APPROACH_LIMIT = 2.0  # s: no touch by then is a failed cell
+# The surface's damping per stiffness (s), as `fdcc stability`'s plant has
+# it (SURFACE_DAMPING in rust/fdcc-cli/src/stability/mod.rs): the same
+# surface in both models.
+SURFACE_DAMPING = 2e-4
 
 SERVOS = (2e4, 1e5, 1e6)
 SURFACES = (1e4, 1e5, 1e6, 1e7)
@@ -98,8 +102,9 @@ def params(case: Case) -> fdcc.Params:
 def cell_for(case: Case) -> Cell:
     tool = case.tool_mass if case.tool_mass > 0.0 else None
     probe = Cell(UR10, UR10_TOOL_DOWN, params(case), CellOptions(tool_mass=tool))
-    table = Table(z=float(probe.tool_point()[2]) - GAP, stiffness=case.surface, friction=0.0,
-                  contact=case.contact, impedance=case.impedance)
+    table = Table(z=float(probe.tool_point()[2]) - GAP, stiffness=case.surface,
+                  damping=SURFACE_DAMPING * case.surface, friction=0.0, contact=case.contact,
+                  impedance=case.impedance)
     options = CellOptions(rate=case.rate, kp=case.servo, delay=case.delay, table=table, tool_mass=tool)
     return Cell(UR10, UR10_TOOL_DOWN, params(case), options)
 
@@ -285,6 +290,56 @@ def plot(results, out: Path) -> None:
     save(fig, out, "contact_grid.png")
 
 
+def word(v: Verdict) -> str:
+    """The class ``fdcc stability`` gives a press: bounces (contact lost
+    after 0.2 s), rings (never within 10 % for good), settled."""
+    if not v.touched:
+        return "no contact"
+    if v.lost:
+        return "bounces"
+    return "rings" if math.isinf(v.settle) else "settled"
+
+
+def reconcile(results, stability_csv: Path) -> str:
+    """The stiff servo's cells (1e6 N m/rad) against the same cells of
+    ``fdcc stability``'s servo arm (its CSV): one class per model, and how
+    many cells the plant and each MuJoCo contact model agree on."""
+    plant = {}
+    with open(stability_csv) as f:
+        for row in csv.DictReader(f):
+            law = int(float(row["controller"]))
+            if law > 1 or float(row["servo lag [ms] (0: stiff servo)"]) != 0.0:
+                continue
+            lost = float(row["contact lost"]) != 0.0
+            touched = float(row["touch [s]"]) >= 0.0
+            settled = float(row["settled after [s] (-1: never)"]) >= 0.0
+            cls = "no contact" if not touched else "bounces" if lost else "settled" if settled else "rings"
+            key = (float(row["rate [Hz]"]), int(float(row["dead time [cycles]"])), float(row["surface stiffness [N/m]"]),
+                   law == 1)
+            plant[key] = cls
+    lines = ["| rate [Hz] | dead time | surface [N/m] | stabilizer | our plant | MuJoCo penalty | MuJoCo contact |",
+             "|---|---|---|---|---|---|---|"]
+    agree = {"penalty": [0, 0], "mujoco": [0, 0]}
+    by = {(c.rate, c.delay, c.surface, c.stabilizer, c.contact): v for c, v in results.items() if c.servo == 1e6}
+    for (rate, delay, surface, on, contact), v in sorted(by.items()):
+        if contact != "penalty":
+            continue
+        ours = plant.get((rate, delay, surface, on))
+        if ours is None:
+            continue
+        other = by.get((rate, delay, surface, on, "mujoco"))
+        classes = {"penalty": word(v), "mujoco": word(other) if other else "-"}
+        for name, cls in classes.items():
+            agree[name][0] += cls == ours
+            agree[name][1] += 1
+        lines.append(f"| {rate:.0f} | {delay} | {surface:.0e} | {'on' if on else 'off'} | {ours} | "
+                     f"{classes['penalty']} | {classes['mujoco']} |")
+    lines.append("")
+    for name, (same, n) in agree.items():
+        lines.append(f"Our plant and MuJoCo's {name} contact agree on {same} of {n} cells.")
+    return "\n".join(lines) + "\n"
+
+
 def parse(values: str, kind=float):
     return tuple(kind(float(v)) if kind is int else kind(v) for v in values.split(","))
 
@@ -300,12 +355,18 @@ def main(argv=None) -> int:
     a.add_argument("--tool-mass", type=float, default=0.0)
     a.add_argument("--impedance", type=float, default=IMPEDANCE)
     a.add_argument("--processes", type=int, default=2)
+    a.add_argument("--reconcile", type=Path, default=None,
+                   help="stability_map.csv of `fdcc stability`: the stiff servo's cells side by side")
     args = a.parse_args(argv)
     cases = grid(parse(args.servo), parse(args.surface), parse(args.delay, int), parse(args.rate),
                  tuple(args.contact.split(",")), tool_mass=args.tool_mass, impedance=args.impedance)
     results = run_all(cases, args.processes)
     write(results, Path(args.out))
     print(summary(results))
+    if args.reconcile is not None:
+        text = reconcile({c: v for c, v, _ in results}, args.reconcile)
+        (Path(args.out) / "reconcile.md").write_text(text)
+        print(text)
     return 0
 
 

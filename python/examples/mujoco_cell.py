@@ -88,6 +88,10 @@ SPHERE = 0.002  # m, the radius of the tool point's contact sphere
 class CellOptions:
     rate: float = 125.0  # control rate, Hz
     kp: float = 1e6  # joint loop stiffness, N m/rad
+    damping_ratio: float = 1.0  # of each joint loop on its inertia
+    # The sensor: the mean of the cycle's physics steps (an anti-aliasing
+    # filter), or False: the last step's reading (a sample).
+    sensor_mean: bool = True
     armature: float = 0.1  # reflected motor inertia, kg m^2
     delay: int = 1  # dead time, control cycles
     steps_per_loop_period: int = 20
@@ -173,7 +177,7 @@ class Cell:
         # Critical damping of each joint loop on its inertia; the step from
         # the fastest loop.
         inertia = np.diag(full_inertia(m, d))
-        kv = 2.0 * np.sqrt(options.kp * inertia)
+        kv = 2.0 * options.damping_ratio * np.sqrt(options.kp * inertia)
         for i in range(m.nu):
             m.actuator_biasprm[i, 2] = -kv[i]
         period = 1.0 / options.rate
@@ -307,7 +311,7 @@ class Cell:
                 self._contact = self._mujoco_contact_force()
             forces[k] = self._contact
             acc += self._sensor_sample()
-        self.reading = acc / self.substeps
+        self.reading = acc / self.substeps if self.o.sensor_mean else self._sensor_sample()
         self.log.contact_mean.append(float(forces.mean()))
         self.log.contact_min.append(float(forces.min()))
         self.log.contact_max.append(float(forces.max()))

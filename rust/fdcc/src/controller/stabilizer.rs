@@ -309,7 +309,7 @@ impl Stabilizer {
             };
             let in_contact = self.estimate_stiffness(i, &axis, &fades);
             self.estimate_compliance(i, &axis, deflection[i], &fades);
-            self.set_scale(p, i, in_contact, delay, &fades, o);
+            self.set_scale(p, i, in_contact, &axis, &fades, o);
         }
         self.last_motion = *dx;
     }
@@ -442,11 +442,11 @@ impl Stabilizer {
         p: &Params,
         i: usize,
         in_contact: bool,
-        delay: f64,
+        a: &Axis,
         fades: &Fades,
         o: &Observation<'_>,
     ) {
-        let (k, d) = (self.stiffness[i], p.damping[i]);
+        let (k, d, delay) = (self.stiffness[i], p.damping[i], self.delay);
         if in_contact {
             self.side[i] = o.wrench[i].signum();
         }
@@ -456,13 +456,17 @@ impl Stabilizer {
         // free motion, never slowed.
         let towards = self.side[i] * o.twist[i] < 0.0;
         // The stiffness the damping is made for: up at once; in contact it
-        // relaxes to a lower estimate with `relax_time` (what a contact
-        // needed to be calm, it needs while it stays calm).
+        // relaxes to a lower estimate with `relax_time` only while the
+        // contact moves (what a calm contact needed, it needs: relaxed, it
+        // rings again).
+        let moving = a.motion.abs() > MOVING * a.floor;
         let held = &mut self.surface_stiffness[i];
         *held = if k >= *held || !in_contact {
             k
-        } else {
+        } else if moving {
             k + fades.relax * (*held - k)
+        } else {
+            *held
         };
         // The command meets the surface through the servo, a spring in
         // series: the loop's stiffness is `k / (1 + k c)`.

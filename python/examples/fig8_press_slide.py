@@ -27,19 +27,23 @@ SLIDING = (4.0, 8.0)  # s
 DURATION = 17.0  # s
 
 
-def params() -> fdcc.Params:
+def params(exact: bool = True, stabilizer: bool = True) -> fdcc.Params:
     p = fdcc.Params()
     for axis in "xyz":
         p[f"damping/trans_{axis}"] = 900.0
-    p["exact_force_control"] = 1.0
+    p["exact_force_control"] = 1.0 if exact else 0.0
     p["hand_frame_control"] = 1.0
+    p["stabilizer/enabled"] = 1.0 if stabilizer else 0.0
     return p
 
 
-def run(out_dir: str | None = None) -> dict:
-    probe = Cell(UR10, UR10_TOOL_DOWN, params())
+def run(out_dir: str | None = None, servo: float = 1e6, exact: bool = True, stabilizer: bool = True) -> dict:
+    """The press and slide; ``servo`` the joint servos' stiffness (N m/rad),
+    ``exact`` exact force control (else the spring's share stays in the
+    force), ``stabilizer`` on or off."""
+    probe = Cell(UR10, UR10_TOOL_DOWN, params(exact, stabilizer))
     table = Table(z=float(probe.tool_point()[2]) - GAP)
-    cell = Cell(UR10, UR10_TOOL_DOWN, params(), CellOptions(table=table))
+    cell = Cell(UR10, UR10_TOOL_DOWN, params(exact, stabilizer), CellOptions(kp=servo, table=table))
     start, quat = cell.ctrl.target_pose()
     # The tool points down: its x axis is the slide's direction.
     r = rotation(quat)

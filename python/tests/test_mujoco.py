@@ -60,3 +60,18 @@ def test_fig8_presses_exactly_20_n_while_sliding(report):
 def test_a_policy_loop_streams_targets():
     r = policy.run(laps=1)
     assert r["worst_lag"] < 0.01
+
+
+@pytest.mark.parametrize("exact", [True, False])
+def test_fig8_on_a_compliant_servo_holds_with_the_stabilizer_what_it_holds_without(exact):
+    # A compliant joint servo (2e4 N m/rad) with friction: the stabilizer
+    # must not bias the press (exact force control: 20 N; the plain press:
+    # what the spring explains) nor the force while sliding.
+    off = fig8_press_slide.run(None, servo=2e4, exact=exact, stabilizer=False)
+    on = fig8_press_slide.run(None, servo=2e4, exact=exact, stabilizer=True)
+    assert abs(on["mean_settled"] - off["mean_settled"]) < 0.1, (on["mean_settled"], off["mean_settled"])
+    assert on["worst_while_sliding"] < off["worst_while_sliding"] + 0.5, (on["worst_while_sliding"],
+                                                                         off["worst_while_sliding"])
+    assert not on["lost_after_touch"]
+    if exact:
+        assert abs(on["mean_settled"] - fig8_press_slide.FORCE) < 0.2

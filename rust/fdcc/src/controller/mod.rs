@@ -224,6 +224,11 @@ struct SensorInput {
     frame: FrameId,
     raw: Vec6,
     bias: Vec6,
+    /// Stage 3's wrench as the stabilizer formed it before the steps, and
+    /// whether the first step may take it (its kinematics hold): formed
+    /// once, not twice.
+    formed: Vec6,
+    formed_valid: bool,
 }
 
 impl Controller {
@@ -280,6 +285,8 @@ impl Controller {
             sensor: SensorInput {
                 frame: sensor,
                 raw: Vec6::zeros(),
+                formed: Vec6::zeros(),
+                formed_valid: false,
                 bias: Vec6::zeros(),
             },
             pd: PdFilter::default(),

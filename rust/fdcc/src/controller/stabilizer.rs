@@ -106,6 +106,8 @@ pub(crate) struct Stabilizer {
     /// How far the measured joints trail the command, fading with
     /// [`LAG_MEMORY`].
     lag: LagEstimate,
+    /// Whether the last wrench was within the noise on every axis.
+    last_quiet: bool,
     /// Per axis, the gap between the command and the measured pose less
     /// its lag share at the last update out of contact, and the sums of the
     /// deflection's regression on the force, `sum g f` and `sum f^2`
@@ -147,6 +149,7 @@ impl Stabilizer {
             last_q: vec![0.0; dof],
             motion: vec![0.0; dof],
             lag: LagEstimate::new(dof),
+            last_quiet: true,
             last_gap: Vec6::zeros(),
             compliance: [Regression::default(); 6],
             servo_compliance: [0.0; 6],
@@ -165,6 +168,7 @@ impl Stabilizer {
         self.anticipated = Vec6::zeros();
         self.side = [0.0; 6];
         self.last_wrench = None;
+        self.last_quiet = true;
         self.compliance = [Regression::default(); 6];
         self.servo_compliance = [0.0; 6];
     }
@@ -230,17 +234,11 @@ impl Stabilizer {
         if self.touched {
             return false;
         }
-        let within = |w: &Vec6| {
-            (0..6).all(|i| {
-                let noise = if i >= 3 {
-                    p.stabilizer_torque_noise
-                } else {
-                    p.stabilizer_force_noise
-                };
-                w[i].abs() <= noise
-            })
-        };
-        if !within(wrench) || !self.last_wrench.as_ref().is_none_or(within) {
+        let within = lin(wrench).amax() <= p.stabilizer_force_noise
+            && ang(wrench).amax() <= p.stabilizer_torque_noise;
+        let quiet = within && self.last_quiet;
+        self.last_quiet = within;
+        if !quiet {
             return false;
         }
         self.delay = self.loop_delay(p, period);

@@ -36,7 +36,11 @@ impl Controller {
     pub(super) fn step<const EXTRAS: bool>(&mut self, dt: f64, near_limits: bool) {
         // 1. Pose and twist of the compliance frame from the virtual state
         // (the ones the last update ended with, if q and qd did not change).
+        // The sensor wrench the stabilizer formed at these kinematics, if
+        // they still hold.
+        let mut formed = std::mem::take(&mut self.sensor.formed_valid);
         if !self.kinematics.fresh {
+            formed = false;
             if EXTRAS {
                 self.refresh_kinematics();
             } else {
@@ -59,7 +63,7 @@ impl Controller {
         let rt = self.ws.base_in_reference().rot;
         // 2. to 5.: impedance, admittance, force control, exact force control.
         let twist_c = self.vm.compliance_twist(&self.ws);
-        let w = self.wrenches::<EXTRAS>(&twist_c);
+        let w = self.wrenches::<EXTRAS>(&twist_c, formed);
         let explicit_c = w.explicit();
         // 6. PD on the net wrench (eq. 13).
         let coriolis_c = ang(&twist_c).cross(&lin(&twist_c));
@@ -91,9 +95,9 @@ impl Controller {
 
     /// Stages 2 to 5 at the kinematics in `ws` (the base's pose in the
     /// compliance frame: `R^T`, `-R^T p`), with the compliance frame's twist
-    /// `twist_c`.
+    /// `twist_c` and stage 3's sensor wrench if `formed` already.
     #[inline]
-    fn wrenches<const EXTRAS: bool>(&self, twist_c: &Vec6) -> Wrenches {
+    fn wrenches<const EXTRAS: bool>(&self, twist_c: &Vec6, formed: bool) -> Wrenches {
         let p = &self.params;
         let base = self.ws.base_in_reference();
         let rt = &base.rot;
@@ -106,7 +110,11 @@ impl Controller {
         }
         let damper_explicit = wrenches::damper_explicit(&self.consts.damping, twist_c);
         // 3. Admittance.
-        let sensor = self.sensor_in_compliance() + self.stabilizer.anticipated;
+        let sensor = if formed {
+            self.sensor.formed
+        } else {
+            self.sensor_in_compliance()
+        } + self.stabilizer.anticipated;
         // 4. Force control: the target wrench in compliance axes.
         let target = wrenches::target_in_compliance(&self.target.wrench, p.hand_frame_control, rt);
         // 5. Exact force control (eqs. 9-12).

@@ -161,6 +161,12 @@ impl Controller {
         let Some(wrench) = wrench else {
             return;
         };
+        // The first step's stage 3 at these kinematics (the tool's inertia
+        // share changes it above, so only without it).
+        if !self.features.tool_inertia {
+            self.sensor.formed = wrench;
+            self.sensor.formed_valid = true;
+        }
         if self
             .stabilizer
             .quiet(&self.params, &wrench, q_measured, period)

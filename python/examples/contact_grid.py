@@ -31,7 +31,7 @@ import csv
 import math
 import sys
 from dataclasses import asdict, dataclass
-from multiprocessing import Pool
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -101,7 +101,9 @@ def params(case: Case) -> fdcc.Params:
 
 def cell_for(case: Case) -> Cell:
     tool = case.tool_mass if case.tool_mass > 0.0 else None
-    probe = Cell(UR10, UR10_TOOL_DOWN, params(case), CellOptions(tool_mass=tool))
+    # The same cell without the table: where its tool point rests.
+    probe = Cell(UR10, UR10_TOOL_DOWN, params(case),
+                 CellOptions(rate=case.rate, kp=case.servo, delay=case.delay, tool_mass=tool))
     table = Table(z=float(probe.tool_point()[2]) - GAP, stiffness=case.surface,
                   damping=SURFACE_DAMPING * case.surface, friction=0.0, contact=case.contact,
                   impedance=case.impedance)
@@ -167,11 +169,13 @@ def grid(servos=SERVOS, surfaces=SURFACES, delays=DELAYS, rates=RATES, contacts=
             for r in rates for c in contacts for on in stabilizer]
 
 
-def run_all(cases: list[Case], processes: int = 2) -> list[tuple[Case, Verdict, dict]]:
+def run_all(cases: list[Case], processes: int = 2, timeout: float = 1800.0) -> list[tuple[Case, Verdict, dict]]:
+    """Every case, in ``processes`` worker processes (a worker that dies
+    fails the run instead of hanging it)."""
     if processes <= 1:
         return [run(c) for c in cases]
-    with Pool(processes) as pool:
-        return pool.map(run, cases, chunksize=1)
+    with ProcessPoolExecutor(processes) as pool:
+        return list(pool.map(run, cases, timeout=timeout))
 
 
 def worse(on: Verdict, off: Verdict, period: float) -> str:

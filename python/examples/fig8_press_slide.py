@@ -41,7 +41,7 @@ def run(out_dir: str | None = None, servo: float = 1e6, exact: bool = True, stab
     """The press and slide; ``servo`` the joint servos' stiffness (N m/rad),
     ``exact`` exact force control (else the spring's share stays in the
     force), ``stabilizer`` on or off."""
-    probe = Cell(UR10, UR10_TOOL_DOWN, params(exact, stabilizer))
+    probe = Cell(UR10, UR10_TOOL_DOWN, params(exact, stabilizer), CellOptions(kp=servo))
     table = Table(z=float(probe.tool_point()[2]) - GAP)
     cell = Cell(UR10, UR10_TOOL_DOWN, params(exact, stabilizer), CellOptions(kp=servo, table=table))
     start, quat = cell.ctrl.target_pose()

@@ -63,22 +63,24 @@ class Table:
     every physics step.
 
     ``contact="mujoco"``: MuJoCo's own frictionless soft contact (a sphere
-    of radius ``SPHERE`` at the tool point on a plane). Its solref is an
-    acceleration, not N/m: with the impedance ``d`` (solimp) MuJoCo solves
-    ``a1 + d (b v + k r) = (1 - d) a0`` in the contact's direction, a
-    mass-spring of static stiffness ``m d k / (1 - d)`` on the apparent mass
-    ``m / (1 - d)``, ``m`` the effective mass at the contact. The cell sets
-    ``k`` and ``b`` so that the static stiffness and damping are
-    ``stiffness`` and ``damping``; the apparent mass during contact is then
-    ``1 / (1 - d)`` times the arm's, a contact that rings slower than the
-    penalty one (the two differ, and both must be calm)."""
+    of radius ``SPHERE`` at the tool point on a plane). Its solref is not in
+    N/m: with the impedance ``d`` (solimp) MuJoCo solves ``a1 + d (b v + k
+    r) = (1 - d) a0`` in the contact's direction (``k``, ``b`` its reference
+    acceleration's gains, ``a0`` the acceleration without the contact), a
+    spring of static stiffness ``m d k / (1 - d)`` on the apparent mass ``m
+    / (1 - d)``, ``m`` the effective mass at the contact: a share ``d`` of
+    any push is cancelled at once. The cell sets the solref so that the
+    static stiffness and damping are ``stiffness`` and ``damping`` (see
+    ``Cell``); the apparent mass during contact is then ``1 / (1 - d)``
+    times the arm's (the two contact models differ, and both must be
+    calm)."""
 
     z: float
     stiffness: float = 1e5  # N/m
     damping: float = 300.0  # N s/m
     friction: float = 0.2
     contact: str = "penalty"  # or "mujoco"
-    impedance: float = 0.95  # MuJoCo's solimp d (its default dmax)
+    impedance: float = 0.95  # MuJoCo's solimp d (its default dmax); contact_grid uses 0.5
 
 
 SPHERE = 0.002  # m, the radius of the tool point's contact sphere
@@ -134,7 +136,7 @@ class Cell:
             tcp.explicitinertial = True
             tcp.mass = options.tool_mass
             tcp.ipos = [0.0, 0.0, 0.0]
-            # A compact 5 kg block: 0.1 m cube's inertia.
+            # A compact block: a 0.1 m cube's inertia for its mass.
             tcp.fullinertia = [options.tool_mass * 0.01 / 6.0] * 3 + [0.0] * 3
         table = options.table
         mujoco_contact = table is not None and table.contact == "mujoco"
@@ -189,17 +191,20 @@ class Cell:
             fastest = max(fastest, math.sqrt(table.stiffness / self.effective_mass))
         if mujoco_contact:
             # MuJoCo's regulariser is R = (1 - d) / d * A, A its estimate of
-            # the contact's inverse effective mass; the static stiffness
-            # comes out as k / (d R) (measured: contact_grid.py --check):
-            # read R with the plane raised into the tool for one forward
-            # pass, then k = d R stiffness, b = d R damping.
+            # the contact's inverse effective mass. A negative solref
+            # (-k_s, -b_s) comes out as the static stiffness k_s / (d R) and
+            # damping b_s / (d R) (MuJoCo divides it by dmax^2 and scales it
+            # by the impedance; test_contact_grid.py checks the stiffness to
+            # 1 %): read R with the plane raised into the tool for one
+            # forward pass, then k_s = d R stiffness, b_s = d R damping.
             dd = table.impedance
             plane = m.geom("table").id
             for name in ("tool_sphere", "table"):
                 m.geom(name).solimp[:] = [dd, dd, 0.001, 0.5, 2.0]
             m.geom_pos[plane, 2] = d.site("tool_point").xpos[2]
             mujoco.mj_forward(m, d)
-            regulariser = float(d.efc_R[0])
+            rows = np.nonzero(d.efc_type == mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)[0]
+            regulariser = float(d.efc_R[rows[0]])
             m.geom_pos[plane, 2] = table.z - SPHERE
             mujoco.mj_forward(m, d)
             for name in ("tool_sphere", "table"):
@@ -226,11 +231,13 @@ class Cell:
         self.ctrl = fdcc.Controller(self.model_fdcc, "tcp", "sensor_link", params)
         self.ctrl.reset(np.array(q0, dtype=float))
         self.pending = [np.array(q0, dtype=float)] * options.delay
-        self.reading = np.zeros(6)
         self.t = 0.0
         self.log = Log()
         self._force = m.sensor("force").adr[0]
         self._torque = m.sensor("torque").adr[0]
+        # What the sensor reads at rest (the tool's weight), as it would
+        # before the first cycle.
+        self.reading = self._sensor_sample()
         self._tcp = m.body("tcp").id
         self._contact = 0.0
         self._mujoco_contact = mujoco_contact

@@ -19,7 +19,7 @@ pub(crate) struct LagEstimate {
     /// Per joint, `sum gap` and `sum v`, fading.
     gap: Vec<f64>,
     velocity: Vec<f64>,
-    /// The lag (s), or NaN while the command has not varied enough.
+    /// The lag (s) when the command last varied enough, NaN before.
     estimate: f64,
 }
 
@@ -36,7 +36,8 @@ impl LagEstimate {
     }
 
     /// The lag (s, within [0, 1]), once the velocity has varied by more
-    /// than [`MIN_SPREAD`].
+    /// than [`MIN_SPREAD`]; at rest, the last one (a long press at rest
+    /// fades the spread away, not the servo's lag).
     pub(crate) fn value(&self) -> Option<f64> {
         (!self.estimate.is_nan()).then_some(self.estimate)
     }
@@ -62,11 +63,9 @@ impl LagEstimate {
         self.count = count;
         // The covariance and the variance: the sums less their means'.
         let spread = self.weight - square / count;
-        self.estimate = if spread > MIN_SPREAD * count {
-            ((self.moment - cross / count) / spread).clamp(0.0, 1.0)
-        } else {
-            f64::NAN
-        };
+        if spread > MIN_SPREAD * count {
+            self.estimate = ((self.moment - cross / count) / spread).clamp(0.0, 1.0);
+        }
     }
 }
 
@@ -96,6 +95,24 @@ mod tests {
             let lag = estimate(0.012, offset);
             assert!((lag - 0.012).abs() < 1e-9, "offset {offset}: {lag}");
         }
+    }
+
+    #[test]
+    fn a_long_rest_keeps_the_estimate() {
+        let mut e = LagEstimate::new(1);
+        let fade = (-0.008 / 2.0_f64).exp();
+        for k in 0..300 {
+            let v = 0.2 * (k as f64 * 0.05).sin();
+            e.add(fade, &[0.0], &[-0.01 * v], &[v]);
+        }
+        let moving = e.value().expect("the velocity varied");
+        // A minute at rest: the sums fade far below the spread it needs.
+        for _ in 0..7500 {
+            e.add(fade, &[0.0], &[0.0], &[0.0]);
+        }
+        let rested = e.value().expect("kept at rest");
+        assert!((rested - moving).abs() < 1e-12, "{rested} against {moving}");
+        assert!((moving - 0.01).abs() < 1e-9, "{moving}");
     }
 
     #[test]

@@ -17,6 +17,7 @@ mod lag;
 mod null_space;
 mod pd;
 mod posture;
+mod servo_compliance;
 mod stabilizer;
 mod state;
 mod step;

@@ -32,6 +32,7 @@
 //! relaxes back with `relax_time`.
 
 use super::lag::LagEstimate;
+use super::servo_compliance::{Sample, ServoCompliance};
 use crate::params::Params;
 use crate::spatial::{Vec6, ang, join, lin};
 
@@ -106,15 +107,15 @@ pub(crate) struct Stabilizer {
     /// How far the measured joints trail the command, fading with
     /// [`LAG_MEMORY`].
     lag: LagEstimate,
-    /// Whether the last wrench was within the noise on every axis.
+    /// Whether the last wrench was within the noise on every axis, and
+    /// whether the last update was quiet (see [`Self::quiet`]): the
+    /// joints' motion in it is then in `quiet_motion`, to be made a motion
+    /// of the compliance frame once the next one is not.
     last_quiet: bool,
-    /// Per axis, the gap between the command and the measured pose less
-    /// its lag share at the last update out of contact, and the sums of the
-    /// deflection's regression on the force, `sum g f` and `sum f^2`
-    /// (fading): the servo's compliance.
-    last_gap: Vec6,
-    compliance: [Regression; 6],
-    servo_compliance: [f64; 6],
+    after_quiet: bool,
+    quiet_motion: Vec<f64>,
+    /// The servo's compliance along each axis.
+    servo: ServoCompliance,
 }
 
 /// One update's view of the arm for the stabilizer.
@@ -150,9 +151,9 @@ impl Stabilizer {
             motion: vec![0.0; dof],
             lag: LagEstimate::new(dof),
             last_quiet: true,
-            last_gap: Vec6::zeros(),
-            compliance: [Regression::default(); 6],
-            servo_compliance: [0.0; 6],
+            after_quiet: false,
+            quiet_motion: vec![0.0; dof],
+            servo: ServoCompliance::default(),
         }
     }
 
@@ -169,8 +170,8 @@ impl Stabilizer {
         self.side = [0.0; 6];
         self.last_wrench = None;
         self.last_quiet = true;
-        self.compliance = [Regression::default(); 6];
-        self.servo_compliance = [0.0; 6];
+        self.after_quiet = false;
+        self.servo.clear();
     }
 
     /// How far the measured joints trail the command (s): the loop's delay
@@ -243,9 +244,32 @@ impl Stabilizer {
         }
         self.delay = self.loop_delay(p, period);
         self.last_wrench = Some(*wrench);
-        self.last_q.copy_from_slice(q_measured);
-        self.last_motion = Vec6::zeros();
+        for ((s, m), l) in self
+            .quiet_motion
+            .iter_mut()
+            .zip(q_measured)
+            .zip(&mut self.last_q)
+        {
+            *s = m - *l;
+            *l = *m;
+        }
+        self.after_quiet = true;
         true
+    }
+
+    /// After a quiet update, the joints' motion in it (for the caller to
+    /// make a motion of the compliance frame and hand to
+    /// [`Self::previous_motion_is`]), once.
+    pub(crate) fn take_quiet_motion(&mut self) -> Option<&[f64]> {
+        std::mem::take(&mut self.after_quiet).then_some(self.quiet_motion.as_slice())
+    }
+
+    /// The compliance frame's motion in the last update (compliance axes),
+    /// where [`Self::quiet`] did not form it: the late sensor's pairing of
+    /// the first contact update sees the motion before it, as when every
+    /// update was observed.
+    pub(crate) fn previous_motion_is(&mut self, dx: Vec6) {
+        self.last_motion = dx;
     }
 
     /// One update: the lag and the stiffness estimates, and from them the
@@ -271,7 +295,8 @@ impl Stabilizer {
         );
         let fades = self.fades(p, o.period);
         // Until an axis first touches, every sum, estimate and scale is
-        // exactly where the loop below would leave it: free motion skips it.
+        // exactly where the loop below would leave it: free motion skips it
+        // (and `quiet` skips the whole of it, with the motion kept).
         let touching = (0..6).any(|i| {
             let noise = if i >= 3 {
                 p.stabilizer_torque_noise
@@ -280,13 +305,18 @@ impl Stabilizer {
             };
             o.wrench[i].abs() > noise || last[i].abs() > noise
         });
-        self.touched |= touching;
         // The gap less its lag share: the servo's deflection.
         let deflection = o.gap - o.twist * self.measured_lag(o.period);
         if !self.touched {
+            // The deflection the first press starts from, for
+            // `ServoCompliance` (the quiet updates before did not form
+            // it; this one's is the nearest, and if anything smaller than
+            // the press makes it: the compliance comes out no larger).
+            self.servo.start_from(&deflection);
+        }
+        self.touched |= touching;
+        if !self.touched {
             self.last_motion = *dx;
-            // The deflection before any contact, for `series_share`.
-            self.last_gap = deflection;
             return;
         }
         self.index = 0.0;
@@ -306,31 +336,18 @@ impl Stabilizer {
                 floor: MOTION_FLOOR[usize::from(i >= 3)],
             };
             let in_contact = self.estimate_stiffness(i, &axis, &fades);
-            self.estimate_compliance(i, &axis, deflection[i], &fades);
+            let sample = Sample {
+                force: axis.force,
+                noise,
+                deflection: deflection[i],
+                period: o.period,
+                lag: self.lag.value().unwrap_or(0.0),
+                fade: fades.window,
+            };
+            self.servo.add(i, &sample);
             self.set_scale(p, i, in_contact, &axis, &fades, o);
         }
         self.last_motion = *dx;
-    }
-
-    /// The servo's compliance `c` along axis `i` (m/N, rad/(N m)), by
-    /// least squares of the deflection `g` (the gap less its lag
-    /// share) since the last update out of contact on the force, over the
-    /// updates in contact (a servo yields by `g - g_0 = -c f`). Levels,
-    /// not changes: the servo's compliance is what it is under a steady
-    /// press; a contact's ringing changes the force quicker than the
-    /// servo's deflection can follow (the arm's inertia is between them).
-    fn estimate_compliance(&mut self, i: usize, a: &Axis, deflection: f64, fades: &Fades) {
-        let r = &mut self.compliance[i];
-        r.fx *= fades.window;
-        r.xx *= fades.window;
-        if a.force.abs() > a.noise {
-            r.fx += (deflection - self.last_gap[i]) * a.force;
-            r.xx += a.force * a.force;
-        } else {
-            // Out of contact: the deflection the press starts from.
-            self.last_gap[i] = deflection;
-        }
-        self.servo_compliance[i] = (-r.fx / (r.xx + a.noise * a.noise)).max(0.0);
     }
 
     /// The fading factors for `period`, made again only when it or the
@@ -468,7 +485,7 @@ impl Stabilizer {
         };
         // The command meets the surface through the servo, a spring in
         // series: the loop's stiffness is `k / (1 + k c)`.
-        let k_loop = *held / (1.0 + *held * self.servo_compliance[i]);
+        let k_loop = *held / (1.0 + *held * self.servo.along(i));
         let gain = 2.0 * k_loop * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
         if in_contact {
             self.index = self.index.max(gain);

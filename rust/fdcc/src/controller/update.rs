@@ -173,6 +173,10 @@ impl Controller {
         {
             return;
         }
+        if let Some(motion) = self.stabilizer.take_quiet_motion() {
+            let dx = self.ws.reference_twist_of(motion);
+            self.stabilizer.previous_motion_is(dx);
+        }
         let dx = self
             .ws
             .reference_twist_of(self.stabilizer.joint_motion(q_measured));

@@ -1,0 +1,119 @@
+//! The servo's compliance along each axis of the compliance frame
+//! (docs/architecture.md, "The stabilizer"; docs/contact.md): the command
+//! meets a surface through the joint servos, a spring in series, so the
+//! loop the stabilizer damps has the stiffness `k / (1 + k c)`, not the
+//! surface's `k`. A compliant servo on a stiff surface is a soft loop.
+//!
+//! `c` is the least squares of the servo's deflection `g` (the gap between
+//! the command and the measured pose, less its lag share) since the last
+//! update out of contact, on the force, over the updates in contact: a
+//! servo yields by `g - g_0 = -c f`. Levels, not changes: the compliance is
+//! what it is under a steady press, and a contact's ringing changes the
+//! force quicker than the deflection can follow (the arm's inertia is
+//! between them). The force is taken as the deflection answers it: through
+//! the servo's own dynamics, a first order of the command's measured lag
+//! (an impact's spike has not deflected the servo yet).
+
+use crate::spatial::Vec6;
+
+/// The estimate's state, per axis.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ServoCompliance {
+    /// The deflection at the last update out of contact.
+    start: Vec6,
+    /// The force as the deflection answers it.
+    seen: [f64; 6],
+    /// `sum (g - g_0) f` and `sum f^2`, fading.
+    moment: [f64; 6],
+    weight: [f64; 6],
+    /// The compliance (m/N, rad/(N m)), never negative.
+    value: [f64; 6],
+}
+
+/// One axis of one update.
+pub(crate) struct Sample {
+    /// The force (or torque) now, and the noise it is in contact above.
+    pub(crate) force: f64,
+    pub(crate) noise: f64,
+    /// The deflection now.
+    pub(crate) deflection: f64,
+    /// The period, the measured lag (s) and the regression's fading factor.
+    pub(crate) period: f64,
+    pub(crate) lag: f64,
+    pub(crate) fade: f64,
+}
+
+impl ServoCompliance {
+    /// Back to unknown (a reset, a re-sync).
+    pub(crate) fn clear(&mut self) {
+        *self = Self::default();
+    }
+
+    /// Before any contact: the deflection every press starts from.
+    pub(crate) fn start_from(&mut self, deflection: &Vec6) {
+        self.start = *deflection;
+    }
+
+    /// The compliance along axis `i`.
+    pub(crate) fn along(&self, i: usize) -> f64 {
+        self.value[i]
+    }
+
+    /// One update of axis `i`.
+    pub(crate) fn add(&mut self, i: usize, s: &Sample) {
+        self.moment[i] *= s.fade;
+        self.weight[i] *= s.fade;
+        let seen = &mut self.seen[i];
+        if s.force.abs() > s.noise {
+            *seen += (s.force - *seen) * s.period / (s.period + s.lag);
+            self.moment[i] += (s.deflection - self.start[i]) * *seen;
+            self.weight[i] += *seen * *seen;
+        } else {
+            // Out of contact: the deflection the press starts from.
+            self.start[i] = s.deflection;
+            *seen = 0.0;
+        }
+        // (0 / noise^2 without a press: no compliance.)
+        self.value[i] = (-self.moment[i] / (self.weight[i] + s.noise * s.noise)).max(0.0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(force: f64, deflection: f64) -> Sample {
+        Sample {
+            force,
+            noise: 0.5,
+            deflection,
+            period: 0.008,
+            lag: 0.0,
+            fade: (-0.008_f64 / 0.1).exp(),
+        }
+    }
+
+    #[test]
+    fn a_servo_that_yields_by_c_f_has_the_compliance_c() {
+        let mut s = ServoCompliance::default();
+        // Out of contact with a deflection of its own (gravity): the start.
+        s.add(2, &sample(0.0, 0.003));
+        for k in 0..200 {
+            let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
+            s.add(2, &sample(f, 0.003 - 4e-5 * f));
+        }
+        let c = s.along(2);
+        assert!((c - 4e-5).abs() < 0.01 * 4e-5, "{c}");
+        assert_eq!(s.along(0), 0.0, "an axis never pressed");
+    }
+
+    #[test]
+    fn a_stiff_servo_has_none() {
+        let mut s = ServoCompliance::default();
+        for k in 0..200 {
+            let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
+            s.add(2, &sample(f, 0.0));
+        }
+        assert_eq!(s.along(2), 0.0);
+    }
+}

@@ -23,9 +23,10 @@ pub(crate) struct ServoCompliance {
     start: Vec6,
     /// The force as the deflection answers it.
     seen: [f64; 6],
-    /// `sum (g - g_0) f` and `sum f^2`, fading.
+    /// `sum (g - g_0) f`, `sum f^2` and `sum (g - g_0)^2`, fading.
     moment: [f64; 6],
     weight: [f64; 6],
+    spread: [f64; 6],
     /// The compliance (m/N, rad/(N m)), never negative.
     value: [f64; 6],
 }
@@ -63,18 +64,28 @@ impl ServoCompliance {
     pub(crate) fn add(&mut self, i: usize, s: &Sample) {
         self.moment[i] *= s.fade;
         self.weight[i] *= s.fade;
+        self.spread[i] *= s.fade;
         let seen = &mut self.seen[i];
         if s.force.abs() > s.noise {
             *seen += (s.force - *seen) * s.period / (s.period + s.lag);
-            self.moment[i] += (s.deflection - self.start[i]) * *seen;
+            let g = s.deflection - self.start[i];
+            self.moment[i] += g * *seen;
             self.weight[i] += *seen * *seen;
+            self.spread[i] += g * g;
         } else {
             // Out of contact: the deflection the press starts from.
             self.start[i] = s.deflection;
             *seen = 0.0;
         }
-        // (0 / noise^2 without a press: no compliance.)
-        self.value[i] = (-self.moment[i] / (self.weight[i] + s.noise * s.noise)).max(0.0);
+        // (0 / noise^2 without a press: no compliance.) Shrunk by the share
+        // of the deflection's variance the force explains (r^2): a gap that
+        // moves with anything else (a lag follower's transients) is no
+        // servo spring.
+        let w = self.weight[i] + s.noise * s.noise;
+        let c = (-self.moment[i] / w).max(0.0);
+        let explained =
+            self.moment[i] * self.moment[i] / (w * self.spread[i]).max(f64::MIN_POSITIVE);
+        self.value[i] = c * explained.min(1.0);
     }
 }
 

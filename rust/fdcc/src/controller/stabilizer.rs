@@ -63,9 +63,10 @@ pub struct StabilizerState {
     /// (1: untouched).
     pub damping_scale: [f64; 6],
     /// The loop gain of the contact nearest the edge of stability against
-    /// that edge: `2 k T / (pi d)` with the estimated contact stiffness `k`,
-    /// the loop delay `T` and the user's damping `d`; 1 is where the press
-    /// starts to ring without the stabilizer, 0 is no contact.
+    /// that edge: `2 k T / (pi d)` with the loop's stiffness `k` (the held
+    /// surface stiffness in series with the servo's compliance), the loop
+    /// delay `T` and the user's damping `d`; 1 is where the press starts to
+    /// ring without the stabilizer, 0 is no contact.
     pub oscillation_index: f64,
     /// The loop delay the stabilizer works with (s).
     pub loop_delay: f64,

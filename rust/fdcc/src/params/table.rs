@@ -408,7 +408,7 @@ static GROUPS: &[&[ParamInfo]] = &[
         row!(number "stabilizer/margin", stabilizer_margin, "", 1.0, INF,
              "Margin over the edge of stability: the damping asked is margin * 2 k T / pi"),
         row!(number "stabilizer/relax_time", stabilizer_relax_time, "s", 0.0, INF,
-             "Time constant of the damping's return once the contact is gone (> 0)"),
+             "Time constant of the damping's return once the contact is gone, or while it moves softer (> 0)"),
         row!(number "stabilizer/loop_delay", stabilizer_loop_delay, "s", 0.0, 1.0,
              "Delay of the loop: dead time, servo lag, hold (0: estimated from the measured lag)"),
         row!(number "stabilizer/force_noise", stabilizer_force_noise, "N", 0.0, INF,

@@ -169,13 +169,13 @@ def grid(servos=SERVOS, surfaces=SURFACES, delays=DELAYS, rates=RATES, contacts=
             for r in rates for c in contacts for on in stabilizer]
 
 
-def run_all(cases: list[Case], processes: int = 2, timeout: float = 1800.0) -> list[tuple[Case, Verdict, dict]]:
+def run_all(cases: list[Case], processes: int = 2) -> list[tuple[Case, Verdict, dict]]:
     """Every case, in ``processes`` worker processes (a worker that dies
-    fails the run instead of hanging it)."""
+    fails the run, BrokenProcessPool, instead of hanging it)."""
     if processes <= 1:
         return [run(c) for c in cases]
     with ProcessPoolExecutor(processes) as pool:
-        return list(pool.map(run, cases, timeout=timeout))
+        return list(pool.map(run, cases))
 
 
 def worse(on: Verdict, off: Verdict, period: float) -> str:

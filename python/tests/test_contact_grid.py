@@ -34,7 +34,7 @@ def verdicts(results, **match):
 def test_mujocos_contact_is_as_stiff_as_the_surface_it_stands_for(surface):
     # A steady 20 N press on MuJoCo's own contact: the depth is F / k.
     p = grid.params(grid.Case(2e4, surface, 0, 125.0, "mujoco", False))
-    probe = Cell(UR10, UR10_TOOL_DOWN, p)
+    probe = Cell(UR10, UR10_TOOL_DOWN, p, CellOptions(kp=2e4))
     table = Table(z=float(probe.tool_point()[2]) - grid.GAP, stiffness=surface,
                   damping=grid.SURFACE_DAMPING * surface, friction=0.0, contact="mujoco", impedance=grid.IMPEDANCE)
     cell = Cell(UR10, UR10_TOOL_DOWN, p, CellOptions(kp=2e4, table=table))

@@ -81,7 +81,8 @@ impl ServoCompliance {
         // of the deflection's variance the force explains (r^2): a gap that
         // moves with anything else (a lag follower's transients) is no
         // servo spring.
-        let w = self.weight[i] + s.noise * s.noise;
+        // (At least the smallest positive: a noise of 0 is allowed.)
+        let w = (self.weight[i] + s.noise * s.noise).max(f64::MIN_POSITIVE);
         let c = (-self.moment[i] / w).max(0.0);
         let explained =
             self.moment[i] * self.moment[i] / (w * self.spread[i]).max(f64::MIN_POSITIVE);
@@ -109,9 +110,12 @@ mod tests {
         let mut s = ServoCompliance::default();
         // Out of contact with a deflection of its own (gravity): the start.
         s.add(2, &sample(0.0, 0.003));
+        s.add(0, &sample(0.0, 0.002));
         for k in 0..200 {
             let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
             s.add(2, &sample(f, 0.003 - 4e-5 * f));
+            // An axis that moves, out of contact: no press, no compliance.
+            s.add(0, &sample(0.1, 0.002 + 1e-4 * (k as f64).sin()));
         }
         let c = s.along(2);
         assert!((c - 4e-5).abs() < 0.01 * 4e-5, "{c}");

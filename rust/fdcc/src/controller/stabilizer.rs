@@ -244,7 +244,9 @@ impl Stabilizer {
             return false;
         }
         self.delay = self.loop_delay(p, period);
-        self.last_wrench = Some(*wrench);
+        // The motion is only known from the second update on (after a
+        // `clear`, `last_q` is from before it).
+        self.after_quiet = self.last_wrench.replace(*wrench).is_some();
         for ((s, m), l) in self
             .quiet_motion
             .iter_mut()
@@ -254,7 +256,6 @@ impl Stabilizer {
             *s = m - *l;
             *l = *m;
         }
-        self.after_quiet = true;
         true
     }
 

@@ -31,17 +31,26 @@ pub(crate) struct ServoCompliance {
     value: [f64; 6],
 }
 
-/// One axis of one update.
-pub(crate) struct Sample {
-    /// The force (or torque) now, and the noise it is in contact above.
-    pub(crate) force: f64,
-    pub(crate) noise: f64,
-    /// The deflection now.
-    pub(crate) deflection: f64,
-    /// The period, the measured lag (s) and the regression's fading factor.
-    pub(crate) period: f64,
-    pub(crate) lag: f64,
-    pub(crate) fade: f64,
+/// One update's rates, the same for every axis.
+pub(crate) struct Rates {
+    /// The force as the servo answers it follows the force as a first
+    /// order of the measured lag: by `period / (period + lag)` an update.
+    period: f64,
+    span: f64,
+    /// The regression's fading factor.
+    fade: f64,
+}
+
+impl Rates {
+    /// For the update's `period`, the measured `lag` (s) and the fading
+    /// factor `fade`.
+    pub(crate) fn new(period: f64, lag: f64, fade: f64) -> Self {
+        Self {
+            period,
+            span: period + lag,
+            fade,
+        }
+    }
 }
 
 impl ServoCompliance {
@@ -60,21 +69,22 @@ impl ServoCompliance {
         self.value[i]
     }
 
-    /// One update of axis `i`.
-    pub(crate) fn add(&mut self, i: usize, s: &Sample) {
-        self.moment[i] *= s.fade;
-        self.weight[i] *= s.fade;
-        self.spread[i] *= s.fade;
+    /// One update of axis `i`: its force (or torque), the noise it is in
+    /// contact above, and its deflection.
+    pub(crate) fn add(&mut self, i: usize, force: f64, noise: f64, deflection: f64, r: &Rates) {
+        self.moment[i] *= r.fade;
+        self.weight[i] *= r.fade;
+        self.spread[i] *= r.fade;
         let seen = &mut self.seen[i];
-        if s.force.abs() > s.noise {
-            *seen += (s.force - *seen) * s.period / (s.period + s.lag);
-            let g = s.deflection - self.start[i];
+        if force.abs() > noise {
+            *seen += (force - *seen) * r.period / r.span;
+            let g = deflection - self.start[i];
             self.moment[i] += g * *seen;
             self.weight[i] += *seen * *seen;
             self.spread[i] += g * g;
         } else {
             // Out of contact: the deflection the press starts from.
-            self.start[i] = s.deflection;
+            self.start[i] = deflection;
             *seen = 0.0;
         }
         // (0 / noise^2 without a press: no compliance.) Shrunk by the share
@@ -82,7 +92,7 @@ impl ServoCompliance {
         // moves with anything else (a lag follower's transients) is no
         // servo spring.
         // (At least the smallest positive: a noise of 0 is allowed.)
-        let w = (self.weight[i] + s.noise * s.noise).max(f64::MIN_POSITIVE);
+        let w = (self.weight[i] + noise * noise).max(f64::MIN_POSITIVE);
         let c = (-self.moment[i] / w).max(0.0);
         let explained =
             self.moment[i] * self.moment[i] / (w * self.spread[i]).max(f64::MIN_POSITIVE);
@@ -94,28 +104,23 @@ impl ServoCompliance {
 mod tests {
     use super::*;
 
-    fn sample(force: f64, deflection: f64) -> Sample {
-        Sample {
-            force,
-            noise: 0.5,
-            deflection,
-            period: 0.008,
-            lag: 0.0,
-            fade: (-0.008_f64 / 0.1).exp(),
-        }
+    /// One update of axis `i` at 125 Hz without lag, noise 0.5 N.
+    fn add(s: &mut ServoCompliance, i: usize, force: f64, deflection: f64) {
+        let rates = Rates::new(0.008, 0.0, (-0.008_f64 / 0.1).exp());
+        s.add(i, force, 0.5, deflection, &rates);
     }
 
     #[test]
     fn a_servo_that_yields_by_c_f_has_the_compliance_c() {
         let mut s = ServoCompliance::default();
         // Out of contact with a deflection of its own (gravity): the start.
-        s.add(2, &sample(0.0, 0.003));
-        s.add(0, &sample(0.0, 0.002));
+        add(&mut s, 2, 0.0, 0.003);
+        add(&mut s, 0, 0.0, 0.002);
         for k in 0..200 {
             let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
-            s.add(2, &sample(f, 0.003 - 4e-5 * f));
+            add(&mut s, 2, f, 0.003 - 4e-5 * f);
             // An axis that moves, out of contact: no press, no compliance.
-            s.add(0, &sample(0.1, 0.002 + 1e-4 * (k as f64).sin()));
+            add(&mut s, 0, 0.1, 0.002 + 1e-4 * (k as f64).sin());
         }
         let c = s.along(2);
         assert!((c - 4e-5).abs() < 0.01 * 4e-5, "{c}");
@@ -127,7 +132,7 @@ mod tests {
         let mut s = ServoCompliance::default();
         for k in 0..200 {
             let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
-            s.add(2, &sample(f, 0.0));
+            add(&mut s, 2, f, 0.0);
         }
         assert_eq!(s.along(2), 0.0);
     }

@@ -32,7 +32,7 @@
 //! relaxes back with `relax_time`.
 
 use super::lag::LagEstimate;
-use super::servo_compliance::{Sample, ServoCompliance};
+use super::servo_compliance::{Rates, ServoCompliance};
 use crate::params::Params;
 use crate::spatial::{Vec6, ang, join, lin};
 
@@ -300,11 +300,7 @@ impl Stabilizer {
         // exactly where the loop below would leave it: free motion skips it
         // (and `quiet` skips the whole of it, with the motion kept).
         let touching = (0..6).any(|i| {
-            let noise = if i >= 3 {
-                p.stabilizer_torque_noise
-            } else {
-                p.stabilizer_force_noise
-            };
+            let noise = axis_noise(p, i);
             o.wrench[i].abs() > noise || last[i].abs() > noise
         });
         // The gap less its lag share: the servo's deflection.
@@ -322,12 +318,10 @@ impl Stabilizer {
             return;
         }
         self.index = 0.0;
+        // The servo's compliance estimate's rates, the same for every axis.
+        let rates = Rates::new(o.period, self.lag.value().unwrap_or(0.0), fades.window);
         for i in 0..6 {
-            let noise = if i >= 3 {
-                p.stabilizer_torque_noise
-            } else {
-                p.stabilizer_force_noise
-            };
+            let noise = axis_noise(p, i);
             let axis = Axis {
                 force: o.wrench[i],
                 was_in_contact: last[i].abs() > noise,
@@ -338,15 +332,7 @@ impl Stabilizer {
                 floor: MOTION_FLOOR[usize::from(i >= 3)],
             };
             let in_contact = self.estimate_stiffness(i, &axis, &fades);
-            let sample = Sample {
-                force: axis.force,
-                noise,
-                deflection: deflection[i],
-                period: o.period,
-                lag: self.lag.value().unwrap_or(0.0),
-                fade: fades.window,
-            };
-            self.servo.add(i, &sample);
+            self.servo.add(i, axis.force, noise, deflection[i], &rates);
             self.set_scale(p, i, in_contact, &axis, &fades, o);
         }
         self.last_motion = *dx;
@@ -569,6 +555,16 @@ impl Fades {
             period,
             relax_time,
         }
+    }
+}
+
+/// The noise of axis `i` (compliance axes, linear first): a force's or a
+/// torque's.
+fn axis_noise(p: &Params, i: usize) -> f64 {
+    if i >= 3 {
+        p.stabilizer_torque_noise
+    } else {
+        p.stabilizer_force_noise
     }
 }
 

@@ -99,6 +99,11 @@ class FdccStep {
     if (stabilizer != nullptr && std::string(stabilizer) == "0") {
       fdcc_controller_set_param(ctrl_, "stabilizer/enabled", 0.0);
     }
+    // FDCC_BENCH_WRENCH=0: free motion (no wrench), the stabilizer's quiet path.
+    const char* wrench = std::getenv("FDCC_BENCH_WRENCH");
+    if (wrench != nullptr && std::string(wrench) == "0") {
+      push_ = fdcc_wrench{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    }
     fdcc_controller_reset(ctrl_, q_.data(), n_);
   }
   ~FdccStep() {

@@ -81,10 +81,12 @@ def test_with_the_stabilizer_no_press_is_worse_than_without_but_the_open_ones(re
     # no later than a cycle and 50 ms, the steady force no further from 20 N,
     # contact kept where it is kept without, the peak at most 10 % higher).
     # The one open exception, in docs/contact.md: the stiff servo on
-    # MuJoCo's own contact at 1e4 N/m, rigid at the impact for its
-    # impedance's share; there the steady force and the peak still hold.
+    # MuJoCo's own contact at 1e4 N/m with dead time, rigid at the impact
+    # for its impedance's share; there the steady force and the peak still
+    # hold. (Without dead time it is no worse since the predictor counts
+    # only the measured lag and the reading's age.)
     def open_case(c):
-        return c.servo == 1e6 and c.contact == "mujoco" and c.surface == 1e4
+        return c.servo == 1e6 and c.contact == "mujoco" and c.surface == 1e4 and c.delay > 0
 
     worse = {}
     for c, on in results.items():
@@ -96,7 +98,7 @@ def test_with_the_stabilizer_no_press_is_worse_than_without_but_the_open_ones(re
             worse[c] = why
         if open_case(c):
             assert abs(on.mean - grid.FORCE) <= abs(off.mean - grid.FORCE) + 0.1, (c, on, off)
-            assert on.peak <= 1.2 * off.peak, (c, on, off)
+            assert on.peak <= 1.1 * off.peak, (c, on, off)
     assert not worse, worse
 
 

@@ -190,6 +190,18 @@ impl Stabilizer {
         self.measured_lag(period).max(0.5 * period) + 2.0 * period
     }
 
+    /// How far the force felt trails the motion commanded, for the force
+    /// still to come: the measured lag (0 while nothing measured it) and
+    /// the reading's age, on average half a period (a cycle's mean, or a
+    /// sample from within it); with a given loop delay, that delay less
+    /// the rest of what [`Self::loop_delay`] adds to the lag.
+    fn pending_lag(&self, p: &Params, period: f64) -> f64 {
+        if p.stabilizer_loop_delay > 0.0 {
+            return (p.stabilizer_loop_delay - 1.5 * period).max(0.0);
+        }
+        self.lag.value().unwrap_or(0.0) + 0.5 * period
+    }
+
     /// How far the measured joints trail the command, as estimated (while
     /// there is no motion to estimate it by, one period).
     fn measured_lag(&self, period: f64) -> f64 {
@@ -501,8 +513,12 @@ impl Stabilizer {
         // arrives. Only where the contact needs the stabilizer: a soft one
         // (a hand) is left as it is. It acts on the last update's velocity,
         // so it is kept below half the damping that acts on this one's,
-        // where the iteration is calm.
-        let lag = (delay - o.period).max(0.0);
+        // where the iteration is calm. (The lag is the measured one with no
+        // floor: a servo that reaches its command within the update, or a
+        // contact whose force arrives with the push, as MuJoCo's does
+        // through its impedance, has little force still to come, and
+        // predicting more counts a force already felt: docs/contact.md.)
+        let lag = self.pending_lag(p, o.period);
         let anticipation = (k_loop * lag).min(0.5 * d * needed);
         self.anticipated[i] = if in_contact && needed > 1.0 {
             -anticipation * o.twist[i]

@@ -523,7 +523,8 @@ fdcc_status fdcc_controller_dof(fdcc_controller *ctrl, size_t *dof_out);
 /**
  * Sets the virtual state to the joint positions `q` (length n) at rest,
  * the target pose to the pose there and the target wrench to zero, so the
- * arm holds still; keeps the sensor bias. Clears a poisoned controller.
+ * arm holds still; keeps the sensor bias. Clears a poisoned controller
+ * once it succeeds (a reset that fails leaves it poisoned).
  * A joint further outside its position limits than `joint_limit_tolerance`
  * is `FDCC_ERR_MEASUREMENT`; one within it starts where it is and is never
  * commanded further out. Real-time safe.

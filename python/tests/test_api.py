@@ -236,6 +236,36 @@ def test_a_panic_poisons_the_controller_until_reset():
     c.update(q, np.zeros(6), 0.008)
 
 
+def test_a_failed_reset_leaves_the_controller_poisoned():
+    # The binding contract (rust/fdcc/src/binding.rs), as in the C ABI's
+    # Contract.AFailedResetLeavesTheControllerPoisoned: the reset runs on a
+    # poisoned controller, and clears the poison only once it succeeds.
+    urdf, base, tip, sensor, q0 = arm("ur10")
+    c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)
+    c.reset(q0)
+    c._panic_next_update()
+    with pytest.raises(fdcc.PanicError):
+        c.update(q0, np.zeros(6), 0.008)
+    bad = np.array(q0, dtype=float)
+    bad[2] = np.nan
+    with pytest.raises(fdcc.NonFiniteError):
+        c.reset(bad)
+    with pytest.raises(fdcc.PoisonedError):
+        c.update(q0, np.zeros(6), 0.008)
+    with pytest.raises(fdcc.SizeError):
+        c.reset(q0[:5])
+    with pytest.raises(fdcc.PoisonedError):
+        c.update(q0, np.zeros(6), 0.008)
+    bad = np.array(q0, dtype=float)
+    bad[0] = 10.0  # beyond the UR10's +-2 pi
+    with pytest.raises(fdcc.MeasurementError):
+        c.reset(bad)
+    with pytest.raises(fdcc.PoisonedError):
+        c.update(q0, np.zeros(6), 0.008)
+    c.reset(q0)
+    c.update(q0, np.zeros(6), 0.008)
+
+
 def test_flags_are_any_truth_value():
     urdf, base, tip, sensor, q0 = arm("ur10")
     c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)

@@ -559,6 +559,28 @@ TEST_F(Contract, APanicPoisonsTheControllerUntilReset) {
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(out[i], cmd[i], 1e-12) << "reset holds still";
 }
 
+TEST_F(Contract, AFailedResetLeavesTheControllerPoisoned) {
+  // The binding contract (rust/fdcc/src/binding.rs), as in Python's
+  // test_a_failed_reset_leaves_the_controller_poisoned: the reset runs on a
+  // poisoned controller, and clears the poison only once it succeeds.
+  double out[6];
+  ASSERT_EQ(fdcc_testing_panic_next_update(ctrl), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_ERR_PANIC);
+  double bad[6];
+  std::copy(q, q + 6, bad);
+  bad[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(fdcc_controller_reset(ctrl, bad, 6), FDCC_ERR_NON_FINITE) << last_error();
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_ERR_POISONED);
+  EXPECT_EQ(fdcc_controller_reset(ctrl, q, 5), FDCC_ERR_SIZE);
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_ERR_POISONED);
+  bad[2] = q[2];
+  bad[0] = 10.0;  // beyond the UR10's +-2 pi
+  EXPECT_EQ(fdcc_controller_reset(ctrl, bad, 6), FDCC_ERR_MEASUREMENT) << last_error();
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_ERR_POISONED);
+  ASSERT_EQ(fdcc_controller_reset(ctrl, q, 6), FDCC_OK);
+  EXPECT_EQ(fdcc_controller_update(ctrl, q, 6, &zero, 0.008, out, nullptr), FDCC_OK);
+}
+
 TEST_F(Contract, JacobianIsColumnMajorRowsVThenW) {
   // Column j of the 6 x n result is at out[6 j .. 6 j + 5]; its first three
   // entries are the tip's linear velocity per unit joint-j velocity.

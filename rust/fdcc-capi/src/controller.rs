@@ -2,7 +2,9 @@
 //! poisoning.
 
 use std::ffi::c_char;
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::panic::catch_unwind;
+
+use engine::binding::{Call, Poison, Refused};
 
 use crate::model::{fdcc_model, text};
 use crate::status::{
@@ -16,20 +18,23 @@ use crate::{expect_len, ffi_guard, input, non_null, output};
 /// one thread at a time; different controllers are independent.
 pub struct fdcc_controller {
     pub(crate) inner: engine::Controller,
-    /// Set by a panic inside a call on this controller; cleared by reset.
-    poisoned: bool,
+    /// Set by a panic inside a call on this controller; cleared by a reset
+    /// that succeeds (the binding contract's policy).
+    poison: Poison,
     /// Test hook: the next update panics inside the library.
     panic_next_update: bool,
 }
 
-/// Runs `f` on a live, unpoisoned controller; a panic inside poisons it.
+/// Runs `f` on a live controller as the binding contract's `call`: refused
+/// on a poisoned controller unless a read or a reset, a panic inside
+/// caught (it poisons).
 ///
 /// # Safety
 /// `ctrl` must be NULL or a live controller.
 pub(crate) unsafe fn with_controller(
     ctrl: *mut fdcc_controller,
     function: &'static str,
-    allow_poisoned: bool,
+    call: Call,
     f: impl FnOnce(&mut fdcc_controller) -> fdcc_status,
 ) -> fdcc_status {
     if ctrl.is_null() {
@@ -37,15 +42,15 @@ pub(crate) unsafe fn with_controller(
     }
     // SAFETY: checked non-NULL; live by contract.
     let c = unsafe { &mut *ctrl };
-    if c.poisoned && !allow_poisoned {
-        return fail(FDCC_ERR_POISONED, Failure::Poisoned);
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *c))) {
+    // (A copy: `f` borrows the whole controller; nothing in it touches the
+    // poison.)
+    let mut poison = c.poison;
+    let result = poison.run(call, || f(&mut *c), |s| *s == FDCC_OK);
+    c.poison = poison;
+    match result {
         Ok(status) => status,
-        Err(_) => {
-            c.poisoned = true;
-            fail(FDCC_ERR_PANIC, Failure::PanicPoisoned(function))
-        }
+        Err(Refused::Poisoned) => fail(FDCC_ERR_POISONED, Failure::Poisoned),
+        Err(Refused::Panicked) => fail(FDCC_ERR_PANIC, Failure::PanicPoisoned(function)),
     }
 }
 
@@ -117,7 +122,7 @@ pub unsafe extern "C" fn fdcc_controller_new(
             Ok(inner) => {
                 let boxed = Box::new(fdcc_controller {
                     inner,
-                    poisoned: false,
+                    poison: Poison::default(),
                     panic_next_update: false,
                 });
                 // SAFETY: checked non-NULL.
@@ -153,7 +158,7 @@ pub unsafe extern "C" fn fdcc_controller_dof(
     non_null!(dof_out);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_dof", true, |c| {
+        with_controller(ctrl, "fdcc_controller_dof", Call::Read, |c| {
             *dof_out = c.inner.model().dof();
             FDCC_OK
         })
@@ -162,7 +167,8 @@ pub unsafe extern "C" fn fdcc_controller_dof(
 
 /// Sets the virtual state to the joint positions `q` (length n) at rest,
 /// the target pose to the pose there and the target wrench to zero, so the
-/// arm holds still; keeps the sensor bias. Clears a poisoned controller.
+/// arm holds still; keeps the sensor bias. Clears a poisoned controller
+/// once it succeeds (a reset that fails leaves it poisoned).
 /// A joint further outside its position limits than `joint_limit_tolerance`
 /// is `FDCC_ERR_MEASUREMENT`; one within it starts where it is and is never
 /// commanded further out. Real-time safe.
@@ -178,15 +184,12 @@ pub unsafe extern "C" fn fdcc_controller_reset(
     non_null!(q);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_reset", true, |c| {
+        with_controller(ctrl, "fdcc_controller_reset", Call::Reset, |c| {
             expect_len!("n", n, c.inner.model().dof());
-            match c.inner.reset(input(q, n)) {
-                Ok(()) => {
-                    c.poisoned = false;
-                    FDCC_OK
-                }
-                Err(e) => fail_engine(e),
-            }
+            // (The contract clears the poison once this returns FDCC_OK.)
+            c.inner
+                .reset(input(q, n))
+                .map_or_else(fail_engine, |()| FDCC_OK)
         })
     }
 }
@@ -211,7 +214,7 @@ pub unsafe extern "C" fn fdcc_controller_set_state(
     non_null!(q, qd);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_set_state", false, |c| {
+        with_controller(ctrl, "fdcc_controller_set_state", Call::Change, |c| {
             expect_len!("n", n, c.inner.model().dof());
             c.inner
                 .set_virtual_state(input(q, n), input(qd, n))
@@ -238,7 +241,7 @@ pub unsafe extern "C" fn fdcc_controller_set_posture(
     if q_rest.is_null() && n == 0 {
         // SAFETY: forwarded contract.
         return unsafe {
-            with_controller(ctrl, "fdcc_controller_set_posture", false, |c| {
+            with_controller(ctrl, "fdcc_controller_set_posture", Call::Change, |c| {
                 c.inner
                     .set_posture(None)
                     .map_or_else(fail_engine, |()| FDCC_OK)
@@ -248,7 +251,7 @@ pub unsafe extern "C" fn fdcc_controller_set_posture(
     non_null!(q_rest);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_set_posture", false, |c| {
+        with_controller(ctrl, "fdcc_controller_set_posture", Call::Change, |c| {
             expect_len!("n", n, c.inner.model().dof());
             c.inner
                 .set_posture(Some(input(q_rest, n)))
@@ -274,7 +277,7 @@ pub unsafe extern "C" fn fdcc_controller_set_params(
         with_controller(
             ctrl,
             "fdcc_controller_set_params",
-            false,
+            Call::Change,
             |c| match (*params).to_engine_over(c.inner.params()) {
                 Ok(p) => c
                     .inner
@@ -298,7 +301,7 @@ pub unsafe extern "C" fn fdcc_controller_get_params(
     non_null!(params_out);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_get_params", true, |c| {
+        with_controller(ctrl, "fdcc_controller_get_params", Call::Read, |c| {
             *params_out = fdcc_params::from(c.inner.params());
             FDCC_OK
         })
@@ -322,7 +325,7 @@ pub unsafe extern "C" fn fdcc_controller_set_target_pose(
         with_controller(
             ctrl,
             "fdcc_controller_set_target_pose",
-            false,
+            Call::Change,
             |c| match (*pose).to_transform() {
                 Ok(t) => c
                     .inner
@@ -348,11 +351,16 @@ pub unsafe extern "C" fn fdcc_controller_set_target_wrench(
     non_null!(wrench);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_set_target_wrench", false, |c| {
-            c.inner
-                .set_target_wrench(&(*wrench).to_array())
-                .map_or_else(fail_engine, |()| FDCC_OK)
-        })
+        with_controller(
+            ctrl,
+            "fdcc_controller_set_target_wrench",
+            Call::Change,
+            |c| {
+                c.inner
+                    .set_target_wrench(&(*wrench).to_array())
+                    .map_or_else(fail_engine, |()| FDCC_OK)
+            },
+        )
     }
 }
 
@@ -376,17 +384,22 @@ pub unsafe extern "C" fn fdcc_controller_set_target_twist(
     non_null!(twist);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_set_target_twist", false, |c| {
-            let in_compliance_frame =
-                match crate::types::flag("in_compliance_frame", in_compliance_frame) {
-                    Ok(b) => b,
-                    Err(status) => return status,
-                };
-            let t: [f64; 6] = std::array::from_fn(|i| *twist.add(i));
-            c.inner
-                .set_target_twist(&t, in_compliance_frame)
-                .map_or_else(fail_engine, |()| FDCC_OK)
-        })
+        with_controller(
+            ctrl,
+            "fdcc_controller_set_target_twist",
+            Call::Change,
+            |c| {
+                let in_compliance_frame =
+                    match crate::types::flag("in_compliance_frame", in_compliance_frame) {
+                        Ok(b) => b,
+                        Err(status) => return status,
+                    };
+                let t: [f64; 6] = std::array::from_fn(|i| *twist.add(i));
+                c.inner
+                    .set_target_twist(&t, in_compliance_frame)
+                    .map_or_else(fail_engine, |()| FDCC_OK)
+            },
+        )
     }
 }
 
@@ -399,7 +412,7 @@ pub unsafe extern "C" fn fdcc_controller_set_target_twist(
 pub unsafe extern "C" fn fdcc_controller_tare(ctrl: *mut fdcc_controller) -> fdcc_status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_tare", false, |c| {
+        with_controller(ctrl, "fdcc_controller_tare", Call::Change, |c| {
             c.inner.tare();
             FDCC_OK
         })
@@ -442,7 +455,7 @@ pub unsafe extern "C" fn fdcc_controller_update(
     non_null!(q_measured, sensor_wrench, q_cmd_out);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_update", false, |c| {
+        with_controller(ctrl, "fdcc_controller_update", Call::Change, |c| {
             expect_len!("n", n, c.inner.model().dof());
             if c.panic_next_update {
                 c.panic_next_update = false;
@@ -483,7 +496,7 @@ pub unsafe extern "C" fn fdcc_controller_command(
     non_null!(q_cmd_out);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_command", true, |c| {
+        with_controller(ctrl, "fdcc_controller_command", Call::Read, |c| {
             expect_len!("n", n, c.inner.model().dof());
             if !c.inner.has_command() {
                 return fail(
@@ -515,7 +528,7 @@ pub unsafe extern "C" fn fdcc_controller_state(
     non_null!(state_out);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_state", true, |c| {
+        with_controller(ctrl, "fdcc_controller_state", Call::Read, |c| {
             *state_out = fdcc_state::from_engine(&c.inner.state());
             FDCC_OK
         })
@@ -540,7 +553,7 @@ pub unsafe extern "C" fn fdcc_controller_stabilizer(
 ) -> fdcc_status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_stabilizer", true, |c| {
+        with_controller(ctrl, "fdcc_controller_stabilizer", Call::Read, |c| {
             let s = c.inner.stabilizer();
             if !damping_scale_out.is_null() {
                 output(&s.damping_scale, damping_scale_out);
@@ -563,7 +576,7 @@ pub unsafe extern "C" fn fdcc_controller_stabilizer(
 pub unsafe extern "C" fn fdcc_testing_panic_next_update(ctrl: *mut fdcc_controller) -> fdcc_status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_testing_panic_next_update", true, |c| {
+        with_controller(ctrl, "fdcc_testing_panic_next_update", Call::Read, |c| {
             c.panic_next_update = true;
             FDCC_OK
         })

@@ -15,6 +15,7 @@ use crate::status::{
 };
 use crate::types::fdcc_params;
 use crate::{ffi_guard, non_null};
+use engine::binding::Call;
 
 /// A number parameter (any value in its range).
 pub const FDCC_PARAM_NUMBER: i32 = 0;
@@ -226,15 +227,18 @@ pub unsafe extern "C" fn fdcc_controller_set_param(
     non_null!(path);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_set_param", false, |c| {
-            match text(path, "path") {
+        with_controller(
+            ctrl,
+            "fdcc_controller_set_param",
+            Call::Change,
+            |c| match text(path, "path") {
                 Ok(path) => c
                     .inner
                     .set_param(path, value)
                     .map_or_else(fail_engine, |()| FDCC_OK),
                 Err(s) => s,
-            }
-        })
+            },
+        )
     }
 }
 
@@ -252,14 +256,17 @@ pub unsafe extern "C" fn fdcc_controller_get_param(
     non_null!(path, value_out);
     // SAFETY: forwarded contract.
     unsafe {
-        with_controller(ctrl, "fdcc_controller_get_param", true, |c| {
-            match text(path, "path").and_then(|p| c.inner.param(p).map_err(fail_engine)) {
+        with_controller(
+            ctrl,
+            "fdcc_controller_get_param",
+            Call::Read,
+            |c| match text(path, "path").and_then(|p| c.inner.param(p).map_err(fail_engine)) {
                 Ok(v) => {
                     *value_out = v;
                     FDCC_OK
                 }
                 Err(s) => s,
-            }
-        })
+            },
+        )
     }
 }

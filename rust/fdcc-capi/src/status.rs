@@ -9,6 +9,8 @@
 use std::cell::{Cell, RefCell};
 use std::ffi::{CStr, CString, c_char};
 
+use engine::binding::Status;
+
 /// Result of every fallible call. `FDCC_OK` (0) is success; the codes are
 /// never renumbered.
 #[allow(non_camel_case_types)]
@@ -57,6 +59,43 @@ pub const FDCC_ERR_NO_COMMAND: fdcc_status = 16;
 /// A parameter path that is not in the parameter table (or, for
 /// `fdcc_params_set`/`get`, has no field in `fdcc_params`).
 pub const FDCC_ERR_UNKNOWN_PARAM: fdcc_status = 17;
+
+// The codes are literals for cbindgen's header; each is the binding
+// contract's (`engine::binding::Status`), checked here at compile time.
+const _: () = {
+    let codes = [
+        (FDCC_OK, Status::Ok),
+        (FDCC_ERR_NULL, Status::Null),
+        (FDCC_ERR_SIZE, Status::Size),
+        (FDCC_ERR_NON_FINITE, Status::NonFinite),
+        (FDCC_ERR_URDF, Status::Urdf),
+        (FDCC_ERR_UNKNOWN_LINK, Status::UnknownLink),
+        (FDCC_ERR_CHAIN, Status::Chain),
+        (FDCC_ERR_UNSUPPORTED_JOINT, Status::UnsupportedJoint),
+        (FDCC_ERR_INVALID_PARAM, Status::InvalidParam),
+        (FDCC_ERR_INVALID_PERIOD, Status::InvalidPeriod),
+        (FDCC_ERR_NUMERICAL, Status::Numerical),
+        (FDCC_ERR_PANIC, Status::Panic),
+        (FDCC_ERR_POISONED, Status::Poisoned),
+        (FDCC_ERR_UTF8, Status::Utf8),
+        (FDCC_ERR_INDEX, Status::Index),
+        (FDCC_ERR_MEASUREMENT, Status::Measurement),
+        (FDCC_ERR_NO_COMMAND, Status::NoCommand),
+        (FDCC_ERR_UNKNOWN_PARAM, Status::UnknownParam),
+    ];
+    assert!(
+        codes.len() == Status::ALL.len(),
+        "a status without its constant"
+    );
+    let mut i = 0;
+    while i < codes.len() {
+        assert!(
+            codes[i].0 == codes[i].1.code(),
+            "a constant that is not the contract's code"
+        );
+        i += 1;
+    }
+};
 
 /// The last error of this thread, without any heap data.
 #[derive(Clone, Copy, Debug)]
@@ -156,57 +195,42 @@ pub(crate) fn fail(status: fdcc_status, failure: Failure) -> fdcc_status {
     status
 }
 
-/// Maps an engine error to its status and records it.
+/// Records an engine error with its status (the binding contract's,
+/// `engine::binding::Status::of`).
 pub(crate) fn fail_engine(e: engine::Error) -> fdcc_status {
     use engine::Error as E;
+    let status = Status::of(&e).code();
     let rt = match e {
         E::Dimension {
             what,
             expected,
             got,
-        } => Some((
-            FDCC_ERR_SIZE,
-            RtEngine::Dimension {
-                what,
-                expected,
-                got,
-            },
-        )),
-        E::NonFinite { what } => Some((FDCC_ERR_NON_FINITE, RtEngine::NonFinite(what))),
+        } => Some(RtEngine::Dimension {
+            what,
+            expected,
+            got,
+        }),
+        E::NonFinite { what } => Some(RtEngine::NonFinite(what)),
         E::InvalidParameter {
             field,
             index,
             reason,
-        } => Some((
-            FDCC_ERR_INVALID_PARAM,
-            RtEngine::InvalidParameter {
-                field,
-                index,
-                reason,
-            },
-        )),
-        E::InvalidPeriod { period, reason } => Some((
-            FDCC_ERR_INVALID_PERIOD,
-            RtEngine::InvalidPeriod { period, reason },
-        )),
-        E::Numerical(what) => Some((FDCC_ERR_NUMERICAL, RtEngine::Numerical(what))),
-        E::JointOutOfLimits(fault) => {
-            Some((FDCC_ERR_MEASUREMENT, RtEngine::JointOutOfLimits(fault)))
-        }
-        E::JointVelocity(fault) => Some((FDCC_ERR_MEASUREMENT, RtEngine::JointVelocity(fault))),
-        E::UnknownParameter => Some((FDCC_ERR_UNKNOWN_PARAM, RtEngine::UnknownParameter)),
+        } => Some(RtEngine::InvalidParameter {
+            field,
+            index,
+            reason,
+        }),
+        E::InvalidPeriod { period, reason } => Some(RtEngine::InvalidPeriod { period, reason }),
+        E::Numerical(what) => Some(RtEngine::Numerical(what)),
+        E::JointOutOfLimits(fault) => Some(RtEngine::JointOutOfLimits(fault)),
+        E::JointVelocity(fault) => Some(RtEngine::JointVelocity(fault)),
+        E::UnknownParameter => Some(RtEngine::UnknownParameter),
         _ => None,
     };
-    if let Some((status, rt)) = rt {
+    if let Some(rt) = rt {
         return fail(status, Failure::Engine(rt));
     }
     // Only non-real-time calls (URDF import, controller creation) get here.
-    let status = match &e {
-        E::UnknownLink { .. } => FDCC_ERR_UNKNOWN_LINK,
-        E::TipNotBelowBase { .. } | E::LinkNotOnChain { .. } => FDCC_ERR_CHAIN,
-        E::UnsupportedJoint { .. } => FDCC_ERR_UNSUPPORTED_JOINT,
-        _ => FDCC_ERR_URDF,
-    };
     set_text(&e.to_string());
     let status = fail(status, Failure::Text);
     if let E::UnknownLink { name, .. } | E::LinkNotOnChain { name, .. } = &e {

@@ -2,7 +2,7 @@
 
 use engine::Params;
 
-use crate::status::{FDCC_ERR_INVALID_PARAM, FDCC_ERR_NON_FINITE, Failure, fail, fdcc_status};
+use crate::status::{FDCC_ERR_INVALID_PARAM, Failure, fail, fdcc_status};
 
 /// A pose in the base frame: position (m) and unit quaternion, order x, y, z, w.
 #[repr(C)]
@@ -279,30 +279,11 @@ impl fdcc_pose {
     }
 
     /// The transform, with the quaternion normalised; rejects non-finite
-    /// values and quaternions far from unit length.
+    /// values and quaternions far from unit length (the binding contract's
+    /// check, `engine::binding::pose`).
     pub(crate) fn to_transform(self) -> Result<engine::Transform, fdcc_status> {
-        let finite = self
-            .position
-            .iter()
-            .chain(&self.orientation)
-            .all(|v| v.is_finite());
-        if !finite {
-            return Err(fail(
-                FDCC_ERR_NON_FINITE,
-                Failure::Static("pose contains NaN or infinity"),
-            ));
-        }
-        engine::Transform::from_position_quaternion(
-            self.position,
-            self.orientation,
-            engine::Transform::QUATERNION_NORM_TOLERANCE,
-        )
-        .ok_or_else(|| {
-            fail(
-                FDCC_ERR_NON_FINITE,
-                Failure::Static("pose orientation is not a unit quaternion (x, y, z, w)"),
-            )
-        })
+        engine::binding::pose(self.position, self.orientation)
+            .map_err(|e| fail(e.status().code(), Failure::Static(e.0)))
     }
 }
 

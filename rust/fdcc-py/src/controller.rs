@@ -6,7 +6,9 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 
 use crate::arrays::{out, read, read_fixed, read_into};
-use crate::errors::{NoCommandError, NonFiniteError, OrRaise, PanicError, PoisonedError};
+use fdcc::binding::{Call, Poison, Refused};
+
+use crate::errors::{NoCommandError, OrRaise, PanicError, PoisonedError, Raise};
 use crate::model::{Model, Pose as Pair, pose_arrays};
 use crate::params::Params;
 
@@ -19,47 +21,42 @@ pub struct Controller {
     inner: fdcc::Controller,
     /// The measured joints of an update, copied while the GIL is held.
     q: Vec<f64>,
-    /// A panic inside a call poisoned the controller (as the C ABI's):
-    /// every call but `reset`, `command`, `state` and the getters raises
-    /// `PoisonedError` until a `reset`.
-    poisoned: bool,
+    /// Set by a panic inside a call; cleared by a reset that succeeds (the
+    /// binding contract's policy, as the C ABI's): until then every call
+    /// but `reset`, `command`, `state` and the getters raises
+    /// `PoisonedError`.
+    poison: Poison,
     /// Test hook: the next update panics inside the library.
     panic_next_update: bool,
 }
 
-/// `f`, a panic caught: it sets `poisoned` and raises `PanicError`, as the
-/// C ABI's `with_controller`. Needs no GIL (the errors are built lazily).
-fn caught<T>(poisoned: &mut bool, f: impl FnOnce() -> fdcc::Result<T>) -> PyResult<T> {
-    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
-        Ok(r) => r.or_raise(),
-        Err(_) => {
-            *poisoned = true;
-            Err(PanicError::new_err(
-                "a panic inside the controller (a bug in fdcc: please report it); it is poisoned until reset()",
-            ))
-        }
+/// The contract's refusal as the exception. (No GIL needed: the errors
+/// are built lazily.)
+fn refused(r: Refused) -> PyErr {
+    match r {
+        Refused::Poisoned => PoisonedError::new_err(
+            "the controller is poisoned by an earlier panic until reset() succeeds",
+        ),
+        Refused::Panicked => PanicError::new_err(
+            "a panic inside the controller (a bug in fdcc: please report it); it is poisoned until reset()",
+        ),
     }
 }
 
 impl Controller {
-    /// `PoisonedError` on a poisoned controller.
-    fn check_poison(&self) -> PyResult<()> {
-        if self.poisoned {
-            return Err(PoisonedError::new_err(
-                "the controller is poisoned by an earlier panic until reset()",
-            ));
-        }
-        Ok(())
-    }
-
-    /// Runs `f` on an unpoisoned controller, a panic caught (it poisons it).
-    fn guarded<T>(
+    /// Runs `f` as the binding contract's `call`: refused on a poisoned
+    /// controller unless a read or a reset, a panic inside caught (it
+    /// poisons).
+    fn guarded<T, E: Raise>(
         &mut self,
-        f: impl FnOnce(&mut fdcc::Controller) -> fdcc::Result<T>,
+        call: Call,
+        f: impl FnOnce(&mut fdcc::Controller) -> Result<T, E>,
     ) -> PyResult<T> {
-        self.check_poison()?;
         let inner = &mut self.inner;
-        caught(&mut self.poisoned, || f(inner))
+        self.poison
+            .run(call, || f(inner), Result::is_ok)
+            .map_err(refused)?
+            .map_err(Raise::raise)
     }
 }
 
@@ -93,7 +90,7 @@ impl Controller {
         Ok(Self {
             inner,
             q: vec![0.0; n],
-            poisoned: false,
+            poison: Poison::default(),
             panic_next_update: false,
         })
     }
@@ -108,16 +105,15 @@ impl Controller {
     /// pose is where the compliance frame is.
     fn reset(&mut self, q: &Bound<'_, PyAny>) -> PyResult<()> {
         let q = read("q", q, self.dof())?;
-        // A reset is what clears a poisoned controller.
-        self.poisoned = false;
-        self.guarded(|c| c.reset(&q))
+        // The only call that clears a poisoned controller, once it works.
+        self.guarded(Call::Reset, |c| c.reset(&q))
     }
 
     /// Sets the virtual joints and their velocities (the command).
     fn set_state(&mut self, q: &Bound<'_, PyAny>, qd: &Bound<'_, PyAny>) -> PyResult<()> {
         let n = self.dof();
         let (q, qd) = (read("q", q, n)?, read("qd", qd, n)?);
-        self.guarded(|c| c.set_virtual_state(&q, &qd))
+        self.guarded(Call::Change, |c| c.set_virtual_state(&q, &qd))
     }
 
     /// One control cycle: the measured joints `q_measured`, the sensor's
@@ -131,19 +127,25 @@ impl Controller {
         wrench: &Bound<'py, PyAny>,
         period: f64,
     ) -> PyResult<Pair<'py>> {
-        self.check_poison()?;
-        read_into("q_measured", q_measured, &mut self.q)?;
-        let w = read_fixed::<6>("sensor_wrench", wrench)?;
-        let panic_now = std::mem::take(&mut self.panic_next_update);
-        let (inner, q, poisoned) = (&mut self.inner, &self.q, &mut self.poisoned);
-        py.detach(|| {
-            caught(poisoned, || {
-                if panic_now {
-                    panic!("fdcc testing: Controller._panic_next_update");
-                }
-                inner.update(q, &w, period)
-            })
-        })?;
+        let (inner, q, poison) = (&mut self.inner, &mut self.q, &mut self.poison);
+        let hook = &mut self.panic_next_update;
+        let stepped = poison.run(
+            Call::Change,
+            || -> PyResult<()> {
+                let panic_now = std::mem::take(hook);
+                read_into("q_measured", q_measured, q)?;
+                let w = read_fixed::<6>("sensor_wrench", wrench)?;
+                py.detach(|| {
+                    if panic_now {
+                        panic!("fdcc testing: Controller._panic_next_update");
+                    }
+                    inner.update(q, &w, period)
+                })
+                .or_raise()
+            },
+            Result::is_ok,
+        );
+        stepped.map_err(refused)??;
         Ok((
             out(py, self.inner.q_command()),
             out(py, self.inner.qd_command()),
@@ -174,18 +176,10 @@ impl Controller {
     ) -> PyResult<()> {
         let p = read_fixed::<3>("position", position)?;
         let q = read_fixed::<4>("quaternion_xyzw", quaternion_xyzw)?;
-        if !p.iter().chain(&q).all(|v| v.is_finite()) {
-            return Err(NonFiniteError::new_err("pose contains NaN or infinity"));
-        }
-        let pose = fdcc::Transform::from_position_quaternion(
-            p,
-            q,
-            fdcc::Transform::QUATERNION_NORM_TOLERANCE,
-        )
-        .ok_or_else(|| {
-            NonFiniteError::new_err("pose orientation is not a unit quaternion (x, y, z, w)")
-        })?;
-        self.guarded(|c| c.set_target_pose(&pose))
+        self.guarded(Call::Change, |c| {
+            let pose = fdcc::binding::pose(p, q).map_err(Raise::raise)?;
+            c.set_target_pose(&pose).map_err(Raise::raise)
+        })
     }
 
     /// The target pose `(position[3], quaternion_xyzw[4])`.
@@ -197,7 +191,7 @@ impl Controller {
     /// the compliance frame with `hand_frame_control`).
     fn set_target_wrench(&mut self, wrench: &Bound<'_, PyAny>) -> PyResult<()> {
         let w = read_fixed::<6>("target_wrench", wrench)?;
-        self.guarded(|c| c.set_target_wrench(&w))
+        self.guarded(Call::Change, |c| c.set_target_wrench(&w))
     }
 
     /// A target twist `[vx, vy, vz, wx, wy, wz]` (m/s, rad/s) that moves the
@@ -214,17 +208,17 @@ impl Controller {
             Some(flag) => flag.is_truthy()?,
             None => false,
         };
-        self.guarded(|c| c.set_target_twist(&t, local))
+        self.guarded(Call::Change, |c| c.set_target_twist(&t, local))
     }
 
     /// The posture spring's rest posture, or None for the default (the
     /// posture at each reset).
     fn set_posture(&mut self, q_rest: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
         match q_rest {
-            None => self.guarded(|c| c.set_posture(None)),
+            None => self.guarded(Call::Change, |c| c.set_posture(None)),
             Some(q) => {
                 let q = read("posture", q, self.dof())?;
-                self.guarded(|c| c.set_posture(Some(&q)))
+                self.guarded(Call::Change, |c| c.set_posture(Some(&q)))
             }
         }
     }
@@ -237,9 +231,9 @@ impl Controller {
 
     /// Takes the sensor's current reading as its bias.
     fn tare(&mut self) -> PyResult<()> {
-        self.guarded(|c| {
+        self.guarded(Call::Change, |c| {
             c.tare();
-            Ok(())
+            Ok::<(), fdcc::Error>(())
         })
     }
 
@@ -258,12 +252,12 @@ impl Controller {
 
     /// Replaces the parameters.
     fn set_params(&mut self, params: &Params) -> PyResult<()> {
-        self.guarded(|c| c.set_params(&params.inner))
+        self.guarded(Call::Change, |c| c.set_params(&params.inner))
     }
 
     /// Sets one parameter by its path, as `fdcc_controller_set_param`.
     fn set_param(&mut self, path: &str, value: f64) -> PyResult<()> {
-        self.guarded(|c| c.set_param(path, value))
+        self.guarded(Call::Change, |c| c.set_param(path, value))
     }
 
     /// One parameter by its path.

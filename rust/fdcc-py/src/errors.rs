@@ -1,7 +1,7 @@
 //! One exception class per status of the C ABI (include/fdcc/fdcc.h), all
 //! derived from `fdcc.Error`; each class has the status code as `status`.
-//! An engine error becomes the exception of the status the C ABI returns
-//! for it (rust/fdcc-capi/src/status.rs), with the engine's message.
+//! An engine error becomes the exception of its status in the binding
+//! contract (`fdcc::binding`, the C ABI's too), with the engine's message.
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
@@ -93,28 +93,66 @@ create_exception!(
     "A parameter path that is not in the parameter table."
 );
 
-/// The classes and their C ABI status codes.
+/// The classes and their statuses (the binding contract's codes;
+/// `fdcc.Error` has none of its own, -1).
 fn classes(py: Python<'_>) -> [(&'static str, Bound<'_, pyo3::types::PyType>, i32); 15] {
+    use fdcc::binding::Status as S;
     [
         ("Error", py.get_type::<Error>(), -1),
-        ("SizeError", py.get_type::<SizeError>(), 2),
-        ("NonFiniteError", py.get_type::<NonFiniteError>(), 3),
-        ("UrdfError", py.get_type::<UrdfError>(), 4),
-        ("UnknownLinkError", py.get_type::<UnknownLinkError>(), 5),
-        ("ChainError", py.get_type::<ChainError>(), 6),
+        ("SizeError", py.get_type::<SizeError>(), S::Size.code()),
+        (
+            "NonFiniteError",
+            py.get_type::<NonFiniteError>(),
+            S::NonFinite.code(),
+        ),
+        ("UrdfError", py.get_type::<UrdfError>(), S::Urdf.code()),
+        (
+            "UnknownLinkError",
+            py.get_type::<UnknownLinkError>(),
+            S::UnknownLink.code(),
+        ),
+        ("ChainError", py.get_type::<ChainError>(), S::Chain.code()),
         (
             "UnsupportedJointError",
             py.get_type::<UnsupportedJointError>(),
-            7,
+            S::UnsupportedJoint.code(),
         ),
-        ("InvalidParamError", py.get_type::<InvalidParamError>(), 8),
-        ("InvalidPeriodError", py.get_type::<InvalidPeriodError>(), 9),
-        ("NumericalError", py.get_type::<NumericalError>(), 10),
-        ("PanicError", py.get_type::<PanicError>(), 11),
-        ("PoisonedError", py.get_type::<PoisonedError>(), 12),
-        ("MeasurementError", py.get_type::<MeasurementError>(), 15),
-        ("NoCommandError", py.get_type::<NoCommandError>(), 16),
-        ("UnknownParamError", py.get_type::<UnknownParamError>(), 17),
+        (
+            "InvalidParamError",
+            py.get_type::<InvalidParamError>(),
+            S::InvalidParam.code(),
+        ),
+        (
+            "InvalidPeriodError",
+            py.get_type::<InvalidPeriodError>(),
+            S::InvalidPeriod.code(),
+        ),
+        (
+            "NumericalError",
+            py.get_type::<NumericalError>(),
+            S::Numerical.code(),
+        ),
+        ("PanicError", py.get_type::<PanicError>(), S::Panic.code()),
+        (
+            "PoisonedError",
+            py.get_type::<PoisonedError>(),
+            S::Poisoned.code(),
+        ),
+        (
+            "MeasurementError",
+            py.get_type::<MeasurementError>(),
+            S::Measurement.code(),
+        ),
+        (
+            "NoCommandError",
+            py.get_type::<NoCommandError>(),
+            S::NoCommand.code(),
+        ),
+        (
+            "UnknownParamError",
+            py.get_type::<UnknownParamError>(),
+            S::UnknownParam.code(),
+        ),
     ]
 }
 
@@ -126,22 +164,58 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// The exception for an engine error: the class of the C ABI's status.
+/// The exception for an engine error: the class of its status (the
+/// binding contract's, `fdcc::binding::Status::of`).
 pub(crate) fn engine(e: fdcc::Error) -> PyErr {
-    use fdcc::Error as E;
-    let text = e.to_string();
-    match e {
-        E::Dimension { .. } => SizeError::new_err(text),
-        E::NonFinite { .. } => NonFiniteError::new_err(text),
-        E::InvalidParameter { .. } => InvalidParamError::new_err(text),
-        E::InvalidPeriod { .. } => InvalidPeriodError::new_err(text),
-        E::Numerical(_) => NumericalError::new_err(text),
-        E::JointOutOfLimits(_) | E::JointVelocity(_) => MeasurementError::new_err(text),
-        E::UnknownParameter => UnknownParamError::new_err(text),
-        E::UnknownLink { .. } => UnknownLinkError::new_err(text),
-        E::TipNotBelowBase { .. } | E::LinkNotOnChain { .. } => ChainError::new_err(text),
-        E::UnsupportedJoint { .. } => UnsupportedJointError::new_err(text),
-        _ => UrdfError::new_err(text),
+    let status = fdcc::binding::Status::of(&e);
+    of_status(status, e.to_string())
+}
+
+/// The exception of `status` with the message `text`.
+pub(crate) fn of_status(status: fdcc::binding::Status, text: String) -> PyErr {
+    use fdcc::binding::Status as S;
+    match status {
+        S::Size => SizeError::new_err(text),
+        S::NonFinite => NonFiniteError::new_err(text),
+        S::Urdf => UrdfError::new_err(text),
+        S::UnknownLink => UnknownLinkError::new_err(text),
+        S::Chain => ChainError::new_err(text),
+        S::UnsupportedJoint => UnsupportedJointError::new_err(text),
+        S::InvalidParam => InvalidParamError::new_err(text),
+        S::InvalidPeriod => InvalidPeriodError::new_err(text),
+        S::Numerical => NumericalError::new_err(text),
+        S::Panic => PanicError::new_err(text),
+        S::Poisoned => PoisonedError::new_err(text),
+        S::Measurement => MeasurementError::new_err(text),
+        S::NoCommand => NoCommandError::new_err(text),
+        S::UnknownParam => UnknownParamError::new_err(text),
+        // Statuses of C's pointers, strings and indices: Python has none of
+        // these failures.
+        S::Ok | S::Null | S::Utf8 | S::Index => Error::new_err(text),
+    }
+}
+
+/// A failure as its exception: an engine error, a refused pose, or one
+/// already raised.
+pub(crate) trait Raise {
+    fn raise(self) -> PyErr;
+}
+
+impl Raise for fdcc::Error {
+    fn raise(self) -> PyErr {
+        engine(self)
+    }
+}
+
+impl Raise for fdcc::binding::BadPose {
+    fn raise(self) -> PyErr {
+        of_status(self.status(), self.0.to_owned())
+    }
+}
+
+impl Raise for PyErr {
+    fn raise(self) -> PyErr {
+        self
     }
 }
 

@@ -32,6 +32,7 @@
 //! ```
 #![forbid(unsafe_code)]
 
+pub mod binding;
 mod controller;
 mod data;
 mod dynamics;

@@ -121,6 +121,9 @@ function(fdcc_sanitize target)
   endif()
 endfunction()
 
+# The framework-neutral C++ core the ROS adapters stand on.
+add_subdirectory(cpp/fdcc_bridge)
+
 # The ROS 1 plugins (cpp/fdcc_controllers) and their rostests. With Debian's
 # ROS packages pass -DPYTHON_EXECUTABLE=/usr/bin/python3 (catkin's CMake
 # needs Debian's Python modules, not a pyenv interpreter).

@@ -101,3 +101,19 @@ if(FDCC_VALGRIND)
     ENVIRONMENT "FDCC_ROBOT_DATA=${FDCC_ROBOT_DATA}"
     PASS_REGULAR_EXPRESSION "ERROR SUMMARY: 0 errors" FAIL_REGULAR_EXPRESSION "definitely lost: [1-9]|indirectly lost: [1-9]|possibly lost: [1-9]")
 endif()
+
+# The framework-neutral core under the ROS adapters, without ROS
+# (cpp/fdcc_bridge; its sources compiled in, so the sanitizer build
+# instruments them too).
+add_executable(bridge_test bridge/bridge_test.cpp
+  ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/joint_order.cpp
+  ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/sensor_input.cpp)
+set_target_properties(bridge_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(bridge_test PRIVATE -Wall -Wextra -Werror)
+target_include_directories(bridge_test PRIVATE ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/include)
+target_link_libraries(bridge_test PRIVATE fdcc::fdcc_static GTest::gtest_main Threads::Threads)
+fdcc_sanitize(bridge_test)
+add_test(NAME bridge COMMAND bridge_test)
+if(FDCC_SANITIZE)
+  set_tests_properties(bridge PROPERTIES ENVIRONMENT "${FDCC_TEST_ENV}")
+endif()

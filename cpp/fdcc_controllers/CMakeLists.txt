@@ -65,6 +65,11 @@ if(NOT TARGET fdcc::fdcc_static)
     add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. fdcc EXCLUDE_FROM_ALL)
   endif()
 endif()
+# The framework-neutral core under these adapters (in the fdcc tree, the
+# top-level CMakeLists.txt has added it already).
+if(NOT TARGET fdcc_bridge)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../fdcc_bridge fdcc_bridge)
+endif()
 
 # Where pluginlib finds a package's libraries: <package dir>/lib. In the fdcc
 # tree the package is staged in the build directory (see FDCC_ROS_STAGE).
@@ -83,7 +88,7 @@ endif()
 add_library(fdcc_ros_core STATIC src/config.cpp src/compliance_core.cpp src/reconfigure_group.cpp)
 set_target_properties(fdcc_ros_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fdcc_ros_core PUBLIC include ${FDCC_ROS_INCLUDE_DIRS})
-target_link_libraries(fdcc_ros_core PUBLIC fdcc::fdcc_static ${FDCC_ROS_LIBRARIES})
+target_link_libraries(fdcc_ros_core PUBLIC fdcc_bridge fdcc::fdcc_static ${FDCC_ROS_LIBRARIES})
 target_compile_options(fdcc_ros_core PRIVATE -Wall -Wextra -Werror)
 
 set(_plugins fdcc_compliance_nodelet)

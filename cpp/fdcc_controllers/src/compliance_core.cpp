@@ -109,6 +109,8 @@ void ComplianceCore::init(ros::NodeHandle& nh, Mode mode, const std::vector<std:
   config_ = read_config(nh, mode, extra_keys);
   resolve_sensor_frame(lookup);
   build_engine();
+  // A hardware handle's reading is one per cycle: nothing to average.
+  sensor_.configure(config_.ft_sensor_timeout, config_.ft_sensor_averaging && !sensor_from_hardware_);
   start_ros(nh);
 }
 
@@ -178,16 +180,10 @@ void ComplianceCore::build_engine() {
   for (const std::string& j : chain) chain_list += (chain_list.empty() ? "" : ", ") + j;
   const std::string chain_text = "the chain from '" + c.robot_base_link + "' to '" + c.end_effector_link +
                                  "' has the joints [" + chain_list + "]";
-  chain_index_.clear();
-  for (const std::string& joint : c.joints) {
-    const auto found = std::find(chain.begin(), chain.end(), joint);
-    if (found == chain.end()) throw ConfigError("joints", "'" + joint + "' is not on the chain: " + chain_text);
-    chain_index_.push_back(static_cast<std::size_t>(found - chain.begin()));
-  }
-  for (const std::string& joint : chain) {
-    if (std::find(c.joints.begin(), c.joints.end(), joint) == c.joints.end()) {
-      throw ConfigError("joints", "misses '" + joint + "': " + chain_text);
-    }
+  try {
+    joint_order_ = fdcc_bridge::JointOrder(c.joints, chain);
+  } catch (const fdcc_bridge::JointOrderError& e) {
+    throw ConfigError("joints", std::string(e.what()) + ": " + chain_text);
   }
   try {
     ctrl_ = std::make_unique<fdcc::Controller>(*model_, c.compliance_ref_link, c.ft_sensor_ref_link, c.params);
@@ -216,7 +212,7 @@ void ComplianceCore::build_engine() {
   if (!c.posture.empty()) {
     // nullspace/posture is in the order of joints; the engine's is the chain's.
     std::vector<double> rest(n, 0.0);
-    for (std::size_t k = 0; k < chain_index_.size(); ++k) rest[chain_index_[k]] = c.posture[k];
+    joint_order_.to_chain(c.posture.data(), rest.data());
     if (ctrl_->set_posture(rest.data()) != FDCC_OK) throw ConfigError("nullspace/posture", fdcc_last_error());
   }
   if (n > kMaxPostureJoints) {
@@ -397,17 +393,8 @@ void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstP
                       frame.c_str(), config_.ft_sensor_ref_link.c_str());
     return;
   }
-  const fdcc_wrench w = to_fdcc(msg->wrench);
-  std::lock_guard<std::mutex> lock(callback_mutex_);
-  SensorSample& s = sensor_totals_;
-  s.wrench = w;
-  s.received = ros::Time::now().toSec();
-  for (int i = 0; i < 3; ++i) {
-    s.total[i] += w.force[i];
-    s.total[i + 3] += w.torque[i];
-  }
-  ++s.count;
-  sensor_in_.write(s);
+  // (Checked finite above; the bridge serialises its writers.)
+  sensor_.push(to_fdcc(msg->wrench), ros::Time::now().toSec());
 }
 
 void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
@@ -440,7 +427,7 @@ void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr
 }
 
 void ComplianceCore::on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg) {
-  const std::size_t n = chain_index_.size();
+  const std::size_t n = joint_order_.size();
   PostureRequest request{};
   if (msg->data.empty()) {
     request.n = 0;  // back to the default: the posture at start
@@ -449,7 +436,7 @@ void ComplianceCore::on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg
                       ns_.c_str(), msg->data.size(), n);
     return;
   } else {
-    for (std::size_t k = 0; k < n; ++k) request.q[chain_index_[k]] = msg->data[k];
+    joint_order_.to_chain(msg->data.data(), request.q.data());
     request.n = n;
     // Checked here, where a message may be formatted: finite and within the limits.
     if (model_->check_positions(request.q.data(), 0.0) != FDCC_OK) {
@@ -535,7 +522,7 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   const std::string source = sensor_from_hardware_
                                  ? "good reading from sensor handle '" + config_.ft_sensor_handle + "'"
                                  : std::string("ft_sensor_wrench");
-  const bool stale = sensor_stale_.load() && running_.load();
+  const bool stale = sensor_.stale() && running_.load();
   if (stale && !sensor_reported_stale_) {
     ROS_WARN("%s: no %s for more than %g s; using a zero wrench", ns_.c_str(), source.c_str(),
              config_.ft_sensor_timeout);
@@ -546,7 +533,7 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   }
   sensor_reported_stale_ = stale;
   // At most one warning a second, counting every rejection since the last.
-  const std::uint64_t rejected = rejected_readings_.load();
+  const std::uint64_t rejected = sensor_.rejected();
   const ros::WallTime wall = ros::WallTime::now();
   if (rejected != rejected_readings_reported_ && (wall - rejections_warned_).toSec() >= 1.0) {
     ROS_WARN("%s: %llu non-finite readings of sensor handle '%s' rejected; keeping the last good one", ns_.c_str(),
@@ -609,7 +596,7 @@ void ComplianceCore::publish_wrench(ros::Publisher& pub, const double* wrench, c
 }
 
 fdcc_status ComplianceCore::start(const double* q) noexcept {
-  for (std::size_t k = 0; k < chain_index_.size(); ++k) q_[chain_index_[k]] = q[k];
+  joint_order_.to_chain(q, q_.data());
   // Targets sent before the start are stale: the arm holds where it is.
   fdcc_pose ignored_pose;
   fdcc_wrench ignored_wrench;
@@ -617,12 +604,7 @@ fdcc_status ComplianceCore::start(const double* q) noexcept {
   target_pose_.read(ignored_pose);
   target_wrench_.read(ignored_wrench);
   twist_in_.read(ignored_twist);
-  // The messages before the start are not averaged into the first update:
-  // it takes the newest and the mean of those after it.
-  SensorSample newest;
-  if (sensor_in_.read(newest)) sensor_ = newest;
-  used_total_ = sensor_.total;
-  used_count_ = sensor_.count;
+  sensor_.restart();
   fdcc_params p;
   if (params_in_.read(p)) ctrl_->set_params(p);
   const fdcc_status status = ctrl_->reset(q_.data());
@@ -677,26 +659,11 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
       ctrl_->set_posture(posture.q.data());
     }
   }
-  if (!sensor_from_hardware_ && sensor_in_.read(sensor_) && config_.ft_sensor_averaging &&
-      sensor_.count > used_count_ + 1) {
-    // More than one message since the last update: their mean (a box
-    // filter before the decimation to the control rate).
-    const double n = static_cast<double>(sensor_.count - used_count_);
-    for (int i = 0; i < 3; ++i) {
-      sensor_.wrench.force[i] = (sensor_.total[i] - used_total_[i]) / n;
-      sensor_.wrench.torque[i] = (sensor_.total[i + 3] - used_total_[i + 3]) / n;
-    }
-  }
-  used_total_ = sensor_.total;
-  used_count_ = sensor_.count;
+  sensor_.collect();
   const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
   fdcc_wrench measured{};
-  if (config_.mode != Mode::kMotion) {
-    const bool stale = now.toSec() - sensor_.received > config_.ft_sensor_timeout;
-    sensor_stale_.store(stale, std::memory_order_relaxed);
-    if (!stale) measured = sensor_.wrench;
-  }
-  for (std::size_t k = 0; k < chain_index_.size(); ++k) q_[chain_index_[k]] = q[k];
+  if (config_.mode != Mode::kMotion) measured = sensor_.reading(now.toSec());
+  joint_order_.to_chain(q, q_.data());
   const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
   note_measurement(status);
   if (status != FDCC_OK) {
@@ -724,17 +691,7 @@ fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double
 }
 
 void ComplianceCore::read_sensor(const ros::Time& now, const double* force, const double* torque) noexcept {
-  fdcc_wrench w{};
-  for (int i = 0; i < 3; ++i) {
-    w.force[i] = force != nullptr ? force[i] : 0.0;
-    w.torque[i] = torque != nullptr ? torque[i] : 0.0;
-    if (!std::isfinite(w.force[i]) || !std::isfinite(w.torque[i])) {
-      rejected_readings_.fetch_add(1, std::memory_order_relaxed);
-      return;
-    }
-  }
-  sensor_.wrench = w;
-  sensor_.received = now.toSec();
+  sensor_.read_hardware(now.toSec(), force, torque);
 }
 
 void ComplianceCore::hold(double* q_cmd, double* qd_cmd) noexcept {
@@ -743,10 +700,8 @@ void ComplianceCore::hold(double* q_cmd, double* qd_cmd) noexcept {
 }
 
 void ComplianceCore::write_commands(double* q_cmd, double* qd_cmd) noexcept {
-  for (std::size_t k = 0; k < chain_index_.size(); ++k) {
-    if (q_cmd != nullptr) q_cmd[k] = q_cmd_[chain_index_[k]];
-    if (qd_cmd != nullptr) qd_cmd[k] = qd_cmd_[chain_index_[k]];
-  }
+  joint_order_.to_driver(q_cmd_.data(), q_cmd);
+  joint_order_.to_driver(qd_cmd_.data(), qd_cmd);
 }
 
 }  // namespace fdcc_controllers

@@ -1,7 +1,7 @@
 // compliance_core.h: everything the ros_control plugins and the nodelet share:
 // configuration, the fdcc engine, the ROS inputs (targets, sensor, taring,
-// dynamic_reconfigure) handed to the real-time side through LatestValue
-// buffers, and state publishing off the real-time thread.
+// dynamic_reconfigure) handed to the real-time side through the bridge's
+// mailboxes (cpp/fdcc_bridge), and state publishing off the real-time thread.
 #pragma once
 
 #include <fdcc/fdcc.hpp>
@@ -29,8 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "fdcc_bridge/joint_order.h"
+#include "fdcc_bridge/mailbox.h"
+#include "fdcc_bridge/sensor_input.h"
 #include "fdcc_controllers/config.h"
-#include "fdcc_controllers/latest_value.h"
 #include "fdcc_controllers/reconfigure_group.h"
 
 namespace fdcc_controllers {
@@ -90,15 +92,6 @@ class ComplianceCore {
   bool has_command() const noexcept { return has_command_; }
 
  private:
-  struct SensorSample {
-    fdcc_wrench wrench;
-    double received;  // ros::Time seconds
-    /// Every message's wrench summed since the start, and how many: the
-    /// update takes the mean of those since the one before from the
-    /// difference (wait-free: one snapshot, no reset across threads).
-    std::array<double, 6> total;
-    std::uint64_t count;
-  };
   /// A rest posture for the null-space spring, in chain order; n == 0: back
   /// to the default (the posture at start).
   static constexpr std::size_t kMaxPostureJoints = 32;
@@ -151,36 +144,30 @@ class ComplianceCore {
   std::string ns_;
   std::unique_ptr<fdcc::Model> model_;
   std::unique_ptr<fdcc::Controller> ctrl_;
-  std::vector<std::size_t> chain_index_;  // chain_index_[k]: chain position of config_.joints[k]
+  fdcc_bridge::JointOrder joint_order_;  // config_.joints against the chain
   tf2::Transform ee_to_compliance_;       // constant (checked rigid)
 
   // Real-time side buffers, sized in init().
   std::vector<double> q_, q_cmd_, qd_cmd_;
-  SensorSample sensor_{};
-  SensorSample sensor_totals_{};       // the callback's running totals (callback_mutex_)
-  std::array<double, 6> used_total_{};  // what update() consumed so far
-  std::uint64_t used_count_ = 0;
+  fdcc_bridge::SensorInput sensor_;
 
   // Non-real-time -> update().
   std::mutex callback_mutex_;  // serialises the writers of the buffers below
-  LatestValue<fdcc_pose> target_pose_;
-  LatestValue<fdcc_wrench> target_wrench_;
-  LatestValue<SensorSample> sensor_in_;
-  LatestValue<fdcc_params> params_in_;
-  LatestValue<ExtraParams> extra_in_;
-  LatestValue<PostureRequest> posture_in_;
-  LatestValue<TwistRequest> twist_in_;
+  fdcc_bridge::Mailbox<fdcc_pose> target_pose_;
+  fdcc_bridge::Mailbox<fdcc_wrench> target_wrench_;
+  fdcc_bridge::Mailbox<fdcc_params> params_in_;
+  fdcc_bridge::Mailbox<ExtraParams> extra_in_;
+  fdcc_bridge::Mailbox<PostureRequest> posture_in_;
+  fdcc_bridge::Mailbox<TwistRequest> twist_in_;
   std::atomic<std::uint32_t> tare_requests_{0};
   std::atomic<std::uint32_t> tares_done_{0};
   // update() -> non-real-time.
-  LatestValue<fdcc_state> state_out_;
-  LatestValue<StabilizerSample> stabilizer_out_;
+  fdcc_bridge::Mailbox<fdcc_state> state_out_;
+  fdcc_bridge::Mailbox<StabilizerSample> stabilizer_out_;
   std::atomic<std::uint64_t> rejected_extras_{0};
   std::atomic<std::uint64_t> failed_updates_{0};
   std::atomic<fdcc_status> last_failure_{FDCC_OK};
-  std::atomic<bool> sensor_stale_{false};
   bool sensor_from_hardware_ = false;
-  std::atomic<std::uint64_t> rejected_readings_{0};
   std::uint64_t rejected_readings_reported_ = 0;
   ros::WallTime rejections_warned_;
   std::atomic<bool> running_{false};

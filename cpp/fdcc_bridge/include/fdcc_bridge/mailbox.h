@@ -1,5 +1,6 @@
-// latest_value.h: hand the newest value from non-real-time threads to one
-// real-time reader without locks on the reader's side.
+// mailbox.h: hand the newest value from non-real-time threads to one
+// real-time reader (or from the real-time thread to one non-real-time
+// reader) without locks on either side.
 #pragma once
 
 #include <array>
@@ -7,7 +8,7 @@
 #include <cstdint>
 #include <type_traits>
 
-namespace fdcc_controllers {
+namespace fdcc_bridge {
 
 /// A wait-free triple buffer for one writer thread and one reader thread
 /// (callers with several writers serialise them themselves). Neither side
@@ -16,8 +17,8 @@ namespace fdcc_controllers {
 /// reader (targets, parameters) or the writer (state for publishing). T must
 /// be trivially copyable so that copies cannot allocate.
 template <class T>
-class LatestValue {
-  static_assert(std::is_trivially_copyable<T>::value, "LatestValue needs a trivially copyable T");
+class Mailbox {
+  static_assert(std::is_trivially_copyable<T>::value, "Mailbox needs a trivially copyable T");
 
  public:
   /// Publishes value; the reader sees it at its next read(). One writer only.
@@ -47,4 +48,4 @@ class LatestValue {
   std::uint8_t front_ = 2;                // reader's slot
 };
 
-}  // namespace fdcc_controllers
+}  // namespace fdcc_bridge

@@ -107,10 +107,12 @@ endif()
 # instruments them too).
 add_executable(bridge_test bridge/bridge_test.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/joint_order.cpp
+  ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/realtime_core.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/sensor_input.cpp)
 set_target_properties(bridge_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(bridge_test PRIVATE -Wall -Wextra -Werror)
 target_include_directories(bridge_test PRIVATE ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/include)
+target_compile_definitions(bridge_test PRIVATE FDCC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 target_link_libraries(bridge_test PRIVATE fdcc::fdcc_static GTest::gtest_main Threads::Threads)
 fdcc_sanitize(bridge_test)
 add_test(NAME bridge COMMAND bridge_test)

@@ -3,22 +3,27 @@
 // sensor's way to the update (averaging, staleness, refused readings).
 #include <fdcc_bridge/joint_order.h>
 #include <fdcc_bridge/mailbox.h>
+#include <fdcc_bridge/realtime_core.h>
 #include <fdcc_bridge/sensor_input.h>
 #include <gtest/gtest.h>
 
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace {
 
+using fdcc_bridge::Health;
 using fdcc_bridge::JointOrder;
 using fdcc_bridge::JointOrderError;
 using fdcc_bridge::Mailbox;
+using fdcc_bridge::RealtimeCore;
 using fdcc_bridge::SensorInput;
 
 fdcc_wrench force_x(double fx) {
@@ -153,6 +158,100 @@ TEST(Mailbox, TheReaderSeesTheNewestValueOnceAndNeverATornOne) {
   writer.join();
   EXPECT_EQ(last, 200000.0);
   EXPECT_FALSE(box.read(out));
+}
+
+// The real-time core on a UR10 whose driver lists the joints in reverse.
+class Core : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::ifstream f(FDCC_ROBOTS_DIR "/ur10.urdf");
+    std::stringstream urdf;
+    urdf << f.rdbuf();
+    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(urdf.str(), "base_link", "tcp"));
+    ctrl_ = std::make_unique<fdcc::Controller>(*model_, "tcp", "sensor_link");
+    chain_ = model_->joint_names();
+    driver_names_.assign(chain_.rbegin(), chain_.rend());
+    core_.bind(ctrl_.get(), JointOrder(driver_names_, chain_), true);
+    core_.sensor().configure(0.1, true);
+    const double chain_q[6] = {0.0, -1.2, 1.5, -1.9, -1.57, 0.0};
+    for (int k = 0; k < 6; ++k) q_[k] = chain_q[5 - k];  // driver order
+  }
+
+  std::unique_ptr<fdcc::Model> model_;
+  std::unique_ptr<fdcc::Controller> ctrl_;
+  std::vector<std::string> chain_, driver_names_;
+  RealtimeCore core_;
+  double q_[6];
+};
+
+TEST_F(Core, HoldsStillAfterAStartAndAnswersInTheDriversOrder) {
+  EXPECT_FALSE(core_.has_command());
+  const fdcc_wrench push = force_x(50.0);
+  core_.post_target_wrench(push);  // posted before the start: dropped
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  EXPECT_TRUE(core_.has_command());
+  double cmd[6], qd[6];
+  for (int i = 0; i < 10; ++i) ASSERT_EQ(core_.update(0.008 * i, q_, 0.008, cmd, qd), FDCC_OK);
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(cmd[k], q_[k], 1e-9) << driver_names_[k];
+  fdcc_state state{};
+  EXPECT_TRUE(core_.take_state(state));
+  EXPECT_FALSE(core_.take_state(state)) << "each state once";
+}
+
+TEST_F(Core, ASensedPushMovesTheCommandAndATareZeroesIt) {
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double cmd[6];
+  ASSERT_TRUE(core_.sensor().push(force_x(10.0), 0.0));
+  ASSERT_EQ(core_.update(0.001, q_, 0.008, cmd, nullptr), FDCC_OK);
+  double moved = 0.0;
+  for (int k = 0; k < 6; ++k) moved += std::abs(cmd[k] - q_[k]);
+  EXPECT_GT(moved, 1e-7) << "a 10 N push moves the command";
+  // The tare handshake: a request waits for an update to take the reading.
+  std::atomic<bool> stop{false};
+  std::thread rt([&] {
+    double c[6];
+    std::copy(q_, q_ + 6, c);  // the arm follows its command
+    for (int i = 0; !stop; ++i) {
+      core_.sensor().push(force_x(10.0), 0.002 + 0.001 * i);
+      core_.update(0.002 + 0.001 * i, c, 0.008, c, nullptr);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  EXPECT_EQ(core_.tare(2.0), RealtimeCore::Tare::kDone);
+  stop = true;
+  rt.join();
+  fdcc_state state{};
+  ASSERT_TRUE(core_.take_state(state));
+  // (10 N untared; what is left is the filter settling as the arm moves.)
+  EXPECT_NEAR(state.sensor_wrench[0], 0.0, 1e-2) << "the tared reading is the zero";
+}
+
+TEST_F(Core, AJointThatCannotBeTrueHoldsTheCommandAndIsReportedOnce) {
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double good[6], cmd[6];
+  ASSERT_EQ(core_.update(0.0, q_, 0.008, good, nullptr), FDCC_OK);
+  double bad[6];
+  std::copy(q_, q_ + 6, bad);
+  bad[5] = 20.0;  // the driver's last joint: the chain's first, beyond +-2 pi
+  EXPECT_EQ(core_.update(0.008, bad, 0.008, cmd, nullptr), FDCC_ERR_MEASUREMENT);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(cmd[k], good[k]) << "the last good command holds";
+  const Health h = core_.health();
+  EXPECT_TRUE(h.measurement_bad);
+  EXPECT_EQ(h.failed_updates, 1u);
+  EXPECT_EQ(h.measurement_rejections, 1u);
+  std::vector<double> fault_q;
+  double tolerance = -1.0;
+  ASSERT_TRUE(core_.fault(fault_q, tolerance));
+  EXPECT_EQ(fault_q[0], 20.0) << "in chain order";
+  EXPECT_GE(tolerance, 0.0);
+  EXPECT_EQ(core_.update(0.016, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_FALSE(core_.health().measurement_bad);
+  core_.end_fault();
+  EXPECT_FALSE(core_.fault(fault_q, tolerance));
+}
+
+TEST_F(Core, ATareBeforeTheStartIsRefused) {
+  EXPECT_EQ(core_.tare(0.01), RealtimeCore::Tare::kNotRunning);
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ void ComplianceCore::init(ros::NodeHandle& nh, Mode mode, const std::vector<std:
   resolve_sensor_frame(lookup);
   build_engine();
   // A hardware handle's reading is one per cycle: nothing to average.
-  sensor_.configure(config_.ft_sensor_timeout, config_.ft_sensor_averaging && !sensor_from_hardware_);
+  core_.sensor().configure(config_.ft_sensor_timeout, config_.ft_sensor_averaging && !sensor_from_hardware_);
   start_ros(nh);
 }
 
@@ -180,8 +180,9 @@ void ComplianceCore::build_engine() {
   for (const std::string& j : chain) chain_list += (chain_list.empty() ? "" : ", ") + j;
   const std::string chain_text = "the chain from '" + c.robot_base_link + "' to '" + c.end_effector_link +
                                  "' has the joints [" + chain_list + "]";
+  fdcc_bridge::JointOrder order;
   try {
-    joint_order_ = fdcc_bridge::JointOrder(c.joints, chain);
+    order = fdcc_bridge::JointOrder(c.joints, chain);
   } catch (const fdcc_bridge::JointOrderError& e) {
     throw ConfigError("joints", std::string(e.what()) + ": " + chain_text);
   }
@@ -212,16 +213,13 @@ void ComplianceCore::build_engine() {
   if (!c.posture.empty()) {
     // nullspace/posture is in the order of joints; the engine's is the chain's.
     std::vector<double> rest(n, 0.0);
-    joint_order_.to_chain(c.posture.data(), rest.data());
+    order.to_chain(c.posture.data(), rest.data());
     if (ctrl_->set_posture(rest.data()) != FDCC_OK) throw ConfigError("nullspace/posture", fdcc_last_error());
   }
   if (n > kMaxPostureJoints) {
     ROS_WARN("%s: %zu joints: the posture topic takes at most %zu", ns_.c_str(), n, kMaxPostureJoints);
   }
-  q_.assign(n, 0.0);
-  q_cmd_.assign(n, 0.0);
-  qd_cmd_.assign(n, 0.0);
-  fault_q_.assign(n, 0.0);
+  core_.bind(ctrl_.get(), std::move(order), c.mode != Mode::kMotion);
   live_params_ = c.params;
 }
 
@@ -308,7 +306,7 @@ bool ComplianceCore::apply_live_params(std::string& why) {
   }
   // The rest within their rows' ranges (the engine checks the rest when it
   // takes them: a rejection is counted and reported by the timer).
-  ExtraParams extra{};
+  fdcc_bridge::ExtraParams extra{};
   for (const ExtraValue& v : extra_values_) {
     if (!(v.value >= v.min_value && v.value <= v.max_value)) {
       why = v.path + " = " + std::to_string(v.value) + " is outside its range";
@@ -319,9 +317,7 @@ bool ComplianceCore::apply_live_params(std::string& why) {
     ++extra.n;
   }
   live_params_ = next;
-  std::lock_guard<std::mutex> lock(callback_mutex_);
-  params_in_.write(live_params_);
-  if (extra.n > 0) extra_in_.write(extra);
+  core_.post_params(live_params_, extra);
   return true;
 }
 
@@ -359,9 +355,7 @@ void ComplianceCore::on_target_frame(const geometry_msgs::PoseStamped::ConstPtr&
   }
   const tf2::Transform ee_target(tf2::Quaternion(o.x / norm, o.y / norm, o.z / norm, o.w / norm),
                                  tf2::Vector3(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z));
-  const fdcc_pose target = to_fdcc(*base_from_frame * ee_target * ee_to_compliance_);
-  std::lock_guard<std::mutex> lock(callback_mutex_);
-  target_pose_.write(target);
+  core_.post_target_pose(to_fdcc(*base_from_frame * ee_target * ee_to_compliance_));
 }
 
 void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
@@ -378,8 +372,7 @@ void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstP
                       config_.params.hand_frame_control ? "true" : "false");
     return;
   }
-  std::lock_guard<std::mutex> lock(callback_mutex_);
-  target_wrench_.write(to_fdcc(msg->wrench));
+  core_.post_target_wrench(to_fdcc(msg->wrench));
 }
 
 void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
@@ -394,14 +387,15 @@ void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstP
     return;
   }
   // (Checked finite above; the bridge serialises its writers.)
-  sensor_.push(to_fdcc(msg->wrench), ros::Time::now().toSec());
+  core_.sensor().push(to_fdcc(msg->wrench), ros::Time::now().toSec());
 }
 
 void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
   const auto& l = msg->twist.linear;
   const auto& a = msg->twist.angular;
-  TwistRequest request{{l.x, l.y, l.z, a.x, a.y, a.z}, 0};
-  for (double v : request.twist) {
+  const double twist[6] = {l.x, l.y, l.z, a.x, a.y, a.z};
+  bool in_compliance_frame = false;
+  for (double v : twist) {
     if (!std::isfinite(v)) {
       ROS_WARN_THROTTLE(1.0, "%s: target_twist with NaN/Inf rejected", ns_.c_str());
       return;
@@ -409,7 +403,7 @@ void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr
   }
   const std::string& frame = msg->header.frame_id;
   if (frame == config_.compliance_ref_link) {
-    request.in_compliance_frame = 1;  // a tool-frame jog
+    in_compliance_frame = true;  // a tool-frame jog
   } else if (!frame.empty() && frame != config_.robot_base_link) {
     ROS_WARN_THROTTLE(1.0, "%s: target_twist in frame '%s' rejected: it must be in '%s' or '%s'", ns_.c_str(),
                       frame.c_str(), config_.robot_base_link.c_str(), config_.compliance_ref_link.c_str());
@@ -422,61 +416,58 @@ void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr
                       speed, turn, FDCC_MAX_TARGET_SPEED, FDCC_MAX_TARGET_TURN_RATE);
     return;
   }
-  std::lock_guard<std::mutex> lock(callback_mutex_);
-  twist_in_.write(request);
+  core_.post_target_twist(twist, in_compliance_frame);
 }
 
 void ComplianceCore::on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg) {
-  const std::size_t n = joint_order_.size();
-  PostureRequest request{};
+  const std::size_t n = dof();
   if (msg->data.empty()) {
-    request.n = 0;  // back to the default: the posture at start
-  } else if (msg->data.size() != n || n > kMaxPostureJoints) {
+    core_.post_posture(nullptr);  // back to the default: the posture at start
+    return;
+  }
+  if (msg->data.size() != n || n > kMaxPostureJoints) {
     ROS_WARN_THROTTLE(1.0, "%s: posture with %zu values rejected: it needs one per joint (%zu), in the order of 'joints'",
                       ns_.c_str(), msg->data.size(), n);
     return;
-  } else {
-    joint_order_.to_chain(msg->data.data(), request.q.data());
-    request.n = n;
-    // Checked here, where a message may be formatted: finite and within the limits.
-    if (model_->check_positions(request.q.data(), 0.0) != FDCC_OK) {
-      ROS_WARN_THROTTLE(1.0, "%s: posture rejected: %s", ns_.c_str(), fdcc_last_error());
-      return;
-    }
   }
-  std::lock_guard<std::mutex> lock(callback_mutex_);
-  posture_in_.write(request);
+  std::vector<double> rest(n);
+  core_.joint_order().to_chain(msg->data.data(), rest.data());
+  // Checked here, where a message may be formatted: finite and within the limits.
+  if (model_->check_positions(rest.data(), 0.0) != FDCC_OK) {
+    ROS_WARN_THROTTLE(1.0, "%s: posture rejected: %s", ns_.c_str(), fdcc_last_error());
+    return;
+  }
+  core_.post_posture(rest.data());
 }
 
 bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Trigger::Response& res) {
-  if (!running_.load()) {
-    res.success = false;
-    res.message = "the controller is not running";
-    return true;
-  }
-  const std::uint32_t ticket = tare_requests_.fetch_add(1) + 1;
-  // Wait (off the real-time thread) until update() has taken the reading.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
-  while (static_cast<std::int32_t>(tares_done_.load() - ticket) < 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
+  // Waits (off the real-time thread) until an update has taken the reading.
+  switch (core_.tare(1.0)) {
+    case fdcc_bridge::RealtimeCore::Tare::kNotRunning:
+      res.success = false;
+      res.message = "the controller is not running";
+      break;
+    case fdcc_bridge::RealtimeCore::Tare::kNoCycle:
       res.success = false;
       res.message = "no control cycle within 1 s to take the reading";
-      return true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      break;
+    case fdcc_bridge::RealtimeCore::Tare::kDone:
+      res.success = true;
+      res.message = "sensor tared: the current reading is the new zero";
+      break;
   }
-  res.success = true;
-  res.message = "sensor tared: the current reading is the new zero";
   return true;
 }
 
 void ComplianceCore::report_measurements() {
   // One warning per episode, naming the joint; a reminder while it lasts;
   // a note when the readings are sane again.
-  const bool bad = measurement_bad_.load();
-  if (fault_ready_.load(std::memory_order_acquire) && !measurement_reported_) {
+  const bool bad = core_.health().measurement_bad;
+  std::vector<double> fault_q;
+  double fault_tolerance = 0.0;
+  if (!measurement_reported_ && core_.fault(fault_q, fault_tolerance)) {
     // The engine's own check on this thread gives its message.
-    if (model_->check_positions(fault_q_.data(), fault_tolerance_) == FDCC_ERR_MEASUREMENT) {
+    if (model_->check_positions(fault_q.data(), fault_tolerance) == FDCC_ERR_MEASUREMENT) {
       ROS_WARN("%s: %s (ignoring the readings until they are sane)", ns_.c_str(), fdcc_last_error());
     } else {
       ROS_WARN("%s: a measured joint was outside its limits; holding the last command", ns_.c_str());
@@ -488,13 +479,13 @@ void ComplianceCore::report_measurements() {
   } else if (!bad && measurement_reported_) {
     ROS_INFO("%s: measured joints are within their limits again; control resumes", ns_.c_str());
     measurement_reported_ = false;
-    fault_ready_.store(false, std::memory_order_release);
+    core_.end_fault();
   }
 }
 
 void ComplianceCore::publish_stabilizer() {
-  StabilizerSample stab{};
-  if (!stabilizer_out_.read(stab)) return;
+  fdcc_bridge::StabilizerSample stab{};
+  if (!core_.take_stabilizer(stab)) return;
   // data: the damping scale per compliance axis (trans_x .. rot_z; 1 is
   // untouched), then the oscillation index.
   std_msgs::Float64MultiArray msg;
@@ -510,30 +501,30 @@ void ComplianceCore::publish_stabilizer() {
 void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   report_measurements();
   // Measurement rejections are reported above, by joint; the rest here.
-  const std::uint64_t measurement = measurement_rejections_.load();
-  const std::uint64_t failures = failed_updates_.load() - measurement;
+  const fdcc_bridge::Health health = core_.health();
+  const std::uint64_t failures = health.failed_updates - health.measurement_rejections;
   if (failures != failures_reported_) {
     ROS_WARN_THROTTLE(2.0, "%s: %llu control cycles failed (last status %d: %s); holding the last good command",
                       ns_.c_str(), static_cast<unsigned long long>(failures - failures_reported_),
-                      static_cast<int>(last_failure_.load()), status_name(last_failure_.load()));
+                      static_cast<int>(health.last_failure), status_name(health.last_failure));
     failures_reported_ = failures;
   }
   // Say so when the sensor goes stale and when it is back; remind while stale.
   const std::string source = sensor_from_hardware_
                                  ? "good reading from sensor handle '" + config_.ft_sensor_handle + "'"
                                  : std::string("ft_sensor_wrench");
-  const bool stale = sensor_.stale() && running_.load();
+  const bool stale = health.sensor_stale && health.running;
   if (stale && !sensor_reported_stale_) {
     ROS_WARN("%s: no %s for more than %g s; using a zero wrench", ns_.c_str(), source.c_str(),
              config_.ft_sensor_timeout);
   } else if (stale) {
     ROS_WARN_THROTTLE(10.0, "%s: still no %s; using a zero wrench", ns_.c_str(), source.c_str());
-  } else if (sensor_reported_stale_ && running_.load()) {
+  } else if (sensor_reported_stale_ && health.running) {
     ROS_INFO("%s: %s is back", ns_.c_str(), source.c_str());
   }
   sensor_reported_stale_ = stale;
   // At most one warning a second, counting every rejection since the last.
-  const std::uint64_t rejected = sensor_.rejected();
+  const std::uint64_t rejected = health.rejected_readings;
   const ros::WallTime wall = ros::WallTime::now();
   if (rejected != rejected_readings_reported_ && (wall - rejections_warned_).toSec() >= 1.0) {
     ROS_WARN("%s: %llu non-finite readings of sensor handle '%s' rejected; keeping the last good one", ns_.c_str(),
@@ -541,12 +532,12 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
     rejected_readings_reported_ = rejected;
     rejections_warned_ = wall;
   }
-  if (rejected_extras_.exchange(0) > 0) {
+  if (core_.take_rejected_params() > 0) {
     ROS_WARN("%s: the controller rejected a reconfigured parameter; it keeps the last value", ns_.c_str());
   }
   publish_stabilizer();
   fdcc_state s{};
-  if (!state_out_.read(s)) return;
+  if (!core_.take_state(s)) return;
   const tf2::Transform compliance = to_tf(s.pose);
   const tf2::Transform ee = compliance * ee_to_compliance_.inverse();
   // Twist of the end-effector point: v_ee = v_c + w x (p_ee - p_c).
@@ -595,113 +586,17 @@ void ComplianceCore::publish_wrench(ros::Publisher& pub, const double* wrench, c
   pub.publish(w);
 }
 
-fdcc_status ComplianceCore::start(const double* q) noexcept {
-  joint_order_.to_chain(q, q_.data());
-  // Targets sent before the start are stale: the arm holds where it is.
-  fdcc_pose ignored_pose;
-  fdcc_wrench ignored_wrench;
-  TwistRequest ignored_twist;
-  target_pose_.read(ignored_pose);
-  target_wrench_.read(ignored_wrench);
-  twist_in_.read(ignored_twist);
-  sensor_.restart();
-  fdcc_params p;
-  if (params_in_.read(p)) ctrl_->set_params(p);
-  const fdcc_status status = ctrl_->reset(q_.data());
-  running_.store(status == FDCC_OK);
-  if (status == FDCC_OK) has_command_ = true;
-  note_measurement(status);
-  return status;
-}
-
-void ComplianceCore::note_measurement(fdcc_status status) noexcept {
-  if (status == FDCC_OK) {
-    measurement_bad_.store(false, std::memory_order_relaxed);
-    return;
-  }
-  if (status != FDCC_ERR_MEASUREMENT) return;
-  measurement_bad_.store(true, std::memory_order_relaxed);
-  // Hand the readings over once per episode (the timer clears the flag when
-  // the episode ends); wait-free, no allocation.
-  if (!fault_ready_.load(std::memory_order_acquire)) {
-    std::copy(q_.begin(), q_.end(), fault_q_.begin());
-    fdcc_params p;
-    fault_tolerance_ = fdcc_controller_get_params(ctrl_->get(), &p) == FDCC_OK ? p.joint_limit_tolerance : 0.0;
-    fault_ready_.store(true, std::memory_order_release);
-  }
-}
+fdcc_status ComplianceCore::start(const double* q) noexcept { return core_.start(q); }
 
 fdcc_status ComplianceCore::update(const ros::Time& now, const double* q, double period_s, double* q_cmd,
                                    double* qd_cmd) noexcept {
-  fdcc_params p;
-  if (params_in_.read(p)) ctrl_->set_params(p);  // validated by the callback
-  ExtraParams extra;
-  if (extra_in_.read(extra)) {
-    for (std::size_t i = 0; i < extra.n; ++i) {
-      if (ctrl_->set_param(extra.path[i], extra.value[i]) != FDCC_OK) {
-        rejected_extras_.fetch_add(1, std::memory_order_relaxed);
-      }
-    }
-  }
-  fdcc_pose pose;
-  if (target_pose_.read(pose)) ctrl_->set_target_pose(pose);
-  fdcc_wrench wrench;
-  if (target_wrench_.read(wrench)) ctrl_->set_target_wrench(wrench);
-  TwistRequest twist;
-  // Each message restarts the engine's dead-man (twist_timeout).
-  if (twist_in_.read(twist)) ctrl_->set_target_twist(twist.twist, twist.in_compliance_frame != 0);
-  PostureRequest posture;
-  if (posture_in_.read(posture)) {
-    // Checked by the callback.
-    if (posture.n == 0) {
-      ctrl_->clear_posture();
-    } else {
-      ctrl_->set_posture(posture.q.data());
-    }
-  }
-  sensor_.collect();
-  const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
-  fdcc_wrench measured{};
-  if (config_.mode != Mode::kMotion) measured = sensor_.reading(now.toSec());
-  joint_order_.to_chain(q, q_.data());
-  const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
-  note_measurement(status);
-  if (status != FDCC_OK) {
-    if (status == FDCC_ERR_MEASUREMENT) {
-      measurement_rejections_.fetch_add(1, std::memory_order_relaxed);
-    } else {
-      last_failure_.store(status, std::memory_order_relaxed);
-    }
-    failed_updates_.fetch_add(1, std::memory_order_relaxed);
-    ctrl_->command(q_cmd_.data(), qd_cmd_.data());
-  } else {
-    has_command_ = true;
-    if (requested != tares_done_.load(std::memory_order_relaxed)) {
-      // The reading just used is the new zero.
-      if (ctrl_->tare() == FDCC_OK) tares_done_.store(requested, std::memory_order_release);
-    }
-    state_out_.write(ctrl_->state());
-    StabilizerSample stab{};
-    if (fdcc_controller_stabilizer(ctrl_->get(), stab.scale.data(), &stab.index) == FDCC_OK) {
-      stabilizer_out_.write(stab);
-    }
-  }
-  write_commands(q_cmd, qd_cmd);
-  return status;
+  return core_.update(now.toSec(), q, period_s, q_cmd, qd_cmd);
 }
 
 void ComplianceCore::read_sensor(const ros::Time& now, const double* force, const double* torque) noexcept {
-  sensor_.read_hardware(now.toSec(), force, torque);
+  core_.sensor().read_hardware(now.toSec(), force, torque);
 }
 
-void ComplianceCore::hold(double* q_cmd, double* qd_cmd) noexcept {
-  ctrl_->command(q_cmd_.data(), qd_cmd_.data());
-  write_commands(q_cmd, qd_cmd);
-}
-
-void ComplianceCore::write_commands(double* q_cmd, double* qd_cmd) noexcept {
-  joint_order_.to_driver(q_cmd_.data(), q_cmd);
-  joint_order_.to_driver(qd_cmd_.data(), qd_cmd);
-}
+void ComplianceCore::hold(double* q_cmd, double* qd_cmd) noexcept { core_.hold(q_cmd, qd_cmd); }
 
 }  // namespace fdcc_controllers

@@ -29,9 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "fdcc_bridge/joint_order.h"
-#include "fdcc_bridge/mailbox.h"
-#include "fdcc_bridge/sensor_input.h"
+#include "fdcc_bridge/realtime_core.h"
 #include "fdcc_controllers/config.h"
 #include "fdcc_controllers/reconfigure_group.h"
 
@@ -70,7 +68,7 @@ class ComplianceCore {
   void read_sensor(const ros::Time& now, const double* force, const double* torque) noexcept;
 
   const Config& config() const noexcept { return config_; }
-  std::size_t dof() const noexcept { return q_.size(); }
+  std::size_t dof() const noexcept { return core_.joint_order().size(); }
 
   /// Restarts the engine at rest at q (hold still there, target = here,
   /// older targets dropped). Real-time safe.
@@ -89,36 +87,11 @@ class ComplianceCore {
   /// Whether there is a command to send: false until a start or an update
   /// is accepted (a measured joint that cannot be true keeps it false); then
   /// send nothing, so the robot holds where it is. Real-time safe.
-  bool has_command() const noexcept { return has_command_; }
+  bool has_command() const noexcept { return core_.has_command(); }
 
  private:
-  /// A rest posture for the null-space spring, in chain order; n == 0: back
-  /// to the default (the posture at start).
-  static constexpr std::size_t kMaxPostureJoints = 32;
-  struct PostureRequest {
-    std::array<double, kMaxPostureJoints> q;
-    std::size_t n;
-  };
-  /// Parameters without an fdcc_params field (added after ABI 3, e.g.
-  /// stabilizer/margin), live: the table's path (static in the library)
-  /// and the value, set with fdcc_controller_set_param.
-  static constexpr std::size_t kMaxExtraParams = 16;
-  struct ExtraParams {
-    std::array<const char*, kMaxExtraParams> path;
-    std::array<double, kMaxExtraParams> value;
-    std::size_t n;
-  };
-  /// What the stabilizer does: the damping scale per compliance axis and
-  /// the oscillation index.
-  struct StabilizerSample {
-    std::array<double, 6> scale;
-    double index;
-  };
-  /// A target twist message: [v; w], base axes or the target's own.
-  struct TwistRequest {
-    double twist[6];
-    std::int32_t in_compliance_frame;
-  };
+  static constexpr std::size_t kMaxPostureJoints = fdcc_bridge::kMaxPostureJoints;
+  static constexpr std::size_t kMaxExtraParams = fdcc_bridge::kMaxExtraParams;
 
   void resolve_sensor_frame(const SensorLookup& lookup);
   void build_engine();
@@ -138,47 +111,19 @@ class ComplianceCore {
   void publish_wrench(ros::Publisher& pub, const double* wrench, const tf2::Transform& compliance,
                       const ros::Time& stamp);
   std::optional<tf2::Transform> base_from(const std::string& frame, std::string& why);
-  void write_commands(double* q_cmd, double* qd_cmd) noexcept;
 
   Config config_;
   std::string ns_;
   std::unique_ptr<fdcc::Model> model_;
   std::unique_ptr<fdcc::Controller> ctrl_;
-  fdcc_bridge::JointOrder joint_order_;  // config_.joints against the chain
-  tf2::Transform ee_to_compliance_;       // constant (checked rigid)
+  tf2::Transform ee_to_compliance_;  // constant (checked rigid)
 
-  // Real-time side buffers, sized in init().
-  std::vector<double> q_, q_cmd_, qd_cmd_;
-  fdcc_bridge::SensorInput sensor_;
-
-  // Non-real-time -> update().
-  std::mutex callback_mutex_;  // serialises the writers of the buffers below
-  fdcc_bridge::Mailbox<fdcc_pose> target_pose_;
-  fdcc_bridge::Mailbox<fdcc_wrench> target_wrench_;
-  fdcc_bridge::Mailbox<fdcc_params> params_in_;
-  fdcc_bridge::Mailbox<ExtraParams> extra_in_;
-  fdcc_bridge::Mailbox<PostureRequest> posture_in_;
-  fdcc_bridge::Mailbox<TwistRequest> twist_in_;
-  std::atomic<std::uint32_t> tare_requests_{0};
-  std::atomic<std::uint32_t> tares_done_{0};
-  // update() -> non-real-time.
-  fdcc_bridge::Mailbox<fdcc_state> state_out_;
-  fdcc_bridge::Mailbox<StabilizerSample> stabilizer_out_;
-  std::atomic<std::uint64_t> rejected_extras_{0};
-  std::atomic<std::uint64_t> failed_updates_{0};
-  std::atomic<fdcc_status> last_failure_{FDCC_OK};
+  // The real-time side: the mailboxes from the callbacks, the sensor, the
+  // joint order, the update and what it hands back.
+  fdcc_bridge::RealtimeCore core_;
   bool sensor_from_hardware_ = false;
   std::uint64_t rejected_readings_reported_ = 0;
   ros::WallTime rejections_warned_;
-  std::atomic<bool> running_{false};
-  bool has_command_ = false;
-  // A measured joint outside its limits (FDCC_ERR_MEASUREMENT): update()
-  // copies the readings once per episode for the timer to name the joint.
-  void note_measurement(fdcc_status status) noexcept;
-  std::atomic<bool> measurement_bad_{false};
-  std::atomic<bool> fault_ready_{false};
-  std::vector<double> fault_q_;
-  double fault_tolerance_ = 0.0;
 
   // dynamic_reconfigure: the live copy its callbacks edit.
   std::mutex live_mutex_;
@@ -208,7 +153,6 @@ class ComplianceCore {
   ros::Publisher pose_pub_, twist_pub_, wrench_pub_, measured_pub_, stabilizer_pub_;
   ros::Timer publish_timer_;
   std::uint64_t failures_reported_ = 0;
-  std::atomic<std::uint64_t> measurement_rejections_{0};
   bool sensor_reported_stale_ = false;
   bool measurement_reported_ = false;
   void report_measurements();

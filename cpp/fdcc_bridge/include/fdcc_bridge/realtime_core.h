@@ -1,0 +1,159 @@
+// realtime_core.h: one control cycle of a framework's adapter, without the
+// framework: the inputs posted from other threads (targets, posture,
+// parameters, taring) handed to the real-time update through mailboxes,
+// the sensor (sensor_input.h), the joint order (joint_order.h), the
+// engine's update and the last good command, and what the update hands back
+// (state, stabilizer, health) for the adapter to publish.
+#pragma once
+
+#include <fdcc/fdcc.hpp>
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+#include "fdcc_bridge/joint_order.h"
+#include "fdcc_bridge/mailbox.h"
+#include "fdcc_bridge/sensor_input.h"
+
+namespace fdcc_bridge {
+
+/// The most joints a posture request carries.
+constexpr std::size_t kMaxPostureJoints = 32;
+
+/// Parameters without an fdcc_params field (added after ABI 3), set with
+/// fdcc_controller_set_param: the table's static path and the value.
+constexpr std::size_t kMaxExtraParams = 16;
+struct ExtraParams {
+  std::array<const char*, kMaxExtraParams> path;
+  std::array<double, kMaxExtraParams> value;
+  std::size_t n;
+};
+
+/// What the stabilizer does: the damping scale per compliance axis and the
+/// oscillation index.
+struct StabilizerSample {
+  std::array<double, 6> scale;
+  double index;
+};
+
+/// The counters and flags of the update, for diagnostics (any thread).
+struct Health {
+  bool running;                          // started, the last start accepted
+  bool measurement_bad;                  // the last update's joints could not be true
+  std::uint64_t failed_updates;          // every failed update so far
+  std::uint64_t measurement_rejections;  // of them, joints that could not be true
+  fdcc_status last_failure;              // the last other failure's status
+  bool sensor_stale;
+  std::uint64_t rejected_readings;       // hardware sensor readings refused
+};
+
+class RealtimeCore {
+ public:
+  RealtimeCore() = default;
+  RealtimeCore(const RealtimeCore&) = delete;
+  RealtimeCore& operator=(const RealtimeCore&) = delete;
+
+  /// The engine to drive (owned by the caller, outliving this), the
+  /// driver's joint order, and whether the update feeds the sensor's
+  /// reading (false: the motion controller, a zero wrench). Not real-time
+  /// safe.
+  void bind(fdcc::Controller* ctrl, JointOrder order, bool use_sensor);
+
+  const JointOrder& joint_order() const noexcept { return order_; }
+  SensorInput& sensor() noexcept { return sensor_; }
+  const SensorInput& sensor() const noexcept { return sensor_; }
+
+  // Posting, from any non-real-time thread (serialised inside); the next
+  // update takes the newest of each.
+  void post_target_pose(const fdcc_pose& pose);
+  void post_target_wrench(const fdcc_wrench& wrench);
+  void post_target_twist(const double twist[6], bool in_compliance_frame);
+  /// The rest posture in chain order (checked by the caller), or nullptr:
+  /// back to the posture at start.
+  void post_posture(const double* q_chain);
+  void post_params(const fdcc_params& params, const ExtraParams& extra);
+
+  /// Makes the reading of the next update the sensor's zero and waits (off
+  /// the real-time thread) until an update has done so.
+  enum class Tare { kDone, kNotRunning, kNoCycle };
+  Tare tare(double timeout_s);
+
+  /// Restarts the engine at rest at q (driver order): holds still there,
+  /// the target here, the targets posted before dropped. Real-time safe.
+  fdcc_status start(const double* q) noexcept;
+
+  /// One control cycle at now_s (s, the clock of the sensor's stamps):
+  /// takes the posted inputs and the sensor's reading, runs the engine and
+  /// writes the commands in driver order (q_cmd, qd_cmd may be null). On
+  /// any failure writes the last good command. Real-time safe: no
+  /// allocation, lock, blocking or logging.
+  fdcc_status update(double now_s, const double* q, double period_s, double* q_cmd, double* qd_cmd) noexcept;
+
+  /// The last good command. Real-time safe.
+  void hold(double* q_cmd, double* qd_cmd) noexcept;
+
+  /// Whether there is a command to send: false until a start or an update
+  /// is accepted; until then send nothing, so the robot holds where it is.
+  bool has_command() const noexcept { return has_command_; }
+
+  // What the updates handed back, for one non-real-time reader each.
+  bool take_state(fdcc_state& out) noexcept { return state_out_.read(out); }
+  bool take_stabilizer(StabilizerSample& out) noexcept { return stabilizer_out_.read(out); }
+  /// How many posted parameters the engine refused since the last call.
+  std::uint64_t take_rejected_params() noexcept { return rejected_extras_.exchange(0); }
+  Health health() const noexcept;
+
+  /// The measured joints (chain order) and the joint limit tolerance of the
+  /// first update of an episode whose joints could not be true, once; the
+  /// reader calls end_fault() once the episode is over. Non-real-time.
+  bool fault(std::vector<double>& q_chain, double& tolerance) const;
+  void end_fault() noexcept { fault_ready_.store(false, std::memory_order_release); }
+
+ private:
+  struct PostureRequest {
+    std::array<double, kMaxPostureJoints> q;
+    std::size_t n;
+  };
+  struct TwistRequest {
+    double twist[6];
+    std::int32_t in_compliance_frame;
+  };
+
+  void take_inputs() noexcept;
+  void note_measurement(fdcc_status status) noexcept;
+
+  fdcc::Controller* ctrl_ = nullptr;
+  JointOrder order_;
+  bool use_sensor_ = true;
+  SensorInput sensor_;
+  std::vector<double> q_, q_cmd_, qd_cmd_;
+  bool has_command_ = false;
+
+  std::mutex post_mutex_;  // serialises the writers of the mailboxes below
+  Mailbox<fdcc_pose> target_pose_;
+  Mailbox<fdcc_wrench> target_wrench_;
+  Mailbox<TwistRequest> twist_in_;
+  Mailbox<PostureRequest> posture_in_;
+  Mailbox<fdcc_params> params_in_;
+  Mailbox<ExtraParams> extra_in_;
+  std::atomic<std::uint32_t> tare_requests_{0};
+  std::atomic<std::uint32_t> tares_done_{0};
+
+  Mailbox<fdcc_state> state_out_;
+  Mailbox<StabilizerSample> stabilizer_out_;
+  std::atomic<std::uint64_t> rejected_extras_{0};
+  std::atomic<std::uint64_t> failed_updates_{0};
+  std::atomic<std::uint64_t> measurement_rejections_{0};
+  std::atomic<fdcc_status> last_failure_{FDCC_OK};
+  std::atomic<bool> running_{false};
+  std::atomic<bool> measurement_bad_{false};
+  std::atomic<bool> fault_ready_{false};
+  std::vector<double> fault_q_;
+  double fault_tolerance_ = 0.0;
+};
+
+}  // namespace fdcc_bridge

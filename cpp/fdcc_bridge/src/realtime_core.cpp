@@ -1,0 +1,188 @@
+#include "fdcc_bridge/realtime_core.h"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+namespace fdcc_bridge {
+
+void RealtimeCore::bind(fdcc::Controller* ctrl, JointOrder order, bool use_sensor) {
+  ctrl_ = ctrl;
+  order_ = std::move(order);
+  use_sensor_ = use_sensor;
+  const std::size_t n = order_.size();
+  q_.assign(n, 0.0);
+  q_cmd_.assign(n, 0.0);
+  qd_cmd_.assign(n, 0.0);
+  fault_q_.assign(n, 0.0);
+}
+
+void RealtimeCore::post_target_pose(const fdcc_pose& pose) {
+  std::lock_guard<std::mutex> lock(post_mutex_);
+  target_pose_.write(pose);
+}
+
+void RealtimeCore::post_target_wrench(const fdcc_wrench& wrench) {
+  std::lock_guard<std::mutex> lock(post_mutex_);
+  target_wrench_.write(wrench);
+}
+
+void RealtimeCore::post_target_twist(const double twist[6], bool in_compliance_frame) {
+  TwistRequest request{};
+  std::copy(twist, twist + 6, request.twist);
+  request.in_compliance_frame = in_compliance_frame ? 1 : 0;
+  std::lock_guard<std::mutex> lock(post_mutex_);
+  twist_in_.write(request);
+}
+
+void RealtimeCore::post_posture(const double* q_chain) {
+  PostureRequest request{};
+  if (q_chain != nullptr) {
+    request.n = std::min(order_.size(), kMaxPostureJoints);
+    std::copy(q_chain, q_chain + request.n, request.q.begin());
+  }
+  std::lock_guard<std::mutex> lock(post_mutex_);
+  posture_in_.write(request);
+}
+
+void RealtimeCore::post_params(const fdcc_params& params, const ExtraParams& extra) {
+  std::lock_guard<std::mutex> lock(post_mutex_);
+  params_in_.write(params);
+  if (extra.n > 0) extra_in_.write(extra);
+}
+
+RealtimeCore::Tare RealtimeCore::tare(double timeout_s) {
+  if (!running_.load()) return Tare::kNotRunning;
+  const std::uint32_t ticket = tare_requests_.fetch_add(1) + 1;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (static_cast<std::int32_t>(tares_done_.load() - ticket) < 0) {
+    if (std::chrono::steady_clock::now() > deadline) return Tare::kNoCycle;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return Tare::kDone;
+}
+
+fdcc_status RealtimeCore::start(const double* q) noexcept {
+  order_.to_chain(q, q_.data());
+  // Targets sent before the start are stale: the arm holds where it is.
+  fdcc_pose ignored_pose;
+  fdcc_wrench ignored_wrench;
+  TwistRequest ignored_twist;
+  target_pose_.read(ignored_pose);
+  target_wrench_.read(ignored_wrench);
+  twist_in_.read(ignored_twist);
+  sensor_.restart();
+  fdcc_params p;
+  if (params_in_.read(p)) ctrl_->set_params(p);
+  const fdcc_status status = ctrl_->reset(q_.data());
+  running_.store(status == FDCC_OK);
+  if (status == FDCC_OK) has_command_ = true;
+  note_measurement(status);
+  return status;
+}
+
+void RealtimeCore::note_measurement(fdcc_status status) noexcept {
+  if (status == FDCC_OK) {
+    measurement_bad_.store(false, std::memory_order_relaxed);
+    return;
+  }
+  if (status != FDCC_ERR_MEASUREMENT) return;
+  measurement_bad_.store(true, std::memory_order_relaxed);
+  // Hand the readings over once per episode (the reader ends it); wait-free,
+  // no allocation.
+  if (!fault_ready_.load(std::memory_order_acquire)) {
+    std::copy(q_.begin(), q_.end(), fault_q_.begin());
+    fdcc_params p;
+    fault_tolerance_ = fdcc_controller_get_params(ctrl_->get(), &p) == FDCC_OK ? p.joint_limit_tolerance : 0.0;
+    fault_ready_.store(true, std::memory_order_release);
+  }
+}
+
+bool RealtimeCore::fault(std::vector<double>& q_chain, double& tolerance) const {
+  if (!fault_ready_.load(std::memory_order_acquire)) return false;
+  q_chain = fault_q_;
+  tolerance = fault_tolerance_;
+  return true;
+}
+
+void RealtimeCore::take_inputs() noexcept {
+  fdcc_params p;
+  if (params_in_.read(p)) ctrl_->set_params(p);  // validated by the poster
+  ExtraParams extra;
+  if (extra_in_.read(extra)) {
+    for (std::size_t i = 0; i < extra.n; ++i) {
+      if (ctrl_->set_param(extra.path[i], extra.value[i]) != FDCC_OK) {
+        rejected_extras_.fetch_add(1, std::memory_order_relaxed);
+      }
+    }
+  }
+  fdcc_pose pose;
+  if (target_pose_.read(pose)) ctrl_->set_target_pose(pose);
+  fdcc_wrench wrench;
+  if (target_wrench_.read(wrench)) ctrl_->set_target_wrench(wrench);
+  TwistRequest twist;
+  // Each message restarts the engine's dead-man (twist_timeout).
+  if (twist_in_.read(twist)) ctrl_->set_target_twist(twist.twist, twist.in_compliance_frame != 0);
+  PostureRequest posture;
+  if (posture_in_.read(posture)) {
+    if (posture.n == 0) {
+      ctrl_->clear_posture();
+    } else {
+      ctrl_->set_posture(posture.q.data());
+    }
+  }
+  sensor_.collect();
+}
+
+fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s, double* q_cmd,
+                                 double* qd_cmd) noexcept {
+  take_inputs();
+  const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
+  const fdcc_wrench measured = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
+  order_.to_chain(q, q_.data());
+  const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
+  note_measurement(status);
+  if (status != FDCC_OK) {
+    if (status == FDCC_ERR_MEASUREMENT) {
+      measurement_rejections_.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      last_failure_.store(status, std::memory_order_relaxed);
+    }
+    failed_updates_.fetch_add(1, std::memory_order_relaxed);
+    ctrl_->command(q_cmd_.data(), qd_cmd_.data());
+  } else {
+    has_command_ = true;
+    if (requested != tares_done_.load(std::memory_order_relaxed)) {
+      // The reading just used is the new zero.
+      if (ctrl_->tare() == FDCC_OK) tares_done_.store(requested, std::memory_order_release);
+    }
+    state_out_.write(ctrl_->state());
+    StabilizerSample stab{};
+    if (fdcc_controller_stabilizer(ctrl_->get(), stab.scale.data(), &stab.index) == FDCC_OK) {
+      stabilizer_out_.write(stab);
+    }
+  }
+  order_.to_driver(q_cmd_.data(), q_cmd);
+  order_.to_driver(qd_cmd_.data(), qd_cmd);
+  return status;
+}
+
+void RealtimeCore::hold(double* q_cmd, double* qd_cmd) noexcept {
+  ctrl_->command(q_cmd_.data(), qd_cmd_.data());
+  order_.to_driver(q_cmd_.data(), q_cmd);
+  order_.to_driver(qd_cmd_.data(), qd_cmd);
+}
+
+Health RealtimeCore::health() const noexcept {
+  Health h{};
+  h.running = running_.load();
+  h.measurement_bad = measurement_bad_.load();
+  h.failed_updates = failed_updates_.load();
+  h.measurement_rejections = measurement_rejections_.load();
+  h.last_failure = last_failure_.load();
+  h.sensor_stale = sensor_.stale();
+  h.rejected_readings = sensor_.rejected();
+  return h;
+}
+
+}  // namespace fdcc_bridge

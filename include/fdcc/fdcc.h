@@ -677,6 +677,19 @@ fdcc_status fdcc_controller_command(fdcc_controller *ctrl,
                                     size_t n);
 
 /**
+ * Whether the last accepted update re-synced (`*resynced_out` 1, else 0):
+ * a measured joint was further than `resync_tolerance` from the virtual
+ * one (a protective stop, a manual jog), so its command is the measured
+ * position at rest. 0 after a reset or a set state; a rejected update
+ * leaves it as it was. The engine's decision, for an adapter to report
+ * without working it out again. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `resynced_out` writable.
+ */
+fdcc_status fdcc_controller_resynced(fdcc_controller *ctrl, int32_t *resynced_out);
+
+/**
  * The state after the last update: virtual pose, twist and net wrench of
  * the compliance frame (base frame). Real-time safe.
  *

@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -327,6 +328,12 @@ class Controller {
   }
 
   /// The state after the last update (zeroed if the call fails). Real-time safe.
+  /// Whether the last accepted update re-synced to the measured joints
+  /// (fdcc_controller_resynced).
+  bool resynced() const noexcept {
+    std::int32_t r = 0;
+    return fdcc_controller_resynced(ctrl_.get(), &r) == FDCC_OK && r != 0;
+  }
   fdcc_state state() const noexcept {
     fdcc_state s{};
     fdcc_controller_state(ctrl_.get(), &s);

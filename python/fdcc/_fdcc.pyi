@@ -164,6 +164,8 @@ class Controller:
         """Set the virtual joints and velocities (the command)."""
     def update(self, q_measured: ArrayLike, wrench: ArrayLike, period: float) -> Tuple[Vector, Vector]:
         """One cycle: measured joints, sensor wrench (sensor frame, N and N m), period (s) -> (q_cmd, qd_cmd)."""
+    def resynced(self) -> bool:
+        """Whether the last accepted update re-synced to the measured joints (command = measured, at rest)."""
     def command(self) -> Tuple[Vector, Vector]:
         """The last good command; NoCommandError before the first one."""
     def set_target_pose(self, position: ArrayLike, quaternion_xyzw: ArrayLike) -> None:

@@ -266,6 +266,20 @@ def test_a_failed_reset_leaves_the_controller_poisoned():
     c.update(q0, np.zeros(6), 0.008)
 
 
+def test_the_engine_says_when_an_update_re_synced():
+    urdf, base, tip, sensor, q0 = arm("ur10")
+    c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)
+    c.reset(q0)
+    assert not c.resynced()
+    stopped = np.array(q0, dtype=float)
+    stopped[1] += 0.3  # a protective stop moved the arm
+    q, _ = c.update(stopped, np.zeros(6), 0.008)
+    assert c.resynced()
+    np.testing.assert_array_equal(q, stopped)
+    c.update(stopped, np.zeros(6), 0.008)
+    assert not c.resynced()
+
+
 def test_flags_are_any_truth_value():
     urdf, base, tip, sensor, q0 = arm("ur10")
     c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)

@@ -559,6 +559,24 @@ TEST_F(Contract, APanicPoisonsTheControllerUntilReset) {
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(out[i], cmd[i], 1e-12) << "reset holds still";
 }
 
+TEST_F(Contract, TheEngineSaysWhenAnUpdateReSynced) {
+  std::int32_t resynced = -1;
+  EXPECT_EQ(fdcc_controller_resynced(ctrl, nullptr), FDCC_ERR_NULL);
+  EXPECT_EQ(fdcc_controller_resynced(nullptr, &resynced), FDCC_ERR_NULL);
+  ASSERT_EQ(fdcc_controller_resynced(ctrl, &resynced), FDCC_OK);
+  EXPECT_EQ(resynced, 0);
+  double out[6], stopped[6];
+  std::copy(q, q + 6, stopped);
+  stopped[1] += 0.3;  // a protective stop moved the arm
+  ASSERT_EQ(fdcc_controller_update(ctrl, stopped, 6, &zero, 0.008, out, nullptr), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_resynced(ctrl, &resynced), FDCC_OK);
+  EXPECT_EQ(resynced, 1);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(out[i], stopped[i]);
+  ASSERT_EQ(fdcc_controller_update(ctrl, stopped, 6, &zero, 0.008, out, nullptr), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_resynced(ctrl, &resynced), FDCC_OK);
+  EXPECT_EQ(resynced, 0);
+}
+
 TEST_F(Contract, AFailedResetLeavesTheControllerPoisoned) {
   // The binding contract (rust/fdcc/src/binding.rs), as in Python's
   // test_a_failed_reset_leaves_the_controller_poisoned: the reset runs on a

@@ -234,11 +234,11 @@ class ComplianceNodelet : public nodelet::Nodelet {
       publish(now);
       return;
     }
-    const double jump = max_step(q_, q_cmd_);
+    const double jump = max_step(q_, q_cmd_);  // for the message only: the engine decides
     period_ = cycle_period((clock - last_clock_).toSec(), (now - last_now_).toSec());
     const fdcc_status status = core_.update(now, q_.data(), period_, q_cmd_.data(), qd_cmd_.data());
     // (A reading that cannot be true is rejected and reported by the core.)
-    if (status == FDCC_OK && jump > core_.config().params.resync_tolerance) {
+    if (status == FDCC_OK && core_.resynced()) {
       NODELET_WARN("measured joints are %.3f from the command (resync_tolerance %.3f): re-syncing to them", jump,
                    core_.config().params.resync_tolerance);
     }

@@ -515,6 +515,31 @@ pub unsafe extern "C" fn fdcc_controller_command(
     }
 }
 
+/// Whether the last accepted update re-synced (`*resynced_out` 1, else 0):
+/// a measured joint was further than `resync_tolerance` from the virtual
+/// one (a protective stop, a manual jog), so its command is the measured
+/// position at rest. 0 after a reset or a set state; a rejected update
+/// leaves it as it was. The engine's decision, for an adapter to report
+/// without working it out again. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live; `resynced_out` writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_resynced(
+    ctrl: *mut fdcc_controller,
+    resynced_out: *mut i32,
+) -> fdcc_status {
+    non_null!(resynced_out);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(ctrl, "fdcc_controller_resynced", Call::Read, |c| {
+            // SAFETY: checked non-NULL; writable by contract.
+            *resynced_out = i32::from(c.inner.resynced());
+            FDCC_OK
+        })
+    }
+}
+
 /// The state after the last update: virtual pose, twist and net wrench of
 /// the compliance frame (base frame). Real-time safe.
 ///

@@ -152,6 +152,14 @@ impl Controller {
         ))
     }
 
+    /// Whether the last accepted update re-synced to the measured joints (a
+    /// measured joint further than `resync_tolerance` from the virtual one:
+    /// its command is the measured position at rest), as
+    /// `fdcc_controller_resynced`.
+    fn resynced(&self) -> bool {
+        self.inner.resynced()
+    }
+
     /// The last good command `(q_cmd, qd_cmd)`; `NoCommandError` before the
     /// first reset, state or accepted update.
     fn command<'py>(&self, py: Python<'py>) -> PyResult<Pair<'py>> {

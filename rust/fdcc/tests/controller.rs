@@ -367,6 +367,7 @@ fn a_robot_far_from_the_virtual_model_is_resynced() {
     // Protective stop: the robot went somewhere else and reports it.
     let mut stopped = q.clone();
     stopped[1] += 0.3;
+    assert!(!c.resynced());
     c.update(&stopped, &[0.0; 6], 0.008).unwrap();
     let diff = max_diff(c.q_command(), &stopped);
     assert!(
@@ -374,6 +375,12 @@ fn a_robot_far_from_the_virtual_model_is_resynced() {
         "command restarts from the measured joints (off by {diff})"
     );
     assert_eq!(c.target_pose(), &c.state().pose, "and holds still there");
+    assert!(c.resynced(), "the engine says it re-synced");
+    // A rejected update leaves the flag; the next accepted one clears it.
+    assert!(c.update(&stopped, &[0.0; 6], -1.0).is_err());
+    assert!(c.resynced());
+    c.update(&stopped, &[0.0; 6], 0.008).unwrap();
+    assert!(!c.resynced());
     // Small tracking errors do not re-sync.
     let (mut c, q) = moving();
     let mut lagging = q.clone();
@@ -385,6 +392,7 @@ fn a_robot_far_from_the_virtual_model_is_resynced() {
         step < 5e-3,
         "a lag below the tolerance must not move the command to the robot"
     );
+    assert!(!c.resynced());
 }
 
 #[test]

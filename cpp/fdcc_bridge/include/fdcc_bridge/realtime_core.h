@@ -100,6 +100,10 @@ class RealtimeCore {
   /// is accepted; until then send nothing, so the robot holds where it is.
   bool has_command() const noexcept { return has_command_; }
 
+  /// Whether the last accepted update re-synced to the measured joints (the
+  /// engine's decision: fdcc_controller_resynced). Real-time safe.
+  bool resynced() const noexcept { return ctrl_->resynced(); }
+
   // What the updates handed back, for one non-real-time reader each.
   bool take_state(fdcc_state& out) noexcept { return state_out_.read(out); }
   bool take_stabilizer(StabilizerSample& out) noexcept { return stabilizer_out_.read(out); }

@@ -89,6 +89,10 @@ class ComplianceCore {
   /// send nothing, so the robot holds where it is. Real-time safe.
   bool has_command() const noexcept { return core_.has_command(); }
 
+  /// Whether the last accepted update re-synced to the measured joints (the
+  /// engine decides). Real-time safe.
+  bool resynced() const noexcept { return core_.resynced(); }
+
  private:
   static constexpr std::size_t kMaxPostureJoints = fdcc_bridge::kMaxPostureJoints;
   static constexpr std::size_t kMaxExtraParams = fdcc_bridge::kMaxExtraParams;

@@ -132,6 +132,9 @@ pub struct Controller {
     pd: PdFilter,
     /// Whether there is a command (see [`Controller::has_command`]).
     initialized: bool,
+    /// Whether the last accepted update re-synced (see
+    /// [`Controller::resynced`]).
+    resynced: bool,
     /// What the last step formed, for [`Controller::state`].
     last_step: StepRecord,
     /// What depends only on the parameters and dt, made again by the first
@@ -292,6 +295,7 @@ impl Controller {
             },
             pd: PdFilter::default(),
             initialized: false,
+            resynced: false,
             last_step: StepRecord::default(),
             consts: StepConstants::stale(),
             params_changed: false,
@@ -350,6 +354,7 @@ impl Controller {
         self.posture.hold_at(q);
         self.target.hold(self.pose());
         self.initialized = true;
+        self.resynced = false;
     }
 
     /// Sets the virtual joint positions and velocities directly (e.g. to warm
@@ -393,6 +398,7 @@ impl Controller {
         self.sync_to(q);
         self.joints.qd.copy_from_slice(qd);
         self.initialized = true;
+        self.resynced = false;
         self.refresh_kinematics();
         Ok(())
     }
@@ -530,6 +536,16 @@ impl Controller {
     /// vector of zeros that must not be sent to a robot.
     pub fn has_command(&self) -> bool {
         self.initialized
+    }
+
+    /// Whether the last accepted update re-synced: a measured joint was
+    /// further than `resync_tolerance` from the virtual one (a protective
+    /// stop, a manual jog), so its command is the measured position at
+    /// rest. False after a `reset` or a `set_virtual_state`; a rejected
+    /// update leaves it as it was. For an adapter to say so (the engine
+    /// decides; it need not work it out again).
+    pub fn resynced(&self) -> bool {
+        self.resynced
     }
 
     /// Joint position command (the virtual `q`), rad or m.

@@ -53,6 +53,7 @@ impl Controller {
             // This update's command is where the robot already is, so it
             // cannot make it jump; the next one moves on from there.
             self.hold_at(q_measured);
+            self.resynced = true;
             return Ok(());
         }
 
@@ -82,6 +83,7 @@ impl Controller {
         if self.features.tool_inertia {
             self.record_tool_acceleration();
         }
+        self.resynced = false;
         Ok(())
     }
 

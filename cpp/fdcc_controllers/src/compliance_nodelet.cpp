@@ -1,8 +1,9 @@
 // compliance_nodelet.cpp: FDCC for cells without ros_control (docs/ros.md, the nodelet).
 // Reads joint_states, runs the same ComplianceCore as the controllers and
 // publishes joint position commands: one cycle per joint_states message
-// (cycle: joint_states, on the driver's clock) or on a timer at publish_rate
-// with the newest joint_states (cycle: timer).
+// (cycle: joint_states, on the driver's clock) or on a timer at control_rate
+// with the newest joint_states (cycle: timer; publish_rate when control_rate
+// is unset, deprecated).
 #include <nodelet/nodelet.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>

@@ -49,7 +49,7 @@ struct Config {
   std::string ft_sensor_handle;
   std::vector<std::string> joints;  ///< the hardware's joint names, in the order given
   std::string target_frame_topic = "target_frame";
-  double publish_rate = 100.0;      ///< Hz, current_pose/current_twist (and the nodelet's cycle with cycle: timer)
+  double publish_rate = 100.0;      ///< Hz, current_pose/current_twist (the nodelet's timer: control_rate, this when unset)
   double ft_sensor_timeout = 0.1;   ///< s without a sensor message before it counts as zero
   /// Each update takes the mean of the sensor messages that arrived since
   /// the last one (a box filter before the decimation to the control rate),

@@ -1,12 +1,15 @@
 // The framework-neutral core under the ROS adapters (cpp/fdcc_bridge),
 // without ROS: the joint order between a driver and the chain, and the
 // sensor's way to the update (averaging, staleness, refused readings).
+#include <fdcc_bridge/frames.h>
 #include <fdcc_bridge/joint_order.h>
+#include <fdcc_bridge/live_params.h>
 #include <fdcc_bridge/mailbox.h>
 #include <fdcc_bridge/realtime_core.h>
 #include <fdcc_bridge/sensor_input.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -19,7 +22,9 @@
 
 namespace {
 
+using fdcc_bridge::Frames;
 using fdcc_bridge::Health;
+using fdcc_bridge::Rigid;
 using fdcc_bridge::JointOrder;
 using fdcc_bridge::JointOrderError;
 using fdcc_bridge::Mailbox;
@@ -250,8 +255,101 @@ TEST_F(Core, AJointThatCannotBeTrueHoldsTheCommandAndIsReportedOnce) {
   EXPECT_FALSE(core_.fault(fault_q, tolerance));
 }
 
+TEST_F(Core, LiveParametersAreCheckedAsAWholeAndReachTheEngine) {
+  fdcc_bridge::LiveParams live;
+  fdcc_params running{};
+  ASSERT_EQ(fdcc_controller_get_params(ctrl_->get(), &running), FDCC_OK);
+  live.start(running);
+  std::vector<fdcc_bridge::LiveParams::Entry> damping = live.bind_group("damping", *ctrl_);
+  ASSERT_EQ(damping.size(), 6u);
+  EXPECT_EQ(damping[0].name, "trans_x");
+  EXPECT_NE(damping[0].description.find("(N s/m)"), std::string::npos) << damping[0].description;
+  // A row without an fdcc_params field (after ABI 3) goes by its path.
+  std::vector<fdcc_bridge::LiveParams::Entry> stabilizer = live.bind_group("stabilizer", *ctrl_);
+  auto margin = std::find_if(stabilizer.begin(), stabilizer.end(), [](const auto& e) { return e.name == "margin"; });
+  ASSERT_NE(margin, stabilizer.end());
+  EXPECT_EQ(live.skipped(), 0u);
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  std::string why;
+  *damping[2].value = -1.0;
+  EXPECT_FALSE(live.apply(core_, why));
+  EXPECT_NE(why.find("damping"), std::string::npos) << why;
+  *damping[2].value = 450.0;
+  *margin->value = 0.5;  // below the row's minimum of 1
+  EXPECT_FALSE(live.apply(core_, why));
+  EXPECT_NE(why.find("stabilizer/margin"), std::string::npos) << why;
+  *margin->value = 3.0;
+  ASSERT_TRUE(live.apply(core_, why)) << why;
+  double cmd[6];
+  ASSERT_EQ(core_.update(0.0, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(ctrl_->param("damping/trans_z"), 450.0);
+  EXPECT_EQ(ctrl_->param("stabilizer/margin"), 3.0);
+  EXPECT_EQ(core_.take_rejected_params(), 0u);
+}
+
 TEST_F(Core, ATareBeforeTheStartIsRefused) {
   EXPECT_EQ(core_.tare(0.01), RealtimeCore::Tare::kNotRunning);
+}
+
+// Frames, against closed forms.
+fdcc_pose about_z(double angle, double x, double y, double z) {
+  return fdcc_pose{{x, y, z}, {0.0, 0.0, std::sin(angle / 2), std::cos(angle / 2)}};
+}
+
+TEST(Frames, APoseAndItsTransformAreOne) {
+  // A pose through the rotation matrix and back: the same rotation (q or -q).
+  const fdcc_pose in{{0.1, -0.2, 0.3}, {0.3, -0.5, 0.1, -0.8}};
+  const fdcc_pose out = Rigid::of(in).pose();
+  const double n = std::sqrt(0.09 + 0.25 + 0.01 + 0.64);
+  double dot = 0.0;
+  for (int i = 0; i < 4; ++i) dot += out.orientation[i] * in.orientation[i] / n;
+  EXPECT_NEAR(std::abs(dot), 1.0, 1e-12);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(out.position[i], in.position[i]);
+  const Rigid t = Rigid::of(in);
+  const Rigid round = t * t.inverse();
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(round.r[i], i % 4 == 0 ? 1.0 : 0.0, 1e-12);
+  for (double v : round.t) EXPECT_NEAR(v, 0.0, 1e-12);
+}
+
+TEST(Frames, TheTargetOfTheEndEffectorBecomesTheComplianceFramesTarget) {
+  // The compliance frame 0.1 m along the end effector's z, turned 90 deg
+  // about it; the end effector's target 1 m along x of a frame that is
+  // itself turned 90 deg about the base's z.
+  const Frames frames(Rigid::of(about_z(M_PI / 2, 0.0, 0.0, 0.1)), Rigid{});
+  const fdcc_pose target = frames.compliance_target(Rigid::of(about_z(M_PI / 2, 0.0, 0.0, 0.0)),
+                                                    fdcc_pose{{1.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 1.0}});
+  EXPECT_NEAR(target.position[0], 0.0, 1e-12);
+  EXPECT_NEAR(target.position[1], 1.0, 1e-12);
+  EXPECT_NEAR(target.position[2], 0.1, 1e-12);
+  // 180 deg about z in all: (0, 0, 1, 0) up to sign.
+  EXPECT_NEAR(std::abs(target.orientation[2]), 1.0, 1e-12);
+}
+
+TEST(Frames, TheEndEffectorsTwistIsTheComplianceFramesMovedToItsPoint) {
+  // The end effector 0.2 m below the compliance frame (along its z); the
+  // compliance frame turning at 1 rad/s about the base's x: the end
+  // effector's point moves at w x r = (1, 0, 0) x (0, 0, -0.2) = (0, 0.2, 0).
+  const Frames frames(Rigid::of(fdcc_pose{{0.0, 0.0, 0.2}, {0.0, 0.0, 0.0, 1.0}}), Rigid{});
+  const double twist[6] = {0.01, 0.0, 0.0, 1.0, 0.0, 0.0};
+  const fdcc_bridge::EndEffector ee = frames.end_effector(fdcc_pose{{0.5, 0.0, 1.0}, {0.0, 0.0, 0.0, 1.0}}, twist);
+  EXPECT_NEAR(ee.pose.position[2], 0.8, 1e-12);
+  EXPECT_NEAR(ee.twist[0], 0.01, 1e-12);
+  EXPECT_NEAR(ee.twist[1], 0.2, 1e-12);
+  EXPECT_NEAR(ee.twist[2], 0.0, 1e-12);
+  EXPECT_EQ(ee.twist[3], 1.0);
+}
+
+TEST(Frames, AWrenchAtTheCompliancePointIsMovedToTheLinksOriginAndAxes) {
+  // tcp_offset: the compliance point 0.2 m along the link's z. A 10 N
+  // force along the base's x at the compliance point, the link turned 90
+  // deg about z: at the link's origin the moment (p_c - p_link) x f =
+  // (0, 0, 0.2) x (10, 0, 0) = (0, 2, 0) in base axes; in the link's axes
+  // force (0, -10, 0) and moment (2, 0, 0).
+  const Frames frames(Rigid{}, Rigid::of(fdcc_pose{{0.0, 0.0, 0.2}, {0.0, 0.0, 0.0, 1.0}}));
+  const double wrench[6] = {10.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const std::array<double, 6> w = frames.in_link(about_z(M_PI / 2, 1.0, 2.0, 3.0), wrench);
+  const std::array<double, 6> expected{0.0, -10.0, 0.0, 2.0, 0.0, 0.0};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(w[i], expected[i], 1e-12) << i;
 }
 
 }  // namespace

@@ -14,15 +14,7 @@ namespace fdcc_controllers {
 
 namespace {
 
-tf2::Transform to_tf(const fdcc_pose& p) {
-  return tf2::Transform(tf2::Quaternion(p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3]),
-                        tf2::Vector3(p.position[0], p.position[1], p.position[2]));
-}
-
-fdcc_pose to_fdcc(const tf2::Transform& t) {
-  const tf2::Quaternion q = t.getRotation().normalized();
-  return fdcc_pose{{t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z()}, {q.x(), q.y(), q.z(), q.w()}};
-}
+using fdcc_bridge::Rigid;
 
 bool finite_pose(const geometry_msgs::Pose& p) {
   for (double v : {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y, p.orientation.z,
@@ -39,10 +31,10 @@ bool finite_wrench(const geometry_msgs::Wrench& w) {
   return true;
 }
 
-void to_msg(const tf2::Vector3& v, geometry_msgs::Vector3& out) {
-  out.x = v.x();
-  out.y = v.y();
-  out.z = v.z();
+void to_msg(const double* v, geometry_msgs::Vector3& out) {
+  out.x = v[0];
+  out.y = v[1];
+  out.z = v[2];
 }
 
 fdcc_wrench to_fdcc(const geometry_msgs::Wrench& w) {
@@ -100,7 +92,6 @@ ComplianceCore::~ComplianceCore() {
   subscribers_.clear();
   taring_.shutdown();
   reconfigure_.clear();
-  live_values_.clear();
 }
 
 void ComplianceCore::init(ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys,
@@ -208,8 +199,9 @@ void ComplianceCore::build_engine() {
                                                  c.end_effector_link + "'; it must be rigidly attached to it");
   }
   const std::vector<double> q(n, 0.0);
-  ee_to_compliance_ =
-      to_tf(model_->link_pose(c.end_effector_link, q)).inverseTimes(to_tf(model_->link_pose(c.compliance_ref_link, q)));
+  const Rigid ee_to_compliance = Rigid::of(model_->link_pose(c.end_effector_link, q)).inverse() *
+                                 Rigid::of(model_->link_pose(c.compliance_ref_link, q));
+  frames_ = fdcc_bridge::Frames(ee_to_compliance, c.has_tcp_offset ? Rigid::of(c.params.tcp_offset) : Rigid{});
   if (!c.posture.empty()) {
     // nullspace/posture is in the order of joints; the engine's is the chain's.
     std::vector<double> rest(n, 0.0);
@@ -220,7 +212,7 @@ void ComplianceCore::build_engine() {
     ROS_WARN("%s: %zu joints: the posture topic takes at most %zu", ns_.c_str(), n, kMaxPostureJoints);
   }
   core_.bind(ctrl_.get(), std::move(order), c.mode != Mode::kMotion);
-  live_params_ = c.params;
+  live_.start(c.params);
 }
 
 void ComplianceCore::start_ros(ros::NodeHandle& nh) {
@@ -259,75 +251,27 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
                                      "workspace", "stabilizer", "tool"};
   if (config_.mode != Mode::kForce) groups.insert(groups.begin(), "stiffness");
   for (const char* axis : kAxes) groups.push_back(std::string("pd_gains/") + axis);
-  const std::vector<fdcc::ParamRow> table = fdcc::param_table();
-  auto apply = [this](std::string& why) { return apply_live_params(why); };
+  auto apply = [this](std::string& why) { return live_.apply(core_, why); };
   for (const std::string& group : groups) {
     std::vector<ReconfigureGroup::Entry> entries;
-    for (const fdcc::ParamRow& row : table) {
-      const std::size_t slash = row.path.rfind('/');
-      if (row.kind != FDCC_PARAM_NUMBER || slash == std::string::npos || row.path.substr(0, slash) != group) continue;
-      // The live path goes through fdcc_params; a parameter without a field
-      // there (added after ABI 3) through fdcc_controller_set_param, from
-      // the controller's value.
-      double value = 0.0;
-      double* edited = nullptr;
-      if (fdcc_params_get(&live_params_, row.path.c_str(), &value) == FDCC_OK) {
-        live_values_.push_back({row.path, value});
-        edited = &live_values_.back().value;
-      } else if (const double now = ctrl_->param(row.c_path);
-                 extra_values_.size() < kMaxExtraParams && !std::isnan(now)) {
-        extra_values_.push_back({row.path, now, row.c_path, row.min_value, row.max_value});
-        edited = &extra_values_.back().value;
-      } else {
-        continue;
-      }
-      const std::string unit = row.unit.empty() ? "" : " (" + row.unit + ")";
-      // The table's range as it is: rqt_reconfigure scales a slider with an
-      // infinite end (a finite huge one would collapse it).
-      entries.push_back({row.path.substr(slash + 1), row.doc + unit, row.min_value, row.max_value, edited});
+    for (const fdcc_bridge::LiveParams::Entry& e : live_.bind_group(group, *ctrl_)) {
+      entries.push_back({e.name, e.description, e.min_value, e.max_value, e.value});
     }
     reconfigure_.push_back(std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, group), entries, live_mutex_, apply));
   }
+  if (live_.skipped() > 0) {
+    ROS_WARN("%s: %zu parameters without an fdcc_params field are not in rqt_reconfigure (at most %zu are)",
+             ns_.c_str(), live_.skipped(), kMaxExtraParams);
+  }
 }
 
-bool ComplianceCore::apply_live_params(std::string& why) {
-  // live_mutex_ is held by the caller. All groups' values on the running
-  // parameters, accepted only as a whole.
-  fdcc_params next = live_params_;
-  for (const LiveValue& v : live_values_) {
-    if (fdcc_params_set(&next, v.path.c_str(), v.value) != FDCC_OK) {
-      why = fdcc_last_error();
-      return false;
-    }
-  }
-  if (fdcc::validate(next) != FDCC_OK) {
-    why = fdcc_last_error();
-    return false;
-  }
-  // The rest within their rows' ranges (the engine checks the rest when it
-  // takes them: a rejection is counted and reported by the timer).
-  fdcc_bridge::ExtraParams extra{};
-  for (const ExtraValue& v : extra_values_) {
-    if (!(v.value >= v.min_value && v.value <= v.max_value)) {
-      why = v.path + " = " + std::to_string(v.value) + " is outside its range";
-      return false;
-    }
-    extra.path[extra.n] = v.c_path;
-    extra.value[extra.n] = v.value;
-    ++extra.n;
-  }
-  live_params_ = next;
-  core_.post_params(live_params_, extra);
-  return true;
-}
-
-std::optional<tf2::Transform> ComplianceCore::base_from(const std::string& frame, std::string& why) {
-  if (frame.empty() || frame == config_.robot_base_link) return tf2::Transform::getIdentity();
+std::optional<Rigid> ComplianceCore::base_from(const std::string& frame, std::string& why) {
+  if (frame.empty() || frame == config_.robot_base_link) return Rigid{};
   try {
     const geometry_msgs::TransformStamped t = tf_buffer_->lookupTransform(config_.robot_base_link, frame, ros::Time(0));
     const auto& r = t.transform.rotation;
     const auto& p = t.transform.translation;
-    return tf2::Transform(tf2::Quaternion(r.x, r.y, r.z, r.w), tf2::Vector3(p.x, p.y, p.z));
+    return Rigid::of(fdcc_pose{{p.x, p.y, p.z}, {r.x, r.y, r.z, r.w}});
   } catch (const tf2::TransformException& e) {
     why = e.what();
     return std::nullopt;
@@ -353,9 +297,9 @@ void ComplianceCore::on_target_frame(const geometry_msgs::PoseStamped::ConstPtr&
                       ns_.c_str(), msg->header.frame_id.c_str(), why.c_str());
     return;
   }
-  const tf2::Transform ee_target(tf2::Quaternion(o.x / norm, o.y / norm, o.z / norm, o.w / norm),
-                                 tf2::Vector3(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z));
-  core_.post_target_pose(to_fdcc(*base_from_frame * ee_target * ee_to_compliance_));
+  const auto& p = msg->pose.position;
+  const fdcc_pose ee_target{{p.x, p.y, p.z}, {o.x / norm, o.y / norm, o.z / norm, o.w / norm}};
+  core_.post_target_pose(frames_.compliance_target(*base_from_frame, ee_target));
 }
 
 void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
@@ -538,16 +482,12 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   publish_stabilizer();
   fdcc_state s{};
   if (!core_.take_state(s)) return;
-  const tf2::Transform compliance = to_tf(s.pose);
-  const tf2::Transform ee = compliance * ee_to_compliance_.inverse();
-  // Twist of the end-effector point: v_ee = v_c + w x (p_ee - p_c).
-  const tf2::Vector3 w(s.twist[3], s.twist[4], s.twist[5]);
-  const tf2::Vector3 v = tf2::Vector3(s.twist[0], s.twist[1], s.twist[2]) + w.cross(ee.getOrigin() - compliance.getOrigin());
+  const fdcc_bridge::EndEffector ee = frames_.end_effector(s.pose, s.twist);
   const ros::Time stamp = ros::Time::now();
   geometry_msgs::PoseStamped pose;
   pose.header.stamp = stamp;
   pose.header.frame_id = config_.robot_base_link;
-  const fdcc_pose e = to_fdcc(ee);
+  const fdcc_pose& e = ee.pose;
   pose.pose.position.x = e.position[0];
   pose.pose.position.y = e.position[1];
   pose.pose.position.z = e.position[2];
@@ -558,31 +498,22 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   pose_pub_.publish(pose);
   geometry_msgs::TwistStamped twist;
   twist.header = pose.header;
-  to_msg(v, twist.twist.linear);
-  to_msg(w, twist.twist.angular);
+  to_msg(ee.twist.data(), twist.twist.linear);
+  to_msg(ee.twist.data() + 3, twist.twist.angular);
   twist_pub_.publish(twist);
-  publish_wrench(wrench_pub_, s.net_wrench, compliance, stamp);  // F_net, eq. 8
-  if (config_.mode != Mode::kMotion) publish_wrench(measured_pub_, s.sensor_wrench, compliance, stamp);
+  publish_wrench(wrench_pub_, s.net_wrench, s.pose, stamp);  // F_net, eq. 8
+  if (config_.mode != Mode::kMotion) publish_wrench(measured_pub_, s.sensor_wrench, s.pose, stamp);
 }
 
-void ComplianceCore::publish_wrench(ros::Publisher& pub, const double* wrench, const tf2::Transform& compliance,
+void ComplianceCore::publish_wrench(ros::Publisher& pub, const double* wrench, const fdcc_pose& compliance,
                                     const ros::Time& stamp) {
-  // The state's wrenches act at the compliance point, in base axes. A
-  // WrenchStamped is at its frame's origin, in its axes:
-  // compliance_ref_link's, whose origin is the compliance point unless
-  // tcp_offset moves it.
-  tf2::Transform link = compliance;
-  if (config_.has_tcp_offset) link = compliance * to_tf(config_.params.tcp_offset).inverse();
-  const tf2::Vector3 f(wrench[0], wrench[1], wrench[2]);
-  const tf2::Vector3 tau = tf2::Vector3(wrench[3], wrench[4], wrench[5]) +
-                           (compliance.getOrigin() - link.getOrigin()).cross(f);
-  const tf2::Matrix3x3 to_link = link.getBasis().transpose();
-  const tf2::Vector3 fl = to_link * f, tl = to_link * tau;
+  // A WrenchStamped is at its frame's origin, in its axes.
+  const std::array<double, 6> in_link = frames_.in_link(compliance, wrench);
   geometry_msgs::WrenchStamped w;
   w.header.stamp = stamp;
   w.header.frame_id = config_.compliance_ref_link;
-  to_msg(fl, w.wrench.force);
-  to_msg(tl, w.wrench.torque);
+  to_msg(in_link.data(), w.wrench.force);
+  to_msg(in_link.data() + 3, w.wrench.torque);
   pub.publish(w);
 }
 

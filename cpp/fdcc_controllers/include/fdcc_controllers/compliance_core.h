@@ -14,7 +14,6 @@
 #include <ros/timer.h>
 #include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/Trigger.h>
-#include <tf2/LinearMath/Transform.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -29,6 +28,8 @@
 #include <string>
 #include <vector>
 
+#include "fdcc_bridge/frames.h"
+#include "fdcc_bridge/live_params.h"
 #include "fdcc_bridge/realtime_core.h"
 #include "fdcc_controllers/config.h"
 #include "fdcc_controllers/reconfigure_group.h"
@@ -101,7 +102,6 @@ class ComplianceCore {
   void build_engine();
   void start_ros(ros::NodeHandle& nh);
   void add_reconfigure(ros::NodeHandle& nh);
-  bool apply_live_params(std::string& why);
   void on_target_frame(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
   void on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
@@ -112,15 +112,14 @@ class ComplianceCore {
   void publish_stabilizer();
   /// A wrench of the state (at the compliance point, base axes) as a
   /// WrenchStamped in compliance_ref_link.
-  void publish_wrench(ros::Publisher& pub, const double* wrench, const tf2::Transform& compliance,
-                      const ros::Time& stamp);
-  std::optional<tf2::Transform> base_from(const std::string& frame, std::string& why);
+  void publish_wrench(ros::Publisher& pub, const double* wrench, const fdcc_pose& compliance, const ros::Time& stamp);
+  std::optional<fdcc_bridge::Rigid> base_from(const std::string& frame, std::string& why);
 
   Config config_;
   std::string ns_;
   std::unique_ptr<fdcc::Model> model_;
   std::unique_ptr<fdcc::Controller> ctrl_;
-  tf2::Transform ee_to_compliance_;  // constant (checked rigid)
+  fdcc_bridge::Frames frames_;  // the end effector, compliance frame and compliance_ref_link (constant)
 
   // The real-time side: the mailboxes from the callbacks, the sensor, the
   // joint order, the update and what it hands back.
@@ -129,26 +128,11 @@ class ComplianceCore {
   std::uint64_t rejected_readings_reported_ = 0;
   ros::WallTime rejections_warned_;
 
-  // dynamic_reconfigure: the live copy its callbacks edit.
+  // dynamic_reconfigure: the live values its groups edit (under
+  // live_mutex_).
   std::mutex live_mutex_;
-  fdcc_params live_params_{};
+  fdcc_bridge::LiveParams live_;
   std::vector<std::unique_ptr<ReconfigureGroup>> reconfigure_;
-  /// The values the reconfigure groups edit, by table path (a deque: the
-  /// groups hold pointers to them).
-  struct LiveValue {
-    std::string path;
-    double value;
-  };
-  std::deque<LiveValue> live_values_;
-  /// The live values of rows without an fdcc_params field, with their
-  /// static paths (for fdcc_controller_set_param) and ranges.
-  struct ExtraValue {
-    std::string path;
-    double value;
-    const char* c_path;
-    double min_value, max_value;
-  };
-  std::deque<ExtraValue> extra_values_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

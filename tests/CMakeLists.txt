@@ -107,6 +107,7 @@ endif()
 # instruments them too).
 add_executable(bridge_test bridge/bridge_test.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/frames.cpp
+  ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/health_report.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/joint_order.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/live_params.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/realtime_core.cpp

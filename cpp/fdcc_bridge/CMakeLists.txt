@@ -5,6 +5,7 @@
 # are tests/bridge/ (gtest, no roscore).
 add_library(fdcc_bridge STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/frames.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/health_report.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/joint_order.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/live_params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/realtime_core.cpp

@@ -2,6 +2,7 @@
 // without ROS: the joint order between a driver and the chain, and the
 // sensor's way to the update (averaging, staleness, refused readings).
 #include <fdcc_bridge/frames.h>
+#include <fdcc_bridge/health_report.h>
 #include <fdcc_bridge/joint_order.h>
 #include <fdcc_bridge/live_params.h>
 #include <fdcc_bridge/mailbox.h>
@@ -285,6 +286,53 @@ TEST_F(Core, LiveParametersAreCheckedAsAWholeAndReachTheEngine) {
   EXPECT_EQ(ctrl_->param("damping/trans_z"), 450.0);
   EXPECT_EQ(ctrl_->param("stabilizer/margin"), 3.0);
   EXPECT_EQ(core_.take_rejected_params(), 0u);
+}
+
+// The notices of one check, joined.
+std::string said(fdcc_bridge::HealthReport& report, RealtimeCore& core, const fdcc::Model& model, double now_s) {
+  std::vector<fdcc_bridge::Notice> notices;
+  report.check(core, model, now_s, notices);
+  std::string all;
+  for (const auto& n : notices) all += std::string(n.warning ? "W: " : "I: ") + n.text + "\n";
+  return all;
+}
+
+TEST_F(Core, TheReportSaysOnceWhenTheSensorDiesRemindsAndSaysWhenItIsBack) {
+  fdcc_bridge::HealthReport report;
+  report.configure("ft_sensor_wrench", "", 0.1);
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double cmd[6];
+  ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.0));
+  ASSERT_EQ(core_.update(0.01, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(said(report, core_, *model_, 100.0), "");
+  ASSERT_EQ(core_.update(0.5, q_, 0.008, cmd, nullptr), FDCC_OK);  // no reading for 0.49 s
+  EXPECT_EQ(said(report, core_, *model_, 101.0), "W: no ft_sensor_wrench for more than 0.1 s; using a zero wrench\n");
+  EXPECT_EQ(said(report, core_, *model_, 102.0), "") << "a reminder only every 10 s";
+  EXPECT_EQ(said(report, core_, *model_, 111.5), "W: still no ft_sensor_wrench; using a zero wrench\n");
+  ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.6));
+  ASSERT_EQ(core_.update(0.61, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(said(report, core_, *model_, 112.0), "I: ft_sensor_wrench is back\n");
+  EXPECT_EQ(said(report, core_, *model_, 113.0), "");
+}
+
+TEST_F(Core, TheReportCountsFailedCyclesAndNamesAJointThatCannotBeTrue) {
+  fdcc_bridge::HealthReport report;
+  report.configure("ft_sensor_wrench", "", 0.1);
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double cmd[6];
+  EXPECT_EQ(core_.update(0.0, q_, -1.0, cmd, nullptr), FDCC_ERR_INVALID_PERIOD);
+  EXPECT_EQ(core_.update(0.0, q_, -1.0, cmd, nullptr), FDCC_ERR_INVALID_PERIOD);
+  EXPECT_NE(said(report, core_, *model_, 0.0).find("W: 2 control cycles failed (last status 9: invalid period)"),
+            std::string::npos);
+  double bad[6];
+  std::copy(q_, q_ + 6, bad);
+  bad[5] = 20.0;  // the chain's first joint
+  EXPECT_EQ(core_.update(0.0, bad, 0.008, cmd, nullptr), FDCC_ERR_MEASUREMENT);
+  const std::string fault = said(report, core_, *model_, 10.0);
+  EXPECT_NE(fault.find(chain_[0]), std::string::npos) << fault;
+  EXPECT_EQ(fault.find("control cycles failed"), std::string::npos) << "reported by joint only";
+  ASSERT_EQ(core_.update(0.0, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(said(report, core_, *model_, 11.0), "I: measured joints are within their limits again; control resumes\n");
 }
 
 TEST_F(Core, ATareBeforeTheStartIsRefused) {

@@ -41,28 +41,6 @@ fdcc_wrench to_fdcc(const geometry_msgs::Wrench& w) {
   return fdcc_wrench{{w.force.x, w.force.y, w.force.z}, {w.torque.x, w.torque.y, w.torque.z}};
 }
 
-const char* status_name(fdcc_status s) {
-  switch (s) {
-    case FDCC_ERR_NON_FINITE:
-      return "non-finite input";
-    case FDCC_ERR_INVALID_PARAM:
-      return "invalid parameters";
-    case FDCC_ERR_INVALID_PERIOD:
-      return "invalid period";
-    case FDCC_ERR_NUMERICAL:
-      return "numerical failure, rolled back";
-    case FDCC_ERR_PANIC:
-    case FDCC_ERR_POISONED:
-      return "engine poisoned; restart the controller";
-    case FDCC_ERR_SIZE:
-      return "wrong size";
-    case FDCC_ERR_MEASUREMENT:
-      return "a measured joint outside its limits";
-    default:
-      return "error";
-  }
-}
-
 /// Which of the two link parameters an engine message about links refers to.
 /// The parameter of the link the last fdcc failure named
 /// (fdcc_last_error_link): first_key if it is first, else second_key.
@@ -102,6 +80,9 @@ void ComplianceCore::init(ros::NodeHandle& nh, Mode mode, const std::vector<std:
   build_engine();
   // A hardware handle's reading is one per cycle: nothing to average.
   core_.sensor().configure(config_.ft_sensor_timeout, config_.ft_sensor_averaging && !sensor_from_hardware_);
+  report_.configure(sensor_from_hardware_ ? "good reading from sensor handle '" + config_.ft_sensor_handle + "'"
+                                          : std::string("ft_sensor_wrench"),
+                    config_.ft_sensor_handle, config_.ft_sensor_timeout);
   start_ros(nh);
 }
 
@@ -403,30 +384,6 @@ bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Tr
   return true;
 }
 
-void ComplianceCore::report_measurements() {
-  // One warning per episode, naming the joint; a reminder while it lasts;
-  // a note when the readings are sane again.
-  const bool bad = core_.health().measurement_bad;
-  std::vector<double> fault_q;
-  double fault_tolerance = 0.0;
-  if (!measurement_reported_ && core_.fault(fault_q, fault_tolerance)) {
-    // The engine's own check on this thread gives its message.
-    if (model_->check_positions(fault_q.data(), fault_tolerance) == FDCC_ERR_MEASUREMENT) {
-      ROS_WARN("%s: %s (ignoring the readings until they are sane)", ns_.c_str(), fdcc_last_error());
-    } else {
-      ROS_WARN("%s: a measured joint was outside its limits; holding the last command", ns_.c_str());
-    }
-    measurement_reported_ = true;
-  } else if (bad && measurement_reported_) {
-    ROS_WARN_THROTTLE(10.0, "%s: measured joints still outside their limits; holding the last command",
-                      ns_.c_str());
-  } else if (!bad && measurement_reported_) {
-    ROS_INFO("%s: measured joints are within their limits again; control resumes", ns_.c_str());
-    measurement_reported_ = false;
-    core_.end_fault();
-  }
-}
-
 void ComplianceCore::publish_stabilizer() {
   fdcc_bridge::StabilizerSample stab{};
   if (!core_.take_stabilizer(stab)) return;
@@ -443,41 +400,14 @@ void ComplianceCore::publish_stabilizer() {
 }
 
 void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
-  report_measurements();
-  // Measurement rejections are reported above, by joint; the rest here.
-  const fdcc_bridge::Health health = core_.health();
-  const std::uint64_t failures = health.failed_updates - health.measurement_rejections;
-  if (failures != failures_reported_) {
-    ROS_WARN_THROTTLE(2.0, "%s: %llu control cycles failed (last status %d: %s); holding the last good command",
-                      ns_.c_str(), static_cast<unsigned long long>(failures - failures_reported_),
-                      static_cast<int>(health.last_failure), status_name(health.last_failure));
-    failures_reported_ = failures;
-  }
-  // Say so when the sensor goes stale and when it is back; remind while stale.
-  const std::string source = sensor_from_hardware_
-                                 ? "good reading from sensor handle '" + config_.ft_sensor_handle + "'"
-                                 : std::string("ft_sensor_wrench");
-  const bool stale = health.sensor_stale && health.running;
-  if (stale && !sensor_reported_stale_) {
-    ROS_WARN("%s: no %s for more than %g s; using a zero wrench", ns_.c_str(), source.c_str(),
-             config_.ft_sensor_timeout);
-  } else if (stale) {
-    ROS_WARN_THROTTLE(10.0, "%s: still no %s; using a zero wrench", ns_.c_str(), source.c_str());
-  } else if (sensor_reported_stale_ && health.running) {
-    ROS_INFO("%s: %s is back", ns_.c_str(), source.c_str());
-  }
-  sensor_reported_stale_ = stale;
-  // At most one warning a second, counting every rejection since the last.
-  const std::uint64_t rejected = health.rejected_readings;
-  const ros::WallTime wall = ros::WallTime::now();
-  if (rejected != rejected_readings_reported_ && (wall - rejections_warned_).toSec() >= 1.0) {
-    ROS_WARN("%s: %llu non-finite readings of sensor handle '%s' rejected; keeping the last good one", ns_.c_str(),
-             static_cast<unsigned long long>(rejected - rejected_readings_reported_), config_.ft_sensor_handle.c_str());
-    rejected_readings_reported_ = rejected;
-    rejections_warned_ = wall;
-  }
-  if (core_.take_rejected_params() > 0) {
-    ROS_WARN("%s: the controller rejected a reconfigured parameter; it keeps the last value", ns_.c_str());
+  notices_.clear();
+  report_.check(core_, *model_, ros::WallTime::now().toSec(), notices_);
+  for (const fdcc_bridge::Notice& n : notices_) {
+    if (n.warning) {
+      ROS_WARN("%s: %s", ns_.c_str(), n.text.c_str());
+    } else {
+      ROS_INFO("%s: %s", ns_.c_str(), n.text.c_str());
+    }
   }
   publish_stabilizer();
   fdcc_state s{};

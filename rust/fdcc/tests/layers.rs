@@ -12,7 +12,7 @@ const MAX_BRIDGE_LINES: usize = 400;
 const MAX_ROS_LINES: usize = 400;
 /// Open (issue 37): ComplianceCore's frame math and parameter binding are
 /// still to move into the bridge.
-const ROS_EXCEPTIONS: [(&str, usize); 1] = [("compliance_core.cpp", 540)];
+const ROS_EXCEPTIONS: [(&str, usize); 1] = [("compliance_core.cpp", 470)];
 /// The C ABI's and Python's files (`fdcc-capi/src/model.rs` is the
 /// longest).
 const MAX_BINDING_LINES: usize = 700;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "fdcc_bridge/frames.h"
+#include "fdcc_bridge/health_report.h"
 #include "fdcc_bridge/live_params.h"
 #include "fdcc_bridge/realtime_core.h"
 #include "fdcc_controllers/config.h"
@@ -125,8 +126,8 @@ class ComplianceCore {
   // joint order, the update and what it hands back.
   fdcc_bridge::RealtimeCore core_;
   bool sensor_from_hardware_ = false;
-  std::uint64_t rejected_readings_reported_ = 0;
-  ros::WallTime rejections_warned_;
+  fdcc_bridge::HealthReport report_;
+  std::vector<fdcc_bridge::Notice> notices_;
 
   // dynamic_reconfigure: the live values its groups edit (under
   // live_mutex_).
@@ -140,10 +141,6 @@ class ComplianceCore {
   ros::ServiceServer taring_;
   ros::Publisher pose_pub_, twist_pub_, wrench_pub_, measured_pub_, stabilizer_pub_;
   ros::Timer publish_timer_;
-  std::uint64_t failures_reported_ = 0;
-  bool sensor_reported_stale_ = false;
-  bool measurement_reported_ = false;
-  void report_measurements();
 };
 
 }  // namespace fdcc_controllers

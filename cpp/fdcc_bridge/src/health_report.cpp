@@ -1,0 +1,107 @@
+#include "fdcc_bridge/health_report.h"
+
+#include <cstdio>
+#include <utility>
+
+namespace fdcc_bridge {
+
+const char* status_text(fdcc_status status) noexcept {
+  switch (status) {
+    case FDCC_ERR_NON_FINITE:
+      return "non-finite input";
+    case FDCC_ERR_INVALID_PARAM:
+      return "invalid parameters";
+    case FDCC_ERR_INVALID_PERIOD:
+      return "invalid period";
+    case FDCC_ERR_NUMERICAL:
+      return "numerical failure, rolled back";
+    case FDCC_ERR_PANIC:
+    case FDCC_ERR_POISONED:
+      return "engine poisoned; restart the controller";
+    case FDCC_ERR_SIZE:
+      return "wrong size";
+    case FDCC_ERR_MEASUREMENT:
+      return "a measured joint outside its limits";
+    default:
+      return "error";
+  }
+}
+
+void HealthReport::configure(std::string sensor, std::string handle, double timeout_s) {
+  sensor_ = std::move(sensor);
+  handle_ = std::move(handle);
+  timeout_s_ = timeout_s;
+}
+
+bool HealthReport::due(double& last, double period, double now_s) {
+  if (now_s - last < period) return false;
+  last = now_s;
+  return true;
+}
+
+void HealthReport::check_measurements(RealtimeCore& core, const Health& health, const fdcc::Model& model,
+                                      double now_s, std::vector<Notice>& out) {
+  // One warning per episode, naming the joint; a reminder while it lasts;
+  // a note when the readings are sane again.
+  std::vector<double> q;
+  double tolerance = 0.0;
+  if (!measurement_reported_ && core.fault(q, tolerance)) {
+    // The engine's own check on this thread gives its message.
+    if (model.check_positions(q.data(), tolerance) == FDCC_ERR_MEASUREMENT) {
+      out.push_back({true, std::string(fdcc_last_error()) + " (ignoring the readings until they are sane)"});
+    } else {
+      out.push_back({true, "a measured joint was outside its limits; holding the last command"});
+    }
+    measurement_reported_ = true;
+    measurement_said_ = now_s;
+  } else if (health.measurement_bad && measurement_reported_) {
+    if (due(measurement_said_, 10.0, now_s)) {
+      out.push_back({true, "measured joints still outside their limits; holding the last command"});
+    }
+  } else if (!health.measurement_bad && measurement_reported_) {
+    out.push_back({false, "measured joints are within their limits again; control resumes"});
+    measurement_reported_ = false;
+    core.end_fault();
+  }
+}
+
+void HealthReport::check(RealtimeCore& core, const fdcc::Model& model, double now_s, std::vector<Notice>& out) {
+  const Health health = core.health();
+  check_measurements(core, health, model, now_s, out);
+  char text[256];
+  // Measurement rejections are reported above, by joint; the rest here.
+  const std::uint64_t failures = health.failed_updates - health.measurement_rejections;
+  if (failures != failures_reported_) {
+    if (due(failures_said_, 2.0, now_s)) {
+      std::snprintf(text, sizeof text, "%llu control cycles failed (last status %d: %s); holding the last good command",
+                    static_cast<unsigned long long>(failures - failures_reported_),
+                    static_cast<int>(health.last_failure), status_text(health.last_failure));
+      out.push_back({true, text});
+    }
+    failures_reported_ = failures;
+  }
+  // Say so when the sensor goes stale and when it is back; remind while stale.
+  const bool stale = health.sensor_stale && health.running;
+  if (stale && !sensor_reported_stale_) {
+    std::snprintf(text, sizeof text, "no %s for more than %g s; using a zero wrench", sensor_.c_str(), timeout_s_);
+    out.push_back({true, text});
+    stale_said_ = now_s;
+  } else if (stale) {
+    if (due(stale_said_, 10.0, now_s)) out.push_back({true, "still no " + sensor_ + "; using a zero wrench"});
+  } else if (sensor_reported_stale_ && health.running) {
+    out.push_back({false, sensor_ + " is back"});
+  }
+  sensor_reported_stale_ = stale;
+  // At most one warning a second, counting every rejection since the last.
+  if (health.rejected_readings != rejected_reported_ && due(rejected_said_, 1.0, now_s)) {
+    std::snprintf(text, sizeof text, "%llu non-finite readings of sensor handle '%s' rejected; keeping the last good one",
+                  static_cast<unsigned long long>(health.rejected_readings - rejected_reported_), handle_.c_str());
+    out.push_back({true, text});
+    rejected_reported_ = health.rejected_readings;
+  }
+  if (core.take_rejected_params() > 0) {
+    out.push_back({true, "the controller rejected a reconfigured parameter; it keeps the last value"});
+  }
+}
+
+}  // namespace fdcc_bridge

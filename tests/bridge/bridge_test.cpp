@@ -335,6 +335,29 @@ TEST_F(Core, TheReportCountsFailedCyclesAndNamesAJointThatCannotBeTrue) {
   EXPECT_EQ(said(report, core_, *model_, 11.0), "I: measured joints are within their limits again; control resumes\n");
 }
 
+TEST_F(Core, ATargetTwistBeyondTheEnginesLimitsIsRefusedAndSaysWhy) {
+  std::string why;
+  const double nan_twist[6] = {0.0, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, 0.0, 0.0};
+  EXPECT_FALSE(core_.post_target_twist(nan_twist, false, why));
+  EXPECT_EQ(why, "with NaN/Inf rejected");
+  const double fast[6] = {FDCC_MAX_TARGET_SPEED * 1.01, 0.0, 0.0, 0.0, 0.0, 0.0};
+  EXPECT_FALSE(core_.post_target_twist(fast, false, why));
+  EXPECT_NE(why.find("at most"), std::string::npos) << why;
+  const double turning[6] = {0.0, 0.0, 0.0, 0.0, 0.0, FDCC_MAX_TARGET_TURN_RATE * 1.01};
+  EXPECT_FALSE(core_.post_target_twist(turning, true, why));
+  // At the limits it goes to the engine, which takes it.
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  const double jog[6] = {0.0, 0.0, 0.01, 0.0, 0.0, 0.0};
+  ASSERT_TRUE(core_.post_target_twist(jog, false, why));
+  double cmd[6];
+  for (int i = 0; i < 10; ++i) ASSERT_EQ(core_.update(0.008 * i, q_, 0.008, cmd, nullptr), FDCC_OK);
+  double moved = 0.0;
+  for (int k = 0; k < 6; ++k) moved += std::abs(cmd[k] - q_[k]);
+  EXPECT_GT(moved, 1e-4) << "the jog moves the arm";
+  const double at_limit[6] = {FDCC_MAX_TARGET_SPEED, 0.0, 0.0, 0.0, 0.0, FDCC_MAX_TARGET_TURN_RATE};
+  EXPECT_TRUE(core_.post_target_twist(at_limit, false, why));
+}
+
 TEST_F(Core, ATareBeforeTheStartIsRefused) {
   EXPECT_EQ(core_.tare(0.01), RealtimeCore::Tare::kNotRunning);
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <thread>
 
 namespace fdcc_bridge {
@@ -27,12 +29,28 @@ void RealtimeCore::post_target_wrench(const fdcc_wrench& wrench) {
   target_wrench_.write(wrench);
 }
 
-void RealtimeCore::post_target_twist(const double twist[6], bool in_compliance_frame) {
+bool RealtimeCore::post_target_twist(const double twist[6], bool in_compliance_frame, std::string& why) {
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(twist[i])) {
+      why = "with NaN/Inf rejected";
+      return false;
+    }
+  }
+  const double speed = std::sqrt(twist[0] * twist[0] + twist[1] * twist[1] + twist[2] * twist[2]);
+  const double turn = std::sqrt(twist[3] * twist[3] + twist[4] * twist[4] + twist[5] * twist[5]);
+  if (speed > FDCC_MAX_TARGET_SPEED || turn > FDCC_MAX_TARGET_TURN_RATE) {
+    char text[160];
+    std::snprintf(text, sizeof text, "of %g m/s, %g rad/s rejected: at most %g m/s and %g rad/s", speed, turn,
+                  FDCC_MAX_TARGET_SPEED, FDCC_MAX_TARGET_TURN_RATE);
+    why = text;
+    return false;
+  }
   TwistRequest request{};
   std::copy(twist, twist + 6, request.twist);
   request.in_compliance_frame = in_compliance_frame ? 1 : 0;
   std::lock_guard<std::mutex> lock(post_mutex_);
   twist_in_.write(request);
+  return true;
 }
 
 void RealtimeCore::post_posture(const double* q_chain) {

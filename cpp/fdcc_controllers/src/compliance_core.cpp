@@ -1,45 +1,19 @@
+// compliance_core.cpp: ComplianceCore's configuration and engine: the ROS
+// parameters read, the sensor's frame resolved, the chain, the controller,
+// its frames and live parameters built, the ROS interfaces started
+// (compliance_io.cpp: the topics and services).
 #include "fdcc_controllers/compliance_core.h"
 
-#include <geometry_msgs/TwistStamped.h>
 #include <ros/console.h>
-#include <tf2/exceptions.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <limits>
-#include <thread>
 
 namespace fdcc_controllers {
 
 namespace {
 
 using fdcc_bridge::Rigid;
-
-bool finite_pose(const geometry_msgs::Pose& p) {
-  for (double v : {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y, p.orientation.z,
-                   p.orientation.w}) {
-    if (!std::isfinite(v)) return false;
-  }
-  return true;
-}
-
-bool finite_wrench(const geometry_msgs::Wrench& w) {
-  for (double v : {w.force.x, w.force.y, w.force.z, w.torque.x, w.torque.y, w.torque.z}) {
-    if (!std::isfinite(v)) return false;
-  }
-  return true;
-}
-
-void to_msg(const double* v, geometry_msgs::Vector3& out) {
-  out.x = v[0];
-  out.y = v[1];
-  out.z = v[2];
-}
-
-fdcc_wrench to_fdcc(const geometry_msgs::Wrench& w) {
-  return fdcc_wrench{{w.force.x, w.force.y, w.force.z}, {w.torque.x, w.torque.y, w.torque.z}};
-}
 
 /// Which of the two link parameters an engine message about links refers to.
 /// The parameter of the link the last fdcc failure named
@@ -244,207 +218,6 @@ void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
     ROS_WARN("%s: %zu parameters without an fdcc_params field are not in rqt_reconfigure (at most %zu are)",
              ns_.c_str(), live_.skipped(), kMaxExtraParams);
   }
-}
-
-std::optional<Rigid> ComplianceCore::base_from(const std::string& frame, std::string& why) {
-  if (frame.empty() || frame == config_.robot_base_link) return Rigid{};
-  try {
-    const geometry_msgs::TransformStamped t = tf_buffer_->lookupTransform(config_.robot_base_link, frame, ros::Time(0));
-    const auto& r = t.transform.rotation;
-    const auto& p = t.transform.translation;
-    return Rigid::of(fdcc_pose{{p.x, p.y, p.z}, {r.x, r.y, r.z, r.w}});
-  } catch (const tf2::TransformException& e) {
-    why = e.what();
-    return std::nullopt;
-  }
-}
-
-void ComplianceCore::on_target_frame(const geometry_msgs::PoseStamped::ConstPtr& msg) {
-  const auto& o = msg->pose.orientation;
-  if (!finite_pose(msg->pose)) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_frame with NaN/Inf rejected; keeping the last target", ns_.c_str());
-    return;
-  }
-  const double norm = std::sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w);
-  if (std::abs(norm - 1.0) > 1e-3) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_frame orientation is not a unit quaternion (norm %g); rejected", ns_.c_str(),
-                      norm);
-    return;
-  }
-  std::string why;
-  const auto base_from_frame = base_from(msg->header.frame_id, why);
-  if (!base_from_frame) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_frame in unknown frame '%s' rejected (%s); keeping the last target",
-                      ns_.c_str(), msg->header.frame_id.c_str(), why.c_str());
-    return;
-  }
-  const auto& p = msg->pose.position;
-  const fdcc_pose ee_target{{p.x, p.y, p.z}, {o.x / norm, o.y / norm, o.z / norm, o.w / norm}};
-  core_.post_target_pose(frames_.compliance_target(*base_from_frame, ee_target));
-}
-
-void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
-  if (!finite_wrench(msg->wrench)) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_wrench with NaN/Inf rejected; keeping the last target", ns_.c_str());
-    return;
-  }
-  const std::string& expected =
-      config_.params.hand_frame_control ? config_.compliance_ref_link : config_.robot_base_link;
-  const std::string& frame = msg->header.frame_id;
-  if (!frame.empty() && frame != expected) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_wrench in frame '%s' rejected: it must be in '%s' (hand_frame_control %s)",
-                      ns_.c_str(), frame.c_str(), expected.c_str(),
-                      config_.params.hand_frame_control ? "true" : "false");
-    return;
-  }
-  core_.post_target_wrench(to_fdcc(msg->wrench));
-}
-
-void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
-  if (!finite_wrench(msg->wrench)) {
-    ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench with NaN/Inf rejected", ns_.c_str());
-    return;
-  }
-  const std::string& frame = msg->header.frame_id;
-  if (!frame.empty() && frame != config_.ft_sensor_ref_link) {
-    ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench in frame '%s' rejected: ft_sensor_ref_link is '%s'", ns_.c_str(),
-                      frame.c_str(), config_.ft_sensor_ref_link.c_str());
-    return;
-  }
-  // (Checked finite above; the bridge serialises its writers.)
-  core_.sensor().push(to_fdcc(msg->wrench), ros::Time::now().toSec());
-}
-
-void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
-  const auto& l = msg->twist.linear;
-  const auto& a = msg->twist.angular;
-  const double twist[6] = {l.x, l.y, l.z, a.x, a.y, a.z};
-  bool in_compliance_frame = false;
-  for (double v : twist) {
-    if (!std::isfinite(v)) {
-      ROS_WARN_THROTTLE(1.0, "%s: target_twist with NaN/Inf rejected", ns_.c_str());
-      return;
-    }
-  }
-  const std::string& frame = msg->header.frame_id;
-  if (frame == config_.compliance_ref_link) {
-    in_compliance_frame = true;  // a tool-frame jog
-  } else if (!frame.empty() && frame != config_.robot_base_link) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_twist in frame '%s' rejected: it must be in '%s' or '%s'", ns_.c_str(),
-                      frame.c_str(), config_.robot_base_link.c_str(), config_.compliance_ref_link.c_str());
-    return;
-  }
-  const double speed = std::sqrt(l.x * l.x + l.y * l.y + l.z * l.z);
-  const double turn = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
-  if (speed > FDCC_MAX_TARGET_SPEED || turn > FDCC_MAX_TARGET_TURN_RATE) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_twist of %g m/s, %g rad/s rejected: at most %g m/s and %g rad/s", ns_.c_str(),
-                      speed, turn, FDCC_MAX_TARGET_SPEED, FDCC_MAX_TARGET_TURN_RATE);
-    return;
-  }
-  core_.post_target_twist(twist, in_compliance_frame);
-}
-
-void ComplianceCore::on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg) {
-  const std::size_t n = dof();
-  if (msg->data.empty()) {
-    core_.post_posture(nullptr);  // back to the default: the posture at start
-    return;
-  }
-  if (msg->data.size() != n || n > kMaxPostureJoints) {
-    ROS_WARN_THROTTLE(1.0, "%s: posture with %zu values rejected: it needs one per joint (%zu), in the order of 'joints'",
-                      ns_.c_str(), msg->data.size(), n);
-    return;
-  }
-  std::vector<double> rest(n);
-  core_.joint_order().to_chain(msg->data.data(), rest.data());
-  // Checked here, where a message may be formatted: finite and within the limits.
-  if (model_->check_positions(rest.data(), 0.0) != FDCC_OK) {
-    ROS_WARN_THROTTLE(1.0, "%s: posture rejected: %s", ns_.c_str(), fdcc_last_error());
-    return;
-  }
-  core_.post_posture(rest.data());
-}
-
-bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Trigger::Response& res) {
-  // Waits (off the real-time thread) until an update has taken the reading.
-  switch (core_.tare(1.0)) {
-    case fdcc_bridge::RealtimeCore::Tare::kNotRunning:
-      res.success = false;
-      res.message = "the controller is not running";
-      break;
-    case fdcc_bridge::RealtimeCore::Tare::kNoCycle:
-      res.success = false;
-      res.message = "no control cycle within 1 s to take the reading";
-      break;
-    case fdcc_bridge::RealtimeCore::Tare::kDone:
-      res.success = true;
-      res.message = "sensor tared: the current reading is the new zero";
-      break;
-  }
-  return true;
-}
-
-void ComplianceCore::publish_stabilizer() {
-  fdcc_bridge::StabilizerSample stab{};
-  if (!core_.take_stabilizer(stab)) return;
-  // data: the damping scale per compliance axis (trans_x .. rot_z; 1 is
-  // untouched), then the oscillation index.
-  std_msgs::Float64MultiArray msg;
-  msg.layout.dim.resize(1);
-  msg.layout.dim[0].label = "damping_scale_trans_x_to_rot_z_then_oscillation_index";
-  msg.layout.dim[0].size = 7;
-  msg.layout.dim[0].stride = 7;
-  msg.data.assign(stab.scale.begin(), stab.scale.end());
-  msg.data.push_back(stab.index);
-  stabilizer_pub_.publish(msg);
-}
-
-void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
-  notices_.clear();
-  report_.check(core_, *model_, ros::WallTime::now().toSec(), notices_);
-  for (const fdcc_bridge::Notice& n : notices_) {
-    if (n.warning) {
-      ROS_WARN("%s: %s", ns_.c_str(), n.text.c_str());
-    } else {
-      ROS_INFO("%s: %s", ns_.c_str(), n.text.c_str());
-    }
-  }
-  publish_stabilizer();
-  fdcc_state s{};
-  if (!core_.take_state(s)) return;
-  const fdcc_bridge::EndEffector ee = frames_.end_effector(s.pose, s.twist);
-  const ros::Time stamp = ros::Time::now();
-  geometry_msgs::PoseStamped pose;
-  pose.header.stamp = stamp;
-  pose.header.frame_id = config_.robot_base_link;
-  const fdcc_pose& e = ee.pose;
-  pose.pose.position.x = e.position[0];
-  pose.pose.position.y = e.position[1];
-  pose.pose.position.z = e.position[2];
-  pose.pose.orientation.x = e.orientation[0];
-  pose.pose.orientation.y = e.orientation[1];
-  pose.pose.orientation.z = e.orientation[2];
-  pose.pose.orientation.w = e.orientation[3];
-  pose_pub_.publish(pose);
-  geometry_msgs::TwistStamped twist;
-  twist.header = pose.header;
-  to_msg(ee.twist.data(), twist.twist.linear);
-  to_msg(ee.twist.data() + 3, twist.twist.angular);
-  twist_pub_.publish(twist);
-  publish_wrench(wrench_pub_, s.net_wrench, s.pose, stamp);  // F_net, eq. 8
-  if (config_.mode != Mode::kMotion) publish_wrench(measured_pub_, s.sensor_wrench, s.pose, stamp);
-}
-
-void ComplianceCore::publish_wrench(ros::Publisher& pub, const double* wrench, const fdcc_pose& compliance,
-                                    const ros::Time& stamp) {
-  // A WrenchStamped is at its frame's origin, in its axes.
-  const std::array<double, 6> in_link = frames_.in_link(compliance, wrench);
-  geometry_msgs::WrenchStamped w;
-  w.header.stamp = stamp;
-  w.header.frame_id = config_.compliance_ref_link;
-  to_msg(in_link.data(), w.wrench.force);
-  to_msg(in_link.data() + 3, w.wrench.torque);
-  pub.publish(w);
 }
 
 fdcc_status ComplianceCore::start(const double* q) noexcept { return core_.start(q); }

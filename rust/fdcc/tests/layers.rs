@@ -10,9 +10,8 @@ use std::path::{Path, PathBuf};
 /// The bridge's files, and each ROS adapter file but the listed ones.
 const MAX_BRIDGE_LINES: usize = 400;
 const MAX_ROS_LINES: usize = 400;
-/// Open (issue 37): ComplianceCore's frame math and parameter binding are
-/// still to move into the bridge.
-const ROS_EXCEPTIONS: [(&str, usize); 1] = [("compliance_core.cpp", 470)];
+/// ROS files allowed longer (none).
+const ROS_EXCEPTIONS: [(&str, usize); 0] = [];
 /// The C ABI's and Python's files (`fdcc-capi/src/model.rs` is the
 /// longest).
 const MAX_BINDING_LINES: usize = 700;

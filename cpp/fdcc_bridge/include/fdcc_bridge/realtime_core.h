@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "fdcc_bridge/joint_order.h"
@@ -71,7 +72,11 @@ class RealtimeCore {
   // update takes the newest of each.
   void post_target_pose(const fdcc_pose& pose);
   void post_target_wrench(const fdcc_wrench& wrench);
-  void post_target_twist(const double twist[6], bool in_compliance_frame);
+  /// A target twist ([v; w], base axes or the compliance frame's): refused
+  /// (false, and why: "with NaN/Inf rejected", "of ... rejected: at most
+  /// ...") unless finite and within FDCC_MAX_TARGET_SPEED and
+  /// FDCC_MAX_TARGET_TURN_RATE, the engine's own limits.
+  bool post_target_twist(const double twist[6], bool in_compliance_frame, std::string& why);
   /// The rest posture in chain order (checked by the caller), or nullptr:
   /// back to the posture at start.
   void post_posture(const double* q_chain);

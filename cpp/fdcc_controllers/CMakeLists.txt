@@ -58,6 +58,19 @@ if(NOT TARGET fdcc::fdcc_static)
   find_package(fdcc CONFIG QUIET)
   if(fdcc_FOUND)
     message(STATUS "fdcc_controllers: libfdcc from the installed fdcc ${fdcc_VERSION} in ${fdcc_DIR}")
+    # The ABI only grows: an older installed fdcc lacks what the bridge calls.
+    get_target_property(_fdcc_include fdcc::fdcc_static INTERFACE_INCLUDE_DIRECTORIES)
+    set(_fdcc_resynced)
+    foreach(_dir ${_fdcc_include})
+      if(EXISTS "${_dir}/fdcc/fdcc.h")
+        file(STRINGS "${_dir}/fdcc/fdcc.h" _fdcc_resynced REGEX "fdcc_controller_resynced")
+      endif()
+    endforeach()
+    if(NOT _fdcc_resynced)
+      message(FATAL_ERROR "fdcc_controllers: the installed fdcc in ${fdcc_DIR} is older than this package (its fdcc.h "
+                          "has no fdcc_controller_resynced): install this repository's fdcc, or remove the old one "
+                          "to build libfdcc from these sources")
+    endif()
   else()
     # Build libfdcc from this repository (needs cargo).
     set(FDCC_BUILD_TESTS OFF CACHE BOOL "" FORCE)

@@ -327,13 +327,14 @@ class Controller {
     return fdcc_controller_command(ctrl_.get(), q_cmd, qd_cmd, dof_);
   }
 
-  /// The state after the last update (zeroed if the call fails). Real-time safe.
   /// Whether the last accepted update re-synced to the measured joints
   /// (fdcc_controller_resynced).
   bool resynced() const noexcept {
     std::int32_t r = 0;
     return fdcc_controller_resynced(ctrl_.get(), &r) == FDCC_OK && r != 0;
   }
+
+  /// The state after the last update (zeroed if the call fails). Real-time safe.
   fdcc_state state() const noexcept {
     fdcc_state s{};
     fdcc_controller_state(ctrl_.get(), &s);

@@ -240,6 +240,8 @@ def test_a_failed_reset_leaves_the_controller_poisoned():
     # The binding contract (rust/fdcc/src/binding.rs), as in the C ABI's
     # Contract.AFailedResetLeavesTheControllerPoisoned: the reset runs on a
     # poisoned controller, and clears the poison only once it succeeds.
+    # (The wrong length is Python's own check, before the reset runs: the
+    # controller stays poisoned all the same.)
     urdf, base, tip, sensor, q0 = arm("ur10")
     c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)
     c.reset(q0)

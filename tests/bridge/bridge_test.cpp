@@ -223,13 +223,21 @@ TEST_F(Core, ASensedPushMovesTheCommandAndATareZeroesIt) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   });
+  // Untared, the state's sensor wrench (base axes) is the 10 N push.
+  fdcc_state state{};
+  while (!core_.take_state(state)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const auto magnitude = [](const fdcc_state& s) {
+    return std::sqrt(s.sensor_wrench[0] * s.sensor_wrench[0] + s.sensor_wrench[1] * s.sensor_wrench[1] +
+                     s.sensor_wrench[2] * s.sensor_wrench[2]);
+  };
+  EXPECT_NEAR(magnitude(state), 10.0, 0.1);
   EXPECT_EQ(core_.tare(2.0), RealtimeCore::Tare::kDone);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a few updates after it
   stop = true;
   rt.join();
-  fdcc_state state{};
   ASSERT_TRUE(core_.take_state(state));
-  // (10 N untared; what is left is the filter settling as the arm moves.)
-  EXPECT_NEAR(state.sensor_wrench[0], 0.0, 1e-2) << "the tared reading is the zero";
+  // (What is left is the filter settling as the arm moves.)
+  EXPECT_LT(magnitude(state), 1e-2) << "the tared reading is the zero";
 }
 
 TEST_F(Core, AJointThatCannotBeTrueHoldsTheCommandAndIsReportedOnce) {
@@ -243,7 +251,7 @@ TEST_F(Core, AJointThatCannotBeTrueHoldsTheCommandAndIsReportedOnce) {
   for (int k = 0; k < 6; ++k) EXPECT_EQ(cmd[k], good[k]) << "the last good command holds";
   const Health h = core_.health();
   EXPECT_TRUE(h.measurement_bad);
-  EXPECT_EQ(h.failed_updates, 1u);
+  EXPECT_EQ(h.failed_updates, 0u) << "counted as a measurement rejection only";
   EXPECT_EQ(h.measurement_rejections, 1u);
   std::vector<double> fault_q;
   double tolerance = -1.0;
@@ -376,6 +384,14 @@ TEST(Frames, APoseAndItsTransformAreOne) {
   for (int i = 0; i < 4; ++i) dot += out.orientation[i] * in.orientation[i] / n;
   EXPECT_NEAR(std::abs(dot), 1.0, 1e-12);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(out.position[i], in.position[i]);
+  // Half turns about x, y and a tilted axis (the conversion's other
+  // branches): the same rotation back.
+  const double h = std::sqrt(0.5);
+  for (const fdcc_pose& p : {fdcc_pose{{0, 0, 0}, {1, 0, 0, 0}}, fdcc_pose{{0, 0, 0}, {0, 1, 0, 0}},
+                             fdcc_pose{{0, 0, 0}, {h, 0.0, h, 1e-3}}, fdcc_pose{{0, 0, 0}, {0.0, h, h, -1e-3}}}) {
+    const Rigid a = Rigid::of(p), b = Rigid::of(a.pose());
+    for (int i = 0; i < 9; ++i) EXPECT_NEAR(a.r[i], b.r[i], 1e-12) << i;
+  }
   const Rigid t = Rigid::of(in);
   const Rigid round = t * t.inverse();
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(round.r[i], i % 4 == 0 ? 1.0 : 0.0, 1e-12);

@@ -69,15 +69,14 @@ void HealthReport::check(RealtimeCore& core, const fdcc::Model& model, double no
   const Health health = core.health();
   check_measurements(core, health, model, now_s, out);
   char text[256];
-  // Measurement rejections are reported above, by joint; the rest here.
-  const std::uint64_t failures = health.failed_updates - health.measurement_rejections;
-  if (failures != failures_reported_) {
-    if (due(failures_said_, 2.0, now_s)) {
-      std::snprintf(text, sizeof text, "%llu control cycles failed (last status %d: %s); holding the last good command",
-                    static_cast<unsigned long long>(failures - failures_reported_),
-                    static_cast<int>(health.last_failure), status_text(health.last_failure));
-      out.push_back({true, text});
-    }
+  // Measurement rejections are reported above, by joint; the rest here,
+  // counting every failure since the last message.
+  const std::uint64_t failures = health.failed_updates;
+  if (failures != failures_reported_ && due(failures_said_, 2.0, now_s)) {
+    std::snprintf(text, sizeof text, "%llu control cycles failed (last status %d: %s); holding the last good command",
+                  static_cast<unsigned long long>(failures - failures_reported_),
+                  static_cast<int>(health.last_failure), status_text(health.last_failure));
+    out.push_back({true, text});
     failures_reported_ = failures;
   }
   // Say so when the sensor goes stale and when it is back; remind while stale.

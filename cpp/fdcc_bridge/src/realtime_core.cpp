@@ -53,14 +53,16 @@ bool RealtimeCore::post_target_twist(const double twist[6], bool in_compliance_f
   return true;
 }
 
-void RealtimeCore::post_posture(const double* q_chain) {
+bool RealtimeCore::post_posture(const double* q_chain) {
   PostureRequest request{};
   if (q_chain != nullptr) {
-    request.n = std::min(order_.size(), kMaxPostureJoints);
+    if (order_.size() > kMaxPostureJoints) return false;
+    request.n = order_.size();
     std::copy(q_chain, q_chain + request.n, request.q.begin());
   }
   std::lock_guard<std::mutex> lock(post_mutex_);
   posture_in_.write(request);
+  return true;
 }
 
 void RealtimeCore::post_params(const fdcc_params& params, const ExtraParams& extra) {
@@ -161,12 +163,14 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
   const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
   note_measurement(status);
   if (status != FDCC_OK) {
+    // Two counters, not one and a share of it: a reader between two
+    // increments would see the share larger than the whole.
     if (status == FDCC_ERR_MEASUREMENT) {
       measurement_rejections_.fetch_add(1, std::memory_order_relaxed);
     } else {
       last_failure_.store(status, std::memory_order_relaxed);
+      failed_updates_.fetch_add(1, std::memory_order_relaxed);
     }
-    failed_updates_.fetch_add(1, std::memory_order_relaxed);
     ctrl_->command(q_cmd_.data(), qd_cmd_.data());
   } else {
     has_command_ = true;

@@ -149,7 +149,7 @@ void ComplianceCore::on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg
     ROS_WARN_THROTTLE(1.0, "%s: posture rejected: %s", ns_.c_str(), fdcc_last_error());
     return;
   }
-  core_.post_posture(rest.data());
+  core_.post_posture(rest.data());  // (n checked above)
 }
 
 bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Trigger::Response& res) {

@@ -45,8 +45,8 @@ struct StabilizerSample {
 struct Health {
   bool running;                          // started, the last start accepted
   bool measurement_bad;                  // the last update's joints could not be true
-  std::uint64_t failed_updates;          // every failed update so far
-  std::uint64_t measurement_rejections;  // of them, joints that could not be true
+  std::uint64_t failed_updates;          // failed updates so far, but for
+  std::uint64_t measurement_rejections;  // joints that could not be true (each counted once)
   fdcc_status last_failure;              // the last other failure's status
   bool sensor_stale;
   std::uint64_t rejected_readings;       // hardware sensor readings refused
@@ -78,8 +78,9 @@ class RealtimeCore {
   /// FDCC_MAX_TARGET_TURN_RATE, the engine's own limits.
   bool post_target_twist(const double twist[6], bool in_compliance_frame, std::string& why);
   /// The rest posture in chain order (checked by the caller), or nullptr:
-  /// back to the posture at start.
-  void post_posture(const double* q_chain);
+  /// back to the posture at start. Refused (false) for a chain of more
+  /// than kMaxPostureJoints joints.
+  bool post_posture(const double* q_chain);
   void post_params(const fdcc_params& params, const ExtraParams& extra);
 
   /// Makes the reading of the next update the sensor's zero and waits (off

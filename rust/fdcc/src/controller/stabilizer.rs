@@ -513,8 +513,8 @@ impl Stabilizer {
         // arrives. Only where the contact needs the stabilizer: a soft one
         // (a hand) is left as it is. It acts on the last update's velocity,
         // so it is kept below half the damping that acts on this one's,
-        // where the iteration is calm. (The lag is the measured one with no
-        // floor: a servo that reaches its command within the update, or a
+        // where the iteration is calm. (The lag is the measured one plus the
+        // reading's age, with no floor: a servo that reaches its command within the update, or a
         // contact whose force arrives with the push, as MuJoCo's does
         // through its impedance, has little force still to come, and
         // predicting more counts a force already felt: docs/contact.md.)

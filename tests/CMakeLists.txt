@@ -110,6 +110,7 @@ add_executable(bridge_test bridge/bridge_test.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/health_report.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/joint_order.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/live_params.cpp
+  ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/param_source.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/realtime_core.cpp
   ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/src/sensor_input.cpp)
 set_target_properties(bridge_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)

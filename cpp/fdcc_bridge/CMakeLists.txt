@@ -8,6 +8,7 @@ add_library(fdcc_bridge STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/health_report.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/joint_order.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/live_params.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/param_source.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/realtime_core.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sensor_input.cpp)
 set_target_properties(fdcc_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)

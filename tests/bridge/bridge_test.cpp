@@ -6,6 +6,7 @@
 #include <fdcc_bridge/joint_order.h>
 #include <fdcc_bridge/live_params.h>
 #include <fdcc_bridge/mailbox.h>
+#include <fdcc_bridge/param_source.h>
 #include <fdcc_bridge/realtime_core.h>
 #include <fdcc_bridge/sensor_input.h>
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -437,6 +439,81 @@ TEST(Frames, AWrenchAtTheCompliancePointIsMovedToTheLinksOriginAndAxes) {
   const std::array<double, 6> w = frames.in_link(about_z(M_PI / 2, 1.0, 2.0, 3.0), wrench);
   const std::array<double, 6> expected{0.0, -10.0, 0.0, 2.0, 0.0, 0.0};
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(w[i], expected[i], 1e-12) << i;
+}
+
+// The table read through a framework's getter (here a map).
+fdcc_bridge::ParamGetter from(const std::map<std::string, fdcc_bridge::ParamValue>& values) {
+  return [values](const std::string& path) {
+    const auto found = values.find(path);
+    return found == values.end() ? fdcc_bridge::ParamValue{} : found->second;
+  };
+}
+
+fdcc_bridge::ParamValue number(double x) { return {fdcc_bridge::ParamValue::Kind::kNumber, x, false}; }
+fdcc_bridge::ParamValue flag(bool b) { return {fdcc_bridge::ParamValue::Kind::kFlag, 0.0, b}; }
+
+std::string refusal(const std::map<std::string, fdcc_bridge::ParamValue>& values) {
+  fdcc_bridge::EngineParams e;
+  try {
+    fdcc_bridge::read_table(from(values), e);
+  } catch (const fdcc_bridge::ParamError& error) {
+    return error.path() + ": " + error.what();
+  }
+  return "accepted";
+}
+
+TEST(ParamSource, EveryRowIsReadByItsPathOrAnAliasWithItsKindAndRange) {
+  fdcc_bridge::EngineParams e;
+  fdcc_bridge::read_table(from({{"stiffness/trans_z", number(800.0)},
+                                {"hand_frame_control", flag(true)},
+                                {"stabilizer/margin", number(4.0)},
+                                {"limits/linear_velocity", number(std::numeric_limits<double>::infinity())}}),
+                          e);
+  EXPECT_EQ(e.params.stiffness[2], 800.0);
+  EXPECT_TRUE(std::isinf(e.params.max_cartesian_velocity[0])) << "infinity: off";
+  EXPECT_EQ(e.params.hand_frame_control, 1);
+  // A row added after ABI 3 has no field: it is set on the controller by path.
+  ASSERT_EQ(e.by_path.size(), 1u);
+  EXPECT_EQ(e.by_path[0], (std::pair<std::string, double>{"stabilizer/margin", 4.0}));
+  // An alias counts as its row; the path wins over it.
+  for (const fdcc::ParamRow& row : fdcc::param_table()) {
+    if (row.aliases.empty() || row.kind != FDCC_PARAM_NUMBER) continue;
+    fdcc_bridge::EngineParams a, both;
+    const double low = row.min_value, high = std::isfinite(row.max_value) ? row.max_value : row.min_value + 1.0;
+    fdcc_bridge::read_table(from({{row.aliases[0], number(high)}}), a);
+    fdcc_bridge::read_table(from({{row.aliases[0], number(high)}, {row.path, number(low)}}), both);
+    double va = 0.0, vb = 0.0;
+    ASSERT_EQ(fdcc_params_get(&a.params, row.path.c_str(), &va), FDCC_OK) << row.path;
+    ASSERT_EQ(fdcc_params_get(&both.params, row.path.c_str(), &vb), FDCC_OK);
+    EXPECT_EQ(va, high) << row.aliases[0];
+    EXPECT_EQ(vb, low) << row.path;
+    break;
+  }
+}
+
+TEST(ParamSource, AWrongTypeOrValueIsRefusedByThePathAsGiven) {
+  EXPECT_EQ(refusal({{"hand_frame_control", number(1.0)}}), "hand_frame_control: must be true or false");
+  EXPECT_EQ(refusal({{"stiffness/trans_x", flag(true)}}), "stiffness/trans_x: must be a number");
+  const std::string negative = refusal({{"damping/trans_y", number(-5.0)}});
+  EXPECT_EQ(negative.rfind("damping/trans_y: ", 0), 0u) << negative;
+  EXPECT_EQ(refusal({{"some_other_node_key", number(1.0)}}), "accepted") << "not the table's: the caller's";
+}
+
+TEST(ParamSource, TheNamesOfAGroupMustBeKnownAndAGroupAMapping) {
+  const auto groups = fdcc_bridge::groups_of(fdcc_bridge::known_paths({"joints", "tcp_offset/x"}));
+  const auto refused = [&](const std::vector<std::string>& names) {
+    try {
+      fdcc_bridge::check_names(names, groups);
+    } catch (const fdcc_bridge::ParamError& e) {
+      return e.path() + ": " + e.what();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused({"stiffness/trans_x", "joints", "tcp_offset/x", "unrelated"}), "accepted");
+  EXPECT_EQ(refused({"stiffness"}), "stiffness: must be a mapping");
+  const std::string typo = refused({"stiffness/trans_q"});
+  EXPECT_EQ(typo.rfind("stiffness/trans_q: unknown (expected one of ", 0), 0u) << typo;
+  EXPECT_NE(typo.find("trans_x"), std::string::npos);
 }
 
 }  // namespace

@@ -2,13 +2,17 @@
 // read row by row from its parameter table (fdcc_param_*): their ROS names,
 // kinds and ranges are the engine's, checked by the engine, and a rejection
 // names its parameter by path (fdcc_last_error_parameter), so there is one
-// definition of "valid" and no list of engine parameters here.
+// definition of "valid" and no list of engine parameters here. The table
+// is read through the bridge (fdcc_bridge/param_source.h), as any
+// framework's adapter reads it.
 #include "fdcc_controllers/config.h"
 
 #include <fdcc/fdcc.hpp>
 
 #include <ros/console.h>
 #include <xmlrpcpp/XmlRpcValue.h>
+
+#include "fdcc_bridge/param_source.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,34 +33,6 @@ const std::vector<std::string> kOwnKeys = {
     "target_frame_topic", "publish_rate", "ft_sensor_timeout", "ft_sensor_averaging", "ft_sensor_handle", "solver/publish_state_feedback",
     "nullspace/posture",
     "tcp_offset/x", "tcp_offset/y", "tcp_offset/z", "tcp_offset/qx", "tcp_offset/qy", "tcp_offset/qz", "tcp_offset/qw"};
-
-/// Every known path: the engine table's rows and their aliases, and ours.
-std::vector<std::string> known_paths(const std::vector<fdcc::ParamRow>& table) {
-  std::vector<std::string> paths = kOwnKeys;
-  for (const fdcc::ParamRow& row : table) {
-    paths.push_back(row.path);
-    paths.insert(paths.end(), row.aliases.begin(), row.aliases.end());
-  }
-  return paths;
-}
-
-/// The groups of the known paths: for each proper prefix ("pd_gains",
-/// "pd_gains/trans_x"), the names that may follow it. "" is the top level.
-std::map<std::string, std::set<std::string>> groups_of(const std::vector<std::string>& paths) {
-  std::map<std::string, std::set<std::string>> groups;
-  for (const std::string& path : paths) {
-    std::string prefix;
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t slash = path.find('/', start);
-      groups[prefix].insert(path.substr(start, slash - start));
-      if (slash == std::string::npos) break;
-      prefix = path.substr(0, slash);
-      start = slash + 1;
-    }
-  }
-  return groups;
-}
 
 /// Typed access to one namespace; every getter leaves the value unchanged
 /// when the parameter is absent and throws ConfigError on a wrong type.
@@ -136,63 +112,54 @@ void read_joints(const Reader& r, Config& c) {
   }
 }
 
-/// Every row of the engine's table: its aliases first, then its path (the
-/// path wins). A value of the wrong type, or one the row's range or kind
-/// rejects, names the ROS parameter as given.
-void read_engine_params(const Reader& r, const std::vector<fdcc::ParamRow>& table, Config& c) {
-  for (const fdcc::ParamRow& row : table) {
-    std::vector<std::string> names = row.aliases;
-    names.push_back(row.path);
-    for (const std::string& name : names) {
-      double value = 0.0;
-      if (row.kind == FDCC_PARAM_FLAG) {
-        int32_t flag = 0;
-        if (!r.flag(name, flag)) continue;
-        value = flag;
-      } else if (!r.number_or_inf(name, value)) {
-        continue;
-      }
-      const fdcc_status status = fdcc_params_set(&c.params, row.path.c_str(), value);
-      if (status == FDCC_ERR_UNKNOWN_PARAM) {
-        // A parameter added after ABI 3 has no field in fdcc_params: it is
-        // set on the controller once it exists (ComplianceCore).
-        c.controller_params.emplace_back(row.path, value);
-      } else if (status != FDCC_OK) {
-        throw ConfigError(name, fdcc_last_error());
-      }
-    }
+/// A ROS parameter as the bridge's table reader takes it (a NaN is
+/// refused here, where .inf is allowed: limits where infinity means off).
+fdcc_bridge::ParamValue ros_value(const Reader& r, const std::string& key) {
+  using Kind = fdcc_bridge::ParamValue::Kind;
+  XmlRpc::XmlRpcValue v;
+  if (!r.nh().getParam(key, v)) return {};
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return {Kind::kNumber, static_cast<double>(static_cast<int>(v)), false};
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      if (std::isnan(static_cast<double>(v))) throw ConfigError(key, "must be finite");
+      return {Kind::kNumber, static_cast<double>(v), false};
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return {Kind::kFlag, 0.0, static_cast<bool>(v)};
+    default:
+      return {Kind::kOther, 0.0, false};
   }
+}
+
+/// Every row of the engine's table, through the bridge (one reader for
+/// every framework: fdcc_bridge::read_table).
+void read_engine_params(const Reader& r, Config& c) {
+  fdcc_bridge::EngineParams engine;
+  engine.params = c.params;
+  try {
+    fdcc_bridge::read_table([&](const std::string& key) { return ros_value(r, key); }, engine);
+  } catch (const fdcc_bridge::ParamError& e) {
+    throw ConfigError(e.path(), e.what());
+  }
+  c.params = engine.params;
+  c.controller_params = engine.by_path;
 }
 
 /// The children of every group of the configuration must be known ones
 /// (typos are errors), and a group must be a mapping; unknown top-level
 /// names are only warned about (other nodes share namespaces).
 void check_groups(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups) {
-  std::vector<std::string> names;
-  if (!nh.getParamNames(names)) return;
+  std::vector<std::string> full;
+  if (!nh.getParamNames(full)) return;
   const std::string ns = nh.getNamespace() + "/";
-  for (const std::string& full : names) {
-    if (full.compare(0, ns.size(), ns) != 0) continue;
-    const std::string name = full.substr(ns.size());
-    // A value where a group is expected ("stiffness: 500").
-    if (!name.empty() && groups.count(name)) throw ConfigError(name, "must be a mapping");
-    std::string prefix;  // "": the top level
-    for (std::size_t start = 0;;) {
-      const std::size_t slash = name.find('/', start);
-      const std::string part = name.substr(start, slash - start);
-      const auto group = groups.find(prefix);
-      // Not one of our groups (an unknown top-level name is warned about
-      // elsewhere).
-      if (group == groups.end() || (prefix.empty() && !group->second.count(part))) break;
-      if (!group->second.count(part)) {
-        std::string list;
-        for (const std::string& a : group->second) list += (list.empty() ? "" : ", ") + a;
-        throw ConfigError(prefix + "/" + part, "unknown (expected one of " + list + ")");
-      }
-      if (slash == std::string::npos) break;
-      prefix = name.substr(0, slash);
-      start = slash + 1;
-    }
+  std::vector<std::string> names;
+  for (const std::string& f : full) {
+    if (f.compare(0, ns.size(), ns) == 0) names.push_back(f.substr(ns.size()));
+  }
+  try {
+    fdcc_bridge::check_names(names, groups);
+  } catch (const fdcc_bridge::ParamError& e) {
+    throw ConfigError(e.path(), e.what());
   }
 }
 
@@ -297,10 +264,9 @@ Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::
   }
   int32_t averaging = 1;
   if (r.flag("ft_sensor_averaging", averaging)) c.ft_sensor_averaging = averaging != 0;
-  const std::vector<fdcc::ParamRow> table = fdcc::param_table();
-  const auto groups = groups_of(known_paths(table));
+  const auto groups = fdcc_bridge::groups_of(fdcc_bridge::known_paths(kOwnKeys));
   check_groups(nh, groups);
-  read_engine_params(r, table, c);
+  read_engine_params(r, c);
   read_tcp_offset(r, c);
   if (c.has_tcp_offset && c.compliance_ref_link != c.end_effector_link) {
     throw ConfigError("tcp_offset", "is the tool point in end_effector_link; it cannot be combined with a compliance_ref_link ('" +

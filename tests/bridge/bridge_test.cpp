@@ -348,24 +348,24 @@ TEST_F(Core, TheReportCountsFailedCyclesAndNamesAJointThatCannotBeTrue) {
 TEST_F(Core, ATargetTwistBeyondTheEnginesLimitsIsRefusedAndSaysWhy) {
   std::string why;
   const double nan_twist[6] = {0.0, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, 0.0, 0.0};
-  EXPECT_FALSE(core_.post_target_twist(nan_twist, false, why));
+  EXPECT_EQ(core_.post_target_twist(nan_twist, false, why), RealtimeCore::Twist::kNonFinite);
   EXPECT_EQ(why, "with NaN/Inf rejected");
   const double fast[6] = {FDCC_MAX_TARGET_SPEED * 1.01, 0.0, 0.0, 0.0, 0.0, 0.0};
-  EXPECT_FALSE(core_.post_target_twist(fast, false, why));
+  EXPECT_EQ(core_.post_target_twist(fast, false, why), RealtimeCore::Twist::kTooFast);
   EXPECT_NE(why.find("at most"), std::string::npos) << why;
   const double turning[6] = {0.0, 0.0, 0.0, 0.0, 0.0, FDCC_MAX_TARGET_TURN_RATE * 1.01};
-  EXPECT_FALSE(core_.post_target_twist(turning, true, why));
+  EXPECT_EQ(core_.post_target_twist(turning, true, why), RealtimeCore::Twist::kTooFast);
   // At the limits it goes to the engine, which takes it.
   ASSERT_EQ(core_.start(q_), FDCC_OK);
   const double jog[6] = {0.0, 0.0, 0.01, 0.0, 0.0, 0.0};
-  ASSERT_TRUE(core_.post_target_twist(jog, false, why));
+  ASSERT_EQ(core_.post_target_twist(jog, false, why), RealtimeCore::Twist::kPosted);
   double cmd[6];
   for (int i = 0; i < 10; ++i) ASSERT_EQ(core_.update(0.008 * i, q_, 0.008, cmd, nullptr), FDCC_OK);
   double moved = 0.0;
   for (int k = 0; k < 6; ++k) moved += std::abs(cmd[k] - q_[k]);
   EXPECT_GT(moved, 1e-4) << "the jog moves the arm";
   const double at_limit[6] = {FDCC_MAX_TARGET_SPEED, 0.0, 0.0, 0.0, 0.0, FDCC_MAX_TARGET_TURN_RATE};
-  EXPECT_TRUE(core_.post_target_twist(at_limit, false, why));
+  EXPECT_EQ(core_.post_target_twist(at_limit, false, why), RealtimeCore::Twist::kPosted);
 }
 
 TEST_F(Core, ATareBeforeTheStartIsRefused) {

@@ -29,11 +29,12 @@ void RealtimeCore::post_target_wrench(const fdcc_wrench& wrench) {
   target_wrench_.write(wrench);
 }
 
-bool RealtimeCore::post_target_twist(const double twist[6], bool in_compliance_frame, std::string& why) {
+RealtimeCore::Twist RealtimeCore::post_target_twist(const double twist[6], bool in_compliance_frame,
+                                                    std::string& why) {
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(twist[i])) {
       why = "with NaN/Inf rejected";
-      return false;
+      return Twist::kNonFinite;
     }
   }
   const double speed = std::sqrt(twist[0] * twist[0] + twist[1] * twist[1] + twist[2] * twist[2]);
@@ -43,14 +44,14 @@ bool RealtimeCore::post_target_twist(const double twist[6], bool in_compliance_f
     std::snprintf(text, sizeof text, "of %g m/s, %g rad/s rejected: at most %g m/s and %g rad/s", speed, turn,
                   FDCC_MAX_TARGET_SPEED, FDCC_MAX_TARGET_TURN_RATE);
     why = text;
-    return false;
+    return Twist::kTooFast;
   }
   TwistRequest request{};
   std::copy(twist, twist + 6, request.twist);
   request.in_compliance_frame = in_compliance_frame ? 1 : 0;
   std::lock_guard<std::mutex> lock(post_mutex_);
   twist_in_.write(request);
-  return true;
+  return Twist::kPosted;
 }
 
 bool RealtimeCore::post_posture(const double* q_chain) {

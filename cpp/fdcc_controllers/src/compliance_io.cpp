@@ -126,8 +126,16 @@ void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr
     return;
   }
   std::string why;
-  if (!core_.post_target_twist(twist, in_compliance_frame, why)) {
-    ROS_WARN_THROTTLE(1.0, "%s: target_twist %s", ns_.c_str(), why.c_str());
+  // One throttle per kind of refusal: a burst of one does not hide another.
+  switch (core_.post_target_twist(twist, in_compliance_frame, why)) {
+    case fdcc_bridge::RealtimeCore::Twist::kNonFinite:
+      ROS_WARN_THROTTLE(1.0, "%s: target_twist %s", ns_.c_str(), why.c_str());
+      break;
+    case fdcc_bridge::RealtimeCore::Twist::kTooFast:
+      ROS_WARN_THROTTLE(1.0, "%s: target_twist %s", ns_.c_str(), why.c_str());
+      break;
+    case fdcc_bridge::RealtimeCore::Twist::kPosted:
+      break;
   }
 }
 

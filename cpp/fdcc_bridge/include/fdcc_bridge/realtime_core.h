@@ -73,10 +73,11 @@ class RealtimeCore {
   void post_target_pose(const fdcc_pose& pose);
   void post_target_wrench(const fdcc_wrench& wrench);
   /// A target twist ([v; w], base axes or the compliance frame's): refused
-  /// (false, and why: "with NaN/Inf rejected", "of ... rejected: at most
-  /// ...") unless finite and within FDCC_MAX_TARGET_SPEED and
-  /// FDCC_MAX_TARGET_TURN_RATE, the engine's own limits.
-  bool post_target_twist(const double twist[6], bool in_compliance_frame, std::string& why);
+  /// unless finite and within FDCC_MAX_TARGET_SPEED and
+  /// FDCC_MAX_TARGET_TURN_RATE, the engine's own limits; why says so ("with
+  /// NaN/Inf rejected", "of ... rejected: at most ...").
+  enum class Twist { kPosted, kNonFinite, kTooFast };
+  Twist post_target_twist(const double twist[6], bool in_compliance_frame, std::string& why);
   /// The rest posture in chain order (checked by the caller), or nullptr:
   /// back to the posture at start. Refused (false) for a chain of more
   /// than kMaxPostureJoints joints.

@@ -477,6 +477,19 @@ const char *fdcc_version(void);
 fdcc_params fdcc_params_default(void);
 
 /**
+ * Makes `params` a force controller's (the ROS `CartesianForceController`,
+ * FZI's): no spring, stiffness 0 on every axis, so the target pose pulls at
+ * nothing and only the wrenches move the tool; the rest is kept. What a
+ * framework's force controller asks of the engine, decided here once.
+ * Invalid parameters are `FDCC_ERR_INVALID_PARAM` (unchanged), as
+ * `fdcc_params_validate` says. Real-time safe.
+ *
+ * # Safety
+ * `params` readable and writable.
+ */
+fdcc_status fdcc_params_force_control(fdcc_params *params);
+
+/**
  * Checks parameters without a controller: `FDCC_OK`, or
  * `FDCC_ERR_INVALID_PARAM` with a message naming the first bad field (the
  * same check `fdcc_controller_new` and `fdcc_controller_set_params` make).

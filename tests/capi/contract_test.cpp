@@ -559,6 +559,23 @@ TEST_F(Contract, APanicPoisonsTheControllerUntilReset) {
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(out[i], cmd[i], 1e-12) << "reset holds still";
 }
 
+TEST_F(Contract, AForceControllersParametersHaveNoSpring) {
+  EXPECT_EQ(fdcc_params_force_control(nullptr), FDCC_ERR_NULL);
+  fdcc_params p = fdcc_params_default();
+  p.damping[2] = 900.0;
+  p.hand_frame_control = 1;
+  ASSERT_EQ(fdcc_params_force_control(&p), FDCC_OK);
+  for (double s : p.stiffness) EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(p.damping[2], 900.0) << "the rest is kept";
+  EXPECT_EQ(p.hand_frame_control, 1);
+  EXPECT_EQ(fdcc_params_validate(&p), FDCC_OK);
+  fdcc_params bad = fdcc_params_default();
+  bad.damping[0] = -1.0;
+  EXPECT_EQ(fdcc_params_force_control(&bad), FDCC_ERR_INVALID_PARAM);
+  EXPECT_EQ(bad.damping[0], -1.0) << "unchanged";
+  EXPECT_EQ(bad.stiffness[0], fdcc_params_default().stiffness[0]);
+}
+
 TEST_F(Contract, TheEngineSaysWhenAnUpdateReSynced) {
   std::int32_t resynced = -1;
   EXPECT_EQ(fdcc_controller_resynced(ctrl, nullptr), FDCC_ERR_NULL);

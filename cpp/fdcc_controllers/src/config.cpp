@@ -274,11 +274,11 @@ Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::
                                         c.end_effector_link + "')");
   }
   read_posture(r, c);
-  if (mode == Mode::kForce) {
-    // The force controller has no spring (FZI's ForceController has no stiffness).
-    for (double& s : c.params.stiffness) s = 0.0;
-  }
   if (fdcc_params_validate(&c.params) != FDCC_OK) throw ConfigError(last_error_parameter(), fdcc_last_error());
+  // The force controller has no spring: the engine's choice of what that is.
+  if (mode == Mode::kForce && fdcc_params_force_control(&c.params) != FDCC_OK) {
+    throw ConfigError(last_error_parameter(), fdcc_last_error());
+  }
   warn_about_unknown_keys(nh, groups.at(""), extra_keys);
   return c;
 }

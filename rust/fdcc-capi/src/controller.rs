@@ -62,6 +62,33 @@ pub extern "C" fn fdcc_params_default() -> fdcc_params {
     fdcc_params::from(&engine::Params::default())
 }
 
+/// Makes `params` a force controller's (the ROS `CartesianForceController`,
+/// FZI's): no spring, stiffness 0 on every axis, so the target pose pulls at
+/// nothing and only the wrenches move the tool; the rest is kept. What a
+/// framework's force controller asks of the engine, decided here once.
+/// Invalid parameters are `FDCC_ERR_INVALID_PARAM` (unchanged), as
+/// `fdcc_params_validate` says. Real-time safe.
+///
+/// # Safety
+/// `params` readable and writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_params_force_control(params: *mut fdcc_params) -> fdcc_status {
+    ffi_guard!("fdcc_params_force_control", {
+        non_null!(params);
+        // SAFETY: checked non-NULL; readable and writable by contract.
+        // Through the engine's own Params, whose choice it is; invalid
+        // parameters are refused as fdcc_params_validate refuses them.
+        match unsafe { *params }.to_engine() {
+            Ok(p) => {
+                // SAFETY: as above.
+                unsafe { *params = fdcc_params::from(&p.force_control()) };
+                FDCC_OK
+            }
+            Err(s) => s,
+        }
+    })
+}
+
 /// Checks parameters without a controller: `FDCC_OK`, or
 /// `FDCC_ERR_INVALID_PARAM` with a message naming the first bad field (the
 /// same check `fdcc_controller_new` and `fdcc_controller_set_params` make).

@@ -189,6 +189,17 @@ pub struct Params {
     pub tcp_offset: Transform,
 }
 
+impl Params {
+    /// These parameters as a force controller's (FZI's
+    /// `CartesianForceController`, the ROS `CartesianForceController`): no
+    /// spring, so the target pose pulls at nothing and only the wrenches
+    /// move the tool (eq. 8 without its stiffness term). The rest is kept.
+    pub fn force_control(mut self) -> Self {
+        self.stiffness = [0.0; 6];
+        self
+    }
+}
+
 impl Default for Params {
     fn default() -> Self {
         Self {

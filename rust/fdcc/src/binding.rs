@@ -155,7 +155,9 @@ impl Poison {
 
     /// Runs the call `f` of kind `call` unless the poison refuses it, a
     /// panic inside caught (it poisons). `succeeded` tells a reset that
-    /// worked from one that failed.
+    /// worked from one that failed. (Inlined: it wraps every real-time
+    /// call of a binding.)
+    #[inline(always)]
     pub fn run<R>(
         &mut self,
         call: Call,

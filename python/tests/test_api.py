@@ -282,6 +282,16 @@ def test_the_engine_says_when_an_update_re_synced():
     assert not c.resynced()
 
 
+def test_a_force_controllers_parameters_have_no_spring():
+    p = fdcc.Params()
+    p["damping/trans_z"] = 900.0
+    f = p.force_control()
+    for axis in ("trans_x", "trans_y", "trans_z", "rot_x", "rot_y", "rot_z"):
+        assert f[f"stiffness/{axis}"] == 0.0
+    assert f["damping/trans_z"] == 900.0, "the rest is kept"
+    assert p["stiffness/trans_x"] == fdcc.Params()["stiffness/trans_x"], "a copy: the original keeps its spring"
+
+
 def test_flags_are_any_truth_value():
     urdf, base, tip, sensor, q0 = arm("ur10")
     c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), tip, sensor)

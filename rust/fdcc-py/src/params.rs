@@ -158,6 +158,16 @@ impl Params {
         self.clone()
     }
 
+    /// A copy as a force controller's parameters (the ROS
+    /// `CartesianForceController`'s): no spring, the rest kept, as
+    /// `fdcc_params_force_control`.
+    fn force_control(&self) -> Self {
+        Self {
+            inner: self.inner.force_control(),
+            links: self.links.clone(),
+        }
+    }
+
     /// The links a YAML named, or None: `base` (`robot_base_link`), `tip`
     /// (`end_effector_link`), `compliance` (`compliance_ref_link`),
     /// `sensor` (`ft_sensor_ref_link`).

@@ -98,18 +98,16 @@ void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstP
 }
 
 void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
-  if (!finite_wrench(msg->wrench)) {
-    ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench with NaN/Inf rejected", ns_.c_str());
-    return;
-  }
   const std::string& frame = msg->header.frame_id;
   if (!frame.empty() && frame != config_.ft_sensor_ref_link) {
     ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench in frame '%s' rejected: ft_sensor_ref_link is '%s'", ns_.c_str(),
                       frame.c_str(), config_.ft_sensor_ref_link.c_str());
     return;
   }
-  // (Checked finite above; the bridge serialises its writers.)
-  core_.sensor().push(to_fdcc(msg->wrench), ros::Time::now().toSec());
+  // The bridge refuses a non-finite reading (and serialises its writers).
+  if (!core_.sensor().push(to_fdcc(msg->wrench), ros::Time::now().toSec())) {
+    ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench with NaN/Inf rejected", ns_.c_str());
+  }
 }
 
 void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg) {

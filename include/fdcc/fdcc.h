@@ -69,6 +69,46 @@
 #define FDCC_VERSION_NUMBER (((FDCC_VERSION_MAJOR << 16) | (FDCC_VERSION_MINOR << 8)) | FDCC_VERSION_PATCH)
 
 /**
+ * A text: a link, a topic, a handle.
+ */
+#define FDCC_PARAM_TEXT 3
+
+/**
+ * A list, of numbers or texts (`fdcc_adapter_key::item_kind`).
+ */
+#define FDCC_PARAM_LIST 4
+
+/**
+ * One word of a fixed set (`fdcc_adapter_key_choice_at`).
+ */
+#define FDCC_PARAM_CHOICE 5
+
+/**
+ * Scope: the ros_control controllers read the key.
+ */
+#define FDCC_SCOPE_CONTROLLER 1
+
+/**
+ * Scope: the nodelet reads it.
+ */
+#define FDCC_SCOPE_NODELET 2
+
+/**
+ * Scope: read in motion mode (no sensor).
+ */
+#define FDCC_SCOPE_MOTION 4
+
+/**
+ * Scope: read in compliance mode.
+ */
+#define FDCC_SCOPE_COMPLIANCE 8
+
+/**
+ * Scope: read in force mode.
+ */
+#define FDCC_SCOPE_FORCE 16
+
+/**
  * A number parameter (any value in its range).
  */
 #define FDCC_PARAM_NUMBER 0
@@ -94,6 +134,71 @@ typedef struct fdcc_controller fdcc_controller;
  * threads for the read-only calls below.
  */
 typedef struct fdcc_model fdcc_model;
+
+/**
+ * Result of every fallible call. `FDCC_OK` (0) is success; the codes are
+ * never renumbered.
+ */
+typedef int32_t fdcc_status;
+
+/**
+ * One key an adapter reads itself. The strings are static, owned by the
+ * library and valid for its lifetime.
+ */
+typedef struct {
+  /**
+   * Path below the controller's namespace, e.g. "publish_rate".
+   */
+  const char *path;
+  /**
+   * Unit of a number or a list's numbers; "" otherwise.
+   */
+  const char *unit;
+  /**
+   * One line of documentation.
+   */
+  const char *doc;
+  /**
+   * `FDCC_PARAM_NUMBER`, `_FLAG`, `_TEXT`, `_LIST` or `_CHOICE`.
+   */
+  int32_t kind;
+  /**
+   * A list's elements: `FDCC_PARAM_NUMBER` or `FDCC_PARAM_TEXT`; else
+   * `kind`.
+   */
+  int32_t item_kind;
+  /**
+   * Who reads it: at least one adapter bit (`FDCC_SCOPE_CONTROLLER`,
+   * `FDCC_SCOPE_NODELET`) and one mode bit (`FDCC_SCOPE_MOTION`,
+   * `_COMPLIANCE`, `_FORCE`).
+   */
+  uint32_t scope;
+  /**
+   * 1: it must be given.
+   */
+  int32_t required;
+  /**
+   * The closed range of a number (of each of a list's numbers).
+   */
+  double min_value;
+  /**
+   * Its upper end.
+   */
+  double max_value;
+  /**
+   * 1: `min_value` itself is excluded (`> 0`).
+   */
+  int32_t min_excluded;
+  /**
+   * The default of a number or a flag (0 or 1); NaN when it has none
+   * (required, a text, or derived from another key as the doc says).
+   */
+  double default_value;
+  /**
+   * The default of a text or a choice; NULL when it has none.
+   */
+  const char *default_text;
+} fdcc_adapter_key;
 
 /**
  * A pose in the base frame: position (m) and unit quaternion, order x, y, z, w.
@@ -268,12 +373,6 @@ typedef struct {
    */
   fdcc_pose tcp_offset;
 } fdcc_params;
-
-/**
- * Result of every fallible call. `FDCC_OK` (0) is success; the codes are
- * never renumbered.
- */
-typedef int32_t fdcc_status;
 
 /**
  * A wrench: force (N) and torque (N m).
@@ -468,6 +567,26 @@ uint32_t fdcc_abi_version(void);
  * Real-time safe.
  */
 const char *fdcc_version(void);
+
+/**
+ * The number of adapter keys. Real-time safe.
+ */
+size_t fdcc_adapter_key_count(void);
+
+/**
+ * Key `index` (0 to `fdcc_adapter_key_count() - 1`). `FDCC_ERR_INDEX`
+ * past the end. Real-time safe.
+ *
+ * # Safety
+ * `key_out` writable.
+ */
+fdcc_status fdcc_adapter_key_at(size_t index, fdcc_adapter_key *key_out);
+
+/**
+ * Word `k` of choice key `index`, or NULL past its last word (or for a
+ * key that is no choice, or an index past the end). Real-time safe.
+ */
+const char *fdcc_adapter_key_choice_at(size_t index, size_t k);
 
 /**
  * The default parameters: the configuration of the paper's experiments

@@ -110,6 +110,57 @@ inline std::vector<ParamRow> param_table() {
   return rows;
 }
 
+/// One key a framework adapter reads itself (fdcc_adapter_key_at,
+/// fdcc_adapter_key_choice_at): links, joints, topics, the sensor's timing.
+struct AdapterKey {
+  std::string path;                       ///< e.g. "publish_rate"
+  std::string unit;                       ///< of a number or a list's numbers
+  std::string doc;                        ///< one line
+  int32_t kind = FDCC_PARAM_NUMBER;       ///< FDCC_PARAM_NUMBER, _FLAG, _TEXT, _LIST or _CHOICE
+  int32_t item_kind = FDCC_PARAM_NUMBER;  ///< a list's elements (NUMBER or TEXT)
+  uint32_t scope = 0;                     ///< FDCC_SCOPE_* bits
+  bool required = false;
+  double min_value = 0.0;  ///< closed range of a number
+  double max_value = 0.0;
+  bool min_excluded = false;     ///< min_value itself is not allowed
+  double default_value = 0.0;    ///< a number's or flag's; NaN when none
+  bool has_default_text = false;
+  std::string default_text;      ///< a text's or choice's
+  std::vector<std::string> choices;
+
+  /// Whether `adapter` (FDCC_SCOPE_CONTROLLER or _NODELET) reads it in
+  /// `mode` (FDCC_SCOPE_MOTION, _COMPLIANCE or _FORCE).
+  bool applies(uint32_t adapter, uint32_t mode) const noexcept {
+    return (scope & adapter) != 0 && (scope & mode) != 0;
+  }
+};
+
+/// Every adapter key, in the schema's order. Not real-time safe.
+inline std::vector<AdapterKey> adapter_keys() {
+  std::vector<AdapterKey> keys;
+  for (size_t i = 0; i < fdcc_adapter_key_count(); ++i) {
+    fdcc_adapter_key info{};
+    detail::check(fdcc_adapter_key_at(i, &info));
+    AdapterKey key;
+    key.path = info.path;
+    key.unit = info.unit;
+    key.doc = info.doc;
+    key.kind = info.kind;
+    key.item_kind = info.item_kind;
+    key.scope = info.scope;
+    key.required = info.required != 0;
+    key.min_value = info.min_value;
+    key.max_value = info.max_value;
+    key.min_excluded = info.min_excluded != 0;
+    key.default_value = info.default_value;
+    key.has_default_text = info.default_text != nullptr;
+    if (info.default_text) key.default_text = info.default_text;
+    for (size_t k = 0; const char* word = fdcc_adapter_key_choice_at(i, k); ++k) key.choices.emplace_back(word);
+    keys.push_back(std::move(key));
+  }
+  return keys;
+}
+
 /// A kinematic chain from URDF with the rigid-body algorithms. Immutable;
 /// its const methods may be called from several threads.
 class Model {

@@ -1,6 +1,7 @@
 // The framework-neutral core under the ROS adapters (cpp/fdcc_bridge),
 // without ROS: the joint order between a driver and the chain, and the
 // sensor's way to the update (averaging, staleness, refused readings).
+#include <fdcc_bridge/adapter_keys.h>
 #include <fdcc_bridge/frames.h>
 #include <fdcc_bridge/health_report.h>
 #include <fdcc_bridge/joint_order.h>
@@ -449,8 +450,30 @@ fdcc_bridge::ParamGetter from(const std::map<std::string, fdcc_bridge::ParamValu
   };
 }
 
-fdcc_bridge::ParamValue number(double x) { return {fdcc_bridge::ParamValue::Kind::kNumber, x, false}; }
-fdcc_bridge::ParamValue flag(bool b) { return {fdcc_bridge::ParamValue::Kind::kFlag, 0.0, b}; }
+fdcc_bridge::ParamValue number(double x) {
+  fdcc_bridge::ParamValue v;
+  v.kind = fdcc_bridge::ParamValue::Kind::kNumber;
+  v.number = x;
+  return v;
+}
+fdcc_bridge::ParamValue flag(bool b) {
+  fdcc_bridge::ParamValue v;
+  v.kind = fdcc_bridge::ParamValue::Kind::kFlag;
+  v.flag = b;
+  return v;
+}
+fdcc_bridge::ParamValue text(const std::string& t) {
+  fdcc_bridge::ParamValue v;
+  v.kind = fdcc_bridge::ParamValue::Kind::kText;
+  v.text = t;
+  return v;
+}
+fdcc_bridge::ParamValue list(std::vector<fdcc_bridge::ParamValue> items) {
+  fdcc_bridge::ParamValue v;
+  v.kind = fdcc_bridge::ParamValue::Kind::kList;
+  v.items = std::move(items);
+  return v;
+}
 
 std::string refusal(const std::map<std::string, fdcc_bridge::ParamValue>& values) {
   fdcc_bridge::EngineParams e;
@@ -500,7 +523,7 @@ TEST(ParamSource, AWrongTypeOrValueIsRefusedByThePathAsGiven) {
 }
 
 TEST(ParamSource, TheNamesOfAGroupMustBeKnownAndAGroupAMapping) {
-  const auto groups = fdcc_bridge::groups_of(fdcc_bridge::known_paths({"joints", "tcp_offset/x"}));
+  const auto groups = fdcc_bridge::groups_of(fdcc_bridge::known_paths(FDCC_SCOPE_CONTROLLER));
   const auto refused = [&](const std::vector<std::string>& names) {
     try {
       fdcc_bridge::check_names(names, groups);
@@ -514,6 +537,99 @@ TEST(ParamSource, TheNamesOfAGroupMustBeKnownAndAGroupAMapping) {
   const std::string typo = refused({"stiffness/trans_q"});
   EXPECT_EQ(typo.rfind("stiffness/trans_q: unknown (expected one of ", 0), 0u) << typo;
   EXPECT_NE(typo.find("trans_x"), std::string::npos);
+  // The adapter keys are known by their scope: the nodelet's cycle is not
+  // a controller's, a tcp_offset typo is one.
+  const std::string tool = refused({"tcp_offset/qq"});
+  EXPECT_EQ(tool.rfind("tcp_offset/qq: unknown (expected one of ", 0), 0u) << tool;
+  const auto nodelet = fdcc_bridge::groups_of(fdcc_bridge::known_paths(FDCC_SCOPE_NODELET));
+  EXPECT_TRUE(nodelet.at("").count("cycle"));
+  EXPECT_FALSE(groups.at("").count("cycle"));
+  EXPECT_FALSE(nodelet.at("").count("ft_sensor_handle")) << "the nodelet has no hardware handle";
+}
+
+/// The keys a controller needs, and nothing else.
+std::map<std::string, fdcc_bridge::ParamValue> minimal_keys() {
+  return {{"joints", list({text("a"), text("b")})},
+          {"robot_base_link", text("base")},
+          {"end_effector_link", text("tool0")}};
+}
+
+std::string key_refusal(std::map<std::string, fdcc_bridge::ParamValue> values, uint32_t adapter = FDCC_SCOPE_CONTROLLER) {
+  try {
+    fdcc_bridge::read_keys(from(values), adapter);
+  } catch (const fdcc_bridge::ParamError& e) {
+    return e.path() + ": " + e.what();
+  }
+  return "accepted";
+}
+
+TEST(AdapterKeys, TheSchemaHasTheKeysTheAdaptersReadWithDefaultsAndScopes) {
+  std::map<std::string, fdcc::AdapterKey> keys;
+  for (const fdcc::AdapterKey& k : fdcc::adapter_keys()) keys.emplace(k.path, k);
+  ASSERT_TRUE(keys.count("publish_rate"));
+  EXPECT_EQ(keys.at("publish_rate").kind, FDCC_PARAM_NUMBER);
+  EXPECT_EQ(keys.at("publish_rate").unit, "Hz");
+  EXPECT_TRUE(keys.at("publish_rate").min_excluded);
+  EXPECT_EQ(keys.at("joints").kind, FDCC_PARAM_LIST);
+  EXPECT_EQ(keys.at("joints").item_kind, FDCC_PARAM_TEXT);
+  EXPECT_TRUE(keys.at("joints").required);
+  EXPECT_EQ(keys.at("cycle").choices, (std::vector<std::string>{"timer", "joint_states"}));
+  EXPECT_EQ(keys.at("cycle").default_text, "timer");
+  EXPECT_TRUE(keys.at("ft_sensor_handle").applies(FDCC_SCOPE_CONTROLLER, FDCC_SCOPE_FORCE));
+  EXPECT_FALSE(keys.at("ft_sensor_handle").applies(FDCC_SCOPE_CONTROLLER, FDCC_SCOPE_MOTION));
+  EXPECT_FALSE(keys.count("ft_sensor_wrench_topic")) << "read by nothing: no row";
+  fdcc_adapter_key out{};
+  EXPECT_EQ(fdcc_adapter_key_at(fdcc_adapter_key_count(), &out), FDCC_ERR_INDEX);
+  EXPECT_EQ(fdcc_adapter_key_choice_at(fdcc_adapter_key_count(), 0), nullptr);
+}
+
+TEST(AdapterKeys, GivenValuesAreCheckedAndTheRestAreTheirDefaults) {
+  auto values = minimal_keys();
+  values["publish_rate"] = number(250);
+  values["nullspace/posture"] = list({number(0.5), number(-1.0)});
+  const fdcc_bridge::KeyValues keys = fdcc_bridge::read_keys(from(values), FDCC_SCOPE_NODELET);
+  EXPECT_EQ(keys.texts("joints"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(keys.number("publish_rate"), 250.0);
+  EXPECT_EQ(keys.numbers("nullspace/posture"), (std::vector<double>{0.5, -1.0}));
+  EXPECT_EQ(keys.number("ft_sensor_timeout"), 0.1);
+  EXPECT_TRUE(keys.flag("ft_sensor_averaging"));
+  EXPECT_EQ(keys.text("target_frame_topic"), "target_frame");
+  EXPECT_EQ(keys.text("cycle"), "timer");
+  EXPECT_EQ(keys.number("tcp_offset/qw"), 1.0);
+  EXPECT_FALSE(keys.given("compliance_ref_link"));
+  EXPECT_TRUE(std::isnan(keys.number("control_rate"))) << "derived from publish_rate by the nodelet";
+  // A key the mode does not read is given back for a warning.
+  values["ft_sensor_timeout"] = number(0.2);
+  const auto unused = fdcc_bridge::read_keys(from(values), FDCC_SCOPE_CONTROLLER).unused_in(FDCC_SCOPE_MOTION);
+  EXPECT_EQ(unused, (std::vector<std::string>{"ft_sensor_timeout"}));
+}
+
+TEST(AdapterKeys, AWrongKeyIsRefusedByItsPathWithWhatItMustBe) {
+  auto with = [](const std::string& key, fdcc_bridge::ParamValue v) {
+    auto values = minimal_keys();
+    values[key] = std::move(v);
+    return values;
+  };
+  EXPECT_EQ(key_refusal(minimal_keys()), "accepted");
+  auto missing = minimal_keys();
+  missing.erase("robot_base_link");
+  EXPECT_EQ(key_refusal(missing).rfind("robot_base_link: is required", 0), 0u);
+  EXPECT_EQ(key_refusal(with("publish_rate", number(0.0))), "publish_rate: must be in (0, 10000] Hz");
+  EXPECT_EQ(key_refusal(with("publish_rate", text("fast"))), "publish_rate: must be a number");
+  EXPECT_EQ(key_refusal(with("ft_sensor_timeout", number(std::numeric_limits<double>::infinity()))),
+            "ft_sensor_timeout: must be finite");
+  EXPECT_EQ(key_refusal(with("ft_sensor_averaging", number(1.0))), "ft_sensor_averaging: must be true or false");
+  EXPECT_EQ(key_refusal(with("target_frame_topic", text(""))), "target_frame_topic: must not be empty");
+  EXPECT_EQ(key_refusal(with("joints", list({text("a"), text("a")}))), "joints: lists 'a' twice");
+  EXPECT_EQ(key_refusal(with("joints", text("a"))), "joints: must be a non-empty list");
+  EXPECT_EQ(key_refusal(with("nullspace/posture", list({number(1.0), text("x")}))),
+            "nullspace/posture: must contain only numbers");
+  EXPECT_EQ(key_refusal(with("mode", text("gentle")), FDCC_SCOPE_NODELET),
+            "mode: 'gentle' is not one of compliance, motion, force");
+  EXPECT_EQ(key_refusal(with("ft_sensor_handle", text("wrench")), FDCC_SCOPE_NODELET),
+            "ft_sensor_handle: is read only by the ros_control controllers, not by the nodelet");
+  EXPECT_EQ(key_refusal(with("cycle", text("timer"))),
+            "cycle: is read only by the nodelet, not by the ros_control controllers");
 }
 
 }  // namespace

@@ -27,8 +27,11 @@ void read_table(const ParamGetter& get, EngineParams& into) {
   }
 }
 
-std::vector<std::string> known_paths(const std::vector<std::string>& own) {
-  std::vector<std::string> paths = own;
+std::vector<std::string> known_paths(uint32_t adapter) {
+  std::vector<std::string> paths;
+  for (const fdcc::AdapterKey& key : fdcc::adapter_keys()) {
+    if (key.scope & adapter) paths.push_back(key.path);
+  }
   for (const fdcc::ParamRow& row : fdcc::param_table()) {
     paths.push_back(row.path);
     paths.insert(paths.end(), row.aliases.begin(), row.aliases.end());

@@ -46,10 +46,9 @@ ComplianceCore::~ComplianceCore() {
   reconfigure_.clear();
 }
 
-void ComplianceCore::init(ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys,
-                          const SensorLookup& lookup) {
+void ComplianceCore::init(ros::NodeHandle& nh, uint32_t adapter, Mode mode, const SensorLookup& lookup) {
   ns_ = nh.getNamespace();
-  config_ = read_config(nh, mode, extra_keys);
+  config_ = read_config(nh, adapter, mode);
   resolve_sensor_frame(lookup);
   build_engine();
   // A hardware handle's reading is one per cycle: nothing to average.

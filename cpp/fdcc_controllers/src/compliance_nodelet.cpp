@@ -55,48 +55,26 @@ class ComplianceNodelet : public nodelet::Nodelet {
     }
   }
 
-  /// The value of the string parameter key among choices (the first is the
-  /// default); throws ConfigError naming them otherwise.
-  template <class T>
-  static T choose(const ros::NodeHandle& pnh, const std::string& key,
-                  const std::vector<std::pair<std::string, T>>& choices) {
-    std::string given = choices.front().first;
-    pnh.param<std::string>(key, given, given);
-    std::string names;
-    for (const auto& [name, value] : choices) {
-      if (name == given) return value;
-      names += (names.empty() ? "" : ", ") + name;
-    }
-    throw ConfigError(key, "'" + given + "' is not one of " + names);
-  }
-
   void configure(ros::NodeHandle& pnh) {
-    const Mode m = choose<Mode>(pnh, "mode", {{"compliance", Mode::kCompliance},
-                                             {"motion", Mode::kMotion},
-                                             {"force", Mode::kForce}});
-    command_type_ = choose<CommandType>(pnh, "command_type",
-                                        {{"trajectory", CommandType::kTrajectory}, {"array", CommandType::kArray}});
+    // Every key, the nodelet's own among them (mode, command_type, cycle,
+    // command_topic, control_rate, joint_states_timeout), is read and
+    // checked against the schema before the core starts its ROS interfaces:
+    // a failed load leaves none half made.
+    core_.init(pnh, FDCC_SCOPE_NODELET);
+    const fdcc_bridge::KeyValues& keys = core_.config().keys;
+    command_type_ = keys.text("command_type") == "array" ? CommandType::kArray : CommandType::kTrajectory;
     const std::string type = command_type_ == CommandType::kTrajectory ? "trajectory" : "array";
-    pnh.param("joint_states_timeout", joint_timeout_, joint_timeout_);
-    if (!(joint_timeout_ > 0.0) || !std::isfinite(joint_timeout_)) {
-      throw ConfigError("joint_states_timeout", "must be > 0 s");
-    }
-    cycle_ = choose<Cycle>(pnh, "cycle", {{"timer", Cycle::kTimer}, {"joint_states", Cycle::kJointStates}});
-    std::string topic = "command";
-    pnh.param<std::string>("command_topic", topic, topic);
+    joint_timeout_ = keys.number("joint_states_timeout");
+    cycle_ = keys.text("cycle") == "joint_states" ? Cycle::kJointStates : Cycle::kTimer;
+    const std::string topic = keys.text("command_topic");
+    const Mode m = core_.config().mode;
     // The timer's rate has its own name; publish_rate (current_pose, as in
     // the controllers) was it once, and still is when control_rate is unset.
-    // (Checked before the core starts its ROS interfaces: a failed load
-    // must not leave them half made.)
-    const bool has_control_rate = pnh.hasParam("control_rate");
-    if (has_control_rate &&
-        (!pnh.getParam("control_rate", control_rate_) || !(control_rate_ > 0.0 && control_rate_ <= 10000.0))) {
-      throw ConfigError("control_rate", "must be a number in (0, 10000] Hz");
-    }
-    core_.init(pnh, m, {"mode", "command_type", "joint_states_timeout", "command_topic", "cycle", "control_rate"});
-    if (!has_control_rate) {
+    if (keys.given("control_rate")) {
+      control_rate_ = keys.number("control_rate");
+    } else {
       control_rate_ = core_.config().publish_rate;
-      if (cycle_ == Cycle::kTimer && pnh.hasParam("publish_rate")) {
+      if (cycle_ == Cycle::kTimer && keys.given("publish_rate")) {
         NODELET_WARN("%s: publish_rate as the nodelet's control rate is deprecated: set control_rate (Hz) for the "
                      "timer and keep publish_rate for current_pose",
                      pnh.getNamespace().c_str());
@@ -286,8 +264,8 @@ class ComplianceNodelet : public nodelet::Nodelet {
   ComplianceCore core_;
   CommandType command_type_ = CommandType::kTrajectory;
   Cycle cycle_ = Cycle::kTimer;
-  double control_rate_ = 100.0;  // Hz, the timer's (cycle timer)
-  double joint_timeout_ = 0.5;
+  double control_rate_ = 0.0;  // Hz, the timer's (cycle timer)
+  double joint_timeout_ = 0.0;
   std::mutex joint_mutex_;
   std::atomic<bool> several_publishers_{false};
   std::mutex cycle_mutex_;  // the control cycle's state: commanding_, q_, the core's real-time side

@@ -17,6 +17,7 @@
 // C names (`fdcc_model`, `fdcc_pose`, ...) are the contract.
 #![allow(non_camel_case_types)]
 
+mod adapter_keys;
 mod controller;
 mod model;
 mod param_table;
@@ -25,6 +26,7 @@ mod types;
 
 use std::ffi::c_char;
 
+pub use adapter_keys::*;
 pub use controller::*;
 pub use model::*;
 pub use param_table::*;

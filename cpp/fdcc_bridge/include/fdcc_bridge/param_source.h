@@ -18,10 +18,12 @@ namespace fdcc_bridge {
 
 /// A value under a path, as the framework holds it.
 struct ParamValue {
-  enum class Kind { kAbsent, kNumber, kFlag, kOther };
+  enum class Kind { kAbsent, kNumber, kFlag, kText, kList, kOther };
   Kind kind = Kind::kAbsent;
-  double number = 0.0;  // kNumber (an integer too; .inf allowed)
-  bool flag = false;    // kFlag
+  double number = 0.0;            // kNumber (an integer too; .inf allowed)
+  bool flag = false;              // kFlag
+  std::string text;               // kText
+  std::vector<ParamValue> items;  // kList
 };
 
 /// A parameter that cannot be taken: the path as given and why.
@@ -50,9 +52,9 @@ struct EngineParams {
 /// naming the path as given. Starts from `into`. Not real-time safe.
 void read_table(const ParamGetter& get, EngineParams& into);
 
-/// The known paths: the table's rows and aliases, and `own` (a framework's
-/// keys beside the table, full paths).
-std::vector<std::string> known_paths(const std::vector<std::string>& own);
+/// The known paths of `adapter` (FDCC_SCOPE_CONTROLLER or _NODELET): the
+/// table's rows and aliases and the adapter keys it reads (in any mode).
+std::vector<std::string> known_paths(uint32_t adapter);
 
 /// For each group of the known paths ("pd_gains", "pd_gains/trans_x"; ""
 /// the top level), the names that may follow it.

@@ -59,7 +59,7 @@ class CartesianController
       return sensor_.getFrameId();
     };
     try {
-      core_.init(nh, M, {}, lookup);
+      core_.init(nh, FDCC_SCOPE_CONTROLLER, M, lookup);
       handles_.clear();
       for (const std::string& joint : core_.config().joints) handles_.push_back(hw->getHandle(joint));
     } catch (const ConfigError& e) {

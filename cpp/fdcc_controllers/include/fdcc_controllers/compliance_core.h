@@ -48,15 +48,16 @@ class ComplianceCore {
   /// the frame its readings are in; throws ConfigError otherwise.
   using SensorLookup = std::function<std::string(const std::string& handle)>;
 
-  /// Reads the configuration under nh, builds the engine for the chain and
+  /// Reads the configuration under nh for `adapter` (FDCC_SCOPE_CONTROLLER
+  /// in `mode`, or FDCC_SCOPE_NODELET in its `mode` key's), builds the
+  /// engine for the chain and
   /// starts the ROS interfaces. Joint arrays of the real-time calls are in
   /// the order of config().joints (the hardware's names). With
   /// ft_sensor_handle set, lookup resolves it (only the ros_control
   /// controllers have one) and the sensor comes from read_sensor() instead
   /// of the ft_sensor_wrench topic. Throws ConfigError naming the
   /// parameter. Not real-time safe.
-  void init(ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys = {},
-            const SensorLookup& lookup = {});
+  void init(ros::NodeHandle& nh, uint32_t adapter, Mode mode = Mode::kCompliance, const SensorLookup& lookup = {});
 
   /// Whether the sensor is a hardware handle (ft_sensor_handle) read with
   /// read_sensor().

@@ -6,6 +6,8 @@
 #include <fdcc/fdcc.h>
 #include <ros/node_handle.h>
 
+#include "fdcc_bridge/adapter_keys.h"
+
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -48,18 +50,21 @@ struct Config {
   /// instead of the ft_sensor_wrench topic; empty: the topic.
   std::string ft_sensor_handle;
   std::vector<std::string> joints;  ///< the hardware's joint names, in the order given
-  std::string target_frame_topic = "target_frame";
-  double publish_rate = 100.0;      ///< Hz, current_pose/current_twist (the nodelet's timer: control_rate, this when unset)
-  double ft_sensor_timeout = 0.1;   ///< s without a sensor message before it counts as zero
+  // The adapter keys' values, defaults from the schema (fdcc_adapter_key_*).
+  std::string target_frame_topic;
+  double publish_rate = 0.0;        ///< Hz, current_pose/current_twist (the nodelet's timer: control_rate, this when unset)
+  double ft_sensor_timeout = 0.0;   ///< s without a sensor message before it counts as silent
   /// Each update takes the mean of the sensor messages that arrived since
   /// the last one (a box filter before the decimation to the control rate),
   /// not only the newest.
-  bool ft_sensor_averaging = true;
+  bool ft_sensor_averaging = false;
   fdcc_params params{};             ///< engine parameters (validated)
   /// Table parameters without a field in fdcc_params (added after ABI 3),
   /// by path: set on the controller when it is made.
   std::vector<std::pair<std::string, double>> controller_params;
   std::vector<double> posture;      ///< nullspace/posture in the order of joints; empty: the posture at start
+  /// Every adapter key's value (the nodelet's own among them).
+  fdcc_bridge::KeyValues keys;
   /// tcp_offset given: the tool point (end_effector_link then tcp_offset) is
   /// what target_frame, current_pose and target_twist refer to, as if the
   /// URDF had that link and end_effector_link named it.
@@ -67,9 +72,10 @@ struct Config {
 };
 
 /// Reads and validates the configuration under nh (the controller's
-/// namespace). extra_keys are further top-level names the caller reads
-/// itself (so they are not reported as unknown). Throws ConfigError.
-Config read_config(const ros::NodeHandle& nh, Mode mode, const std::vector<std::string>& extra_keys = {});
+/// namespace) for `adapter`, FDCC_SCOPE_CONTROLLER (in `mode`) or
+/// FDCC_SCOPE_NODELET (in the mode its `mode` key names). Throws
+/// ConfigError.
+Config read_config(const ros::NodeHandle& nh, uint32_t adapter, Mode mode = Mode::kCompliance);
 
 /// The ROS name of the parameter the last failed fdcc call on this thread
 /// rejected (fdcc_last_error_parameter: its path in the engine's table),

@@ -1,6 +1,7 @@
 //! Controller parameters: a plain struct with documented units and the
 //! paper's defaults (Section V, Fig. 7-9 captions), and its validation.
 
+pub mod adapter_keys;
 pub mod table;
 #[cfg(test)]
 mod tests;

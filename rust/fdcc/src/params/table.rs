@@ -191,7 +191,7 @@ impl Params {
     }
 }
 
-const fn c(s: &'static str) -> &'static CStr {
+pub(super) const fn c(s: &'static str) -> &'static CStr {
     match CStr::from_bytes_with_nul(s.as_bytes()) {
         Ok(c) => c,
         Err(_) => panic!("a table string must not contain NUL"),

@@ -6,6 +6,7 @@
 use serde_norway::Value;
 
 use fdcc::Params;
+use fdcc::params::adapter_keys::{self, AdapterKey, KeyDefault, KeyKind};
 
 /// Links named by a controller YAML, if any.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -19,28 +20,6 @@ pub struct Links {
     /// `ft_sensor_ref_link`.
     pub sensor: Option<String>,
 }
-
-/// Keys a ROS controller YAML has that the simulation does not use (the
-/// rest posture is the start posture here).
-const ROS_ONLY: [&str; 16] = [
-    "type",
-    "joints",
-    "target_frame_topic",
-    "publish_rate",
-    "ft_sensor_timeout",
-    "ft_sensor_averaging",
-    "ft_sensor_handle",
-    // the nodelet's own
-    "mode",
-    "command_type",
-    "command_topic",
-    "cycle",
-    "control_rate",
-    "joint_states_timeout",
-    "ft_sensor_wrench_topic",
-    "solver/publish_state_feedback",
-    "nullspace/posture",
-];
 
 fn number(v: &Value, path: &str) -> Result<f64, String> {
     match v {
@@ -76,24 +55,49 @@ fn entries<'a>(v: &'a Value, path: &str) -> Result<Vec<(String, &'a Value)>, Str
 }
 
 /// Whether `path` is a group of the engine's parameter table or of the
-/// keys read here (a proper prefix of one of their paths).
+/// adapter keys (a proper prefix of one of their paths).
 fn is_group(path: &str) -> bool {
     let prefix = format!("{path}/");
     let table = fdcc::params::table::rows()
         .flat_map(|r| std::iter::once(r.path).chain(r.aliases.iter().copied()));
-    table.chain(ROS_ONLY).any(|p| p.starts_with(&prefix))
+    table
+        .chain(adapter_keys::keys().map(|k| k.path))
+        .any(|p| p.starts_with(&prefix))
 }
 
-/// Reads one leaf at `path`: a link, a key only the ROS controllers use,
-/// or a row of the engine's parameter table (by its kind).
+/// Checks an adapter key's value by its row (kind, range, choices), as the
+/// ROS adapters do; the simulation does not use these keys.
+fn check_key(key: &AdapterKey, v: &Value, path: &str) -> Result<(), String> {
+    let named = |why: String| format!("`{path}` {why}");
+    let items = || {
+        v.as_sequence()
+            .filter(|s| !s.is_empty())
+            .ok_or_else(|| format!("`{path}` must be a non-empty list"))
+    };
+    match key.kind {
+        KeyKind::Number => key.check_number(number(v, path)?).map_err(named),
+        KeyKind::Flag => flag(v, path).map(|_| ()),
+        KeyKind::Text => text(v, path).map(|_| ()),
+        KeyKind::Choice => key.check_choice(&text(v, path)?).map_err(named),
+        KeyKind::TextList => items()?.iter().try_for_each(|x| text(x, path).map(|_| ())),
+        KeyKind::NumberList => items()?
+            .iter()
+            .try_for_each(|x| key.check_number(number(x, path)?).map_err(named)),
+    }
+}
+
+/// Reads one leaf at `path`: a link, another adapter key (checked, not
+/// used), or a row of the engine's parameter table (by its kind).
 fn leaf(path: &str, v: &Value, p: &mut Params, links: &mut Links) -> Result<(), String> {
     let link = match path {
         "robot_base_link" => &mut links.base,
         "end_effector_link" => &mut links.tip,
         "compliance_ref_link" => &mut links.compliance,
         "ft_sensor_ref_link" => &mut links.sensor,
-        _ if ROS_ONLY.contains(&path) => return Ok(()),
         _ => {
+            if let Some(key) = adapter_keys::find(path) {
+                return check_key(key, v, path);
+            }
             let Some(row) = fdcc::params::table::find(path) else {
                 return Err(if path.contains('/') {
                     format!("unknown key `{path}`")
@@ -171,16 +175,25 @@ pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
     Ok((p, links))
 }
 
-/// `tcp_offset: {x, y, z, qx, qy, qz, qw}` (missing entries: identity's).
+/// `tcp_offset: {x, y, z, qx, qy, qz, qw}`, the adapter keys
+/// `tcp_offset/*` (missing entries: their defaults, the identity's).
 fn tcp_offset(v: &serde_norway::Value) -> Result<fdcc::Transform, String> {
-    let mut t = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-    let names = ["x", "y", "z", "qx", "qy", "qz", "qw"];
+    const NAMES: [&str; 7] = ["x", "y", "z", "qx", "qy", "qz", "qw"];
+    let key = |name: &str| {
+        adapter_keys::find(&format!("tcp_offset/{name}")).expect("tcp_offset's keys are rows")
+    };
+    let mut t = NAMES.map(|n| match key(n).default {
+        KeyDefault::Number(x) => x,
+        _ => 0.0,
+    });
     for (e, x) in entries(v, "tcp_offset")? {
-        let i = names
+        let i = NAMES
             .iter()
             .position(|n| *n == e)
             .ok_or_else(|| format!("unknown key `tcp_offset/{e}`"))?;
-        t[i] = number(x, &format!("tcp_offset/{e}"))?;
+        let path = format!("tcp_offset/{e}");
+        t[i] = number(x, &path)?;
+        check_key(key(&e), x, &path)?;
     }
     let [px, py, pz, x, y, z, w] = t;
     fdcc::Transform::from_position_quaternion([px, py, pz], [x, y, z, w], 1e-3)
@@ -287,6 +300,47 @@ my_cartesian_compliance_controller:
                 let (p, _) = parse(&yaml).unwrap_or_else(|e| panic!("{path}: {e}\n{yaml}"));
                 assert_eq!(row.get(&p), value, "{path}");
             }
+        }
+    }
+
+    /// Every adapter key passes with its default (or a plausible value) and
+    /// is checked by its row: the ROS adapters' keys need no list here.
+    #[test]
+    fn adapter_keys_pass_and_are_checked_by_their_rows() {
+        for key in adapter_keys::keys() {
+            let value = match (key.kind, key.default) {
+                (_, KeyDefault::Number(x)) => format!("{x:?}"),
+                (_, KeyDefault::Flag(b)) => format!("{b}"),
+                (_, KeyDefault::Text(t)) if !t.is_empty() => format!("'{t}'"),
+                (KeyKind::TextList, _) => "[a, b]".to_owned(),
+                (KeyKind::NumberList, _) => "[0.1, 0.2]".to_owned(),
+                (KeyKind::Number, _) => "50".to_owned(),
+                _ => "'a_link'".to_owned(),
+            };
+            let parts: Vec<&str> = key.path.split('/').collect();
+            let yaml = match parts.as_slice() {
+                [one] => format!("{one}: {value}"),
+                [group, leaf] => format!("{group}: {{{leaf}: {value}}}"),
+                _ => unreachable!("{}", key.path),
+            };
+            let links = if key.path.ends_with("_link") {
+                String::new()
+            } else {
+                "robot_base_link: base\nend_effector_link: tcp\n".to_owned()
+            };
+            parse(&format!("{links}{yaml}")).unwrap_or_else(|e| panic!("{}: {e}", key.path));
+        }
+        for (yaml, needle) in [
+            ("publish_rate: 0", "`publish_rate` must be in (0, 10000] Hz"),
+            ("publish_rate: fast", "`publish_rate` must be a number"),
+            ("ft_sensor_averaging: 1", "`ft_sensor_averaging` must be true or false"),
+            ("cycle: sometimes", "`cycle` 'sometimes' is not one of timer, joint_states"),
+            ("joints: []", "`joints` must be a non-empty list"),
+            ("tcp_offset: {x: .inf}", "`tcp_offset/x` must be finite"),
+            ("ft_sensor_wrench_topic: wrench", "unknown parameter `ft_sensor_wrench_topic`"),
+        ] {
+            let e = parse(yaml).unwrap_err();
+            assert!(e.contains(needle), "{yaml:?}: {e}");
         }
     }
 

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -297,6 +298,38 @@ TEST_F(Core, LiveParametersAreCheckedAsAWholeAndReachTheEngine) {
   EXPECT_EQ(ctrl_->param("damping/trans_z"), 450.0);
   EXPECT_EQ(ctrl_->param("stabilizer/margin"), 3.0);
   EXPECT_EQ(core_.take_rejected_params(), 0u);
+}
+
+TEST_F(Core, EveryLiveRowHasAGroupFlagsAndCountsAmongThem) {
+  const std::vector<std::string> groups = fdcc_bridge::LiveParams::live_groups();
+  for (const char* g : {"", "stiffness", "solver", "pd_gains/trans_x", "stabilizer", "gravity", "workspace"}) {
+    EXPECT_NE(std::find(groups.begin(), groups.end(), g), groups.end()) << "'" << g << "'";
+  }
+  fdcc_bridge::LiveParams live;
+  fdcc_params running{};
+  ASSERT_EQ(fdcc_controller_get_params(ctrl_->get(), &running), FDCC_OK);
+  live.start(running);
+  std::size_t bound = 0, rows = 0;
+  for (const std::string& g : groups) bound += live.bind_group(g, *ctrl_).size();
+  for (const fdcc::ParamRow& row : fdcc::param_table()) rows += row.live ? 1 : 0;
+  EXPECT_EQ(bound, rows) << "every live row is bound once";
+  EXPECT_EQ(live.skipped(), 0u);
+  fdcc_bridge::LiveParams again;
+  again.start(running);
+  const auto kind_of = [&](const std::string& group, const std::string& name) {
+    for (const auto& e : again.bind_group(group, *ctrl_)) {
+      if (e.name == name) return e.kind;
+    }
+    return -1;
+  };
+  EXPECT_EQ(kind_of("stabilizer", "enabled"), FDCC_PARAM_FLAG);
+  EXPECT_EQ(kind_of("solver", "iterations"), FDCC_PARAM_COUNT);
+  EXPECT_EQ(kind_of("", "twist_timeout"), FDCC_PARAM_NUMBER);
+  // The force controller's spring is the engine's: its six stiffness rows.
+  const std::set<std::string> fixed = fdcc_bridge::LiveParams::set_by_force_control();
+  EXPECT_EQ(fixed, (std::set<std::string>{"stiffness/trans_x", "stiffness/trans_y", "stiffness/trans_z",
+                                          "stiffness/rot_x", "stiffness/rot_y", "stiffness/rot_z"}));
+  EXPECT_TRUE(again.bind_group("stiffness", *ctrl_, fixed).empty());
 }
 
 // The notices of one check, joined.

@@ -1059,6 +1059,60 @@ TEST(Reconfigure, StiffnessChangesLiveAndInvalidValuesAreRejected) {
   EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), 10.0 / 1000.0, 0.3e-3);
 }
 
+/// Every live row of the table is served by the dynamic_reconfigure server
+/// of its group (the namespace itself for a top-level row), flags as bools
+/// and counts as ints; a force controller's stiffness is the engine's and
+/// has no server.
+TEST(Reconfigure, EveryLiveRowIsServedFlagsAndCountsToo) {
+  copy_params(kExampleNs, "/reconfigure_all");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/reconfigure_all");
+  ASSERT_TRUE(cell.init()) << g_log->all();
+  for (const fdcc::ParamRow& row : fdcc::param_table()) {
+    if (!row.live) continue;
+    const std::size_t slash = row.path.rfind('/');
+    const std::string service = slash == std::string::npos ? "set_parameters" : row.path.substr(0, slash) + "/set_parameters";
+    EXPECT_TRUE(ros::service::waitForService(cell.nh().resolveName(service), ros::Duration(2.0))) << row.path;
+  }
+  auto call = [&](const std::string& service, dynamic_reconfigure::Reconfigure& srv) {
+    ros::ServiceClient set = cell.nh().serviceClient<dynamic_reconfigure::Reconfigure>(service);
+    return set.call(srv);
+  };
+  dynamic_reconfigure::Reconfigure stabilizer;
+  dynamic_reconfigure::BoolParameter off;
+  off.name = "enabled";
+  off.value = false;
+  stabilizer.request.config.bools.push_back(off);
+  ASSERT_TRUE(call("stabilizer/set_parameters", stabilizer));
+  bool enabled = true;
+  ASSERT_TRUE(ros::param::get("/reconfigure_all/stabilizer/enabled", enabled));
+  EXPECT_FALSE(enabled) << "a flag changes live and the parameter server follows";
+  dynamic_reconfigure::Reconfigure solver;
+  dynamic_reconfigure::IntParameter three;
+  three.name = "iterations";
+  three.value = 3;
+  solver.request.config.ints.push_back(three);
+  ASSERT_TRUE(call("solver/set_parameters", solver));
+  int iterations = 0;
+  ASSERT_TRUE(ros::param::get("/reconfigure_all/solver/iterations", iterations));
+  EXPECT_EQ(iterations, 3);
+  dynamic_reconfigure::Reconfigure top;
+  dynamic_reconfigure::DoubleParameter timeout;
+  timeout.name = "twist_timeout";
+  timeout.value = -1.0;  // below its range: rejected, the old value stays
+  top.request.config.doubles.push_back(timeout);
+  ASSERT_TRUE(call("set_parameters", top));
+  double twist_timeout = -1.0;
+  ASSERT_TRUE(ros::param::get("/reconfigure_all/twist_timeout", twist_timeout));
+  EXPECT_GT(twist_timeout, 0.0);
+
+  copy_params("/cartesian_force_controller", "/reconfigure_force");
+  Cell force("fdcc_controllers/CartesianForceController", "/reconfigure_force");
+  ASSERT_TRUE(force.init()) << g_log->all();
+  EXPECT_TRUE(ros::service::waitForService("/reconfigure_force/damping/set_parameters", ros::Duration(2.0)));
+  EXPECT_FALSE(ros::service::exists("/reconfigure_force/stiffness/set_parameters", false))
+      << "a force controller's stiffness is the engine's zero";
+}
+
 TEST(RealTime, TheAllocationCounterSeesCppAndRustAllocations) {
   std::string urdf;
   ros::param::get("/robot_description", urdf);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace fdcc_controllers {
 
@@ -197,21 +198,20 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
 }
 
 void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {
-  // The groups rqt_reconfigure shows, each the number rows of the engine's
-  // table directly under its namespace, with the table's ranges and docs
-  // (flags such as workspace/enabled, which the double-only groups cannot
-  // serve, and the rest are read at start).
-  std::vector<std::string> groups = {"damping", "end_effector", "end_effector/inertia", "nullspace", "limits",
-                                     "workspace", "stabilizer", "tool"};
-  if (config_.mode != Mode::kForce) groups.insert(groups.begin(), "stiffness");
-  for (const char* axis : kAxes) groups.push_back(std::string("pd_gains/") + axis);
+  // One server per group of the table's live rows ("" the namespace
+  // itself), with the table's ranges and docs; a force controller's
+  // stiffness is the engine's (zero) and not served.
+  std::set<std::string> fixed;
+  if (config_.mode == Mode::kForce) fixed = fdcc_bridge::LiveParams::set_by_force_control();
   auto apply = [this](std::string& why) { return live_.apply(core_, why); };
-  for (const std::string& group : groups) {
+  for (const std::string& group : fdcc_bridge::LiveParams::live_groups()) {
     std::vector<ReconfigureGroup::Entry> entries;
-    for (const fdcc_bridge::LiveParams::Entry& e : live_.bind_group(group, *ctrl_)) {
-      entries.push_back({e.name, e.description, e.min_value, e.max_value, e.value});
+    for (const fdcc_bridge::LiveParams::Entry& e : live_.bind_group(group, *ctrl_, fixed)) {
+      entries.push_back({e.name, e.description, e.min_value, e.max_value, e.value, e.kind});
     }
-    reconfigure_.push_back(std::make_unique<ReconfigureGroup>(ros::NodeHandle(nh, group), entries, live_mutex_, apply));
+    if (entries.empty()) continue;
+    const ros::NodeHandle at = group.empty() ? nh : ros::NodeHandle(nh, group);
+    reconfigure_.push_back(std::make_unique<ReconfigureGroup>(at, entries, live_mutex_, apply));
   }
   if (live_.skipped() > 0) {
     ROS_WARN("%s: %zu parameters without an fdcc_params field are not in rqt_reconfigure (at most %zu are)",

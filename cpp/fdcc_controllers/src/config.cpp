@@ -24,8 +24,6 @@
 
 namespace fdcc_controllers {
 
-const char* const kAxes[6] = {"trans_x", "trans_y", "trans_z", "rot_x", "rot_y", "rot_z"};
-
 namespace {
 
 

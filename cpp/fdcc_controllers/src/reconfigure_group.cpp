@@ -3,7 +3,11 @@
 #include <dynamic_reconfigure/ConfigDescription.h>
 #include <ros/console.h>
 
+#include <fdcc/fdcc.h>
+
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace fdcc_controllers {
 
@@ -18,17 +22,45 @@ dynamic_reconfigure::GroupState default_group_state() {
   return g;
 }
 
+/// One value per entry, each in the list of its type.
 dynamic_reconfigure::Config config_of(const std::vector<ReconfigureGroup::Entry>& entries,
                                       double (*pick)(const ReconfigureGroup::Entry&)) {
   dynamic_reconfigure::Config c;
   for (const auto& e : entries) {
-    dynamic_reconfigure::DoubleParameter d;
-    d.name = e.name;
-    d.value = pick(e);
-    c.doubles.push_back(d);
+    const double v = pick(e);
+    if (e.kind == FDCC_PARAM_FLAG) {
+      dynamic_reconfigure::BoolParameter b;
+      b.name = e.name;
+      b.value = v != 0.0;
+      c.bools.push_back(b);
+    } else if (e.kind == FDCC_PARAM_COUNT) {
+      dynamic_reconfigure::IntParameter i;
+      i.name = e.name;
+      // An int's range: a count's infinite end is the largest int.
+      i.value = std::isfinite(v) ? static_cast<int>(v) : std::numeric_limits<int>::max();
+      c.ints.push_back(i);
+    } else {
+      dynamic_reconfigure::DoubleParameter d;
+      d.name = e.name;
+      d.value = v;
+      c.doubles.push_back(d);
+    }
   }
   c.groups.push_back(default_group_state());
   return c;
+}
+
+const char* type_of(int32_t kind) {
+  return kind == FDCC_PARAM_FLAG ? "bool" : kind == FDCC_PARAM_COUNT ? "int" : "double";
+}
+
+/// Every value of a request, of any type, by name.
+std::vector<std::pair<std::string, double>> values_of(const dynamic_reconfigure::Config& c) {
+  std::vector<std::pair<std::string, double>> values;
+  for (const auto& d : c.doubles) values.emplace_back(d.name, d.value);
+  for (const auto& i : c.ints) values.emplace_back(i.name, i.value);
+  for (const auto& b : c.bools) values.emplace_back(b.name, b.value ? 1.0 : 0.0);
+  return values;
 }
 
 }  // namespace
@@ -44,7 +76,7 @@ ReconfigureGroup::ReconfigureGroup(const ros::NodeHandle& nh, std::vector<Entry>
   for (const auto& e : entries_) {
     dynamic_reconfigure::ParamDescription p;
     p.name = e.name;
-    p.type = "double";
+    p.type = type_of(e.kind);
     p.level = 0;
     p.description = e.description;
     group.parameters.push_back(p);
@@ -74,6 +106,8 @@ void ReconfigureGroup::publish_current() {
     c = current();
   }
   for (const auto& d : c.doubles) nh_.setParam(d.name, d.value);
+  for (const auto& i : c.ints) nh_.setParam(i.name, i.value);
+  for (const auto& b : c.bools) nh_.setParam(b.name, static_cast<bool>(b.value));
   updates_.publish(c);
 }
 
@@ -85,20 +119,20 @@ bool ReconfigureGroup::on_set(dynamic_reconfigure::Reconfigure::Request& req,
     for (const auto& e : entries_) before.push_back(*e.value);
     std::string why;
     bool ok = true;
-    for (const auto& d : req.config.doubles) {
+    for (const auto& [name, value] : values_of(req.config)) {
       bool known = false;
       for (auto& e : entries_) {
-        if (e.name != d.name) continue;
+        if (e.name != name) continue;
         known = true;
-        if (!std::isfinite(d.value) || d.value < e.min || d.value > e.max) {
-          why = d.name + " = " + std::to_string(d.value) + " is outside [" + std::to_string(e.min) + ", " +
+        if (!std::isfinite(value) || value < e.min || value > e.max) {
+          why = name + " = " + std::to_string(value) + " is outside [" + std::to_string(e.min) + ", " +
                 std::to_string(e.max) + "]";
           ok = false;
         } else {
-          *e.value = d.value;
+          *e.value = value;
         }
       }
-      if (!known) ROS_WARN("%s: no parameter '%s' to reconfigure", nh_.getNamespace().c_str(), d.name.c_str());
+      if (!known) ROS_WARN("%s: no parameter '%s' to reconfigure", nh_.getNamespace().c_str(), name.c_str());
     }
     if (ok) ok = apply_(why);
     if (!ok) {

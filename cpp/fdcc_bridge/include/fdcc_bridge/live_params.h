@@ -6,7 +6,9 @@
 
 #include <fdcc/fdcc.hpp>
 
+#include <cstdint>
 #include <deque>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,19 +25,30 @@ class LiveParams {
     std::string description;
     double min_value;
     double max_value;
-    double* value;
+    double* value;  ///< a flag as 0 or 1, a count as a whole number
+    int32_t kind;   ///< FDCC_PARAM_NUMBER, _FLAG or _COUNT
   };
+
+  /// The groups of the table's live rows, in its order: "" for the top
+  /// level, "damping", "pd_gains/trans_x". A framework serves each.
+  static std::vector<std::string> live_groups();
+
+  /// The rows the engine sets itself for a force controller
+  /// (fdcc_params_force_control: its stiffness), which a force
+  /// controller's user cannot change.
+  static std::set<std::string> set_by_force_control();
 
   /// Starts from the running parameters. Not real-time safe.
   void start(const fdcc_params& running) { live_ = running; }
 
-  /// Binds the number rows of the table directly under `group` ("damping",
-  /// "pd_gains/trans_x"): a row with an fdcc_params field through that
-  /// struct, one without (added after ABI 3) through
-  /// fdcc_controller_set_param from `ctrl`'s value, at most
-  /// kMaxExtraParams of those (skipped() counts the rest). The entries'
-  /// values stay valid while this lives.
-  std::vector<Entry> bind_group(const std::string& group, const fdcc::Controller& ctrl);
+  /// Binds the live rows of the table directly under `group` ("" the top
+  /// level, "damping", "pd_gains/trans_x"), except those in `fixed`: a row
+  /// with an fdcc_params field through that struct, one without (added
+  /// after ABI 3) through fdcc_controller_set_param from `ctrl`'s value, at
+  /// most kMaxExtraParams of those (skipped() counts the rest). The
+  /// entries' values stay valid while this lives.
+  std::vector<Entry> bind_group(const std::string& group, const fdcc::Controller& ctrl,
+                                const std::set<std::string>& fixed = {});
 
   /// How many rows bind_group() left out (beyond kMaxExtraParams).
   std::size_t skipped() const noexcept { return skipped_; }

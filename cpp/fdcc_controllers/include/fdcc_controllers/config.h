@@ -82,7 +82,4 @@ Config read_config(const ros::NodeHandle& nh, uint32_t adapter, Mode mode = Mode
 /// or "tcp_offset", the one engine parameter without a row.
 std::string last_error_parameter();
 
-/// The FZI axis names, in the engine's 6-vector order.
-extern const char* const kAxes[6];
-
 }  // namespace fdcc_controllers

@@ -1,5 +1,6 @@
-// reconfigure_group.h: a dynamic_reconfigure server for a group of double
-// parameters in one namespace (e.g. stiffness/trans_x ... rot_z), speaking
+// reconfigure_group.h: a dynamic_reconfigure server for a group of
+// parameters in one namespace (e.g. stiffness/trans_x ... rot_z; numbers
+// as doubles, counts as ints, flags as bools), speaking
 // the dynamic_reconfigure protocol (set_parameters service, latched
 // parameter_descriptions and parameter_updates), so rqt_reconfigure and
 // `dynparam` work. Written by hand because the groups are the FZI YAML
@@ -11,6 +12,8 @@
 #include <ros/node_handle.h>
 #include <ros/publisher.h>
 #include <ros/service_server.h>
+
+#include <cstdint>
 
 #include <functional>
 #include <mutex>
@@ -27,6 +30,7 @@ class ReconfigureGroup {
     double min;
     double max;
     double* value;  ///< the live value (guarded by the mutex given to the constructor)
+    int32_t kind;   ///< FDCC_PARAM_NUMBER (a double), _COUNT (an int) or _FLAG (a bool)
   };
   /// Called with the mutex held after new values were written through the
   /// entries' pointers; returns false (and says why) to roll them back.

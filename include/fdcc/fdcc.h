@@ -450,7 +450,8 @@ typedef struct {
    */
   double default_value;
   /**
-   * 1: may change while the controller runs.
+   * 1: may change while the controller runs (`fdcc_controller_set_params`
+   * takes it, the ROS controllers serve it in rqt_reconfigure).
    */
   int32_t live;
 } fdcc_param_info;

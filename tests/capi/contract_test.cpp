@@ -859,6 +859,48 @@ TEST(Cpp, WrapperThrowsOutsideAndReturnsStatusInside) {
 
 }  // namespace
 
+// The adapter keys through the C ABI: each readable, none a table row,
+// its kind, scope and default consistent; bad indices and NULL refused.
+TEST_F(Contract, TheAdapterKeysAreRowsOfTheSchemaBesideTheTable) {
+  const size_t count = fdcc_adapter_key_count();
+  ASSERT_GT(count, 10u);
+  bool saw_choice = false, saw_list = false;
+  for (size_t i = 0; i < count; ++i) {
+    fdcc_adapter_key key{};
+    ASSERT_EQ(fdcc_adapter_key_at(i, &key), FDCC_OK);
+    ASSERT_NE(key.path, nullptr);
+    ASSERT_NE(key.unit, nullptr);
+    EXPECT_GT(std::strlen(key.doc), 10u) << key.path;
+    double v = 0.0;
+    EXPECT_EQ(fdcc_params_get(&params, key.path, &v), FDCC_ERR_UNKNOWN_PARAM) << key.path << " is no table row";
+    EXPECT_NE(key.scope & (FDCC_SCOPE_CONTROLLER | FDCC_SCOPE_NODELET), 0u) << key.path;
+    EXPECT_NE(key.scope & (FDCC_SCOPE_MOTION | FDCC_SCOPE_COMPLIANCE | FDCC_SCOPE_FORCE), 0u) << key.path;
+    if (key.kind == FDCC_PARAM_NUMBER && !std::isnan(key.default_value)) {
+      EXPECT_TRUE(key.default_value >= key.min_value && key.default_value <= key.max_value) << key.path;
+    }
+    if (key.kind == FDCC_PARAM_CHOICE) {
+      saw_choice = true;
+      ASSERT_NE(key.default_text, nullptr) << key.path;
+      ASSERT_NE(fdcc_adapter_key_choice_at(i, 0), nullptr) << key.path;
+      EXPECT_STREQ(fdcc_adapter_key_choice_at(i, 0), key.default_text) << "the first word is the default";
+    } else {
+      EXPECT_EQ(fdcc_adapter_key_choice_at(i, 0), nullptr) << key.path;
+    }
+    if (key.kind == FDCC_PARAM_LIST) {
+      saw_list = true;
+      EXPECT_TRUE(key.item_kind == FDCC_PARAM_NUMBER || key.item_kind == FDCC_PARAM_TEXT) << key.path;
+    } else {
+      EXPECT_EQ(key.item_kind, key.kind) << key.path;
+    }
+  }
+  EXPECT_TRUE(saw_choice && saw_list);
+  fdcc_adapter_key none{};
+  EXPECT_EQ(fdcc_adapter_key_at(count, &none), FDCC_ERR_INDEX);
+  EXPECT_NE(std::string(fdcc_last_error()).find("fdcc_adapter_key_count"), std::string::npos);
+  EXPECT_EQ(fdcc_adapter_key_at(0, nullptr), FDCC_ERR_NULL);
+  EXPECT_EQ(fdcc_adapter_key_choice_at(count, 0), nullptr);
+}
+
 // The parameter table through the C ABI: every row readable, each settable by
 // its path in fdcc_params and on a controller, rejections named by path
 // (fdcc_last_error_parameter), never found in message text.

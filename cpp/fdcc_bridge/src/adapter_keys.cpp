@@ -23,8 +23,10 @@ void check_number(const fdcc::AdapterKey& key, const std::string& path, double x
   const bool above_min = x > key.min_value || (x == key.min_value && !key.min_excluded);
   if (above_min && x <= key.max_value) return;
   const std::string unit = key.unit.empty() ? "" : " " + key.unit;
-  throw ParamError(path, "must be in " + std::string(key.min_excluded ? "(" : "[") + end_text(key.min_value) + ", " +
-                             end_text(key.max_value) + "]" + unit);
+  // An infinite end is open (as the docs print it).
+  const bool open = key.min_excluded || std::isinf(key.min_value);
+  throw ParamError(path, "must be in " + std::string(open ? "(" : "[") + end_text(key.min_value) + ", " +
+                             end_text(key.max_value) + (std::isinf(key.max_value) ? ")" : "]") + unit);
 }
 
 std::string text_of(const fdcc::AdapterKey& key, const std::string& path, const ParamValue& v) {

@@ -42,7 +42,8 @@ pub struct fdcc_param_info {
     pub max_value: f64,
     /// The default (as in `fdcc_params_default`).
     pub default_value: f64,
-    /// 1: may change while the controller runs.
+    /// 1: may change while the controller runs (`fdcc_controller_set_params`
+    /// takes it, the ROS controllers serve it in rqt_reconfigure).
     pub live: i32,
 }
 

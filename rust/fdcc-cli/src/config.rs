@@ -333,11 +333,20 @@ my_cartesian_compliance_controller:
         for (yaml, needle) in [
             ("publish_rate: 0", "`publish_rate` must be in (0, 10000] Hz"),
             ("publish_rate: fast", "`publish_rate` must be a number"),
-            ("ft_sensor_averaging: 1", "`ft_sensor_averaging` must be true or false"),
-            ("cycle: sometimes", "`cycle` 'sometimes' is not one of timer, joint_states"),
+            (
+                "ft_sensor_averaging: 1",
+                "`ft_sensor_averaging` must be true or false",
+            ),
+            (
+                "cycle: sometimes",
+                "`cycle` 'sometimes' is not one of timer, joint_states",
+            ),
             ("joints: []", "`joints` must be a non-empty list"),
             ("tcp_offset: {x: .inf}", "`tcp_offset/x` must be finite"),
-            ("ft_sensor_wrench_topic: wrench", "unknown parameter `ft_sensor_wrench_topic`"),
+            (
+                "ft_sensor_wrench_topic: wrench",
+                "unknown parameter `ft_sensor_wrench_topic`",
+            ),
         ] {
             let e = parse(yaml).unwrap_err();
             assert!(e.contains(needle), "{yaml:?}: {e}");

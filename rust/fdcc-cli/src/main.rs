@@ -366,7 +366,11 @@ fn tune(args: &RunArgs) -> Result<bool, String> {
 #[allow(clippy::print_stdout)]
 fn params_table(update_docs: bool) -> Result<(), String> {
     if !update_docs {
-        print!("{}", params_doc::markdown());
+        print!(
+            "{}\n{}",
+            params_doc::markdown(),
+            params_doc::keys_markdown()
+        );
         return Ok(());
     }
     let path = std::path::Path::new(params_doc::DOC);

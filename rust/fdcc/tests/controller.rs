@@ -697,3 +697,33 @@ fn a_parameter_set_by_path_is_the_same_as_set_params() {
         .expect_err("below workspace/min_x");
     assert_eq!(by_path.params(), &p);
 }
+
+/// The table's live column is the truth: every live row is taken by a
+/// controller that is running (pressed, in motion), keeps its value, and
+/// the updates after it go on with finite commands.
+#[test]
+fn every_live_row_changes_a_running_controller() {
+    let push = [10.0, 0.0, 5.0, 0.0, 0.2, 0.0];
+    let mut rows = 0;
+    for row in fdcc::params::table::rows().filter(|r| r.live) {
+        let mut c = UR10.controller(&Params::default());
+        let mut q = UR10.q0.to_vec();
+        for _ in 0..25 {
+            c.update(&q, &push, 0.008).unwrap();
+            q.copy_from_slice(c.q_command());
+        }
+        let value = row.example_value();
+        c.set_param(row.path, value)
+            .unwrap_or_else(|e| panic!("{}: {e}", row.path));
+        assert_eq!(c.param(row.path), Ok(value), "{}", row.path);
+        for _ in 0..25 {
+            c.update(&q, &push, 0.008)
+                .unwrap_or_else(|e| panic!("{}: {e}", row.path));
+            assert!(c.q_command().iter().all(|x| x.is_finite()), "{}", row.path);
+            q.copy_from_slice(c.q_command());
+        }
+        assert_eq!(c.param(row.path), Ok(value), "{} kept", row.path);
+        rows += 1;
+    }
+    assert_eq!(rows, fdcc::params::table::count(), "every row is live");
+}

@@ -142,7 +142,7 @@ impl AdapterKey {
     }
 
     /// The range of a number as an interval with its unit:
-    /// `(0, 10000] Hz`, `[-inf, inf] m`.
+    /// `(0, 10000] Hz`, `(-inf, inf) m`.
     pub fn range(&self) -> String {
         let end = |x: f64| {
             if x.is_infinite() {
@@ -151,13 +151,19 @@ impl AdapterKey {
                 format!("{x}")
             }
         };
-        let open = if self.min_excluded { '(' } else { '[' };
+        // An infinite end is open: no key takes an infinity.
+        let open = if self.min_excluded || self.min.is_infinite() {
+            '('
+        } else {
+            '['
+        };
+        let close = if self.max.is_infinite() { ')' } else { ']' };
         let unit = if self.unit.is_empty() {
             String::new()
         } else {
             format!(" {}", self.unit)
         };
-        format!("{open}{}, {}]{unit}", end(self.min), end(self.max))
+        format!("{open}{}, {}{close}{unit}", end(self.min), end(self.max))
     }
 }
 

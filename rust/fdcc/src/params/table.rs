@@ -42,7 +42,10 @@ pub struct ParamInfo {
     pub max: f64,
     /// Number, flag or count.
     pub kind: ParamKind,
-    /// Whether it may change while the controller runs (`set_params`).
+    /// Whether it may change while the controller runs: `set_params`
+    /// takes it and the adapters serve it (rqt_reconfigure; a ROS 2
+    /// parameter callback). Every row is; the adapter keys
+    /// ([`adapter_keys`](super::adapter_keys)) are read at start.
     pub live: bool,
     /// The [`Params`] field the row sets, as the engine's errors name it.
     pub field: &'static str,

@@ -753,15 +753,6 @@ fdcc_status fdcc_controller_set_target_twist(fdcc_controller *ctrl,
                                              int32_t in_compliance_frame);
 
 /**
- * Stores the last sensor reading (tool weight removed) as the bias to
- * subtract from now on. Real-time safe.
- *
- * # Safety
- * `ctrl` live.
- */
-fdcc_status fdcc_controller_tare(fdcc_controller *ctrl);
-
-/**
  * One control cycle. Inputs: the measured joint positions `q_measured`
  * (length n), the sensor wrench in the sensor frame (the wrench the
  * environment exerts on the end effector) and the time since the last
@@ -830,22 +821,6 @@ fdcc_status fdcc_controller_resynced(fdcc_controller *ctrl, int32_t *resynced_ou
  * `ctrl` live; `state_out` writable.
  */
 fdcc_status fdcc_controller_state(fdcc_controller *ctrl, fdcc_state *state_out);
-
-/**
- * What the contact stabilizer does (parameters `stabilizer/...`): the
- * factor on each axis' damping, compliance axes, linear first (1.0 =
- * untouched), and its oscillation index, the loop gain of the contact
- * nearest the edge of stability against that edge (1: where a press
- * starts to ring without the stabilizer; 0: no contact). Either output
- * may be NULL. Real-time safe.
- *
- * # Safety
- * `ctrl` live; `damping_scale_out` NULL or 6 writable doubles;
- * `oscillation_index_out` NULL or writable.
- */
-fdcc_status fdcc_controller_stabilizer(fdcc_controller *ctrl,
-                                       double *damping_scale_out,
-                                       double *oscillation_index_out);
 
 /**
  * Test hook for the poisoning contract: makes the next
@@ -1138,6 +1113,58 @@ fdcc_status fdcc_controller_set_param(fdcc_controller *ctrl, const char *path, d
  * `ctrl` live; `path` NUL-terminated; `value_out` writable.
  */
 fdcc_status fdcc_controller_get_param(fdcc_controller *ctrl, const char *path, double *value_out);
+
+/**
+ * Stores the last sensor reading (tool weight removed) as the bias to
+ * subtract from now on. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live.
+ */
+fdcc_status fdcc_controller_tare(fdcc_controller *ctrl);
+
+/**
+ * The application's word on its force-torque sensor: `valid` 0 once its
+ * readings can no longer be trusted (silent, NaN, frozen), 1 once they
+ * can again. A loss starts a hold: the sensor and target wrenches stop
+ * acting (they and the spring's pull at the loss fade out together over
+ * `sensor_loss/fade_time`, so a steady press stays as it was), the target
+ * pose becomes where the virtual model comes to rest, a target twist
+ * stops; every command still obeys the no-jump rule. While invalid, the
+ * wrench given to `fdcc_controller_update` is not used (a NaN is no
+ * error). The hold ends at the first target (pose, wrench or twist) set
+ * while the sensor is valid again. `FDCC_ERR_INVALID_PARAM` for a `valid`
+ * other than 0 or 1. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live.
+ */
+fdcc_status fdcc_controller_set_sensor_valid(fdcc_controller *ctrl, int32_t valid);
+
+/**
+ * Whether the controller holds because of a lost sensor (`*holding_out`
+ * 1, else 0; see `fdcc_controller_set_sensor_valid`). Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `holding_out` writable.
+ */
+fdcc_status fdcc_controller_holding(const fdcc_controller *ctrl, int32_t *holding_out);
+
+/**
+ * What the contact stabilizer does (parameters `stabilizer/...`): the
+ * factor on each axis' damping, compliance axes, linear first (1.0 =
+ * untouched), and its oscillation index, the loop gain of the contact
+ * nearest the edge of stability against that edge (1: where a press
+ * starts to ring without the stabilizer; 0: no contact). Either output
+ * may be NULL. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live; `damping_scale_out` NULL or 6 writable doubles;
+ * `oscillation_index_out` NULL or writable.
+ */
+fdcc_status fdcc_controller_stabilizer(fdcc_controller *ctrl,
+                                       double *damping_scale_out,
+                                       double *oscillation_index_out);
 
 /**
  * The message of the last failed call on the calling thread, as a

@@ -385,6 +385,18 @@ class Controller {
     return fdcc_controller_resynced(ctrl_.get(), &r) == FDCC_OK && r != 0;
   }
 
+  /// The application's word on its sensor (fdcc_controller_set_sensor_valid):
+  /// false starts the hold of a lost sensor. Real-time safe.
+  fdcc_status set_sensor_valid(bool valid) noexcept {
+    return fdcc_controller_set_sensor_valid(ctrl_.get(), valid ? 1 : 0);
+  }
+
+  /// Whether it holds because of a lost sensor (fdcc_controller_holding).
+  bool holding() const noexcept {
+    std::int32_t h = 0;
+    return fdcc_controller_holding(ctrl_.get(), &h) == FDCC_OK && h != 0;
+  }
+
   /// The state after the last update (zeroed if the call fails). Real-time safe.
   fdcc_state state() const noexcept {
     fdcc_state s{};

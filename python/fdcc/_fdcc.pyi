@@ -175,6 +175,11 @@ class Controller:
     def target_pose(self) -> Tuple[Vector, Vector]: ...
     def set_target_wrench(self, wrench: ArrayLike) -> None:
         """N, N m; base frame (compliance frame with hand_frame_control)."""
+    def set_sensor_valid(self, valid: bool) -> None:
+        """False: the sensor is lost, the controller holds (see holding); True: it is back."""
+    @property
+    def holding(self) -> bool:
+        """Holding because of a lost sensor, until a target is set with the sensor valid."""
     def set_target_twist(self, twist: ArrayLike, in_compliance_frame: object = False) -> None:
         """m/s, rad/s; moves the target pose."""
     def set_posture(self, q_rest: Optional[ArrayLike]) -> None:

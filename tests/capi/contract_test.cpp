@@ -1046,6 +1046,30 @@ std::array<double, 3> to_frame(const double q[4], const std::array<double, 3>& v
           v[2] + w * t[2] + (x * t[1] - y * t[0])};
 }
 
+// A floor across the base's z `gap` below the tool at q0, of stiffness k:
+// the tool's depth and the sensor's reading (the normal force in the tool's
+// axes) for the measured joints.
+struct Floor {
+  fdcc_model* model;
+  double k;
+  double height;
+  Floor(fdcc_model* m, double stiffness, const double q0[6], double gap) : model(m), k(stiffness), height(0.0) {
+    fdcc_pose start{};
+    EXPECT_EQ(fdcc_model_forward_kinematics(model, q0, 6, &start), FDCC_OK);
+    height = start.position[2] - gap;
+  }
+  /// How far below the floor's height the tool is (m), and the reading.
+  double read(const double* q, fdcc_wrench& reading, double& normal) const {
+    fdcc_pose at{};
+    EXPECT_EQ(fdcc_model_forward_kinematics(model, q, 6, &at), FDCC_OK);
+    const double depth = height - at.position[2];
+    normal = std::max(0.0, k * depth);
+    const auto f = to_frame(at.orientation, {0.0, 0.0, normal});
+    reading = fdcc_wrench{{f[0], f[1], f[2]}, {0.0, 0.0, 0.0}};
+    return depth;
+  }
+};
+
 // A 20 N press (exact force control) on a 1e6 N/m floor 2 mm below the
 // tool, the robot one cycle behind the command, at 125 Hz: the normal force
 // per cycle after the first touch.
@@ -1053,22 +1077,18 @@ std::vector<double> press_the_floor(fdcc_model* model, fdcc_controller* ctrl, co
   EXPECT_EQ(fdcc_controller_reset(ctrl, q0, 6), FDCC_OK);
   EXPECT_EQ(fdcc_controller_set_param(ctrl, "hand_frame_control", 0.0), FDCC_OK);
   EXPECT_EQ(fdcc_controller_set_param(ctrl, "exact_force_control", 1.0), FDCC_OK);
-  fdcc_pose start{};
-  EXPECT_EQ(fdcc_model_forward_kinematics(model, q0, 6, &start), FDCC_OK);
-  const double floor = start.position[2] - 0.002;
+  const Floor floor(model, 1e6, q0, 0.002);
   fdcc_wrench push{};
   push.force[2] = -20.0;
   EXPECT_EQ(fdcc_controller_set_target_wrench(ctrl, &push), FDCC_OK);
   std::vector<double> measured(q0, q0 + 6), cmd(6), forces;
   bool touched = false;
   for (int k = 0; k < 250; ++k) {
-    fdcc_pose at{};
-    EXPECT_EQ(fdcc_model_forward_kinematics(model, measured.data(), 6, &at), FDCC_OK);
-    const double normal = std::max(0.0, 1e6 * (floor - at.position[2]));
+    fdcc_wrench reading{};
+    double normal = 0.0;
+    floor.read(measured.data(), reading, normal);
     touched = touched || normal > 1.0;
     if (touched) forces.push_back(normal);
-    const auto f = to_frame(at.orientation, {0.0, 0.0, normal});
-    fdcc_wrench reading{{f[0], f[1], f[2]}, {0.0, 0.0, 0.0}};
     EXPECT_EQ(fdcc_controller_update(ctrl, measured.data(), 6, &reading, 0.008, cmd.data(), nullptr), FDCC_OK)
         << last_error();
     measured = cmd;
@@ -1077,6 +1097,69 @@ std::vector<double> press_the_floor(fdcc_model* model, fdcc_controller* ctrl, co
 }
 
 }  // namespace
+
+// The force controller presses 10 N; after 4 s its sensor dies (silent:
+// zeros). Told so (fdcc_controller_set_sensor_valid), the controller holds:
+// the tool goes at most 0.5 mm further in the next 3 s at every floor from
+// 1e4 to 1e6 N/m, and still presses; the sensor back and a target set end
+// the hold.
+TEST(SensorLoss, APressWhoseSensorDiesHoldsWhereItIs) {
+  fdcc_model* model = nullptr;
+  ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &model), FDCC_OK) << last_error();
+  const double q0[6] = {0.3, -1.2, 1.5, -1.9, -1.57, 0.2};
+  for (double k : {1e4, 1e5, 1e6}) {
+    SCOPED_TRACE(k);
+    fdcc_params p = fdcc_params_default();
+    p.hand_frame_control = 0;
+    ASSERT_EQ(fdcc_params_force_control(&p), FDCC_OK);
+    fdcc_controller* ctrl = nullptr;
+    ASSERT_EQ(fdcc_controller_new(model, "tcp", "sensor_link", &p, &ctrl), FDCC_OK) << last_error();
+    ASSERT_EQ(fdcc_controller_reset(ctrl, q0, 6), FDCC_OK);
+    const Floor floor(model, k, q0, 0.002);
+    fdcc_wrench push{};
+    push.force[2] = -10.0;
+    ASSERT_EQ(fdcc_controller_set_target_wrench(ctrl, &push), FDCC_OK);
+    std::vector<double> measured(q0, q0 + 6), cmd(6);
+    auto run = [&](int n, bool alive, double& deepest, double& normal) {
+      deepest = -1.0;
+      for (int i = 0; i < n; ++i) {
+        fdcc_wrench reading{};
+        const double depth = floor.read(measured.data(), reading, normal);
+        if (!alive) reading = fdcc_wrench{};
+        ASSERT_EQ(fdcc_controller_update(ctrl, measured.data(), 6, &reading, 0.008, cmd.data(), nullptr), FDCC_OK)
+            << last_error();
+        measured = cmd;
+        deepest = std::max(deepest, depth);
+      }
+    };
+    double deepest = 0.0, normal = 0.0;
+    run(500, true, deepest, normal);
+    ASSERT_NEAR(normal, 10.0, 1.0) << "pressing";
+    fdcc_wrench reading{};
+    const double at_loss = floor.read(measured.data(), reading, normal);
+    int32_t holding = -1;
+    ASSERT_EQ(fdcc_controller_holding(ctrl, &holding), FDCC_OK);
+    EXPECT_EQ(holding, 0);
+    ASSERT_EQ(fdcc_controller_set_sensor_valid(ctrl, 0), FDCC_OK);
+    ASSERT_EQ(fdcc_controller_holding(ctrl, &holding), FDCC_OK);
+    EXPECT_EQ(holding, 1);
+    run(375, false, deepest, normal);
+    EXPECT_LT(deepest - at_loss, 0.5e-3) << "further into the part after the loss";
+    EXPECT_GT(normal, 5.0) << "still pressing as it was";
+    ASSERT_EQ(fdcc_controller_set_sensor_valid(ctrl, 1), FDCC_OK);
+    ASSERT_EQ(fdcc_controller_set_target_wrench(ctrl, &push), FDCC_OK);
+    ASSERT_EQ(fdcc_controller_holding(ctrl, &holding), FDCC_OK);
+    EXPECT_EQ(holding, 0) << "the first target with the sensor back ends the hold";
+    run(500, true, deepest, normal);
+    EXPECT_NEAR(normal, 10.0, 1.0) << "pressing again";
+    EXPECT_EQ(fdcc_controller_set_sensor_valid(ctrl, 2), FDCC_ERR_INVALID_PARAM);
+    fdcc_controller_free(ctrl);
+  }
+  int32_t holding = 0;
+  EXPECT_EQ(fdcc_controller_set_sensor_valid(nullptr, 0), FDCC_ERR_NULL);
+  EXPECT_EQ(fdcc_controller_holding(nullptr, &holding), FDCC_ERR_NULL);
+  fdcc_model_free(model);
+}
 
 TEST(Stabilizer, ItsStateComesThroughTheCAbiAndItCalmsAStiffPress) {
   fdcc_model* model = nullptr;

@@ -430,22 +430,6 @@ pub unsafe extern "C" fn fdcc_controller_set_target_twist(
     }
 }
 
-/// Stores the last sensor reading (tool weight removed) as the bias to
-/// subtract from now on. Real-time safe.
-///
-/// # Safety
-/// `ctrl` live.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fdcc_controller_tare(ctrl: *mut fdcc_controller) -> fdcc_status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        with_controller(ctrl, "fdcc_controller_tare", Call::Change, |c| {
-            c.inner.tare();
-            FDCC_OK
-        })
-    }
-}
-
 /// One control cycle. Inputs: the measured joint positions `q_measured`
 /// (length n), the sensor wrench in the sensor frame (the wrench the
 /// environment exerts on the end effector) and the time since the last
@@ -582,37 +566,6 @@ pub unsafe extern "C" fn fdcc_controller_state(
     unsafe {
         with_controller(ctrl, "fdcc_controller_state", Call::Read, |c| {
             *state_out = fdcc_state::from_engine(&c.inner.state());
-            FDCC_OK
-        })
-    }
-}
-
-/// What the contact stabilizer does (parameters `stabilizer/...`): the
-/// factor on each axis' damping, compliance axes, linear first (1.0 =
-/// untouched), and its oscillation index, the loop gain of the contact
-/// nearest the edge of stability against that edge (1: where a press
-/// starts to ring without the stabilizer; 0: no contact). Either output
-/// may be NULL. Real-time safe.
-///
-/// # Safety
-/// `ctrl` live; `damping_scale_out` NULL or 6 writable doubles;
-/// `oscillation_index_out` NULL or writable.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fdcc_controller_stabilizer(
-    ctrl: *mut fdcc_controller,
-    damping_scale_out: *mut f64,
-    oscillation_index_out: *mut f64,
-) -> fdcc_status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        with_controller(ctrl, "fdcc_controller_stabilizer", Call::Read, |c| {
-            let s = c.inner.stabilizer();
-            if !damping_scale_out.is_null() {
-                output(&s.damping_scale, damping_scale_out);
-            }
-            if !oscillation_index_out.is_null() {
-                *oscillation_index_out = s.oscillation_index;
-            }
             FDCC_OK
         })
     }

@@ -21,6 +21,7 @@ mod adapter_keys;
 mod controller;
 mod model;
 mod param_table;
+mod sensor;
 mod status;
 mod types;
 
@@ -30,6 +31,7 @@ pub use adapter_keys::*;
 pub use controller::*;
 pub use model::*;
 pub use param_table::*;
+pub use sensor::*;
 pub use status::*;
 pub use types::*;
 

@@ -202,6 +202,26 @@ impl Controller {
         self.guarded(Call::Change, |c| c.set_target_wrench(&w))
     }
 
+    /// The application's word on its sensor: `False` once its readings can
+    /// no longer be trusted (silent, NaN, frozen), `True` once they can
+    /// again. A loss starts the hold (`holding`): the sensor and target
+    /// wrenches fade out with the spring's pull at the loss over
+    /// `sensor_loss/fade_time`, the target becomes where the virtual model
+    /// comes to rest, a twist stops. The hold ends at the first target set
+    /// with the sensor valid again. As `fdcc_controller_set_sensor_valid`.
+    fn set_sensor_valid(&mut self, valid: bool) -> PyResult<()> {
+        self.guarded(Call::Change, |c| {
+            c.set_sensor_valid(valid);
+            Ok::<(), fdcc::Error>(())
+        })
+    }
+
+    /// Whether it holds because of a lost sensor (`set_sensor_valid`).
+    #[getter]
+    fn holding(&self) -> bool {
+        self.inner.holding()
+    }
+
     /// A target twist `[vx, vy, vz, wx, wy, wz]` (m/s, rad/s) that moves the
     /// target pose; base axes unless `in_compliance_frame` (any truth
     /// value, as the C ABI's int flag).

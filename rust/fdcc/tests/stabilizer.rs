@@ -6,54 +6,23 @@
 
 mod common;
 
-use common::UR10;
+use common::{Floor, UR10};
 use fdcc::spatial::Vec3;
-use fdcc::{Controller, Model, Params, Transform};
+use fdcc::{Controller, Params, Transform};
 
 const PERIOD: f64 = 0.008;
 
-/// The UR10 pressing along its tool's z onto a floor `gap` ahead of the tool
-/// with stiffness `k`, the robot one cycle behind the command (it is where
-/// the last command put it); the sensor at `sensor_link` reads the floor's
-/// force at the tcp. Returns the command of every update.
-struct Press {
-    model: Model,
-    data: fdcc::Data,
-    tcp: fdcc::FrameId,
-    sensor: fdcc::FrameId,
-    start: Transform,
-}
+/// A 20 N press on the UR10's floor (`common::Floor`), the robot one
+/// cycle behind the command.
+struct Press(Floor);
 
 impl Press {
     fn new() -> Self {
-        let model = UR10.model();
-        let mut data = fdcc::Data::new(&model);
-        let tcp = model.frame_id("tcp").unwrap();
-        let sensor = model.frame_id("sensor_link").unwrap();
-        fdcc::forward_kinematics(&model, &mut data, UR10.q0).unwrap();
-        let start = fdcc::frame_pose(&model, &data, tcp);
-        Self {
-            model,
-            data,
-            tcp,
-            sensor,
-            start,
-        }
+        Self(Floor::new())
     }
 
-    /// The sensor's reading at `q` for a floor of stiffness `k`, `gap`
-    /// along the start's tool z, and the normal force.
     fn reading(&mut self, q: &[f64], k: f64, gap: f64) -> ([f64; 6], f64) {
-        fdcc::forward_kinematics(&self.model, &mut self.data, q).unwrap();
-        let tool = fdcc::frame_pose(&self.model, &self.data, self.tcp);
-        let s = fdcc::frame_pose(&self.model, &self.data, self.sensor);
-        let z = self.start.rot.column(2).into_owned();
-        let depth = (tool.pos - self.start.pos).dot(&z) - gap;
-        let normal = (k * depth).max(0.0);
-        let f = -z * normal;
-        let m = (tool.pos - s.pos).cross(&f);
-        let (f, m) = (s.rot.transpose() * f, s.rot.transpose() * m);
-        ([f.x, f.y, f.z, m.x, m.y, m.z], normal)
+        self.0.reading(q, k, gap)
     }
 
     /// `updates` cycles of a 20 N press; the commands and normal forces.

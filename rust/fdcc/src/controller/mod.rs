@@ -17,6 +17,7 @@ mod lag;
 mod null_space;
 mod pd;
 mod posture;
+mod sensor_loss;
 mod servo_compliance;
 mod stabilizer;
 mod state;
@@ -43,6 +44,7 @@ use features::Features;
 use joint_limits::JointLimits;
 use pd::PdFilter;
 use posture::Posture;
+use sensor_loss::SensorLoss;
 use stabilizer::Stabilizer;
 use state::StepRecord;
 use target::Target;
@@ -148,6 +150,8 @@ pub struct Controller {
     walls: Walls,
     stabilizer: Stabilizer,
     tool_inertia: ToolInertia,
+    /// The hold after a lost sensor (see `sensor_loss.rs`).
+    loss: SensorLoss,
     /// The joint torques of a step (the joint damping), and step 8's
     /// buffers for the speed limit.
     tau: Vec<f64>,
@@ -302,6 +306,7 @@ impl Controller {
             posture: Posture::new(n),
             stabilizer: Stabilizer::new(n),
             tool_inertia: ToolInertia::default(),
+            loss: SensorLoss::default(),
             cartesian: CartesianLimits::new(params),
             walls: Walls::new(n),
             tau: zeros(),
@@ -353,6 +358,7 @@ impl Controller {
         self.sync_to(q);
         self.posture.hold_at(q);
         self.target.hold(self.pose());
+        self.loss.rest_at(self.target.pose);
         self.initialized = true;
         self.resynced = false;
     }
@@ -487,7 +493,9 @@ impl Controller {
     /// Sets the target pose `x_d` of the compliance frame in the base frame.
     /// Real-time safe.
     pub fn set_target_pose(&mut self, pose: &Transform) -> Result<()> {
-        self.target.set_pose(pose)
+        self.target.set_pose(pose)?;
+        self.loss.target_set();
+        Ok(())
     }
 
     /// Moves the target pose at `twist` `[vx vy vz wx wy wz]` (m/s, rad/s;
@@ -502,7 +510,9 @@ impl Controller {
     /// Real-time safe.
     pub fn set_target_twist(&mut self, twist: &[f64; 6], in_compliance_frame: bool) -> Result<()> {
         let timeout = self.params.twist_timeout;
-        self.target.set_twist(twist, in_compliance_frame, timeout)
+        self.target.set_twist(twist, in_compliance_frame, timeout)?;
+        self.loss.target_set();
+        Ok(())
     }
 
     /// The current target pose.
@@ -517,6 +527,7 @@ impl Controller {
     pub fn set_target_wrench(&mut self, wrench: &[f64; 6]) -> Result<()> {
         check_finite("target wrench", wrench)?;
         self.target.wrench = Vec6::from(*wrench);
+        self.loss.target_set();
         Ok(())
     }
 

@@ -64,6 +64,9 @@ impl Controller {
         // 2. to 5.: impedance, admittance, force control, exact force control.
         let twist_c = self.vm.compliance_twist(&self.ws);
         let w = self.wrenches::<EXTRAS>(&twist_c, formed);
+        if EXTRAS && self.loss.holding {
+            self.hold_step(dt);
+        }
         let explicit_c = w.explicit();
         // 6. PD on the net wrench (eq. 13).
         let coriolis_c = ang(&twist_c).cross(&lin(&twist_c));
@@ -121,12 +124,52 @@ impl Controller {
         if p.exact_force_control {
             spring = wrenches::exact_force(&spring, &target);
         }
+        if EXTRAS && self.loss.holding {
+            return self.held_wrenches(damper_explicit, sensor, target);
+        }
         Wrenches {
             spring,
             damper_explicit,
             sensor,
             target,
         }
+    }
+
+    /// Stages 2 to 5 while holding after a lost sensor (`sensor_loss.rs`):
+    /// the sensor's last good wrench, the target wrench and the spring's
+    /// pull at the loss, faded together; once they are gone the spring to
+    /// where the model came to rest.
+    #[inline]
+    fn held_wrenches(&self, damper_explicit: Vec6, sensor: Vec6, target: Vec6) -> Wrenches {
+        let fade = self.loss.fade;
+        let spring = if fade > 0.0 {
+            self.loss.spring * fade
+        } else {
+            let error = wrenches::pose_error(self.ws.base_in_reference(), &self.loss.pose);
+            let spring = wrenches::spring(&self.params.stiffness, &error);
+            if self.features.spring_cap {
+                wrenches::cap_wrench(spring, &self.cartesian.spring)
+            } else {
+                spring
+            }
+        };
+        Wrenches {
+            spring,
+            damper_explicit,
+            sensor: sensor * fade,
+            target: target * fade,
+        }
+    }
+
+    /// The hold's step: while the drives fade its target follows the model
+    /// (the spring pulls nowhere), then it stays where the model came to
+    /// rest.
+    #[inline]
+    fn hold_step(&mut self, dt: f64) {
+        if self.loss.fade > 0.0 {
+            self.loss.pose = self.pose();
+        }
+        self.loss.advance(dt, self.params.sensor_loss_fade_time);
     }
 
     /// The sensor wrench of stage 3 at the kinematics in `ws`: without bias

@@ -41,9 +41,14 @@ impl Controller {
         if !self.initialized {
             self.hold_at(q_measured);
         }
-        self.sensor.raw = Vec6::from(*sensor_wrench);
-        if self.params.invert_sensor_wrench {
-            self.sensor.raw = -self.sensor.raw;
+        // While holding, the sensor's last good reading stays what it was
+        // (it fades with the rest); a reading taken again only with the hold
+        // over.
+        if !self.loss.holding {
+            self.sensor.raw = Vec6::from(*sensor_wrench);
+            if self.params.invert_sensor_wrench {
+                self.sensor.raw = -self.sensor.raw;
+            }
         }
         let (steps, dt) = self.steps_for(period);
         let (drifted, near_limits) = self.survey(q_measured, period + dt);
@@ -57,14 +62,15 @@ impl Controller {
             return Ok(());
         }
 
-        if self.params.stabilizer_enabled || self.features.tool_inertia {
+        // Holding, the sensor says nothing new about a contact.
+        if (self.params.stabilizer_enabled || self.features.tool_inertia) && !self.loss.holding {
             self.stabilize(q_measured, period);
         }
         self.begin_steps(q_measured);
         for _ in 0..steps {
-            // The posture spring and the Cartesian limits in a step of their
-            // own: the plain one pays not one branch for them.
-            if self.features.any || self.target.moving() {
+            // The posture spring, the Cartesian limits and the hold in a
+            // step of their own: the plain one pays not one branch for them.
+            if self.features.any || self.target.moving() || self.loss.holding {
                 self.step::<true>(dt, near_limits);
             } else {
                 self.step::<false>(dt, near_limits);
@@ -123,7 +129,10 @@ impl Controller {
             self.model
                 .check_positions(WHAT, q_measured, self.params.joint_limit_tolerance)?;
         }
-        check_finite("sensor wrench", sensor_wrench)?;
+        // A lost sensor's readings are not used, whatever they are.
+        if self.loss.valid() {
+            check_finite("sensor wrench", sensor_wrench)?;
+        }
         if !period.is_finite() || period <= 0.0 {
             return Err(Error::InvalidPeriod {
                 period,

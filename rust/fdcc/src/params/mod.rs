@@ -181,6 +181,11 @@ pub struct Params {
     /// The largest factor the stabilizer raises a damping by (>= 1).
     /// Default 1000.
     pub stabilizer_max_scale: f64,
+    /// How long the drives acting when the sensor was lost (its last good
+    /// wrench, the target wrench, the spring's pull) take to fade out, in
+    /// seconds from 0 (at once) to 10; see
+    /// [`crate::Controller::set_sensor_valid`]. Default 0.1.
+    pub sensor_loss_fade_time: f64,
     /// The compliance point's pose in the compliance link's frame: a tool
     /// point (TCP) without editing the URDF, as if the URDF had a fixed link
     /// there. The target pose, the spring, the damper, the end-effector
@@ -243,6 +248,7 @@ impl Default for Params {
             stabilizer_force_noise: 0.5,
             stabilizer_torque_noise: 0.05,
             stabilizer_max_scale: 1000.0,
+            sensor_loss_fade_time: 0.1,
             tcp_offset: Transform::identity(),
         }
     }

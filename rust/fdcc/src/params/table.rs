@@ -421,4 +421,8 @@ static GROUPS: &[&[ParamInfo]] = &[
         row!(number "stabilizer/max_scale", stabilizer_max_scale, "", 1.0, INF,
              "Largest factor the stabilizer raises a damping by"),
     ],
+    &[
+        row!(number "sensor_loss/fade_time", sensor_loss_fade_time, "s", 0.0, 10.0,
+             "After the sensor is lost, the time the drives acting then (its last wrench, the target wrench, the spring) take to fade out (0: at once)"),
+    ],
 ];

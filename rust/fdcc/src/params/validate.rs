@@ -238,6 +238,13 @@ impl Params {
             1.0,
             "must be >= 1",
         )?;
+        if !(0.0..=10.0).contains(&p.sensor_loss_fade_time) {
+            return Err(invalid(
+                "sensor_loss_fade_time",
+                None,
+                "must be between 0 and 10 s",
+            ));
+        }
         let share = p.tool_inertia_compensation;
         if !(0.0..=1.0).contains(&share) {
             return Err(invalid(

@@ -308,3 +308,53 @@ pub fn planar_limited() -> Model {
 </robot>"#;
     Model::from_urdf(urdf, "base_link", "tip").unwrap()
 }
+
+/// A frictionless floor across the UR10's tool z at its start pose: the
+/// sensor at `sensor_link` reads the floor's force at the `tcp` (the robot
+/// where `q` puts it).
+pub struct Floor {
+    model: Model,
+    data: fdcc::Data,
+    tcp: fdcc::FrameId,
+    sensor: fdcc::FrameId,
+    pub start: Transform,
+}
+
+impl Floor {
+    pub fn new() -> Self {
+        let model = UR10.model();
+        let mut data = fdcc::Data::new(&model);
+        let tcp = model.frame_id("tcp").unwrap();
+        let sensor = model.frame_id("sensor_link").unwrap();
+        fdcc::forward_kinematics(&model, &mut data, UR10.q0).unwrap();
+        let start = fdcc::frame_pose(&model, &data, tcp);
+        Self {
+            model,
+            data,
+            tcp,
+            sensor,
+            start,
+        }
+    }
+
+    /// How far the tool at `q` is along the start's tool z (m).
+    pub fn depth(&mut self, q: &[f64]) -> f64 {
+        fdcc::forward_kinematics(&self.model, &mut self.data, q).unwrap();
+        let tool = fdcc::frame_pose(&self.model, &self.data, self.tcp);
+        (tool.pos - self.start.pos).dot(&self.start.rot.column(2).into_owned())
+    }
+
+    /// The sensor's reading at `q` for a floor of stiffness `k` `gap` along
+    /// the start's tool z, and the normal force.
+    pub fn reading(&mut self, q: &[f64], k: f64, gap: f64) -> ([f64; 6], f64) {
+        let depth = self.depth(q) - gap;
+        let tool = fdcc::frame_pose(&self.model, &self.data, self.tcp);
+        let s = fdcc::frame_pose(&self.model, &self.data, self.sensor);
+        let z = self.start.rot.column(2).into_owned();
+        let normal = (k * depth).max(0.0);
+        let f = -z * normal;
+        let m = (tool.pos - s.pos).cross(&f);
+        let (f, m) = (s.rot.transpose() * f, s.rot.transpose() * m);
+        ([f.x, f.y, f.z, m.x, m.y, m.z], normal)
+    }
+}

@@ -98,7 +98,10 @@ def test_bad_models_raise_the_status_of_the_c_abi(make, error, status):
 
 
 def test_the_parameter_paths_are_the_documented_table(root):
-    documented = re.findall(r"^\| `([^`]+)`", (root / "docs" / "parameters.md").read_text(), re.M)
+    text = (root / "docs" / "parameters.md").read_text()
+    # The engine's table (the adapter keys have a table of their own).
+    table = text[text.index("<!-- parameter table:") : text.index("<!-- end of the parameter table -->")]
+    documented = re.findall(r"^\| `([^`]+)`", table, re.M)
     assert fdcc.Params.paths() == documented
     p = fdcc.Params()
     assert len(p) == len(documented) and list(p) == documented

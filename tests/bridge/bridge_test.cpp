@@ -350,13 +350,86 @@ TEST_F(Core, TheReportSaysOnceWhenTheSensorDiesRemindsAndSaysWhenItIsBack) {
   ASSERT_EQ(core_.update(0.01, q_, 0.008, cmd, nullptr), FDCC_OK);
   EXPECT_EQ(said(report, core_, *model_, 100.0), "");
   ASSERT_EQ(core_.update(0.5, q_, 0.008, cmd, nullptr), FDCC_OK);  // no reading for 0.49 s
-  EXPECT_EQ(said(report, core_, *model_, 101.0), "W: no ft_sensor_wrench for more than 0.1 s; using a zero wrench\n");
+  EXPECT_EQ(said(report, core_, *model_, 101.0),
+            "W: no ft_sensor_wrench for more than 0.1 s: sensor lost, holding the tool where it is\n");
+  EXPECT_TRUE(ctrl_->holding()) << "the engine was told";
   EXPECT_EQ(said(report, core_, *model_, 102.0), "") << "a reminder only every 10 s";
-  EXPECT_EQ(said(report, core_, *model_, 111.5), "W: still no ft_sensor_wrench; using a zero wrench\n");
+  EXPECT_EQ(said(report, core_, *model_, 111.5), "W: still no good ft_sensor_wrench; holding\n");
   ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.6));
   ASSERT_EQ(core_.update(0.61, q_, 0.008, cmd, nullptr), FDCC_OK);
-  EXPECT_EQ(said(report, core_, *model_, 112.0), "I: ft_sensor_wrench is back\n");
+  EXPECT_EQ(said(report, core_, *model_, 112.0), "I: ft_sensor_wrench is back; the hold ends at the next target\n");
   EXPECT_EQ(said(report, core_, *model_, 113.0), "");
+  EXPECT_TRUE(ctrl_->holding()) << "until a target arrives";
+  core_.post_target_wrench(fdcc_wrench{});
+  ASSERT_EQ(core_.update(0.62, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_FALSE(ctrl_->holding());
+  EXPECT_EQ(said(report, core_, *model_, 114.0), "I: a new target: the hold is over\n");
+}
+
+TEST_F(Core, ASensorThatNeverSpokeIsNotThereYetNotLost) {
+  fdcc_bridge::HealthReport report;
+  report.configure("ft_sensor_wrench", "", 0.1);
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double cmd[6];
+  ASSERT_EQ(core_.update(0.5, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_TRUE(core_.health().sensor_stale);
+  EXPECT_FALSE(core_.health().sensor_lost);
+  EXPECT_FALSE(ctrl_->holding()) << "no reading ever: a zero wrench, as before it is connected";
+  EXPECT_EQ(said(report, core_, *model_, 100.0), "W: no ft_sensor_wrench for more than 0.1 s; using a zero wrench\n");
+  ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.6));
+  ASSERT_EQ(core_.update(0.61, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(said(report, core_, *model_, 101.0), "I: ft_sensor_wrench is back\n");
+  EXPECT_FALSE(ctrl_->holding());
+}
+
+TEST(SensorInput, AReadingRepeatedBitForBitPastTheFreezeTimeoutIsLost) {
+  SensorInput s;
+  s.configure(0.1, true, 0.5);
+  double t = 0.0;
+  for (; t < 1.0; t += 0.01) {
+    ASSERT_TRUE(s.push(force_x(1.0 + 1e-6 * std::sin(100 * t)), t));  // live: noise
+    s.collect();
+    s.reading(t);
+    ASSERT_FALSE(s.lost()) << t;
+  }
+  for (; t < 1.45; t += 0.01) {  // the driver died and repeats its last value
+    ASSERT_TRUE(s.push(force_x(2.0), t));
+    s.collect();
+    s.reading(t);
+    EXPECT_FALSE(s.frozen()) << "not yet: " << t;
+  }
+  for (; t < 1.6; t += 0.01) {
+    ASSERT_TRUE(s.push(force_x(2.0), t));
+    s.collect();
+    s.reading(t);
+  }
+  EXPECT_TRUE(s.frozen());
+  EXPECT_TRUE(s.lost());
+  EXPECT_FALSE(s.stale());
+  ASSERT_TRUE(s.push(force_x(2.5), t));
+  s.collect();
+  s.reading(t);
+  EXPECT_FALSE(s.lost()) << "a new value: alive again";
+  SensorInput off;
+  off.configure(0.1, true);  // no freeze timeout: never frozen
+  for (t = 0.0; t < 5.0; t += 0.01) {
+    ASSERT_TRUE(off.push(force_x(2.0), t));
+    off.collect();
+    off.reading(t);
+  }
+  EXPECT_FALSE(off.lost());
+}
+
+TEST(SensorInput, AFrozenHardwareReadingIsLostToo) {
+  SensorInput s;
+  s.configure(0.1, false, 0.2);
+  const double f[3] = {1.0, 2.0, 3.0}, m[3] = {0.0, 0.0, 0.0};
+  for (double t = 0.0; t < 0.3; t += 0.002) {
+    ASSERT_TRUE(s.read_hardware(t, f, m));
+    s.collect();
+    s.reading(t);
+  }
+  EXPECT_TRUE(s.frozen());
 }
 
 TEST_F(Core, TheReportCountsFailedCyclesAndNamesAJointThatCannotBeTrue) {

@@ -27,10 +27,11 @@ const char* status_text(fdcc_status status) noexcept {
   }
 }
 
-void HealthReport::configure(std::string sensor, std::string handle, double timeout_s) {
+void HealthReport::configure(std::string sensor, std::string handle, double timeout_s, double freeze_s) {
   sensor_ = std::move(sensor);
   handle_ = std::move(handle);
   timeout_s_ = timeout_s;
+  freeze_s_ = freeze_s;
 }
 
 bool HealthReport::due(double& last, double period, double now_s) {
@@ -65,6 +66,41 @@ void HealthReport::check_measurements(RealtimeCore& core, const Health& health, 
   }
 }
 
+void HealthReport::check_sensor(const Health& health, double now_s, std::vector<Notice>& out) {
+  // Say so when the sensor is lost (naming how) or not there yet, and when
+  // it is back; remind while it stays so; say when the hold ends.
+  const bool lost = health.sensor_lost && health.running;
+  const bool absent = health.sensor_stale && !health.sensor_lost && health.running;
+  char text[256];
+  if (lost && !sensor_reported_lost_) {
+    if (health.sensor_stale) {
+      std::snprintf(text, sizeof text, "no %s for more than %g s: sensor lost, holding the tool where it is",
+                    sensor_.c_str(), timeout_s_);
+    } else {
+      std::snprintf(text, sizeof text,
+                    "%s repeated one reading bit for bit for more than %g s (a dead driver?): sensor lost, holding "
+                    "the tool where it is",
+                    sensor_.c_str(), freeze_s_);
+    }
+    out.push_back({true, text});
+    stale_said_ = now_s;
+  } else if (absent && !sensor_reported_absent_) {
+    std::snprintf(text, sizeof text, "no %s for more than %g s; using a zero wrench", sensor_.c_str(), timeout_s_);
+    out.push_back({true, text});
+    stale_said_ = now_s;
+  } else if (lost || absent) {
+    if (due(stale_said_, 10.0, now_s)) {
+      out.push_back({true, lost ? "still no good " + sensor_ + "; holding" : "still no " + sensor_ + "; using a zero wrench"});
+    }
+  } else if ((sensor_reported_lost_ || sensor_reported_absent_) && health.running) {
+    out.push_back({false, sensor_ + (health.holding ? " is back; the hold ends at the next target" : " is back")});
+  }
+  sensor_reported_lost_ = lost;
+  sensor_reported_absent_ = absent;
+  if (hold_reported_ && !health.holding && health.running) out.push_back({false, "a new target: the hold is over"});
+  hold_reported_ = health.holding;
+}
+
 void HealthReport::check(RealtimeCore& core, const fdcc::Model& model, double now_s, std::vector<Notice>& out) {
   const Health health = core.health();
   check_measurements(core, health, model, now_s, out);
@@ -79,18 +115,7 @@ void HealthReport::check(RealtimeCore& core, const fdcc::Model& model, double no
     out.push_back({true, text});
     failures_reported_ = failures;
   }
-  // Say so when the sensor goes stale and when it is back; remind while stale.
-  const bool stale = health.sensor_stale && health.running;
-  if (stale && !sensor_reported_stale_) {
-    std::snprintf(text, sizeof text, "no %s for more than %g s; using a zero wrench", sensor_.c_str(), timeout_s_);
-    out.push_back({true, text});
-    stale_said_ = now_s;
-  } else if (stale) {
-    if (due(stale_said_, 10.0, now_s)) out.push_back({true, "still no " + sensor_ + "; using a zero wrench"});
-  } else if (sensor_reported_stale_ && health.running) {
-    out.push_back({false, sensor_ + " is back"});
-  }
-  sensor_reported_stale_ = stale;
+  check_sensor(health, now_s, out);
   // At most one warning a second, counting every rejection since the last.
   if (health.rejected_readings != rejected_reported_ && due(rejected_said_, 1.0, now_s)) {
     std::snprintf(text, sizeof text, "%llu non-finite readings of sensor handle '%s' rejected; keeping the last good one",

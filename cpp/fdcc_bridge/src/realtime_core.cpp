@@ -160,9 +160,16 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
   take_inputs();
   const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
   const fdcc_wrench measured = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
+  // A stale or frozen sensor is lost: the engine holds (and ignores the
+  // reading) until it is back and a target arrives.
+  if (use_sensor_ && sensor_.lost() != sensor_lost_) {
+    sensor_lost_ = !sensor_lost_;
+    ctrl_->set_sensor_valid(!sensor_lost_);
+  }
   order_.to_chain(q, q_.data());
   const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
   note_measurement(status);
+  holding_.store(ctrl_->holding(), std::memory_order_relaxed);
   if (status != FDCC_OK) {
     // Two counters, not one and a share of it: a reader between two
     // increments would see the share larger than the whole.
@@ -204,6 +211,9 @@ Health RealtimeCore::health() const noexcept {
   h.measurement_rejections = measurement_rejections_.load();
   h.last_failure = last_failure_.load();
   h.sensor_stale = sensor_.stale();
+  h.sensor_frozen = sensor_.frozen();
+  h.sensor_lost = sensor_.lost();
+  h.holding = holding_.load();
   h.rejected_readings = sensor_.rejected();
   return h;
 }

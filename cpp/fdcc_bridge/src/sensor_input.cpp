@@ -1,6 +1,7 @@
 #include "fdcc_bridge/sensor_input.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace fdcc_bridge {
 
@@ -13,12 +14,19 @@ bool finite(const fdcc_wrench& w) {
   return true;
 }
 
+/// Whether two readings are the same bit for bit (a driver that died and
+/// left its last value repeats it exactly; a live sensor's noise does not).
+bool same(const fdcc_wrench& a, const fdcc_wrench& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
 }  // namespace
 
 bool SensorInput::push(const fdcc_wrench& w, double now_s) {
   if (!finite(w)) return false;
   std::lock_guard<std::mutex> lock(push_mutex_);
   Sample& s = totals_;
+  if (s.count == 0 || !same(s.wrench, w)) s.changed = now_s;
   s.wrench = w;
   s.received = now_s;
   for (int i = 0; i < 3; ++i) {
@@ -40,20 +48,28 @@ bool SensorInput::read_hardware(double now_s, const double* force, const double*
     rejected_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
+  // (A hardware sensor sends no messages: the count is its readings'.)
+  if (current_.count++ == 0 || !same(current_.wrench, w)) current_.changed = now_s;
   current_.wrench = w;
   current_.received = now_s;
+  ever_.store(true, std::memory_order_relaxed);
   return true;
 }
 
 void SensorInput::restart() noexcept {
   Sample newest;
-  if (in_.read(newest)) current_ = newest;
+  if (in_.read(newest)) {
+    current_ = newest;
+    ever_.store(true, std::memory_order_relaxed);
+  }
   used_total_ = current_.total;
   used_count_ = current_.count;
 }
 
 void SensorInput::collect() noexcept {
-  if (in_.read(current_) && averaging_ && current_.count > used_count_ + 1) {
+  const bool fresh = in_.read(current_);
+  if (fresh) ever_.store(true, std::memory_order_relaxed);
+  if (fresh && averaging_ && current_.count > used_count_ + 1) {
     // More than one message since the last update: their mean (a box
     // filter before the decimation to the control rate).
     const double n = static_cast<double>(current_.count - used_count_);
@@ -69,6 +85,7 @@ void SensorInput::collect() noexcept {
 fdcc_wrench SensorInput::reading(double now_s) noexcept {
   const bool stale = now_s - current_.received > timeout_s_;
   stale_.store(stale, std::memory_order_relaxed);
+  frozen_.store(!stale && freeze_s_ > 0.0 && now_s - current_.changed > freeze_s_, std::memory_order_relaxed);
   return stale ? fdcc_wrench{} : current_.wrench;
 }
 

@@ -53,10 +53,11 @@ void ComplianceCore::init(ros::NodeHandle& nh, uint32_t adapter, Mode mode, cons
   resolve_sensor_frame(lookup);
   build_engine();
   // A hardware handle's reading is one per cycle: nothing to average.
-  core_.sensor().configure(config_.ft_sensor_timeout, config_.ft_sensor_averaging && !sensor_from_hardware_);
+  core_.sensor().configure(config_.ft_sensor_timeout, config_.ft_sensor_averaging && !sensor_from_hardware_,
+                           config_.ft_sensor_freeze_timeout);
   report_.configure(sensor_from_hardware_ ? "good reading from sensor handle '" + config_.ft_sensor_handle + "'"
                                           : std::string("ft_sensor_wrench"),
-                    config_.ft_sensor_handle, config_.ft_sensor_timeout);
+                    config_.ft_sensor_handle, config_.ft_sensor_timeout, config_.ft_sensor_freeze_timeout);
   start_ros(nh);
 }
 

@@ -157,6 +157,7 @@ void read_adapter_keys(const ros::NodeHandle& nh, Config& c) {
   c.target_frame_topic = keys.text("target_frame_topic");
   c.publish_rate = keys.number("publish_rate");
   c.ft_sensor_timeout = keys.number("ft_sensor_timeout");
+  c.ft_sensor_freeze_timeout = keys.number("ft_sensor_freeze_timeout");
   c.ft_sensor_averaging = keys.flag("ft_sensor_averaging");
   c.posture = keys.numbers("nullspace/posture");
   if (!c.posture.empty() && c.posture.size() != c.joints.size()) {

@@ -49,6 +49,9 @@ struct Health {
   std::uint64_t measurement_rejections;  // joints that could not be true (each counted once)
   fdcc_status last_failure;              // the last other failure's status
   bool sensor_stale;
+  bool sensor_frozen;                    // the same reading bit for bit past ft_sensor_freeze_timeout
+  bool sensor_lost;                      // stale or frozen after a good reading: the engine holds
+  bool holding;                          // the engine holds for a lost sensor
   std::uint64_t rejected_readings;       // hardware sensor readings refused
 };
 
@@ -157,6 +160,9 @@ class RealtimeCore {
   Mailbox<fdcc_state> state_out_;
   Mailbox<StabilizerSample> stabilizer_out_;
   std::atomic<std::uint64_t> rejected_extras_{0};
+  // The sensor's loss as last told to the engine, and whether it holds.
+  bool sensor_lost_ = false;
+  std::atomic<bool> holding_{false};
   std::atomic<std::uint64_t> failed_updates_{0};
   std::atomic<std::uint64_t> measurement_rejections_{0};
   std::atomic<fdcc_status> last_failure_{FDCC_OK};

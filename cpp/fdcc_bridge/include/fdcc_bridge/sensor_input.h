@@ -18,10 +18,13 @@ class SensorInput {
  public:
   /// timeout_s: a reading older than this is no reading (ft_sensor_timeout);
   /// averaging: the update takes the mean of the messages since the last
-  /// one, else the newest (ft_sensor_averaging). Not real-time safe.
-  void configure(double timeout_s, bool averaging) noexcept {
+  /// one, else the newest (ft_sensor_averaging); freeze_s > 0: a reading
+  /// that repeats bit for bit this long is a dead driver's last value
+  /// (ft_sensor_freeze_timeout; 0: never). Not real-time safe.
+  void configure(double timeout_s, bool averaging, double freeze_s = 0.0) noexcept {
     timeout_s_ = timeout_s;
     averaging_ = averaging;
+    freeze_s_ = freeze_s;
   }
 
   /// A message that arrived at now_s (s, any clock the updates use), from
@@ -51,6 +54,17 @@ class SensorInput {
   /// Whether the last reading() found the sensor stale. Any thread.
   bool stale() const noexcept { return stale_.load(std::memory_order_relaxed); }
 
+  /// Whether the last reading() found it frozen: the same reading bit for
+  /// bit for longer than the freeze timeout. Any thread.
+  bool frozen() const noexcept { return frozen_.load(std::memory_order_relaxed); }
+
+  /// Stale or frozen after it gave a good reading: its readings can no
+  /// longer be trusted. (A sensor that never gave one is not yet there:
+  /// its reading is zero, as before it is connected.) Any thread.
+  bool lost() const noexcept {
+    return ever_.load(std::memory_order_relaxed) && (stale() || frozen());
+  }
+
   /// How many hardware readings were refused so far. Any thread.
   std::uint64_t rejected() const noexcept { return rejected_.load(std::memory_order_relaxed); }
 
@@ -63,10 +77,13 @@ class SensorInput {
     /// difference (wait-free: one snapshot, no reset across threads).
     std::array<double, 6> total;
     std::uint64_t count;
+    /// When the wrench last differed from the one before it, bit for bit.
+    double changed;
   };
 
   double timeout_s_ = 0.0;
   bool averaging_ = false;
+  double freeze_s_ = 0.0;
   std::mutex push_mutex_;  // serialises push()
   Sample totals_{};        // push()'s running totals
   Mailbox<Sample> in_;
@@ -75,6 +92,8 @@ class SensorInput {
   std::array<double, 6> used_total_{};  // what the updates consumed so far
   std::uint64_t used_count_ = 0;
   std::atomic<bool> stale_{false};
+  std::atomic<bool> frozen_{false};
+  std::atomic<bool> ever_{false};  // a good reading reached an update
   std::atomic<std::uint64_t> rejected_{0};
 };
 

@@ -53,7 +53,8 @@ struct Config {
   // The adapter keys' values, defaults from the schema (fdcc_adapter_key_*).
   std::string target_frame_topic;
   double publish_rate = 0.0;        ///< Hz, current_pose/current_twist (the nodelet's timer: control_rate, this when unset)
-  double ft_sensor_timeout = 0.0;   ///< s without a sensor message before it counts as silent
+  double ft_sensor_timeout = 0.0;   ///< s without a sensor message before it counts as lost
+  double ft_sensor_freeze_timeout = 0.0;  ///< s of one reading bit for bit before it counts as lost (0: never)
   /// Each update takes the mean of the sensor messages that arrived since
   /// the last one (a box filter before the decimation to the control rate),
   /// not only the newest.

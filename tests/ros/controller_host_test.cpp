@@ -494,8 +494,8 @@ TEST(Sensor, TheMeanOfEachCyclesMessagesKeepsVibrationAboveHalfTheRateFromFoldin
 /// The sensor read through the hardware's ForceTorqueSensorInterface
 /// (ft_sensor_handle), in the same cycle as the joints: a 10 N push yields
 /// F / K without a topic, without an allocation in update(); a NaN reading
-/// is held as a NaN message is (the last good reading, then zero once it is
-/// older than ft_sensor_timeout).
+/// is held as a NaN message is (the last good reading; once it is older
+/// than ft_sensor_timeout the sensor is lost and the controller holds).
 TEST(SensorHandle, APushThroughTheHardwaresHandleYieldsByForceOverStiffnessAndANaNIsHeld) {
   copy_params(kExampleNs, "/handle");
   ros::param::set("/handle/ft_sensor_handle", "wrench");
@@ -527,14 +527,20 @@ TEST(SensorHandle, APushThroughTheHardwaresHandleYieldsByForceOverStiffnessAndAN
   EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), yielded, 0.2e-3) << "held (m)";
   ASSERT_TRUE(wait_for([&] { return !g_log->find("non-finite readings of sensor handle 'wrench'").empty(); }, 2.0))
       << g_log->all();
-  // NaN for longer: the reading goes stale and counts as zero; the arm returns.
+  // NaN for longer: the reading goes stale, the sensor is lost and the
+  // controller holds the tool where it is (it does not spring back).
   cell.run(3.0);
-  EXPECT_LT(norm(sub(position(cell.tip()), position(start))), 1e-3) << "back at the target (m)";
-  EXPECT_FALSE(g_log->find("no good reading from sensor handle 'wrench' for more than").empty()) << g_log->all();
-  // A good reading again is used again.
-  cell.hw().force = {0, 0, 10.0};
+  EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), yielded, 0.5e-3) << "held (m)";
+  EXPECT_FALSE(g_log->find("no good reading from sensor handle 'wrench' for more than 0.1 s: sensor lost").empty())
+      << g_log->all();
+  // A good reading again (5 N) ends the hold at the next target.
+  cell.hw().force = {0, 0, 5.0};
+  cell.run(1.0);
+  EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), yielded, 0.5e-3) << "held until a target";
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 1);
+  publish_when_connected(target, pose_msg(start, "base_link"));
   cell.run(3.0);
-  EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), 10.0 / 500.0, 0.5e-3);
+  EXPECT_NEAR(dot(sub(position(cell.tip()), position(start)), push_dir), 5.0 / 500.0, 0.5e-3);
 }
 
 /// What init says about a sensor handle it cannot use, naming the parameter.
@@ -595,6 +601,27 @@ TEST(Force, TheForceControllerMovesAlongTheTargetWrench) {
   EXPECT_LT(norm(sub(d, {dir[0] * along, dir[1] * along, dir[2] * along})), 0.1 * along) << "moves along the force";
 }
 
+/// A floor `gap` ahead of the tool's start along `down`, of stiffness k:
+/// the normal force and what the sensor reads of it (sensor axes, with its
+/// moment about the sensor), for the simulated arm where it is now.
+struct FloorReading {
+  double normal;
+  double depth;  // m past the floor
+  Vec3 force, torque;
+};
+FloorReading floor_reading(Cell& cell, const fdcc_pose& start, const Vec3& down, double k, double gap) {
+  const fdcc_pose tip = cell.tip();
+  const double depth = dot(sub(position(tip), position(start)), down) - gap;
+  const double normal = depth > 0.0 ? k * depth : 0.0;
+  // The floor pushes back against `down`, at the tcp.
+  const fdcc_pose s = cell.link("sensor_link");
+  const Vec3 f = {-down[0] * normal, -down[1] * normal, -down[2] * normal};
+  const Vec3 r = sub(position(tip), position(s));
+  const Vec3 m = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+  return {normal, depth, {dot(f, axis(s, 0)), dot(f, axis(s, 1)), dot(f, axis(s, 2))},
+          {dot(m, axis(s, 0)), dot(m, axis(s, 1)), dot(m, axis(s, 2))}};
+}
+
 /// The force controller pressing 10 N on a 2e5 N/m floor 3 mm ahead of the
 /// tool (the sensor's reading computed each cycle from the simulated arm
 /// and sent as a message): without the stabilizer the floor throws the tool
@@ -619,19 +646,9 @@ std::vector<double> press_the_floor(const std::string& ns, bool stabilizer, std:
   const Vec3 down = axis(start, 2);
   std::vector<double> forces;
   auto publish_reading = [&] {
-    const fdcc_pose tip = cell.tip();
-    const double depth = dot(sub(position(tip), position(start)), down) - 0.003;
-    const double normal = depth > 0.0 ? 2e5 * depth : 0.0;
-    forces.push_back(normal);
-    // The floor pushes back against `down`, at the tcp; in sensor axes,
-    // with its moment about the sensor.
-    const fdcc_pose s = cell.link("sensor_link");
-    const Vec3 f = {-down[0] * normal, -down[1] * normal, -down[2] * normal};
-    const Vec3 r = sub(position(tip), position(s));
-    const Vec3 m = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
-    const Vec3 f_s = {dot(f, axis(s, 0)), dot(f, axis(s, 1)), dot(f, axis(s, 2))};
-    const Vec3 m_s = {dot(m, axis(s, 0)), dot(m, axis(s, 1)), dot(m, axis(s, 2))};
-    sensor.publish(wrench_msg(f_s, m_s, "sensor_link"));
+    const FloorReading r = floor_reading(cell, start, down, 2e5, 0.003);
+    forces.push_back(r.normal);
+    sensor.publish(wrench_msg(r.force, r.torque, "sensor_link"));
   };
   if (before_start) before_start(cell);
   cell.start();
@@ -663,6 +680,78 @@ TEST(Contact, APressOnAStiffFloorSettlesWithTheStabilizerAndBouncesWithout) {
   ASSERT_TRUE(wait_for([&] { return scales.size() == 7; }, 2.0)) << "nothing on <ns>/stabilizer";
   EXPECT_GT(*std::max_element(scales.begin(), scales.begin() + 3), 2.0) << "a damped translation axis";
   EXPECT_GT(scales[6], 1.0) << "past the edge of stability without it";
+}
+
+/// How a cell's sensor dies: its topic goes silent, its hardware handle
+/// reads NaN, or it repeats its last reading bit for bit.
+enum class Death { kSilentTopic, kNanHandle, kFrozenHandle };
+
+/// The force controller presses 10 N on a floor of stiffness k, 3 mm
+/// ahead; after 3 s of contact its sensor dies. Returns how much further
+/// (m) the tool went in the next 3 s, and the floor's force at the end.
+std::pair<double, double> press_and_lose(const std::string& ns, double k, Death death) {
+  copy_params("/cartesian_force_controller", ns);
+  const bool handle = death != Death::kSilentTopic;
+  if (handle) ros::param::set(ns + "/ft_sensor_handle", "wrench");
+  if (death == Death::kFrozenHandle) ros::param::set(ns + "/ft_sensor_freeze_timeout", 0.05);
+  Cell cell("fdcc_controllers/CartesianForceController", ns);
+  EXPECT_TRUE(cell.init()) << g_log->all();
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 10);
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::WrenchStamped>("target_wrench", 1);
+  if (!handle) {
+    EXPECT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0; }, 5.0));
+  }
+  const fdcc_pose start = cell.tip();
+  const Vec3 down = axis(start, 2);
+  bool alive = true;
+  double noise = 1e-3;
+  FloorReading last{};
+  auto read = [&] {
+    last = floor_reading(cell, start, down, k, 0.003);
+    if (!handle) {
+      if (alive) sensor.publish(wrench_msg(last.force, last.torque, "sensor_link"));
+    } else if (alive) {
+      // A live sensor's noise (1 mN): never the same reading bit for bit.
+      noise = -noise;
+      cell.hw().force = {last.force[0] + noise, last.force[1], last.force[2]};
+      cell.hw().torque = last.torque;
+    } else if (death == Death::kNanHandle) {
+      cell.hw().force = {std::nan(""), 0, 0};
+    }
+    // (A frozen driver leaves the reading it had when it died.)
+  };
+  cell.start();
+  publish_when_connected(target, wrench_msg({0, 0, 10.0}, {0, 0, 0}, ""));
+  cell.run(3.0, read);
+  EXPECT_NEAR(last.normal, 10.0, 1.0) << "pressing before the loss";
+  const double at_loss = last.depth;
+  alive = false;
+  double deepest = at_loss;
+  cell.run(3.0, [&] {
+    read();
+    deepest = std::max(deepest, last.depth);
+  });
+  return {deepest - at_loss, last.normal};
+}
+
+/// A sensor that dies while pressing (issue "Fail safe"): through the topic
+/// and through the hardware handle, at 1e4 to 1e6 N/m, the tool goes at most
+/// 0.5 mm further, still pressing; the warning names how the sensor died.
+TEST(FailSafe, APressWhoseSensorDiesHoldsTheToolWhereItIs) {
+  int i = 0;
+  for (Death death : {Death::kSilentTopic, Death::kNanHandle, Death::kFrozenHandle}) {
+    for (double k : {1e4, 1e5, 1e6}) {
+      SCOPED_TRACE("death " + std::to_string(static_cast<int>(death)) + ", k " + std::to_string(k));
+      g_log->clear();
+      const auto [further, force] = press_and_lose("/lose_" + std::to_string(i++), k, death);
+      EXPECT_LT(further, 0.5e-3) << "m further into the part after the loss";
+      EXPECT_GT(force, 5.0) << "still pressing as it was";
+      const char* said = death == Death::kSilentTopic    ? "no ft_sensor_wrench for more than 0.1 s: sensor lost"
+                         : death == Death::kNanHandle    ? "for more than 0.1 s: sensor lost"
+                                                         : "repeated one reading bit for bit";
+      EXPECT_TRUE(wait_for([&] { return !g_log->find(said).empty(); }, 2.0)) << g_log->all();
+    }
+  }
 }
 
 /// The stabilizer's rows are live in dynamic_reconfigure: a margin below 1

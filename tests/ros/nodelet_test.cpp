@@ -155,21 +155,56 @@ TEST(Nodelet, ReachesA50mmTargetWithoutOvershoot) {
   EXPECT_LT(progress_max, 0.05 + 0.2e-3) << "overshoot (m)";
 }
 
-TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndAStaleSensorCountsAsZero) {
+/// Zero readings at 100 Hz on the nodelet's sensor topic from a thread of
+/// its own, for the tests after the sensor's loss (a sensor that went
+/// silent holds the nodelet until it is back).
+class SensorHeartbeat {
+ public:
+  explicit SensorHeartbeat(ros::Publisher pub) : pub_(std::move(pub)), thread_([this] {
+      while (running_) {
+        pub_.publish(wrench_msg({0, 0, 1e-6 * (beats_++ % 2)}, {0, 0, 0}, "sensor_link"));
+        sleep_s(0.01);
+      }
+    }) {}
+  ~SensorHeartbeat() {
+    running_ = false;
+    thread_.join();
+  }
+
+ private:
+  ros::Publisher pub_;
+  std::atomic<bool> running_{true};
+  int beats_ = 0;
+  std::thread thread_;
+};
+std::unique_ptr<SensorHeartbeat> g_heartbeat;
+
+TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndALostSensorHolds) {
   ros::NodeHandle nh;
   ros::Publisher pub = nh.advertise<geometry_msgs::WrenchStamped>("/fdcc/ft_sensor_wrench", 10);
   ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }, 10.0));
   const fdcc_pose rest = g_obs->tip();
   const Vec3 dir = axis(g_obs->link("sensor_link"), 2);
-  const int stale_before = g_obs->times_said("no ft_sensor_wrench for more than");
+  const int lost_before = g_obs->times_said("no ft_sensor_wrench for more than 0.1 s: sensor lost");
   push_for(pub, {0, 0, 10.0}, 4.0);
-  EXPECT_NEAR(dot(sub(position(g_obs->tip()), position(rest)), dir), 10.0 / 500.0, 0.3e-3) << "F / c";
-  // The sensor goes silent mid-push: after ft_sensor_timeout its last
-  // reading no longer counts and the arm returns to the target.
-  sleep_s(4.0);
-  EXPECT_LT(norm(sub(position(g_obs->tip()), position(rest))), 0.5e-3);
-  EXPECT_GT(g_obs->times_said("no ft_sensor_wrench for more than"), stale_before) << g_obs->logs();
-  EXPECT_TRUE(g_obs->said("ft_sensor_wrench is back")) << g_obs->logs();
+  const double yielded = dot(sub(position(g_obs->tip()), position(rest)), dir);
+  EXPECT_NEAR(yielded, 10.0 / 500.0, 0.3e-3) << "F / c";
+  // The sensor goes silent mid-push: after ft_sensor_timeout it is lost and
+  // the nodelet holds the tool where it is (it does not spring back).
+  sleep_s(2.0);
+  EXPECT_NEAR(dot(sub(position(g_obs->tip()), position(rest)), dir), yielded, 0.5e-3) << "held";
+  EXPECT_GT(g_obs->times_said("no ft_sensor_wrench for more than 0.1 s: sensor lost"), lost_before) << g_obs->logs();
+  // Back (zeros from now on): the hold lasts until a target arrives.
+  g_heartbeat = std::make_unique<SensorHeartbeat>(pub);
+  EXPECT_TRUE(wait_for([&] { return g_obs->said("ft_sensor_wrench is back"); }, 3.0)) << g_obs->logs();
+  sleep_s(1.0);
+  EXPECT_NEAR(dot(sub(position(g_obs->tip()), position(rest)), dir), yielded, 0.5e-3) << "held until a target";
+  ros::Publisher target = nh.advertise<geometry_msgs::PoseStamped>("/fdcc/target_frame", 1, true);
+  ASSERT_TRUE(wait_for([&] { return target.getNumSubscribers() > 0; }, 5.0));
+  target.publish(pose_msg(rest, "base_link"));
+  EXPECT_TRUE(wait_for([&] { return g_obs->said("the hold is over"); }, 3.0)) << g_obs->logs();
+  sleep_s(3.0);
+  EXPECT_LT(norm(sub(position(g_obs->tip()), position(rest))), 0.5e-3) << "back at the target";
 }
 
 TEST(Nodelet, ATwistStreamMovesTheToolAtItsSpeedAndStopsWithTheStream) {
@@ -636,6 +671,7 @@ int main(int argc, char** argv) {
     Observer observer;
     g_obs = &observer;
     result = RUN_ALL_TESTS();
+    g_heartbeat.reset();
     g_obs = nullptr;
   }
   spinner.stop();

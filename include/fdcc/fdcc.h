@@ -590,6 +590,19 @@ fdcc_status fdcc_adapter_key_at(size_t index, fdcc_adapter_key *key_out);
 const char *fdcc_adapter_key_choice_at(size_t index, size_t k);
 
 /**
+ * The known path nearest `name`, a name that is none (a typo, the C
+ * struct's field name written in a YAML file, a group left out): a row's
+ * path, alias or field, or an adapter key, by edit distance; NULL when
+ * none is near enough to be what was meant (or `name` is NULL). For the
+ * "did you mean" of a framework's reader. The string is static. Not
+ * real-time safe.
+ *
+ * # Safety
+ * `name` NULL or NUL-terminated.
+ */
+const char *fdcc_param_nearest(const char *name);
+
+/**
  * The default parameters: the configuration of the paper's experiments
  * (m = 1 kg, I = 0.04 kg m^2, c = 500 N/m / 30 N m/rad, k = 310 N s/m /
  * 75 N m s/rad, internal rate 1 kHz). Real-time safe.

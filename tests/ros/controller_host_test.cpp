@@ -877,6 +877,42 @@ TEST(BadConfigurations, EachFailsInitWithItsParameterNamed) {
   EXPECT_NE(g_log->find("wrist_3_joint", ros::console::levels::Error), "") << g_log->all();
 }
 
+/// An unknown key fails init, naming the key and the nearest known path
+/// (the C struct's field name written in a YAML does nothing otherwise);
+/// ignore_unknown_parameters turns it into a warning.
+TEST(BadConfigurations, AnUnknownKeyFailsInitWithTheNearestPath) {
+  const struct {
+    const char* key;
+    const char* said;
+  } cases[] = {
+      {"max_cartesian_velocity", "unknown parameter 'max_cartesian_velocity' (did you mean 'limits/linear_velocity'?)"},
+      {"workspace_enabled", "unknown parameter 'workspace_enabled' (did you mean 'workspace/enabled'?)"},
+      {"ft_sensor_timout", "unknown parameter 'ft_sensor_timout' (did you mean 'ft_sensor_timeout'?)"},
+      {"cycle", "parameter 'cycle': is read only by the nodelet"},
+  };
+  int index = 0;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.key);
+    const std::string ns = "/unknown/case" + std::to_string(index++);
+    copy_params(kExampleNs, ns);
+    ros::param::set(ns + "/" + c.key, c.key == std::string("cycle") ? XmlRpc::XmlRpcValue("timer") : XmlRpc::XmlRpcValue(0.1));
+    g_log->clear();
+    Cell cell("fdcc_controllers/CartesianComplianceController", ns);
+    EXPECT_FALSE(cell.init());
+    EXPECT_NE(g_log->find(c.said, ros::console::levels::Error), "") << g_log->all();
+  }
+  copy_params(kExampleNs, "/unknown/shared");
+  ros::param::set("/unknown/shared/max_cartesian_velocity", 0.1);
+  ros::param::set("/unknown/shared/ignore_unknown_parameters", true);
+  g_log->clear();
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/unknown/shared");
+  EXPECT_TRUE(cell.init()) << g_log->all();
+  EXPECT_NE(g_log->find("ignoring unknown parameter 'max_cartesian_velocity' (did you mean 'limits/linear_velocity'?)",
+                        ros::console::levels::Warn),
+            "")
+      << g_log->all();
+}
+
 TEST(BadMessages, NanInfUnknownFramesAndBadQuaternionsChangeNothing) {
   copy_params(kExampleNs, "/bad_messages");
   Cell cell("fdcc_controllers/CartesianComplianceController", "/bad_messages");

@@ -1,5 +1,7 @@
 #include "fdcc_bridge/param_source.h"
 
+#include <algorithm>
+
 namespace fdcc_bridge {
 
 void read_table(const ParamGetter& get, EngineParams& into) {
@@ -69,13 +71,31 @@ void check_names(const std::vector<std::string>& names, const std::map<std::stri
       if (!group->second.count(part)) {
         std::string list;
         for (const std::string& a : group->second) list += (list.empty() ? "" : ", ") + a;
-        throw ParamError(prefix + "/" + part, "unknown (expected one of " + list + ")");
+        throw ParamError(prefix + "/" + part, "unknown (expected one of " + list + ")" + did_you_mean(name));
       }
       if (slash == std::string::npos) break;
       prefix = name.substr(0, slash);
       start = slash + 1;
     }
   }
+}
+
+std::vector<std::string> unknown_names(const std::vector<std::string>& names,
+                                       const std::map<std::string, std::set<std::string>>& groups) {
+  std::vector<std::string> unknown;
+  const std::set<std::string>& top = groups.at("");
+  for (const std::string& name : names) {
+    const std::string first = name.substr(0, name.find('/'));
+    if (!top.count(first) && std::find(unknown.begin(), unknown.end(), first) == unknown.end()) {
+      unknown.push_back(first);
+    }
+  }
+  return unknown;
+}
+
+std::string did_you_mean(const std::string& name) {
+  const char* near = fdcc_param_nearest(name.c_str());
+  return near != nullptr ? std::string(" (did you mean '") + near + "'?)" : std::string();
 }
 
 }  // namespace fdcc_bridge

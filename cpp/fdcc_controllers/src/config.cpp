@@ -114,16 +114,22 @@ void read_tcp_offset(const fdcc_bridge::KeyValues& keys, Config& c) {
   std::copy(v + 3, v + 7, t.orientation);
 }
 
-void warn_about_unknown_keys(const ros::NodeHandle& nh, const std::set<std::string>& known) {
+/// The names in the namespace that nothing reads: an error naming the
+/// nearest known path, or with ignore_unknown_parameters a warning (a
+/// namespace shared with other tools).
+void check_unknown(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups,
+                   bool ignore) {
+  std::vector<std::string> full;
+  if (!nh.getParamNames(full)) return;
+  const std::string ns = nh.getNamespace() + "/";
   std::vector<std::string> names;
-  if (!nh.getParamNames(names)) return;
-  const std::string prefix = nh.getNamespace() + "/";
-  std::set<std::string> reported;
-  for (const std::string& name : names) {
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string key = name.substr(prefix.size(), name.find('/', prefix.size()) - prefix.size());
-    if (known.count(key)) continue;
-    if (reported.insert(key).second) ROS_WARN("%s: ignoring unknown parameter '%s'", nh.getNamespace().c_str(), key.c_str());
+  for (const std::string& f : full) {
+    if (f.compare(0, ns.size(), ns) == 0) names.push_back(f.substr(ns.size()));
+  }
+  for (const std::string& key : fdcc_bridge::unknown_names(names, groups)) {
+    const std::string what = "unknown parameter '" + key + "'" + fdcc_bridge::did_you_mean(key);
+    if (!ignore) throw ConfigError(key, what, ConfigError::kWhole);
+    ROS_WARN("%s: ignoring %s", nh.getNamespace().c_str(), what.c_str());
   }
 }
 
@@ -213,7 +219,7 @@ Config read_config(const ros::NodeHandle& nh, uint32_t adapter, Mode mode) {
   if (c.mode == Mode::kForce && fdcc_params_force_control(&c.params) != FDCC_OK) {
     throw ConfigError(last_error_parameter(), fdcc_last_error());
   }
-  warn_about_unknown_keys(nh, groups.at(""));
+  check_unknown(nh, groups, c.keys.flag("ignore_unknown_parameters"));
   return c;
 }
 

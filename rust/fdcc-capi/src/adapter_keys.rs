@@ -144,3 +144,33 @@ pub extern "C" fn fdcc_adapter_key_choice_at(index: usize, k: usize) -> *const c
         .and_then(|key| key.c_choices.get(k))
         .map_or(std::ptr::null(), |c| c.as_ptr())
 }
+
+/// The known path nearest `name`, a name that is none (a typo, the C
+/// struct's field name written in a YAML file, a group left out): a row's
+/// path, alias or field, or an adapter key, by edit distance; NULL when
+/// none is near enough to be what was meant (or `name` is NULL). For the
+/// "did you mean" of a framework's reader. The string is static. Not
+/// real-time safe.
+///
+/// # Safety
+/// `name` NULL or NUL-terminated.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_param_nearest(name: *const c_char) -> *const c_char {
+    if name.is_null() {
+        return std::ptr::null();
+    }
+    // SAFETY: NUL-terminated by contract.
+    let Ok(name) = unsafe { std::ffi::CStr::from_ptr(name) }.to_str() else {
+        return std::ptr::null();
+    };
+    let found = std::panic::catch_unwind(|| engine::params::nearest(name))
+        .ok()
+        .flatten();
+    found
+        .and_then(|path| {
+            engine::params::table::find(path)
+                .map(|r| r.c_path)
+                .or_else(|| adapter_keys::find(path).map(|k| k.c_path))
+        })
+        .map_or(std::ptr::null(), |c| c.as_ptr())
+}

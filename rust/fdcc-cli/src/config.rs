@@ -99,10 +99,13 @@ fn leaf(path: &str, v: &Value, p: &mut Params, links: &mut Links) -> Result<(), 
                 return check_key(key, v, path);
             }
             let Some(row) = fdcc::params::table::find(path) else {
+                let hint = fdcc::params::nearest(path)
+                    .map(|p| format!(" (did you mean `{p}`?)"))
+                    .unwrap_or_default();
                 return Err(if path.contains('/') {
-                    format!("unknown key `{path}`")
+                    format!("unknown key `{path}`{hint}")
                 } else {
-                    format!("unknown parameter `{path}`")
+                    format!("unknown parameter `{path}`{hint}")
                 });
             };
             let value = match row.kind {
@@ -346,6 +349,14 @@ my_cartesian_compliance_controller:
             (
                 "ft_sensor_wrench_topic: wrench",
                 "unknown parameter `ft_sensor_wrench_topic`",
+            ),
+            (
+                "max_cartesian_velocity: 0.1",
+                "unknown parameter `max_cartesian_velocity` (did you mean `limits/linear_velocity`?)",
+            ),
+            (
+                "limits: {linear_velocty: 0.1}",
+                "unknown key `limits/linear_velocty` (did you mean `limits/linear_velocity`?)",
             ),
         ] {
             let e = parse(yaml).unwrap_err();

@@ -171,6 +171,71 @@ mod tests {
         }
     }
 
+    /// Every parameter name README.md and docs/*.md quote is one a YAML
+    /// file can hold: a path under a group of the schema is a row's path,
+    /// an alias or an adapter key; a `Params` field name that is no path
+    /// (`max_cartesian_velocity`) appears only beside the C struct it
+    /// belongs to.
+    #[test]
+    fn every_parameter_name_the_docs_quote_is_known() {
+        let top = format!("{}/../..", env!("CARGO_MANIFEST_DIR"));
+        let mut files = vec![std::path::PathBuf::from(format!("{top}/README.md"))];
+        for e in std::fs::read_dir(format!("{top}/docs")).expect("docs") {
+            let path = e.expect("entry").path();
+            if path.extension().is_some_and(|x| x == "md") {
+                files.push(path);
+            }
+        }
+        let known: Vec<&str> = table::rows()
+            .flat_map(|r| std::iter::once(r.path).chain(r.aliases.iter().copied()))
+            .chain(adapter_keys::keys().map(|k| k.path))
+            .collect();
+        let is_known = |t: &str| {
+            known
+                .iter()
+                .any(|k| *k == t || k.starts_with(&format!("{t}/")))
+        };
+        let groups: Vec<&str> = known
+            .iter()
+            .filter_map(|k| k.split_once('/').map(|g| g.0))
+            .collect();
+        let name = |t: &str| {
+            t.split('/').all(|s| {
+                !s.is_empty()
+                    && s.bytes()
+                        .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_')
+            })
+        };
+        let mut wrong = Vec::new();
+        for file in &files {
+            let text = std::fs::read_to_string(file).expect("readable");
+            for line in text.lines() {
+                for (i, token) in line.split('`').enumerate() {
+                    // The docs' example of a typo and its error.
+                    if i % 2 == 0 || !name(token) || is_known(token) || token == "stiffness/trans_q"
+                    {
+                        continue;
+                    }
+                    let grouped = token
+                        .split_once('/')
+                        .is_some_and(|(g, _)| groups.contains(&g));
+                    let c_context = ["struct", "fdcc_params", "Params"]
+                        .iter()
+                        .any(|w| line.contains(w));
+                    let field = !token.contains('/') && table::rows().any(|r| r.field == token);
+                    if grouped || (field && !c_context) {
+                        wrong.push(format!("{}: `{token}`", file.display()));
+                    }
+                }
+            }
+        }
+        assert!(
+            wrong.is_empty(),
+            "parameter names no YAML file can hold:\n{}",
+            wrong.join("\n")
+        );
+    }
+
     #[test]
     fn a_stale_table_is_seen() {
         let readme =

@@ -62,8 +62,17 @@ std::map<std::string, std::set<std::string>> groups_of(const std::vector<std::st
 
 /// Checks the names a framework holds (full paths below its namespace):
 /// a value where a group is expected, or an unknown name inside one of the
-/// groups, throws ParamError; unknown top-level names are left to the
-/// caller (other nodes share namespaces).
+/// groups, throws ParamError (with the nearest known path); unknown
+/// top-level names are left to the caller (unknown_names).
 void check_names(const std::vector<std::string>& names, const std::map<std::string, std::set<std::string>>& groups);
+
+/// The top-level names among `names` (full paths) that no known path
+/// starts with, each once, in their order.
+std::vector<std::string> unknown_names(const std::vector<std::string>& names,
+                                       const std::map<std::string, std::set<std::string>>& groups);
+
+/// " (did you mean 'limits/linear_velocity'?)" for a name that is no
+/// known path (fdcc_param_nearest), or "" when none is near.
+std::string did_you_mean(const std::string& name);
 
 }  // namespace fdcc_bridge

@@ -30,6 +30,10 @@ class ConfigError : public std::runtime_error {
  public:
   ConfigError(const std::string& parameter, const std::string& problem)
       : std::runtime_error("parameter '" + parameter + "': " + problem), parameter_(parameter) {}
+  /// A message that names the parameter itself ("unknown parameter 'x' ...").
+  enum Whole { kWhole };
+  ConfigError(const std::string& parameter, const std::string& message, Whole)
+      : std::runtime_error(message), parameter_(parameter) {}
   /// The ROS parameter at fault (relative to the controller's namespace).
   const std::string& parameter() const noexcept { return parameter_; }
 

@@ -279,6 +279,8 @@ static KEYS: &[AdapterKey] = &[
     key!(number "tcp_offset/qy", "", 0.0, "The tool point in end_effector_link: orientation, a unit quaternion"),
     key!(number "tcp_offset/qz", "", 0.0, "The tool point in end_effector_link: orientation, a unit quaternion"),
     key!(number "tcp_offset/qw", "", 1.0, "The tool point in end_effector_link: orientation, a unit quaternion"),
+    key!(flag "ignore_unknown_parameters", false, ADAPTERS | MODES,
+         "An unknown key in the namespace is a warning, not an error (for a namespace shared with other tools)"),
     key!(choice "mode", ["compliance", "motion", "force"], NODELET | MODES,
          "Which controller the nodelet is"),
     key!(choice "command_type", ["trajectory", "array"], NODELET | MODES,

@@ -2,11 +2,13 @@
 //! paper's defaults (Section V, Fig. 7-9 captions), and its validation.
 
 pub mod adapter_keys;
+mod nearest;
 pub mod table;
 #[cfg(test)]
 mod tests;
 mod validate;
 
+pub use nearest::nearest;
 pub use table::{ParamInfo, ParamKind};
 pub(crate) use validate::limit_value;
 

@@ -179,6 +179,18 @@ class SensorHeartbeat {
 };
 std::unique_ptr<SensorHeartbeat> g_heartbeat;
 
+/// Another process, ended (SIGINT, then waited for) however the test leaves
+/// its scope.
+struct Child {
+  pid_t pid;
+  ~Child() {
+    if (pid > 0) {
+      kill(pid, SIGINT);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
 TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndALostSensorHolds) {
   ros::NodeHandle nh;
   ros::Publisher pub = nh.advertise<geometry_msgs::WrenchStamped>("/fdcc/ft_sensor_wrench", 10);
@@ -205,6 +217,26 @@ TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndALostSensorHolds) {
   EXPECT_TRUE(wait_for([&] { return g_obs->said("the hold is over"); }, 3.0)) << g_obs->logs();
   sleep_s(3.0);
   EXPECT_LT(norm(sub(position(g_obs->tip()), position(rest))), 0.5e-3) << "back at the target";
+
+  // A second publisher on the sensor's topic (another process): neither is
+  // taken, the sensor is lost and the nodelet holds until one is left.
+  const int lost = g_obs->times_said("sensor lost, holding");
+  {
+    Child second{fork()};
+    if (second.pid == 0) {
+      execlp("rostopic", "rostopic", "pub", "-r", "20", "/fdcc/ft_sensor_wrench", "geometry_msgs/WrenchStamped",
+             "{header: {frame_id: sensor_link}}", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    ASSERT_GT(second.pid, 0);
+    EXPECT_TRUE(wait_for([&] { return g_obs->said("ft_sensor_wrench has 2 publishers"); }, 10.0)) << g_obs->logs();
+    EXPECT_TRUE(wait_for([&] { return g_obs->times_said("sensor lost, holding") > lost; }, 3.0)) << g_obs->logs();
+  }
+  const int back = g_obs->times_said("ft_sensor_wrench is back");
+  EXPECT_TRUE(wait_for([&] { return g_obs->times_said("ft_sensor_wrench is back") > back; }, 5.0)) << g_obs->logs();
+  const int over = g_obs->times_said("the hold is over");
+  target.publish(pose_msg(rest, "base_link"));
+  EXPECT_TRUE(wait_for([&] { return g_obs->times_said("the hold is over") > over; }, 3.0)) << g_obs->logs();
 }
 
 TEST(Nodelet, ATwistStreamMovesTheToolAtItsSpeedAndStopsWithTheStream) {
@@ -597,16 +629,7 @@ TEST(Nodelet, OnTheDriversClockBadStampsFallBackToArrivalTimesAndASecondDriverSt
   ASSERT_TRUE(ros::param::get("/sim_robot", sim));
   ros::param::set("/second_driver", sim);
   ros::param::set("/second_driver/command_topic", "/second_driver/command");
-  // Ended (SIGINT, then waited for) however the test leaves this scope.
-  struct Child {
-    pid_t pid;
-    ~Child() {
-      if (pid > 0) {
-        kill(pid, SIGINT);
-        waitpid(pid, nullptr, 0);
-      }
-    }
-  } second{fork()};
+  Child second{fork()};
   if (second.pid == 0) {
     execlp("rosrun", "rosrun", "fdcc_controllers", "sim_robot", "__name:=second_driver",
            "joint_states:=/stamps_test/joint_states", static_cast<char*>(nullptr));

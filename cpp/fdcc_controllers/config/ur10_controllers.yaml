@@ -50,12 +50,13 @@ cartesian_compliance_controller:
   publish_rate: 100           # Hz, current_pose / current_twist
 
   # Safety limits on the commanded tool motion (0 or .inf: none; live in
-  # dynamic_reconfigure).
-  limits:
-    linear_velocity: 0.0      # m/s of the compliance frame, e.g. 0.25 for a reduced-speed mode
-    angular_velocity: 0.0     # rad/s
-    spring_force: 0.0         # N: a far target pulls no harder than this
-    spring_torque: 0.0        # N m
+  # dynamic_reconfigure). These are the first-run caps (README, tuning.md):
+  # raise them once the cell is known.
+  limits: &first_run_limits
+    linear_velocity: 0.1      # m/s of the compliance frame
+    angular_velocity: 0.5     # rad/s
+    spring_force: 30.0        # N: a far target pulls no harder than this
+    spring_torque: 3.0        # N m
   workspace:                  # a box in robot_base_link the compliance frame cannot leave
     enabled: false
     min_x: -1.5
@@ -82,6 +83,7 @@ cartesian_motion_controller:
   target_frame_topic: "target_frame"
   joints: *ur10_joints
   stiffness: {trans_x: 500, trans_y: 500, trans_z: 500, rot_x: 30, rot_y: 30, rot_z: 30}
+  limits: *first_run_limits
 
 cartesian_force_controller:
   type: "fdcc_controllers/CartesianForceController"
@@ -92,3 +94,4 @@ cartesian_force_controller:
   damping: {trans_x: 310, trans_y: 310, trans_z: 310, rot_x: 75, rot_y: 75, rot_z: 75}
   gravity: {x: 0.0, y: 0.0, z: -9.81}
   tool: {mass: 0.0, com_x: 0.0, com_y: 0.0, com_z: 0.0}
+  limits: *first_run_limits

@@ -9,7 +9,7 @@ cycle: joint_states           # joint_states: one cycle per message, on the driv
 control_rate: 125             # Hz: the control cycle with cycle timer
 publish_rate: 100             # Hz: current_pose, current_twist, net_wrench, measured_wrench
 joint_states_timeout: 0.5     # s without joint_states: stop commanding
-ft_sensor_timeout: 0.1        # s without ft_sensor_wrench: use a zero wrench
+ft_sensor_timeout: 0.1        # s without ft_sensor_wrench after a good one: the sensor is lost, the tool held
 resync_tolerance: 0.1         # rad: measured joints this far off re-sync the engine
 joint_limit_tolerance: 0.1    # rad: a reading further past a joint limit is rejected (command held)
 
@@ -29,3 +29,5 @@ damping: {trans_x: 310, trans_y: 310, trans_z: 310, rot_x: 75, rot_y: 75, rot_z:
 end_effector:
   mass: 1.0
   inertia: {xx: 0.04, yy: 0.04, zz: 0.04}
+# The first-run caps (README, tuning.md): raise them once the cell is known.
+limits: {linear_velocity: 0.1, angular_velocity: 0.5, spring_force: 30.0, spring_torque: 3.0}

@@ -43,6 +43,7 @@ ComplianceCore::~ComplianceCore() {
   // Stop every callback before the members they use go away.
   publish_timer_.stop();
   subscribers_.clear();
+  sensor_sub_.shutdown();
   taring_.shutdown();
   reconfigure_.clear();
 }
@@ -184,7 +185,7 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
     // Deep enough for a 7 kHz sensor and a 125 Hz cycle: every message of a
     // cycle goes into its mean (ft_sensor_averaging).
     if (!sensor_from_hardware_) {
-      subscribers_.push_back(nh.subscribe("ft_sensor_wrench", 64, &ComplianceCore::on_sensor_wrench, this));
+      sensor_sub_ = nh.subscribe("ft_sensor_wrench", 64, &ComplianceCore::on_sensor_wrench, this);
     }
     taring_ = nh.advertiseService("signal_taring", &ComplianceCore::on_taring, this);
   }

@@ -98,6 +98,15 @@ void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstP
 }
 
 void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
+  // Two sensors on one topic (a second driver, a replayed bag) would be
+  // averaged into readings of neither: none is taken, so the sensor goes
+  // stale and counts as lost, until one publisher is left.
+  const std::uint32_t publishers = sensor_sub_.getNumPublishers();
+  if (publishers > 1) {
+    ROS_ERROR_THROTTLE(1.0, "%s: ft_sensor_wrench has %u publishers: its readings are ignored until one is left",
+                       ns_.c_str(), publishers);
+    return;
+  }
   const std::string& frame = msg->header.frame_id;
   if (!frame.empty() && frame != config_.ft_sensor_ref_link) {
     ROS_WARN_THROTTLE(1.0, "%s: ft_sensor_wrench in frame '%s' rejected: ft_sensor_ref_link is '%s'", ns_.c_str(),

@@ -139,6 +139,7 @@ class ComplianceCore {
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::vector<ros::Subscriber> subscribers_;
+  ros::Subscriber sensor_sub_;  // ft_sensor_wrench (its publishers are counted)
   ros::ServiceServer taring_;
   ros::Publisher pose_pub_, twist_pub_, wrench_pub_, measured_pub_, stabilizer_pub_;
   ros::Timer publish_timer_;

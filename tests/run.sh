@@ -39,7 +39,7 @@ APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   # ROS 1 (Debian's packages; no ros_control: tests/ros_control_api/ stands in)
   libroscpp-dev pluginlib-dev libclass-loader-dev libnodeletlib-dev libnodelet-dev libnodeletlib-tools
   liburdf-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev libstd-srvs-dev
-  libtrajectory-msgs-dev libtf2-ros-dev libdynamic-reconfigure-config-init-mutex-dev
+  libtrajectory-msgs-dev libtf2-ros-dev libdynamic-reconfigure-config-init-mutex-dev libdiagnostic-updater-dev
   python3-rosmaster python3-roslaunch python3-rostest librostest-dev catkin rosbash
   # the RViz demo and its headless test (screenshots compared with PIL)
   libinteractive-markers-dev libvisualization-msgs-dev ros-robot-state-publisher rviz xvfb xauth libgl1-mesa-dri imagemagick

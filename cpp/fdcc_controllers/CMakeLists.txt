@@ -15,7 +15,7 @@ project(fdcc_controllers VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-set(_ros_components roscpp nodelet pluginlib tf2_ros dynamic_reconfigure geometry_msgs sensor_msgs std_msgs
+set(_ros_components roscpp nodelet pluginlib tf2_ros dynamic_reconfigure diagnostic_updater geometry_msgs sensor_msgs std_msgs
     std_srvs trajectory_msgs interactive_markers visualization_msgs)
 
 set(FDCC_ROS_CONTROLLERS ON)

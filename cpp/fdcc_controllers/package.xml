@@ -16,6 +16,7 @@
 
   <depend>controller_interface</depend>
   <depend>hardware_interface</depend>
+  <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
   <depend>interactive_markers</depend>

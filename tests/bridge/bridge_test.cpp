@@ -2,6 +2,7 @@
 // without ROS: the joint order between a driver and the chain, and the
 // sensor's way to the update (averaging, staleness, refused readings).
 #include <fdcc_bridge/adapter_keys.h>
+#include <fdcc_bridge/diagnosis.h>
 #include <fdcc_bridge/frames.h>
 #include <fdcc_bridge/health_report.h>
 #include <fdcc_bridge/joint_order.h>
@@ -380,6 +381,43 @@ TEST_F(Core, ASensorThatNeverSpokeIsNotThereYetNotLost) {
   ASSERT_EQ(core_.update(0.61, q_, 0.008, cmd, nullptr), FDCC_OK);
   EXPECT_EQ(said(report, core_, *model_, 101.0), "I: ft_sensor_wrench is back\n");
   EXPECT_FALSE(ctrl_->holding());
+}
+
+TEST_F(Core, TheDiagnosisIsAnErrorWhileHoldingAndOkOnceTheHoldIsOver) {
+  fdcc_bridge::Diagnoser diagnoser;
+  using Level = fdcc_bridge::Diagnosis::Level;
+  EXPECT_EQ(diagnoser.diagnose(core_.health(), 0.0).summary, "stopped");
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double cmd[6];
+  ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.0));
+  for (int i = 1; i <= 10; ++i) ASSERT_EQ(core_.update(0.008 * i, q_, 0.008, cmd, nullptr), FDCC_OK);
+  fdcc_bridge::Diagnosis d = diagnoser.diagnose(core_.health(), 1.0);
+  EXPECT_EQ(d.level, Level::kOk) << d.summary;
+  EXPECT_EQ(d.summary, "running");
+  ASSERT_EQ(core_.update(0.5, q_, 0.008, cmd, nullptr), FDCC_OK);  // the sensor silent for 0.4 s
+  d = diagnoser.diagnose(core_.health(), 2.0);
+  EXPECT_EQ(d.level, Level::kError);
+  EXPECT_EQ(d.summary, "holding: the sensor was lost");
+  auto value = [&](const std::string& key) {
+    for (const auto& [k, v] : d.values) {
+      if (k == key) return v;
+    }
+    return std::string("(none)");
+  };
+  EXPECT_EQ(value("holding (lost sensor)"), "yes");
+  EXPECT_EQ(value("sensor"), "lost (silent)");
+  EXPECT_EQ(value("control rate (Hz)"), "1") << "one update in the second";
+  ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.6));
+  core_.post_target_wrench(fdcc_wrench{});
+  ASSERT_EQ(core_.update(0.61, q_, 0.008, cmd, nullptr), FDCC_OK);
+  d = diagnoser.diagnose(core_.health(), 3.0);
+  EXPECT_EQ(d.level, Level::kOk) << d.summary;
+  // A failing cycle is an error once; then OK again.
+  EXPECT_NE(core_.update(0.62, q_, 0.0, cmd, nullptr), FDCC_OK);
+  d = diagnoser.diagnose(core_.health(), 4.0);
+  EXPECT_EQ(d.level, Level::kError);
+  EXPECT_EQ(d.summary.rfind("1 control cycles failed", 0), 0u) << d.summary;
+  EXPECT_EQ(diagnoser.diagnose(core_.health(), 5.0).level, Level::kOk);
 }
 
 TEST(SensorInput, AReadingRepeatedBitForBitPastTheFreezeTimeoutIsLost) {

@@ -5,6 +5,7 @@
 // 125 Hz in real time, while real topics, tf and services (real roscore,
 // started by rostest) reach the controller.
 #include <controller_interface/controller_base.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -754,6 +755,62 @@ TEST(FailSafe, APressWhoseSensorDiesHoldsTheToolWhereItIs) {
   }
 }
 
+/// /diagnostics (diagnostic_updater): one status named after the
+/// controller's namespace; a lost sensor is an ERROR within a second, and
+/// OK again once it is back and a target arrives.
+TEST(Diagnostics, ALostSensorIsAnErrorUntilItIsBackAndATargetArrives) {
+  copy_params(kExampleNs, "/diag");
+  Cell cell("fdcc_controllers/CartesianComplianceController", "/diag");
+  ASSERT_TRUE(cell.init()) << g_log->all();
+  std::mutex m;
+  int level = -1;
+  std::string message, rate;
+  ros::Subscriber diagnostics = cell.nh().subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 20, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+        for (const auto& s : msg->status) {
+          if (s.name.find("/diag") == std::string::npos) continue;
+          std::lock_guard<std::mutex> lock(m);
+          level = s.level;
+          message = s.message;
+          for (const auto& kv : s.values) {
+            if (kv.key == "control rate (Hz)") rate = kv.value;
+          }
+        }
+      });
+  ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 10);
+  ASSERT_TRUE(wait_for([&] { return sensor.getNumSubscribers() > 0; }, 5.0));
+  const fdcc_pose start = cell.tip();
+  cell.start();
+  double noise = 1e-3;
+  auto live = [&] {
+    noise = -noise;
+    sensor.publish(wrench_msg({noise, 0, 0}, {0, 0, 0}, "sensor_link"));
+  };
+  auto seen = [&](int want) {
+    std::lock_guard<std::mutex> lock(m);
+    return level == want;
+  };
+  cell.run(2.0, live);
+  EXPECT_TRUE(wait_for([&] { return seen(diagnostic_msgs::DiagnosticStatus::OK); }, 2.0)) << message;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    EXPECT_NEAR(std::stod(rate.empty() ? "0" : rate), 125.0, 15.0) << "the control rate it reports";
+  }
+  cell.run(1.0);  // the sensor silent
+  EXPECT_TRUE(wait_for([&] { return seen(diagnostic_msgs::DiagnosticStatus::ERROR); }, 0.5)) << message;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    EXPECT_EQ(message, "holding: the sensor was lost");
+  }
+  ros::Publisher target = cell.nh().advertise<geometry_msgs::PoseStamped>("target_frame", 1);
+  ASSERT_TRUE(wait_for([&] { return target.getNumSubscribers() > 0; }, 5.0));
+  cell.run(0.5, live);
+  EXPECT_TRUE(seen(diagnostic_msgs::DiagnosticStatus::ERROR)) << "back, but holding until a target";
+  target.publish(pose_msg(start, "base_link"));
+  cell.run(1.0, live);
+  EXPECT_TRUE(wait_for([&] { return seen(diagnostic_msgs::DiagnosticStatus::OK); }, 2.0)) << message;
+}
+
 /// The stabilizer's rows are live in dynamic_reconfigure: a margin below 1
 /// is rejected, a largest scale of 1.5 holds in the press (the floor then
 /// throws the tool off).
@@ -1321,6 +1378,11 @@ TEST(RealTime, UpdateNeverAllocates) {
 
 TEST(Faults, EachHasItsDocumentedReaction) {
   copy_params(kExampleNs, "/faults");
+  // The joint limits' clamp is what is shown here: without the example's
+  // first-run Cartesian caps, which would hold the tool below it.
+  for (const char* cap : {"linear_velocity", "angular_velocity", "spring_force", "spring_torque"}) {
+    ros::param::set(std::string("/faults/limits/") + cap, 0.0);
+  }
   Cell cell("fdcc_controllers/CartesianComplianceController", "/faults");
   ASSERT_TRUE(cell.init());
   ros::Publisher sensor = cell.nh().advertise<geometry_msgs::WrenchStamped>("ft_sensor_wrench", 5);

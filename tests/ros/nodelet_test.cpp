@@ -221,6 +221,7 @@ TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndALostSensorHolds) {
   // A second publisher on the sensor's topic (another process): neither is
   // taken, the sensor is lost and the nodelet holds until one is left.
   const int lost = g_obs->times_said("sensor lost, holding");
+  int back = 0;
   {
     Child second{fork()};
     if (second.pid == 0) {
@@ -231,8 +232,8 @@ TEST(Nodelet, ASensorPushDeflectsByForceOverStiffnessAndALostSensorHolds) {
     ASSERT_GT(second.pid, 0);
     EXPECT_TRUE(wait_for([&] { return g_obs->said("ft_sensor_wrench has 2 publishers"); }, 10.0)) << g_obs->logs();
     EXPECT_TRUE(wait_for([&] { return g_obs->times_said("sensor lost, holding") > lost; }, 3.0)) << g_obs->logs();
-  }
-  const int back = g_obs->times_said("ft_sensor_wrench is back");
+    back = g_obs->times_said("ft_sensor_wrench is back");
+  }  // the second publisher ends
   EXPECT_TRUE(wait_for([&] { return g_obs->times_said("ft_sensor_wrench is back") > back; }, 5.0)) << g_obs->logs();
   const int over = g_obs->times_said("the hold is over");
   target.publish(pose_msg(rest, "base_link"));

@@ -152,24 +152,26 @@ void RealtimeCore::take_inputs() noexcept {
       ctrl_->set_posture(posture.q.data());
     }
   }
-  sensor_.collect();
 }
 
 fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s, double* q_cmd,
                                  double* qd_cmd) noexcept {
-  take_inputs();
-  const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
+  sensor_.collect();
   const fdcc_wrench measured = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
   // A stale or frozen sensor is lost: the engine holds (and ignores the
-  // reading) until it is back and a target arrives.
+  // reading) until it is back and a target arrives; told before this
+  // cycle's targets, so that one arriving with the sensor back ends it.
   if (use_sensor_ && sensor_.lost() != sensor_lost_) {
     sensor_lost_ = !sensor_lost_;
     ctrl_->set_sensor_valid(!sensor_lost_);
   }
+  take_inputs();
+  const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
   order_.to_chain(q, q_.data());
   const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
   note_measurement(status);
   holding_.store(ctrl_->holding(), std::memory_order_relaxed);
+  updates_.fetch_add(1, std::memory_order_relaxed);
   if (status != FDCC_OK) {
     // Two counters, not one and a share of it: a reader between two
     // increments would see the share larger than the whole.
@@ -190,6 +192,7 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
     StabilizerSample stab{};
     if (fdcc_controller_stabilizer(ctrl_->get(), stab.scale.data(), &stab.index) == FDCC_OK) {
       stabilizer_out_.write(stab);
+      stabilizer_scale_.store(*std::max_element(stab.scale.begin(), stab.scale.end()), std::memory_order_relaxed);
     }
   }
   order_.to_driver(q_cmd_.data(), q_cmd);
@@ -214,6 +217,8 @@ Health RealtimeCore::health() const noexcept {
   h.sensor_frozen = sensor_.frozen();
   h.sensor_lost = sensor_.lost();
   h.holding = holding_.load();
+  h.updates = updates_.load();
+  h.stabilizer_scale = stabilizer_scale_.load();
   h.rejected_readings = sensor_.rejected();
   return h;
 }

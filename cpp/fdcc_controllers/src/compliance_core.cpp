@@ -46,6 +46,7 @@ ComplianceCore::~ComplianceCore() {
   sensor_sub_.shutdown();
   taring_.shutdown();
   reconfigure_.clear();
+  diagnostics_.reset();
 }
 
 void ComplianceCore::init(ros::NodeHandle& nh, uint32_t adapter, Mode mode, const SensorLookup& lookup) {
@@ -196,6 +197,17 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
   if (mode != Mode::kMotion) measured_pub_ = nh.advertise<geometry_msgs::WrenchStamped>("measured_wrench", 3);
   stabilizer_pub_ = nh.advertise<std_msgs::Float64MultiArray>("stabilizer", 3);
   add_reconfigure(nh);
+  diagnostics_ = std::make_unique<diagnostic_updater::Updater>();
+  diagnostics_->setHardwareID(ns_);
+  diagnostics_->add(ns_, [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
+    using Level = fdcc_bridge::Diagnosis::Level;
+    const Level l = diagnosis_.level;
+    status.summary(l == Level::kError  ? diagnostic_msgs::DiagnosticStatus::ERROR
+                   : l == Level::kWarn ? diagnostic_msgs::DiagnosticStatus::WARN
+                                       : diagnostic_msgs::DiagnosticStatus::OK,
+                   diagnosis_.summary);
+    for (const auto& [key, value] : diagnosis_.values) status.add(key, value);
+  });
   publish_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate), &ComplianceCore::on_publish_timer, this);
 }
 

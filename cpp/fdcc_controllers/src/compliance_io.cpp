@@ -212,6 +212,13 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
     }
   }
   publish_stabilizer();
+  const fdcc_bridge::Diagnosis::Level before = diagnosis_.level;
+  diagnosis_ = diagnoser_.diagnose(core_.health(), ros::WallTime::now().toSec());
+  if (diagnosis_.level != before) {
+    diagnostics_->force_update();
+  } else {
+    diagnostics_->update();
+  }
   fdcc_state s{};
   if (!core_.take_state(s)) return;
   const fdcc_bridge::EndEffector ee = frames_.end_effector(s.pose, s.twist);

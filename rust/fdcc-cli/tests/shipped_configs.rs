@@ -56,7 +56,8 @@ fn every_shipped_configuration_starts_with_the_first_run_caps() {
         }
         let text = std::fs::read_to_string(&path).unwrap();
         for (ns, yaml) in namespaces(&text) {
-            let (p, _) = config::parse(&yaml).unwrap_or_else(|e| panic!("{} {ns}: {e}", path.display()));
+            let (p, _) =
+                config::parse(&yaml).unwrap_or_else(|e| panic!("{} {ns}: {e}", path.display()));
             for (key, cap) in FIRST_RUN {
                 let v = p.get(key).unwrap();
                 assert!(

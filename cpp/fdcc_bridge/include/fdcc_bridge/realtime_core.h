@@ -52,6 +52,8 @@ struct Health {
   bool sensor_frozen;                    // the same reading bit for bit past ft_sensor_freeze_timeout
   bool sensor_lost;                      // stale or frozen after a good reading: the engine holds
   bool holding;                          // the engine holds for a lost sensor
+  std::uint64_t updates;                 // update() calls so far
+  double stabilizer_scale;               // the largest damping scale of the last update (1: untouched)
   std::uint64_t rejected_readings;       // hardware sensor readings refused
 };
 
@@ -163,6 +165,8 @@ class RealtimeCore {
   // The sensor's loss as last told to the engine, and whether it holds.
   bool sensor_lost_ = false;
   std::atomic<bool> holding_{false};
+  std::atomic<std::uint64_t> updates_{0};
+  std::atomic<double> stabilizer_scale_{1.0};
   std::atomic<std::uint64_t> failed_updates_{0};
   std::atomic<std::uint64_t> measurement_rejections_{0};
   std::atomic<fdcc_status> last_failure_{FDCC_OK};

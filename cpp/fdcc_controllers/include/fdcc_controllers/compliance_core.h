@@ -14,6 +14,7 @@
 #include <ros/timer.h>
 #include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/Trigger.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -28,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "fdcc_bridge/diagnosis.h"
 #include "fdcc_bridge/frames.h"
 #include "fdcc_bridge/health_report.h"
 #include "fdcc_bridge/live_params.h"
@@ -129,6 +131,11 @@ class ComplianceCore {
   bool sensor_from_hardware_ = false;
   fdcc_bridge::HealthReport report_;
   std::vector<fdcc_bridge::Notice> notices_;
+  // /diagnostics: one status named after the namespace, from the bridge's
+  // diagnosis (published at once when its level changes).
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  fdcc_bridge::Diagnoser diagnoser_;
+  fdcc_bridge::Diagnosis diagnosis_;
 
   // dynamic_reconfigure: the live values its groups edit (under
   // live_mutex_).

@@ -1,0 +1,68 @@
+#include "fdcc_bridge/diagnosis.h"
+
+#include <cstdio>
+
+#include "fdcc_bridge/health_report.h"
+
+namespace fdcc_bridge {
+
+namespace {
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
+
+}  // namespace
+
+Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
+  Diagnosis d;
+  using Level = Diagnosis::Level;
+  if (window_s_ < 0.0 || now_s - window_s_ >= 1.0) {
+    if (window_s_ >= 0.0) rate_hz_ = static_cast<double>(h.updates - window_updates_) / (now_s - window_s_);
+    window_updates_ = h.updates;
+    window_s_ = now_s;
+  }
+  const std::uint64_t failed = h.failed_updates - failed_, rejected = h.rejected_readings - rejected_;
+  failed_ = h.failed_updates;
+  rejected_ = h.rejected_readings;
+  auto raise = [&](Level level, const std::string& why) {
+    if (level > d.level) {
+      d.level = level;
+      d.summary = why;
+    } else if (level == d.level && level != Level::kOk) {
+      d.summary += "; " + why;
+    }
+  };
+  if (!h.running) {
+    d.summary = "stopped";
+  } else {
+    d.summary = "running";
+    if (h.last_failure == FDCC_ERR_POISONED || h.last_failure == FDCC_ERR_PANIC) {
+      raise(Level::kError, "the engine is poisoned: restart the controller");
+    } else if (failed > 0) {
+      raise(Level::kError, std::to_string(failed) + " control cycles failed (" + status_text(h.last_failure) + ")");
+    }
+    if (h.holding) raise(Level::kError, "holding: the sensor was lost");
+    if (h.measurement_bad) raise(Level::kWarn, "a measured joint outside its limits: command held");
+    if (h.sensor_stale && !h.sensor_lost) raise(Level::kWarn, "no sensor reading yet: a zero wrench");
+    if (rejected > 0) raise(Level::kWarn, std::to_string(rejected) + " sensor readings refused");
+    if (h.stabilizer_scale > 1.0) {
+      raise(Level::kWarn, "the stabilizer raises the damping " + number(h.stabilizer_scale) + " times");
+    }
+  }
+  d.values = {
+      {"control rate (Hz)", number(rate_hz_)},
+      {"holding (lost sensor)", h.holding ? "yes" : "no"},
+      {"sensor", h.sensor_lost ? (h.sensor_frozen ? "lost (frozen)" : "lost (silent)")
+                               : (h.sensor_stale ? "no reading yet" : "ok")},
+      {"failed control cycles", std::to_string(h.failed_updates)},
+      {"rejected joint readings", std::to_string(h.measurement_rejections)},
+      {"rejected sensor readings", std::to_string(h.rejected_readings)},
+      {"stabilizer damping scale", number(h.stabilizer_scale)},
+  };
+  return d;
+}
+
+}  // namespace fdcc_bridge

@@ -391,9 +391,14 @@ TEST_F(Core, TheDiagnosisIsAnErrorWhileHoldingAndOkOnceTheHoldIsOver) {
   double cmd[6];
   ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.0));
   for (int i = 1; i <= 10; ++i) ASSERT_EQ(core_.update(0.008 * i, q_, 0.008, cmd, nullptr), FDCC_OK);
-  fdcc_bridge::Diagnosis d = diagnoser.diagnose(core_.health(), 1.0);
+  fdcc_bridge::Diagnosis d = diagnoser.diagnose(core_, 1.0);
   EXPECT_EQ(d.level, Level::kOk) << d.summary;
   EXPECT_EQ(d.summary, "running");
+  const auto p99 = std::find_if(d.values.begin(), d.values.end(), [](const auto& kv) {
+    return kv.first == "update time p99 (us)";
+  });
+  ASSERT_NE(p99, d.values.end());
+  EXPECT_GT(std::stod(p99->second), 0.0) << "ten updates timed";
   ASSERT_EQ(core_.update(0.5, q_, 0.008, cmd, nullptr), FDCC_OK);  // the sensor silent for 0.4 s
   d = diagnoser.diagnose(core_.health(), 2.0);
   EXPECT_EQ(d.level, Level::kError);

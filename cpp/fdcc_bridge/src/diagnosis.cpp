@@ -16,6 +16,31 @@ std::string number(double x) {
 
 }  // namespace
 
+Diagnosis Diagnoser::diagnose(const RealtimeCore& core, double now_s) {
+  const bool new_window = window_s_ < 0.0 || now_s - window_s_ >= 1.0;
+  if (new_window) {
+    core.update_times(times_);
+    std::uint64_t total = 0;
+    for (std::size_t i = 0; i < times_.size(); ++i) total += times_[i] - window_times_[i];
+    if (total > 0) {
+      // The bucket the 99th percentile falls in, by its upper end.
+      const std::uint64_t want = total - total / 100;
+      std::uint64_t seen = 0;
+      for (std::size_t i = 0; i < times_.size(); ++i) {
+        seen += times_[i] - window_times_[i];
+        if (seen >= want) {
+          p99_us_ = static_cast<double>(i + 1) * RealtimeCore::kUpdateTimeBucketUs;
+          break;
+        }
+      }
+    }
+    window_times_ = times_;
+  }
+  Diagnosis d = diagnose(core.health(), now_s);
+  d.values.insert(d.values.begin() + 1, {"update time p99 (us)", number(p99_us_)});
+  return d;
+}
+
 Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
   Diagnosis d;
   using Level = Diagnosis::Level;
@@ -25,8 +50,10 @@ Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
     window_s_ = now_s;
   }
   const std::uint64_t failed = h.failed_updates - failed_, rejected = h.rejected_readings - rejected_;
+  const std::uint64_t overruns = h.overruns - overruns_;
   failed_ = h.failed_updates;
   rejected_ = h.rejected_readings;
+  overruns_ = h.overruns;
   auto raise = [&](Level level, const std::string& why) {
     if (level > d.level) {
       d.level = level;
@@ -48,6 +75,7 @@ Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
     if (h.measurement_bad) raise(Level::kWarn, "a measured joint outside its limits: command held");
     if (h.sensor_stale && !h.sensor_lost) raise(Level::kWarn, "no sensor reading yet: a zero wrench");
     if (rejected > 0) raise(Level::kWarn, std::to_string(rejected) + " sensor readings refused");
+    if (overruns > 0) raise(Level::kWarn, std::to_string(overruns) + " updates took longer than their period");
     if (h.stabilizer_scale > 1.0) {
       raise(Level::kWarn, "the stabilizer raises the damping " + number(h.stabilizer_scale) + " times");
     }
@@ -58,6 +86,7 @@ Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
       {"sensor", h.sensor_lost ? (h.sensor_frozen ? "lost (frozen)" : "lost (silent)")
                                : (h.sensor_stale ? "no reading yet" : "ok")},
       {"failed control cycles", std::to_string(h.failed_updates)},
+      {"overruns", std::to_string(h.overruns)},
       {"rejected joint readings", std::to_string(h.measurement_rejections)},
       {"rejected sensor readings", std::to_string(h.rejected_readings)},
       {"stabilizer damping scale", number(h.stabilizer_scale)},

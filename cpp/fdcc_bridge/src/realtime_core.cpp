@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <thread>
@@ -156,6 +157,7 @@ void RealtimeCore::take_inputs() noexcept {
 
 fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s, double* q_cmd,
                                  double* qd_cmd) noexcept {
+  const auto began = std::chrono::steady_clock::now();
   sensor_.collect();
   const fdcc_wrench measured = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
   // A stale or frozen sensor is lost: the engine holds (and ignores the
@@ -197,6 +199,11 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
   }
   order_.to_driver(q_cmd_.data(), q_cmd);
   order_.to_driver(qd_cmd_.data(), qd_cmd);
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  const std::size_t bucket =
+      std::min(kUpdateTimeBuckets - 1, static_cast<std::size_t>(took_s * 1e6 / kUpdateTimeBucketUs));
+  update_times_[bucket].fetch_add(1, std::memory_order_relaxed);
+  if (took_s > period_s) overruns_.fetch_add(1, std::memory_order_relaxed);
   return status;
 }
 
@@ -218,6 +225,7 @@ Health RealtimeCore::health() const noexcept {
   h.sensor_lost = sensor_.lost();
   h.holding = holding_.load();
   h.updates = updates_.load();
+  h.overruns = overruns_.load();
   h.stabilizer_scale = stabilizer_scale_.load();
   h.rejected_readings = sensor_.rejected();
   return h;

@@ -213,7 +213,7 @@ void ComplianceCore::on_publish_timer(const ros::TimerEvent& /*event*/) {
   }
   publish_stabilizer();
   const fdcc_bridge::Diagnosis::Level before = diagnosis_.level;
-  diagnosis_ = diagnoser_.diagnose(core_.health(), ros::WallTime::now().toSec());
+  diagnosis_ = diagnoser_.diagnose(core_, ros::WallTime::now().toSec());
   if (diagnosis_.level != before) {
     diagnostics_->force_update();
   } else {

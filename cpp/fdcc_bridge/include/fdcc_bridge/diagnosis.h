@@ -4,6 +4,7 @@
 // Health snapshot. The adapter only publishes it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -31,8 +32,14 @@ class Diagnoser {
   /// OK otherwise (also while stopped).
   Diagnosis diagnose(const Health& health, double now_s);
 
+  /// The same with the update times of `core` (the p99 over the last
+  /// window of at least a second, and overruns: WARN).
+  Diagnosis diagnose(const RealtimeCore& core, double now_s);
+
  private:
-  std::uint64_t failed_ = 0, rejected_ = 0;
+  std::uint64_t failed_ = 0, rejected_ = 0, overruns_ = 0;
+  std::array<std::uint64_t, RealtimeCore::kUpdateTimeBuckets> times_{}, window_times_{};
+  double p99_us_ = 0.0;
   // The control rate over windows of at least a second.
   std::uint64_t window_updates_ = 0;
   double window_s_ = -1.0;

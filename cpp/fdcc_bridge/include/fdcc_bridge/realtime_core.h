@@ -53,6 +53,7 @@ struct Health {
   bool sensor_lost;                      // stale or frozen after a good reading: the engine holds
   bool holding;                          // the engine holds for a lost sensor
   std::uint64_t updates;                 // update() calls so far
+  std::uint64_t overruns;                // updates that took longer than their period
   double stabilizer_scale;               // the largest damping scale of the last update (1: untouched)
   std::uint64_t rejected_readings;       // hardware sensor readings refused
 };
@@ -123,6 +124,15 @@ class RealtimeCore {
   std::uint64_t take_rejected_params() noexcept { return rejected_extras_.exchange(0); }
   Health health() const noexcept;
 
+  /// How long update() took: counts per bucket of kUpdateTimeBucketUs
+  /// microseconds (the last bucket: longer), for a percentile over any
+  /// window (the difference of two copies). Any thread.
+  static constexpr std::size_t kUpdateTimeBuckets = 500;
+  static constexpr double kUpdateTimeBucketUs = 2.0;
+  void update_times(std::array<std::uint64_t, kUpdateTimeBuckets>& out) const noexcept {
+    for (std::size_t i = 0; i < kUpdateTimeBuckets; ++i) out[i] = update_times_[i].load(std::memory_order_relaxed);
+  }
+
   /// The measured joints (chain order) and the joint limit tolerance of the
   /// first update of an episode whose joints could not be true, once; the
   /// reader calls end_fault() once the episode is over. Non-real-time.
@@ -166,6 +176,8 @@ class RealtimeCore {
   bool sensor_lost_ = false;
   std::atomic<bool> holding_{false};
   std::atomic<std::uint64_t> updates_{0};
+  std::atomic<std::uint64_t> overruns_{0};  // updates that took longer than their period
+  std::array<std::atomic<std::uint64_t>, kUpdateTimeBuckets> update_times_{};
   std::atomic<double> stabilizer_scale_{1.0};
   std::atomic<std::uint64_t> failed_updates_{0};
   std::atomic<std::uint64_t> measurement_rejections_{0};

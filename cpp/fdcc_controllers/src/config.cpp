@@ -80,19 +80,23 @@ void read_engine_params(const ros::NodeHandle& nh, Config& c) {
   c.controller_params = engine.by_path;
 }
 
-/// The children of every group of the configuration must be known ones
-/// (typos are errors), and a group must be a mapping; unknown top-level
-/// names are only warned about (other nodes share namespaces).
-void check_groups(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups) {
-  std::vector<std::string> full;
-  if (!nh.getParamNames(full)) return;
+/// The parameter names below nh's namespace, relative to it.
+std::vector<std::string> names_in(const ros::NodeHandle& nh) {
+  std::vector<std::string> full, names;
+  if (!nh.getParamNames(full)) return names;
   const std::string ns = nh.getNamespace() + "/";
-  std::vector<std::string> names;
   for (const std::string& f : full) {
     if (f.compare(0, ns.size(), ns) == 0) names.push_back(f.substr(ns.size()));
   }
+  return names;
+}
+
+/// The children of every group of the configuration must be known ones
+/// (typos are errors), and a group must be a mapping; unknown top-level
+/// names are check_unknown's.
+void check_groups(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups) {
   try {
-    fdcc_bridge::check_names(names, groups);
+    fdcc_bridge::check_names(names_in(nh), groups);
   } catch (const fdcc_bridge::ParamError& e) {
     throw ConfigError(e.path(), e.what());
   }
@@ -119,14 +123,7 @@ void read_tcp_offset(const fdcc_bridge::KeyValues& keys, Config& c) {
 /// namespace shared with other tools).
 void check_unknown(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups,
                    bool ignore) {
-  std::vector<std::string> full;
-  if (!nh.getParamNames(full)) return;
-  const std::string ns = nh.getNamespace() + "/";
-  std::vector<std::string> names;
-  for (const std::string& f : full) {
-    if (f.compare(0, ns.size(), ns) == 0) names.push_back(f.substr(ns.size()));
-  }
-  for (const std::string& key : fdcc_bridge::unknown_names(names, groups)) {
+  for (const std::string& key : fdcc_bridge::unknown_names(names_in(nh), groups)) {
     const std::string what = "unknown parameter '" + key + "'" + fdcc_bridge::did_you_mean(key);
     if (!ignore) throw ConfigError(key, what, ConfigError::kWhole);
     ROS_WARN("%s: ignoring %s", nh.getNamespace().c_str(), what.c_str());

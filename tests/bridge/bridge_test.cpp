@@ -425,6 +425,22 @@ TEST_F(Core, TheDiagnosisIsAnErrorWhileHoldingAndOkOnceTheHoldIsOver) {
   EXPECT_EQ(diagnoser.diagnose(core_.health(), 5.0).level, Level::kOk);
 }
 
+TEST_F(Core, AJointCommandedNearItsLimitIsAWarning) {
+  fdcc_bridge::Diagnoser diagnoser;
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double cmd[6];
+  core_.watch_limits(*model_, 0.05);
+  ASSERT_EQ(core_.update(0.008, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(core_.health().near_limit, -1) << "the start posture is clear of its limits";
+  // A margin wider than any joint's range: every joint is near a limit.
+  core_.watch_limits(*model_, 100.0);
+  ASSERT_EQ(core_.update(0.016, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(core_.health().near_limit, 0);
+  const fdcc_bridge::Diagnosis d = diagnoser.diagnose(core_, 1.0);
+  EXPECT_EQ(d.level, fdcc_bridge::Diagnosis::Level::kWarn);
+  EXPECT_EQ(d.summary, "joint 0 (chain order) commanded near its position limit");
+}
+
 TEST(SensorInput, AReadingRepeatedBitForBitPastTheFreezeTimeoutIsLost) {
   SensorInput s;
   s.configure(0.1, true, 0.5);

@@ -75,6 +75,9 @@ Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
     if (h.measurement_bad) raise(Level::kWarn, "a measured joint outside its limits: command held");
     if (h.sensor_stale && !h.sensor_lost) raise(Level::kWarn, "no sensor reading yet: a zero wrench");
     if (rejected > 0) raise(Level::kWarn, std::to_string(rejected) + " sensor readings refused");
+    if (h.near_limit >= 0) {
+      raise(Level::kWarn, "joint " + std::to_string(h.near_limit) + " (chain order) commanded near its position limit");
+    }
     if (overruns > 0) raise(Level::kWarn, std::to_string(overruns) + " updates took longer than their period");
     if (h.stabilizer_scale > 1.0) {
       raise(Level::kWarn, "the stabilizer raises the damping " + number(h.stabilizer_scale) + " times");
@@ -87,6 +90,7 @@ Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
                                : (h.sensor_stale ? "no reading yet" : "ok")},
       {"failed control cycles", std::to_string(h.failed_updates)},
       {"overruns", std::to_string(h.overruns)},
+      {"joint near a limit", h.near_limit >= 0 ? std::to_string(h.near_limit) : "none"},
       {"rejected joint readings", std::to_string(h.measurement_rejections)},
       {"rejected sensor readings", std::to_string(h.rejected_readings)},
       {"stabilizer damping scale", number(h.stabilizer_scale)},

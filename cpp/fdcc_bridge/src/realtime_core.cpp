@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,16 @@ void RealtimeCore::bind(fdcc::Controller* ctrl, JointOrder order, bool use_senso
   q_cmd_.assign(n, 0.0);
   qd_cmd_.assign(n, 0.0);
   fault_q_.assign(n, 0.0);
+}
+
+void RealtimeCore::watch_limits(const fdcc::Model& model, double margin) {
+  lower_.assign(model.dof(), -std::numeric_limits<double>::infinity());
+  upper_.assign(model.dof(), std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < model.dof(); ++j) {
+    const fdcc::Model::JointLimits l = model.joint_limits(j);
+    lower_[j] = l.lower + margin;
+    upper_[j] = l.upper - margin;
+  }
 }
 
 void RealtimeCore::post_target_pose(const fdcc_pose& pose) {
@@ -186,6 +197,14 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
     ctrl_->command(q_cmd_.data(), qd_cmd_.data());
   } else {
     has_command_ = true;
+    int near = -1;
+    for (std::size_t j = 0; j < lower_.size() && j < q_cmd_.size(); ++j) {
+      if (q_cmd_[j] < lower_[j] || q_cmd_[j] > upper_[j]) {
+        near = static_cast<int>(j);
+        break;
+      }
+    }
+    near_limit_.store(near, std::memory_order_relaxed);
     if (requested != tares_done_.load(std::memory_order_relaxed)) {
       // The reading just used is the new zero.
       if (ctrl_->tare() == FDCC_OK) tares_done_.store(requested, std::memory_order_release);
@@ -226,6 +245,7 @@ Health RealtimeCore::health() const noexcept {
   h.holding = holding_.load();
   h.updates = updates_.load();
   h.overruns = overruns_.load();
+  h.near_limit = near_limit_.load();
   h.stabilizer_scale = stabilizer_scale_.load();
   h.rejected_readings = sensor_.rejected();
   return h;

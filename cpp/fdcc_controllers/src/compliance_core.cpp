@@ -39,6 +39,10 @@ bool urdf_has_link(const Config& c, const std::string& link) {
 
 }  // namespace
 
+/// A joint commanded this close to a position limit (rad or m) is a WARN on
+/// /diagnostics.
+constexpr double kNearLimit = 0.05;
+
 ComplianceCore::~ComplianceCore() {
   // Stop every callback before the members they use go away.
   publish_timer_.stop();
@@ -170,6 +174,7 @@ void ComplianceCore::build_engine() {
     ROS_WARN("%s: %zu joints: the posture topic takes at most %zu", ns_.c_str(), n, kMaxPostureJoints);
   }
   core_.bind(ctrl_.get(), std::move(order), c.mode != Mode::kMotion);
+  core_.watch_limits(*model_, kNearLimit);
   live_.start(c.params);
 }
 

@@ -28,7 +28,8 @@ class Diagnoser {
   ///
   /// ERROR: holding for a lost sensor, the engine poisoned, control cycles
   /// failing. WARN: a measured joint that cannot be true, no sensor reading
-  /// yet, sensor readings refused, the stabilizer raising the damping.
+  /// yet, sensor readings refused, a joint commanded near a position limit,
+  /// an update longer than its period, the stabilizer raising the damping.
   /// OK otherwise (also while stopped).
   Diagnosis diagnose(const Health& health, double now_s);
 

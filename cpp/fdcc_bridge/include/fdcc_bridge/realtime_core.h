@@ -54,6 +54,7 @@ struct Health {
   bool holding;                          // the engine holds for a lost sensor
   std::uint64_t updates;                 // update() calls so far
   std::uint64_t overruns;                // updates that took longer than their period
+  int near_limit;                        // a joint (chain index) commanded near a position limit; -1: none
   double stabilizer_scale;               // the largest damping scale of the last update (1: untouched)
   std::uint64_t rejected_readings;       // hardware sensor readings refused
 };
@@ -69,6 +70,11 @@ class RealtimeCore {
   /// reading (false: the motion controller, a zero wrench). Not real-time
   /// safe.
   void bind(fdcc::Controller* ctrl, JointOrder order, bool use_sensor);
+
+  /// Watch the command against `model`'s position limits (the chain's,
+  /// its joint order): a joint commanded within `margin` (rad or m) of one
+  /// is in Health::near_limit. Not real-time safe.
+  void watch_limits(const fdcc::Model& model, double margin);
 
   const JointOrder& joint_order() const noexcept { return order_; }
   SensorInput& sensor() noexcept { return sensor_; }
@@ -177,6 +183,8 @@ class RealtimeCore {
   std::atomic<bool> holding_{false};
   std::atomic<std::uint64_t> updates_{0};
   std::atomic<std::uint64_t> overruns_{0};  // updates that took longer than their period
+  std::vector<double> lower_, upper_;       // watch_limits: the bands' inner edges
+  std::atomic<int> near_limit_{-1};
   std::array<std::atomic<std::uint64_t>, kUpdateTimeBuckets> update_times_{};
   std::atomic<double> stabilizer_scale_{1.0};
   std::atomic<std::uint64_t> failed_updates_{0};

@@ -399,6 +399,7 @@ TEST_F(Core, TheDiagnosisIsAnErrorWhileHoldingAndOkOnceTheHoldIsOver) {
   });
   ASSERT_NE(p99, d.values.end());
   EXPECT_GT(std::stod(p99->second), 0.0) << "ten updates timed";
+  EXPECT_LT(std::stod(p99->second), 1000.0) << "a plain update takes well under a millisecond";
   ASSERT_EQ(core_.update(0.5, q_, 0.008, cmd, nullptr), FDCC_OK);  // the sensor silent for 0.4 s
   d = diagnoser.diagnose(core_.health(), 2.0);
   EXPECT_EQ(d.level, Level::kError);
@@ -422,6 +423,7 @@ TEST_F(Core, TheDiagnosisIsAnErrorWhileHoldingAndOkOnceTheHoldIsOver) {
   d = diagnoser.diagnose(core_.health(), 4.0);
   EXPECT_EQ(d.level, Level::kError);
   EXPECT_EQ(d.summary.rfind("1 control cycles failed", 0), 0u) << d.summary;
+  EXPECT_EQ(diagnoser.diagnose(core_.health(), 4.5).level, Level::kError) << "for a second, not one tick";
   EXPECT_EQ(diagnoser.diagnose(core_.health(), 5.0).level, Level::kOk);
 }
 
@@ -477,6 +479,17 @@ TEST(SensorInput, AReadingRepeatedBitForBitPastTheFreezeTimeoutIsLost) {
     off.reading(t);
   }
   EXPECT_FALSE(off.lost());
+}
+
+TEST(SensorInput, ADisputedSensorThatNeverSpokeIsLostNotAbsent) {
+  SensorInput s;
+  s.configure(0.1, true);
+  s.collect();
+  s.reading(1.0);
+  EXPECT_TRUE(s.stale());
+  EXPECT_FALSE(s.lost()) << "not there yet";
+  s.disputed();  // two publishers from the start: a sensor is there
+  EXPECT_TRUE(s.lost());
 }
 
 TEST(SensorInput, AFrozenHardwareReadingIsLostToo) {

@@ -1,6 +1,8 @@
 #include "fdcc_bridge/diagnosis.h"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "fdcc_bridge/health_report.h"
 
@@ -9,6 +11,7 @@ namespace fdcc_bridge {
 namespace {
 
 std::string number(double x) {
+  if (std::isinf(x)) return "> 1000";
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", x);
   return text;
@@ -29,7 +32,9 @@ Diagnosis Diagnoser::diagnose(const RealtimeCore& core, double now_s) {
       for (std::size_t i = 0; i < times_.size(); ++i) {
         seen += times_[i] - window_times_[i];
         if (seen >= want) {
-          p99_us_ = static_cast<double>(i + 1) * RealtimeCore::kUpdateTimeBucketUs;
+          // The last bucket holds every longer update: no upper end.
+          p99_us_ = i + 1 == times_.size() ? std::numeric_limits<double>::infinity()
+                                           : static_cast<double>(i + 1) * RealtimeCore::kUpdateTimeBucketUs;
           break;
         }
       }
@@ -49,11 +54,19 @@ Diagnosis Diagnoser::diagnose(const Health& h, double now_s) {
     window_updates_ = h.updates;
     window_s_ = now_s;
   }
-  const std::uint64_t failed = h.failed_updates - failed_, rejected = h.rejected_readings - rejected_;
-  const std::uint64_t overruns = h.overruns - overruns_;
-  failed_ = h.failed_updates;
-  rejected_ = h.rejected_readings;
-  overruns_ = h.overruns;
+  // New events since the last call; each kind counts for a second after
+  // its last one.
+  auto seen = [&](std::uint64_t total, std::uint64_t& last, double& when, std::uint64_t& count) {
+    if (total > last) {
+      count = (now_s - when < 1.0 ? count : 0) + (total - last);
+      when = now_s;
+    }
+    last = total;
+    return now_s - when < 1.0 ? count : std::uint64_t{0};
+  };
+  const std::uint64_t failed = seen(h.failed_updates, failed_, failed_s_, failed_count_);
+  const std::uint64_t rejected = seen(h.rejected_readings, rejected_, rejected_s_, rejected_count_);
+  const std::uint64_t overruns = seen(h.overruns, overruns_, overrun_s_, overrun_count_);
   auto raise = [&](Level level, const std::string& why) {
     if (level > d.level) {
       d.level = level;

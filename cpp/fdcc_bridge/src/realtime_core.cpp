@@ -86,6 +86,7 @@ void RealtimeCore::post_params(const fdcc_params& params, const ExtraParams& ext
 
 RealtimeCore::Tare RealtimeCore::tare(double timeout_s) {
   if (!running_.load()) return Tare::kNotRunning;
+  if (sensor_.lost() || holding_.load()) return Tare::kLost;
   const std::uint32_t ticket = tare_requests_.fetch_add(1) + 1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (static_cast<std::int32_t>(tares_done_.load() - ticket) < 0) {
@@ -174,10 +175,10 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
   // A stale or frozen sensor is lost: the engine holds (and ignores the
   // reading) until it is back and a target arrives; told before this
   // cycle's targets, so that one arriving with the sensor back ends it.
-  if (use_sensor_ && sensor_.lost() != sensor_lost_) {
-    sensor_lost_ = !sensor_lost_;
-    ctrl_->set_sensor_valid(!sensor_lost_);
-  }
+  // (Kept only once the engine took it: a refused call, a poisoned engine,
+  // is made again next cycle.)
+  const bool lost = sensor_.lost();
+  if (use_sensor_ && lost != sensor_lost_ && ctrl_->set_sensor_valid(!lost) == FDCC_OK) sensor_lost_ = lost;
   take_inputs();
   const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
   order_.to_chain(q, q_.data());

@@ -103,6 +103,7 @@ void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstP
   // stale and counts as lost, until one publisher is left.
   const std::uint32_t publishers = sensor_sub_.getNumPublishers();
   if (publishers > 1) {
+    core_.sensor().disputed();
     ROS_ERROR_THROTTLE(1.0, "%s: ft_sensor_wrench has %u publishers: its readings are ignored until one is left",
                        ns_.c_str(), publishers);
     return;
@@ -177,6 +178,10 @@ bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Tr
     case fdcc_bridge::RealtimeCore::Tare::kNoCycle:
       res.success = false;
       res.message = "no control cycle within 1 s to take the reading";
+      break;
+    case fdcc_bridge::RealtimeCore::Tare::kLost:
+      res.success = false;
+      res.message = "the sensor is lost (or the controller holds): its last reading is no zero";
       break;
     case fdcc_bridge::RealtimeCore::Tare::kDone:
       res.success = true;

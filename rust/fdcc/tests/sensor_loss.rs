@@ -206,7 +206,9 @@ fn a_loss_during_a_twist_stops_it() {
     }
     cell.c.set_sensor_valid(false);
     let at_loss = cell.c.state().pose.pos;
-    // The stream goes on; while the sensor is lost it moves nothing.
+    let target_at_loss = *cell.c.target_pose();
+    // The stream goes on; while the sensor is lost it moves nothing, the
+    // target included (else it would pull once the hold is over).
     for _ in 0..250 {
         cell.c
             .set_target_twist(&[0.05, 0.0, 0.0, 0.0, 0.0, 0.0], false)
@@ -217,6 +219,30 @@ fn a_loss_during_a_twist_stops_it() {
     let travel = (state.pose.pos - at_loss).norm();
     assert!(travel < 5e-3, "{} mm on", travel * 1e3);
     assert!(state.twist.fixed_rows::<3>(0).norm() < 1e-4);
+    assert_eq!(
+        cell.c.target_pose().pos,
+        target_at_loss.pos,
+        "the twist moved the target while holding"
+    );
+}
+
+/// A tare while the sensor is lost keeps the old zero: the last good
+/// reading (a press, maybe) is no zero.
+#[test]
+fn a_tare_while_the_sensor_is_lost_keeps_the_zero() {
+    let push = [0.0, 0.0, 10.0, 0.0, 0.0, 0.0];
+    let mut c = UR10.controller(&Params::default());
+    c.update(UR10.q0, &push, PERIOD).unwrap();
+    c.set_sensor_valid(false);
+    c.tare();
+    c.set_sensor_valid(true);
+    c.set_target_pose(&c.state().pose).unwrap();
+    c.update(UR10.q0, &push, PERIOD).unwrap();
+    let sensed = c.state().sensor_wrench;
+    assert!(
+        (sensed.fixed_rows::<3>(0).norm() - 10.0).abs() < 1e-9,
+        "{sensed:?}"
+    );
 }
 
 /// While the sensor is lost, a NaN reading is no error; the same reading

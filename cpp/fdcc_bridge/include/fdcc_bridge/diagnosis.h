@@ -39,6 +39,10 @@ class Diagnoser {
 
  private:
   std::uint64_t failed_ = 0, rejected_ = 0, overruns_ = 0;
+  // When each kind of event was last seen: its level holds for a second
+  // (no flapping at the publish rate).
+  double failed_s_ = -1e300, rejected_s_ = -1e300, overrun_s_ = -1e300;
+  std::uint64_t failed_count_ = 0, rejected_count_ = 0, overrun_count_ = 0;
   std::array<std::uint64_t, RealtimeCore::kUpdateTimeBuckets> times_{}, window_times_{};
   double p99_us_ = 0.0;
   // The control rate over windows of at least a second.

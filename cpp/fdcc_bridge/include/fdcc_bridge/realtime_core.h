@@ -98,7 +98,9 @@ class RealtimeCore {
 
   /// Makes the reading of the next update the sensor's zero and waits (off
   /// the real-time thread) until an update has done so.
-  enum class Tare { kDone, kNotRunning, kNoCycle };
+  /// kLost: the sensor is lost or the controller holds; a lost sensor's
+  /// last reading is no zero to keep.
+  enum class Tare { kDone, kNotRunning, kNoCycle, kLost };
   Tare tare(double timeout_s);
 
   /// Restarts the engine at rest at q (driver order): holds still there,

@@ -65,6 +65,11 @@ class SensorInput {
     return ever_.load(std::memory_order_relaxed) && (stale() || frozen());
   }
 
+  /// A sensor is there but its readings cannot be taken (two publishers on
+  /// one topic): their absence is a loss, not a sensor not there yet. Any
+  /// thread.
+  void disputed() noexcept { ever_.store(true, std::memory_order_relaxed); }
+
   /// How many hardware readings were refused so far. Any thread.
   std::uint64_t rejected() const noexcept { return rejected_.load(std::memory_order_relaxed); }
 

@@ -532,8 +532,14 @@ impl Controller {
     }
 
     /// Stores the current sensor reading (tool weight removed) as the bias
-    /// to subtract from now on. Real-time safe.
+    /// to subtract from now on; nothing while the sensor is lost or the
+    /// controller holds (see [`Controller::set_sensor_valid`]). Real-time
+    /// safe.
     pub fn tare(&mut self) {
+        // A lost sensor's last reading is no zero to keep.
+        if !self.loss.valid() || self.loss.holding {
+            return;
+        }
         let sensor_in_c = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);
         let sensor_rot = self.pose().rot * sensor_in_c.rot;
         let gravity = sensor_rot.transpose() * Vec3::from(self.params.gravity);

@@ -21,7 +21,7 @@
 //! (pose, wrench or twist) set while the sensor is valid again: the user's
 //! targets then act as before.
 
-use super::Controller;
+use super::{Controller, wrenches};
 use crate::spatial::{Transform, Vec6};
 
 impl Controller {
@@ -39,9 +39,33 @@ impl Controller {
     /// Real-time safe.
     pub fn set_sensor_valid(&mut self, valid: bool) {
         let pose = self.pose();
-        if self.loss.set_valid(valid, pose, self.last_step.spring) {
+        let spring = self.spring_now();
+        if self.loss.set_valid(valid, pose, spring) {
             self.target.twist_left = 0.0;
         }
+    }
+
+    /// The spring wrench (compliance axes) the next step would form at the
+    /// virtual state as it is (capped, and without its part along the
+    /// target wrench with exact force control), for the hold's start: after
+    /// a reset or a re-sync it is zero, not the last step's.
+    fn spring_now(&self) -> Vec6 {
+        let p = &self.params;
+        let base = self.ws.base_in_reference();
+        let mut spring =
+            wrenches::spring(&p.stiffness, &wrenches::pose_error(base, &self.target.pose));
+        if self.features.spring_cap {
+            spring = wrenches::cap_wrench(spring, &self.cartesian.spring);
+        }
+        if p.exact_force_control {
+            let target = wrenches::target_in_compliance(
+                &self.target.wrench,
+                p.hand_frame_control,
+                &base.rot,
+            );
+            spring = wrenches::exact_force(&spring, &target);
+        }
+        spring
     }
 
     /// Whether the controller holds because of a lost sensor (see

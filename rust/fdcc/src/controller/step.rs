@@ -55,7 +55,9 @@ impl Controller {
             scale,
             &mut self.params_changed,
         );
-        if EXTRAS && self.target.moving() {
+        // Holding, a twist moves nothing (one set meanwhile acts once the
+        // hold is over).
+        if EXTRAS && self.target.moving() && !self.loss.holding {
             self.target.advance(dt);
         }
         // The base in the compliance frame: `rt` is R^T for the compliance

@@ -67,6 +67,8 @@ impl Controller {
             self.stabilize(q_measured, period);
         }
         self.begin_steps(q_measured);
+        // The hold's state, to go back to if the steps fail.
+        let hold_before = self.loss.holding.then_some(self.loss);
         for _ in 0..steps {
             // The posture spring, the Cartesian limits and the hold in a
             // step of their own: the plain one pays not one branch for them.
@@ -80,6 +82,9 @@ impl Controller {
         // The positions are enough: step 8 makes q non-finite whenever qd
         // is (q + v dt): its limits compare, and let NaN through.
         if !all_finite(&self.joints.q) {
+            if let Some(loss) = hold_before {
+                self.loss = loss;
+            }
             self.joints.restore();
             self.pd.clear();
             self.refresh_kinematics();

@@ -61,7 +61,7 @@ const std::vector<double>& KeyValues::numbers(const std::string& path) const { r
 std::vector<std::string> KeyValues::unused_in(uint32_t mode) const {
   std::vector<std::string> unused;
   for (const auto& [path, value] : values_) {
-    if (given(path) && !(value.scope & mode)) unused.push_back(path);
+    if (value.given && !(value.scope & mode)) unused.push_back(path);
   }
   return unused;
 }
@@ -86,7 +86,7 @@ KeyValues read_keys(const ParamGetter& get, uint32_t adapter) {
       out.values_.emplace(key.path, std::move(value));
       continue;
     }
-    out.given_.emplace(key.path, true);
+    value.given = true;
     switch (key.kind) {
       case FDCC_PARAM_NUMBER:
         if (v.kind != Kind::kNumber) throw ParamError(key.path, "must be a number");

@@ -94,9 +94,9 @@ std::vector<std::string> names_in(const ros::NodeHandle& nh) {
 /// The children of every group of the configuration must be known ones
 /// (typos are errors), and a group must be a mapping; unknown top-level
 /// names are check_unknown's.
-void check_groups(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups) {
+void check_groups(const std::vector<std::string>& names, const std::map<std::string, std::set<std::string>>& groups) {
   try {
-    fdcc_bridge::check_names(names_in(nh), groups);
+    fdcc_bridge::check_names(names, groups);
   } catch (const fdcc_bridge::ParamError& e) {
     throw ConfigError(e.path(), e.what());
   }
@@ -121,9 +121,9 @@ void read_tcp_offset(const fdcc_bridge::KeyValues& keys, Config& c) {
 /// The names in the namespace that nothing reads: an error naming the
 /// nearest known path, or with ignore_unknown_parameters a warning (a
 /// namespace shared with other tools).
-void check_unknown(const ros::NodeHandle& nh, const std::map<std::string, std::set<std::string>>& groups,
-                   bool ignore) {
-  for (const std::string& key : fdcc_bridge::unknown_names(names_in(nh), groups)) {
+void check_unknown(const ros::NodeHandle& nh, const std::vector<std::string>& names,
+                   const std::map<std::string, std::set<std::string>>& groups, bool ignore) {
+  for (const std::string& key : fdcc_bridge::unknown_names(names, groups)) {
     const std::string what = "unknown parameter '" + key + "'" + fdcc_bridge::did_you_mean(key);
     if (!ignore) throw ConfigError(key, what, ConfigError::kWhole);
     ROS_WARN("%s: ignoring %s", nh.getNamespace().c_str(), what.c_str());
@@ -188,7 +188,8 @@ Config read_config(const ros::NodeHandle& nh, uint32_t adapter, Mode mode) {
   Config c;
   c.params = fdcc_params_default();
   const auto groups = fdcc_bridge::groups_of(fdcc_bridge::known_paths(adapter));
-  check_groups(nh, groups);
+  const std::vector<std::string> names = names_in(nh);
+  check_groups(names, groups);
   try {
     c.keys = fdcc_bridge::read_keys([&](const std::string& key) { return ros_value(nh, key); }, adapter);
   } catch (const fdcc_bridge::ParamError& e) {
@@ -216,7 +217,7 @@ Config read_config(const ros::NodeHandle& nh, uint32_t adapter, Mode mode) {
   if (c.mode == Mode::kForce && fdcc_params_force_control(&c.params) != FDCC_OK) {
     throw ConfigError(last_error_parameter(), fdcc_last_error());
   }
-  check_unknown(nh, groups, c.keys.flag("ignore_unknown_parameters"));
+  check_unknown(nh, names, groups, c.keys.flag("ignore_unknown_parameters"));
   return c;
 }
 

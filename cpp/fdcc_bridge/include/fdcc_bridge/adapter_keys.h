@@ -19,7 +19,7 @@ namespace fdcc_bridge {
 class KeyValues {
  public:
   /// Whether the key was given.
-  bool given(const std::string& path) const { return given_.count(path) != 0; }
+  bool given(const std::string& path) const { return at(path).given; }
   /// A number key's value (its default when not given; NaN when it has
   /// none).
   double number(const std::string& path) const;
@@ -43,10 +43,10 @@ class KeyValues {
     std::vector<std::string> texts;
     std::vector<double> numbers;
     uint32_t scope = 0;
+    bool given = false;
   };
   const Value& at(const std::string& path) const;
   std::map<std::string, Value> values_;
-  std::map<std::string, bool> given_;
 };
 
 /// Reads every adapter key through `get` for `adapter`

@@ -51,18 +51,11 @@ impl Controller {
     /// a reset or a re-sync it is zero, not the last step's.
     fn spring_now(&self) -> Vec6 {
         let p = &self.params;
-        let base = self.ws.base_in_reference();
-        let mut spring =
-            wrenches::spring(&p.stiffness, &wrenches::pose_error(base, &self.target.pose));
-        if self.features.spring_cap {
-            spring = wrenches::cap_wrench(spring, &self.cartesian.spring);
-        }
+        let mut spring = self.spring_to(&self.target.pose, true);
         if p.exact_force_control {
-            let target = wrenches::target_in_compliance(
-                &self.target.wrench,
-                p.hand_frame_control,
-                &base.rot,
-            );
+            let rt = &self.ws.base_in_reference().rot;
+            let target =
+                wrenches::target_in_compliance(&self.target.wrench, p.hand_frame_control, rt);
             spring = wrenches::exact_force(&spring, &target);
         }
         spring

@@ -13,7 +13,7 @@ use super::state::StepRecord;
 use super::walls::Solved;
 use super::wrenches;
 use super::{Controller, VirtualJoints};
-use crate::spatial::{Vec3, Vec6, ang, join, lin};
+use crate::spatial::{Transform, Vec3, Vec6, ang, join, lin};
 
 /// The wrenches of stages 2 to 5, compliance axes.
 struct Wrenches {
@@ -108,11 +108,7 @@ impl Controller {
         let rt = &base.rot;
         // 2. Impedance: spring (eq. 2) and the explicit part of the damper
         // (eq. 3).
-        let mut spring =
-            wrenches::spring(&p.stiffness, &wrenches::pose_error(base, &self.target.pose));
-        if EXTRAS && self.features.spring_cap {
-            spring = wrenches::cap_wrench(spring, &self.cartesian.spring);
-        }
+        let mut spring = self.spring_to(&self.target.pose, EXTRAS);
         let damper_explicit = wrenches::damper_explicit(&self.consts.damping, twist_c);
         // 3. Admittance.
         let sensor = if formed {
@@ -137,6 +133,20 @@ impl Controller {
         }
     }
 
+    /// The spring wrench (eq. 2) towards `target` at the kinematics in `ws`,
+    /// compliance axes; capped (`limits/spring_*`) where `capped` (a step
+    /// that may apply the optional features).
+    #[inline]
+    pub(super) fn spring_to(&self, target: &Transform, capped: bool) -> Vec6 {
+        let error = wrenches::pose_error(self.ws.base_in_reference(), target);
+        let spring = wrenches::spring(&self.params.stiffness, &error);
+        if capped && self.features.spring_cap {
+            wrenches::cap_wrench(spring, &self.cartesian.spring)
+        } else {
+            spring
+        }
+    }
+
     /// Stages 2 to 5 while holding after a lost sensor (`sensor_loss.rs`):
     /// the sensor's last good wrench, the target wrench and the spring's
     /// pull at the loss, faded together; once they are gone the spring to
@@ -147,13 +157,7 @@ impl Controller {
         let spring = if fade > 0.0 {
             self.loss.spring * fade
         } else {
-            let error = wrenches::pose_error(self.ws.base_in_reference(), &self.loss.pose);
-            let spring = wrenches::spring(&self.params.stiffness, &error);
-            if self.features.spring_cap {
-                wrenches::cap_wrench(spring, &self.cartesian.spring)
-            } else {
-                spring
-            }
+            self.spring_to(&self.loss.pose, true)
         };
         Wrenches {
             spring,

@@ -764,7 +764,8 @@ TEST(Diagnostics, ALostSensorIsAnErrorUntilItIsBackAndATargetArrives) {
   ASSERT_TRUE(cell.init()) << g_log->all();
   std::mutex m;
   int level = -1;
-  std::string message, rate;
+  std::string message;
+  double rate = 0.0;  // the highest control rate reported (after the run, none is)
   ros::Subscriber diagnostics = cell.nh().subscribe<diagnostic_msgs::DiagnosticArray>(
       "/diagnostics", 20, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
         for (const auto& s : msg->status) {
@@ -773,7 +774,7 @@ TEST(Diagnostics, ALostSensorIsAnErrorUntilItIsBackAndATargetArrives) {
           level = s.level;
           message = s.message;
           for (const auto& kv : s.values) {
-            if (kv.key == "control rate (Hz)") rate = kv.value;
+            if (kv.key == "control rate (Hz)") rate = std::max(rate, std::stod(kv.value));
           }
         }
       });
@@ -794,7 +795,7 @@ TEST(Diagnostics, ALostSensorIsAnErrorUntilItIsBackAndATargetArrives) {
   EXPECT_TRUE(wait_for([&] { return seen(diagnostic_msgs::DiagnosticStatus::OK); }, 2.0)) << message;
   {
     std::lock_guard<std::mutex> lock(m);
-    EXPECT_NEAR(std::stod(rate.empty() ? "0" : rate), 125.0, 15.0) << "the control rate it reports";
+    EXPECT_NEAR(rate, 125.0, 15.0) << "the control rate it reports";
   }
   cell.run(1.0);  // the sensor silent
   EXPECT_TRUE(wait_for([&] { return seen(diagnostic_msgs::DiagnosticStatus::ERROR); }, 0.5)) << message;

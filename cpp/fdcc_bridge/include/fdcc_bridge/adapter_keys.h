@@ -18,8 +18,11 @@ namespace fdcc_bridge {
 /// defaults where a key is not given.
 class KeyValues {
  public:
-  /// Whether the key was given.
-  bool given(const std::string& path) const { return at(path).given; }
+  /// Whether the key was given (false for a key the adapter does not read).
+  bool given(const std::string& path) const {
+    const auto v = values_.find(path);
+    return v != values_.end() && v->second.given;
+  }
   /// A number key's value (its default when not given; NaN when it has
   /// none).
   double number(const std::string& path) const;

@@ -99,8 +99,9 @@ class Params:
     def __init__(self, values: Optional[Mapping[str, float]] = None) -> None:
         """The defaults, then ``values`` by path."""
     @staticmethod
-    def from_yaml(path_or_text: Union[str, PathLike]) -> "Params":
-        """The ROS controllers' YAML (a file or its text)."""
+    def from_yaml(path_or_text: Union[str, PathLike], controller: Optional[str] = None) -> "Params":
+        """The ROS controllers' YAML (a file or its text); controller names
+        the namespace to read in a file of several."""
     @staticmethod
     def paths() -> List[str]:
         """Every path of the table."""

@@ -142,7 +142,7 @@ my_fdcc:
 """
 
 
-def test_params_from_the_ros_yaml(tmp_path):
+def test_params_from_the_ros_yaml(tmp_path, root):
     p = fdcc.Params.from_yaml(YAML)
     assert p["stiffness/trans_z"] == 400.0 and p["solver/error_scale"] == 0.5
     assert p.links == {"base": "base_link", "tip": "tcp", "compliance": "tcp", "sensor": "sensor_link"}
@@ -159,6 +159,16 @@ def test_params_from_the_ros_yaml(tmp_path):
         fdcc.Params.from_yaml(str(tmp_path / "missing.yaml"))
     with pytest.raises(fdcc.InvalidParamError, match="no such file"):
         fdcc.Params.from_yaml(tmp_path / "missing.txt")
+    # A file of several controllers: one is named, or the error lists them.
+    shipped = root / "cpp" / "fdcc_controllers" / "config" / "ur10_controllers.yaml"
+    with pytest.raises(fdcc.InvalidParamError, match="cartesian_compliance_controller, cartesian_motion_controller"):
+        fdcc.Params.from_yaml(shipped)
+    motion = fdcc.Params.from_yaml(shipped, controller="cartesian_motion_controller")
+    compliance = fdcc.Params.from_yaml(shipped, controller="cartesian_compliance_controller")
+    assert motion.links["sensor"] is None and compliance.links["sensor"] == "sensor_link"
+    assert compliance["limits/linear_velocity"] == 0.1
+    with pytest.raises(fdcc.InvalidParamError, match="no controller `nope`"):
+        fdcc.Params.from_yaml(shipped, controller="nope")
     # The controller takes the YAML's links when none are given.
     urdf, base, tip, _, q0 = arm("ur10")
     c = fdcc.Controller(fdcc.Model.from_urdf(urdf, base=base, tip=tip), params=p)

@@ -156,17 +156,61 @@ fn read(v: &Value, p: &mut Params, links: &mut Links) -> Result<(), String> {
 }
 
 /// Parses the YAML text into parameters (starting from the defaults) and
-/// links; every unknown key is an error that names it.
+/// links; every unknown key is an error that names it. A file of several
+/// controller namespaces needs [`parse_controller`] and a name.
 pub fn parse(yaml: &str) -> Result<(Params, Links), String> {
+    parse_controller(yaml, None)
+}
+
+/// The controller namespaces of a file (top-level mappings with `type`, as
+/// `rosparam load` puts them under the controller manager), by name.
+fn controllers(root: &Value) -> Vec<(&str, &Value)> {
+    let Value::Mapping(m) = root else {
+        return Vec::new();
+    };
+    m.iter()
+        .filter(|(_, v)| v.get("type").is_some())
+        .filter_map(|(k, v)| Some((k.as_str()?, v)))
+        .collect()
+}
+
+/// [`parse`] for one controller of the file: `controller` names its
+/// namespace. Without a name the file must hold its parameters at the top
+/// level or one controller namespace; with several the error lists them.
+pub fn parse_controller(yaml: &str, controller: Option<&str>) -> Result<(Params, Links), String> {
     let root: Value = serde_norway::from_str(yaml).map_err(|e| format!("not valid YAML: {e}"))?;
-    let mut node = &root;
-    // A single controller namespace: `my_controller: {type: ..., ...}`.
-    if let Value::Mapping(m) = &root
-        && m.len() == 1
-        && let Some((_, inner)) = m.iter().next()
-        && inner.get("type").is_some()
+    let found = controllers(&root);
+    let names = || found.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ");
+    let node = match (controller, found.as_slice()) {
+        (Some(name), _) => found
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, v)| *v)
+            .ok_or_else(|| {
+                if found.is_empty() {
+                    format!("no controller `{name}`: the file holds no controller namespace (a mapping with `type`)")
+                } else {
+                    format!("no controller `{name}` in the file; it holds {}", names())
+                }
+            })?,
+        // One namespace and nothing beside it; otherwise the top level is
+        // read (and an unknown key there is named).
+        (None, [(_, only)]) if root.as_mapping().is_some_and(|m| m.len() == 1) => *only,
+        (None, [] | [_]) => &root,
+        (None, _) => {
+            return Err(format!(
+                "the file holds several controllers ({}): name one (--controller NAME, or controller= in Python)",
+                names()
+            ));
+        }
+    };
+    if let Some(kind) = node.get("type").and_then(Value::as_str)
+        && !kind.starts_with("fdcc_controllers/")
     {
-        node = inner;
+        return Err(format!(
+            "`{}` is a {kind}, not an FDCC controller (an FZI one converts with `fdcc migrate-fzi`)",
+            controller.unwrap_or("the controller")
+        ));
     }
     let mut p = Params::default();
     let mut links = Links::default();

@@ -52,6 +52,10 @@ struct RunArgs {
     /// Parameters as a YAML file with the ROS controllers' names.
     #[arg(long)]
     params: Option<PathBuf>,
+    /// The controller of --params to take, for a file of several controller
+    /// namespaces (such as the shipped ur10_controllers.yaml).
+    #[arg(long, requires = "params")]
+    controller: Option<String>,
     #[command(flatten)]
     robot: RobotArgs,
     /// Force-torque sensor link of --robot (default: the tip).
@@ -303,22 +307,21 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
 
 /// The `--params` YAML (the defaults without one): the parameters, the
 /// links it names, and its text.
-fn read_params(
-    path: Option<&std::path::Path>,
-) -> Result<(fdcc::Params, config::Links, Option<String>), String> {
-    let Some(p) = path else {
+fn read_params(args: &RunArgs) -> Result<(fdcc::Params, config::Links, Option<String>), String> {
+    let Some(p) = args.params.as_deref() else {
         return Ok((fdcc::Params::default(), config::Links::default(), None));
     };
     let text =
         std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-    let (params, links) = config::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?;
+    let (params, links) = config::parse_controller(&text, args.controller.as_deref())
+        .map_err(|e| format!("{}: {e}", p.display()))?;
     Ok((params, links, Some(text)))
 }
 
 /// `fdcc stability`: the maps, their CSV files and figures, the counts.
 #[allow(clippy::print_stdout)]
 fn stability(args: &RunArgs, quick: bool) -> Result<bool, String> {
-    let (params, links, yaml) = read_params(args.params.as_deref())?;
+    let (params, links, yaml) = read_params(args)?;
     let robot = custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)?
         .unwrap_or_else(robots::ur10_tool_down);
     let started = std::time::Instant::now();
@@ -339,7 +342,7 @@ fn stability(args: &RunArgs, quick: bool) -> Result<bool, String> {
 /// `fdcc tune`: the axes' linear models as a table.
 #[allow(clippy::print_stdout)]
 fn tune(args: &RunArgs) -> Result<bool, String> {
-    let (params, links, _) = read_params(args.params.as_deref())?;
+    let (params, links, _) = read_params(args)?;
     let robot = custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)?
         .unwrap_or_else(robots::ur10_tool_down);
     let model = robot.model().map_err(|e| e.to_string())?;
@@ -388,7 +391,7 @@ fn params_table(update_docs: bool) -> Result<(), String> {
 /// The experiments `which` with the options `args`; whether all passed.
 #[allow(clippy::print_stdout)]
 fn run_experiments(which: &[Experiment], args: &RunArgs) -> Result<bool, String> {
-    let (params, links, _) = read_params(args.params.as_deref())?;
+    let (params, links, _) = read_params(args)?;
     let robots = match custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)? {
         Some(r) => vec![r],
         None => robots::all(),

@@ -21,28 +21,34 @@ fn top() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// Each controller namespace of a file (a mapping with `type`), or the file
-/// itself (a nodelet's private namespace), as YAML text.
-fn namespaces(text: &str) -> Vec<(String, String)> {
+/// The controller namespaces of a file (mappings with `type`), by name;
+/// none for a nodelet's file (its private namespace).
+fn controller_names(text: &str) -> Vec<String> {
     let root: Value = serde_norway::from_str(text).unwrap();
     let Value::Mapping(m) = &root else {
         panic!("a YAML mapping")
     };
-    let controllers: Vec<(String, String)> = m
-        .iter()
+    m.iter()
         .filter(|(_, v)| v.get("type").is_some())
-        .map(|(k, v)| {
-            (
-                k.as_str().unwrap().to_owned(),
-                serde_norway::to_string(v).unwrap(),
-            )
-        })
-        .collect();
-    if controllers.is_empty() {
-        vec![("(top level)".to_owned(), text.to_owned())]
-    } else {
-        controllers
+        .map(|(k, _)| k.as_str().unwrap().to_owned())
+        .collect()
+}
+
+/// Each controller of a file read by name, as `fdcc tune --controller`
+/// and `Params.from_yaml(controller=)` read it, or the file itself.
+fn namespaces(text: &str) -> Vec<(String, (fdcc::Params, config::Links))> {
+    let names = controller_names(text);
+    if names.is_empty() {
+        return vec![("(top level)".to_owned(), config::parse(text).unwrap())];
     }
+    names
+        .into_iter()
+        .map(|n| {
+            let read =
+                config::parse_controller(text, Some(&n)).unwrap_or_else(|e| panic!("{n}: {e}"));
+            (n, read)
+        })
+        .collect()
 }
 
 #[test]
@@ -55,9 +61,7 @@ fn every_shipped_configuration_starts_with_the_first_run_caps() {
             continue;
         }
         let text = std::fs::read_to_string(&path).unwrap();
-        for (ns, yaml) in namespaces(&text) {
-            let (p, _) =
-                config::parse(&yaml).unwrap_or_else(|e| panic!("{} {ns}: {e}", path.display()));
+        for (ns, (p, _)) in namespaces(&text) {
             for (key, cap) in FIRST_RUN {
                 let v = p.get(key).unwrap();
                 assert!(
@@ -85,4 +89,53 @@ fn the_readme_advises_the_same_caps() {
     for (key, cap) in FIRST_RUN {
         assert_eq!(p.get(key).unwrap(), cap, "{key} in the README: {line}");
     }
+}
+
+/// A file of several controllers needs a name; the errors say which exist.
+#[test]
+fn a_multi_controller_file_is_read_one_controller_at_a_time() {
+    let path = top().join("cpp/fdcc_controllers/config/ur10_controllers.yaml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let e = config::parse(&text).unwrap_err();
+    assert!(
+        e.contains("several controllers (cartesian_compliance_controller, cartesian_motion_controller, cartesian_force_controller)"),
+        "{e}"
+    );
+    let e = config::parse_controller(&text, Some("cartesian_complance_controller")).unwrap_err();
+    assert!(
+        e.contains("no controller `cartesian_complance_controller`"),
+        "{e}"
+    );
+    let (motion, links) =
+        config::parse_controller(&text, Some("cartesian_motion_controller")).unwrap();
+    assert_eq!((links.tip.as_deref(), links.sensor), (Some("tcp"), None));
+    assert_eq!(motion.get("limits/linear_velocity").unwrap(), 0.1);
+    let other = "joint_state_controller: {type: joint_state_controller/JointStateController, publish_rate: 50}\n";
+    let e = config::parse_controller(other, Some("joint_state_controller")).unwrap_err();
+    assert!(e.contains("not an FDCC controller"), "{e}");
+}
+
+/// `fdcc tune --params FILE --controller NAME` on the shipped file.
+#[test]
+fn fdcc_tune_takes_one_controller_of_the_shipped_file() {
+    let path = top().join("cpp/fdcc_controllers/config/ur10_controllers.yaml");
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_fdcc"))
+            .arg("tune")
+            .arg("--params")
+            .arg(&path)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let named = run(&["--controller", "cartesian_compliance_controller"]);
+    assert!(
+        named.status.success(),
+        "{}",
+        String::from_utf8_lossy(&named.stderr)
+    );
+    assert!(String::from_utf8_lossy(&named.stdout).contains("| trans_x |"));
+    let unnamed = run(&[]);
+    assert!(!unnamed.status.success());
+    assert!(String::from_utf8_lossy(&unnamed.stderr).contains("several controllers"));
 }

@@ -69,11 +69,13 @@ impl Params {
 
     /// Parameters from a YAML file's path or from YAML text: the ROS
     /// controllers' names (the FZI `cartesian_controllers` names plus the
-    /// FDCC additions), at the top level or inside one controller namespace.
-    /// Unknown keys and values out of range raise `InvalidParamError`
-    /// naming them.
+    /// FDCC additions), at the top level or inside one controller namespace;
+    /// `controller` names the namespace to read in a file of several (the
+    /// shipped `ur10_controllers.yaml`). Unknown keys and values out of range
+    /// raise `InvalidParamError` naming them.
     #[staticmethod]
-    fn from_yaml(path_or_text: &Bound<'_, PyAny>) -> PyResult<Self> {
+    #[pyo3(signature = (path_or_text, controller = None))]
+    fn from_yaml(path_or_text: &Bound<'_, PyAny>, controller: Option<&str>) -> PyResult<Self> {
         // A str is a path if a file is there, or if it reads like one (one
         // line ending in .yaml or .yml: a typo in a path is then "no such
         // file", not a YAML error about its text); other str are YAML.
@@ -95,7 +97,8 @@ impl Params {
             (_, Some(text)) => text,
             _ => path_or_text.extract::<String>()?,
         };
-        let (inner, links) = config::parse(&text).map_err(InvalidParamError::new_err)?;
+        let (inner, links) =
+            config::parse_controller(&text, controller).map_err(InvalidParamError::new_err)?;
         Ok(Self { inner, links })
     }
 

@@ -35,7 +35,7 @@ foreach(_t controllers nodelet)
       "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}" "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
       "ROSCONSOLE_FORMAT=[\${severity}] [\${node}]: \${message}"
       "FDCC_MEASURED_DIR=${PROJECT_BINARY_DIR}/measured"
-      rostest ${_stage}/fdcc_ros_tests/${_t}.test)
+      sh ${CMAKE_CURRENT_SOURCE_DIR}/rostest.sh ${_stage}/fdcc_ros_tests/${_t}.test)
   set_tests_properties(ros_${_t} PROPERTIES RUN_SERIAL ON TIMEOUT 600)
 endforeach()
 

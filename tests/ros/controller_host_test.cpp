@@ -1525,6 +1525,9 @@ TEST(Faults, AJointOutOfItsLimitsAtStartWritesNoCommandUntilItIsSane) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "controller_host_test");
+  // A hang shows its stacks before rostest's time limit (400 s; the run
+  // takes two to three minutes).
+  HangWatch watch(360.0, {});
   ros::AsyncSpinner spinner(2);
   spinner.start();
   LogCapture log;

@@ -688,6 +688,9 @@ TEST(Nodelet, PublishRateStillSetsTheTimersRateWithAWarning) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "nodelet_test");
+  // A hang shows its stacks (this test's, the manager's) before rostest's
+  // time limit (300 s; the run takes about a minute).
+  HangWatch watch(240.0, {"__name:=fdcc_manager"});
   ros::AsyncSpinner spinner(2);
   spinner.start();
   int result = 1;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +22,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 namespace fdcc_test {
 
@@ -137,5 +140,55 @@ inline bool wait_for(const std::function<bool()>& pred, double timeout_s) {
   }
   return pred();
 }
+
+/// A hang made visible: if the test program is still running after
+/// `seconds` (below rostest's time limit), every thread's stack of this
+/// process and of each process whose command line contains one of
+/// `others` is printed (gdb), and the program ends with status 3. rostest
+/// keeps a test's output in ROS_HOME's log; tests/ros/rostest.sh prints it
+/// when the test fails.
+class HangWatch {
+ public:
+  HangWatch(double seconds, std::vector<std::string> others)
+      : others_(std::move(others)), thread_([this, seconds] {
+          std::unique_lock<std::mutex> lock(mutex_);
+          if (done_cv_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return done_; })) return;
+          std::fprintf(stderr, "\n*** still running after %g s: the stacks of this test and its peers ***\n", seconds);
+          std::fflush(stderr);
+          dump("self", getpid());
+          for (const std::string& o : others_) {
+            // "[x]yz" matches "xyz" but not the shell that runs pgrep with it.
+            const std::string pattern = "[" + o.substr(0, 1) + "]" + o.substr(1);
+            FILE* p = popen(("pgrep -f -- '" + pattern + "'").c_str(), "r");
+            int pid = 0;
+            while (p != nullptr && std::fscanf(p, "%d", &pid) == 1) dump(o, pid);
+            if (p != nullptr) pclose(p);
+          }
+          std::fflush(stdout);
+          std::_Exit(3);
+        }) {}
+  ~HangWatch() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    done_cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  static void dump(const std::string& what, int pid) {
+    std::fprintf(stderr, "\n*** %s (pid %d) ***\n", what.c_str(), pid);
+    std::fflush(stderr);
+    const std::string cmd = "gdb -batch -p " + std::to_string(pid) + " -ex 'thread apply all bt' 1>&2 2>/dev/null";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "(gdb failed)\n");
+  }
+
+  std::vector<std::string> others_;
+  std::mutex mutex_;
+  std::condition_variable done_cv_;
+  bool done_ = false;
+  std::thread thread_;
+};
 
 }  // namespace fdcc_test

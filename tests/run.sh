@@ -44,7 +44,9 @@ APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   # the RViz demo and its headless test (screenshots compared with PIL)
   libinteractive-markers-dev libvisualization-msgs-dev ros-robot-state-publisher rviz xvfb xauth libgl1-mesa-dri imagemagick
   python3-rospy python3-tf2-ros python3-visualization-msgs python3-geometry-msgs python3-std-srvs python3-pil
-  python3-rostopic python3-rosservice)
+  python3-rostopic python3-rosservice
+  # the rospy node of docs/python.md (tests/python/rospy_node.py)
+  python3-sensor-msgs)
 CBINDGEN_VERSION=0.29
 
 missing=()

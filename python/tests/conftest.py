@@ -1,9 +1,17 @@
+import os
 import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+
+# The MuJoCo experiments need MuJoCo 3.3 or newer, which needs Python 3.9:
+# on Python 3.8 (ROS Noetic's) the module is tested without them, and only
+# when asked to (FDCC_WITHOUT_MUJOCO=1); elsewhere a missing MuJoCo fails.
+MUJOCO_TESTS = ["test_contact_grid.py", "test_mujoco.py", "test_sensor_loss.py"]
+if os.environ.get("FDCC_WITHOUT_MUJOCO") == "1":
+    collect_ignore = MUJOCO_TESTS
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(ROOT / "python" / "examples"))
 

@@ -4,7 +4,8 @@
 # outside the manylinux set; the import's cost with python -X importtime),
 # installs it in a fresh virtual environment and runs the pytest suite
 # (python/tests: the bit identity with the C ABI, bad input, the no-jump
-# rule, the MuJoCo experiments); then the README's set-up command (pip
+# rule, the MuJoCo experiments), and on Python 3.8 (without MuJoCo); the
+# rospy node of docs/python.md; then the README's set-up command (pip
 # install ./python in a fresh venv) and its example as written; last the
 # call cost against the C ABI's, same run, into BUILD/measured/.
 #
@@ -42,7 +43,10 @@ fi
 
 "$PY" -m venv "$WORK/test-venv"
 V="$WORK/test-venv/bin"
-"$V/pip" install -q --disable-pip-version-check "$wheel" pytest mujoco matplotlib
+# MuJoCo pinned: the contact grid's verdicts are physics, and they move
+# between MuJoCo's versions (3.3.0 settles one stiff-servo cell slower with
+# the stabilizer than without; docs/python.md).
+"$V/pip" install -q --disable-pip-version-check "$wheel" pytest mujoco==4.2.0 matplotlib
 # The import's cost (microseconds, cumulative, of the package itself).
 (cd "$WORK" && test-venv/bin/python -X importtime -c "import fdcc" 2> importtime.txt)
 awk -F'|' '/ fdcc$/ {gsub(/ /, "", $2); print "python: import fdcc takes " $2 " us (python -X importtime, cumulative)"}' \
@@ -50,6 +54,26 @@ awk -F'|' '/ fdcc$/ {gsub(/ /, "", $2); print "python: import fdcc takes " $2 " 
 # From outside the source tree: the installed wheel is what is tested.
 (cd "$WORK" && FDCC_LIBRARY="$BUILD/libfdcc.so" FDCC_MUJOCO_REPORT="$PWD/mujoco-report" \
   test-venv/bin/pytest -q -p no:cacheprovider ../../python/tests)
+
+# Python 3.8 (ROS Noetic's, from pyenv): the same wheel (abi3 from 3.8)
+# and its tests but the MuJoCo experiments (MuJoCo 3.3 needs Python 3.9).
+PY38=$(ls -d "${PYENV_ROOT:-$HOME/.pyenv}"/versions/3.8.*/bin/python3.8 2>/dev/null | sort -V | tail -n 1)
+if [ ! -x "$PY38" ]; then
+  echo "python: no Python 3.8 under pyenv (${PYENV_ROOT:-$HOME/.pyenv}/versions)" >&2
+  exit 1
+fi
+"$PY38" -m venv "$WORK/py38-venv"
+"$WORK/py38-venv/bin/pip" install -q --disable-pip-version-check "$wheel" pytest
+echo "python: testing on $("$WORK/py38-venv/bin/python" --version)"
+(cd "$WORK" && FDCC_LIBRARY="$BUILD/libfdcc.so" FDCC_WITHOUT_MUJOCO=1 \
+  py38-venv/bin/pytest -q -p no:cacheprovider ../../python/tests)
+
+# docs/python.md's rospy node as written, with Debian's rospy (a venv with
+# the system's packages and the wheel), a roscore and a simulated arm.
+"$PY" -m venv --system-site-packages "$WORK/ros-venv"
+"$WORK/ros-venv/bin/pip" install -q --disable-pip-version-check "$wheel"
+PATH="/usr/bin:$PATH" ROS_HOME="$PWD/$WORK/ros_home" "$WORK/ros-venv/bin/python" tests/python/rospy_node.py \
+  docs/python.md robots/ur10.urdf
 
 # The README: one command installs it in a fresh venv; its example runs.
 "$PY" -m venv "$WORK/readme-venv"

@@ -13,7 +13,7 @@ use crate::errors::{InvalidParamError, OrRaise, UnknownParamError};
 /// or 1.0; `Params.paths()` lists every path, `Params.info(path)` its unit,
 /// range and meaning. A value out of range raises `InvalidParamError`, an
 /// unknown path `UnknownParamError`.
-#[pyclass(module = "fdcc")]
+#[pyclass(module = "fdcc", skip_from_py_object)]
 #[derive(Clone)]
 pub struct Params {
     pub(crate) inner: fdcc::Params,

@@ -11,6 +11,13 @@ fdcc_sanitize(capi_contract_test)
 add_test(NAME capi_contract COMMAND capi_contract_test)
 
 # The no-jump rule over random C ABI call sequences (200,000 calls).
+add_executable(capi_tool_identification_test capi/tool_identification_test.cpp)
+set_target_properties(capi_tool_identification_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(capi_tool_identification_test PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(capi_tool_identification_test PRIVATE fdcc::fdcc_static GTest::gtest_main)
+fdcc_sanitize(capi_tool_identification_test)
+add_test(NAME capi_tool_identification COMMAND capi_tool_identification_test)
+
 add_executable(capi_no_jump_test capi/no_jump_test.cpp)
 set_target_properties(capi_no_jump_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(capi_no_jump_test PRIVATE -Wall -Wextra -Werror)

@@ -33,7 +33,10 @@
  * `fdcc_params_set`/`get`, `fdcc_controller_set_param`/`get_param`,
  * `fdcc_last_error_parameter`, `FDCC_ERR_UNKNOWN_PARAM`), the links of a
  * configuration (`fdcc_model_from_urdf_with_links`,
- * `fdcc_model_rigidly_attached`, `fdcc_last_error_link`).
+ * `fdcc_model_rigidly_attached`, `fdcc_last_error_link`), the adapter
+ * keys (`fdcc_adapter_key_*`, `fdcc_param_nearest`), the sensor's loss
+ * (`fdcc_controller_set_sensor_valid`, `fdcc_controller_holding`), tool
+ * identification (`fdcc_identify_tool`, `FDCC_ERR_POSES`).
  */
 #define FDCC_ABI_VERSION 3
 
@@ -457,6 +460,41 @@ typedef struct {
 } fdcc_param_info;
 
 /**
+ * What `fdcc_identify_tool` found.
+ */
+typedef struct {
+  /**
+   * kg: `tool/mass`.
+   */
+  double mass;
+  /**
+   * m, the centre of mass in the sensor frame: `tool/com_*`.
+   */
+  double com[3];
+  /**
+   * N, the sensor's force offset.
+   */
+  double force_bias[3];
+  /**
+   * N m, the sensor's torque offset.
+   */
+  double torque_bias[3];
+  /**
+   * N, RMS over the readings of the force residual's norm.
+   */
+  double residual_force;
+  /**
+   * N m, RMS over the readings of the torque residual's norm.
+   */
+  double residual_torque;
+  /**
+   * Of the orientations (1 is ideal; large = too alike; refused above
+   * 1000).
+   */
+  double condition;
+} fdcc_tool_estimate;
+
+/**
  * Success.
  */
 #define FDCC_OK 0
@@ -552,6 +590,13 @@ typedef struct {
  * `fdcc_params_set`/`get`, has no field in `fdcc_params`).
  */
 #define FDCC_ERR_UNKNOWN_PARAM 17
+
+/**
+ * `fdcc_identify_tool`: too few orientations (3 at least), orientations
+ * too alike to tell the tool from the sensor's offsets, or a fit that
+ * cannot be true (a negative mass).
+ */
+#define FDCC_ERR_POSES 18
 
 #ifdef __cplusplus
 extern "C" {
@@ -1209,6 +1254,31 @@ const char *fdcc_last_error_parameter(void);
  * Valid until the next fdcc call on this thread. Real-time safe.
  */
 const char *fdcc_last_error_link(void);
+
+/**
+ * Fits the tool's mass and centre of mass and the sensor's offsets to `n`
+ * readings taken at rest: `sensor_orientations` (`n` x 4, `x y z w`, the
+ * sensor frame in the base), `wrenches` (`n` x 6, the readings in the
+ * sensor frame, untared, as the environment pushes the tool) and
+ * `gravity` (base frame, m/s^2). The model is the one the controller
+ * compensates: reading = weight `m R^T g` and its moment about the
+ * sensor's origin, plus offsets. `FDCC_ERR_POSES` for fewer than 3
+ * orientations, orientations too alike (condition above 1000; turning
+ * the sensor about the vertical changes nothing it weighs) or a negative
+ * mass (gravity's sign mistaken); `FDCC_ERR_NON_FINITE` for NaN, infinity
+ * or a quaternion that is not a rotation; `FDCC_ERR_INVALID_PARAM` for a
+ * zero gravity. With `n` 0 the arrays may be NULL. Allocates: not
+ * real-time safe.
+ *
+ * # Safety
+ * `sensor_orientations` readable for `4 n` values, `wrenches` for `6 n`,
+ * `gravity` for 3; `estimate_out` writable.
+ */
+fdcc_status fdcc_identify_tool(const double *sensor_orientations,
+                               const double *wrenches,
+                               size_t n,
+                               const double *gravity,
+                               fdcc_tool_estimate *estimate_out);
 
 #ifdef __cplusplus
 }  // extern "C"

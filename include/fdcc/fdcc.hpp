@@ -161,6 +161,28 @@ inline std::vector<AdapterKey> adapter_keys() {
   return keys;
 }
 
+/// One reading at rest for identify_tool: the sensor frame's orientation
+/// in the base (x, y, z, w) and its wrench there (untared).
+struct ToolSample {
+  std::array<double, 4> orientation;
+  std::array<double, 6> wrench;
+};
+
+/// The tool's mass and centre of mass and the sensor's offsets fitted to
+/// readings at rest (fdcc_identify_tool; throws fdcc::Error, FDCC_ERR_POSES
+/// for too few or too alike orientations). Not real-time safe.
+inline fdcc_tool_estimate identify_tool(const std::vector<ToolSample>& samples,
+                                        const std::array<double, 3>& gravity = {0.0, 0.0, -9.81}) {
+  std::vector<double> q, w;
+  for (const ToolSample& s : samples) {
+    q.insert(q.end(), s.orientation.begin(), s.orientation.end());
+    w.insert(w.end(), s.wrench.begin(), s.wrench.end());
+  }
+  fdcc_tool_estimate e{};
+  detail::check(fdcc_identify_tool(q.data(), w.data(), samples.size(), gravity.data(), &e));
+  return e;
+}
+
 /// A kinematic chain from URDF with the rigid-body algorithms. Immutable;
 /// its const methods may be called from several threads.
 class Model {

@@ -29,6 +29,7 @@ from ._fdcc import (
     PanicError,
     Params,
     PoisonedError,
+    PosesError,
     SizeError,
     State,
     UnknownLinkError,
@@ -36,6 +37,7 @@ from ._fdcc import (
     UnsupportedJointError,
     UrdfError,
     __version__,
+    identify_tool,
 )
 
 __all__ = [
@@ -52,6 +54,7 @@ __all__ = [
     "PanicError",
     "Params",
     "PoisonedError",
+    "PosesError",
     "SizeError",
     "State",
     "UnknownLinkError",
@@ -59,4 +62,5 @@ __all__ = [
     "UnsupportedJointError",
     "UrdfError",
     "__version__",
+    "identify_tool",
 ]

@@ -61,6 +61,14 @@ class NoCommandError(Error):
 class UnknownParamError(Error):
     """A path that is not in the parameter table (FDCC_ERR_UNKNOWN_PARAM)."""
 
+class PosesError(Error):
+    """Tool identification: too few or too alike orientations, or a negative mass (FDCC_ERR_POSES)."""
+
+def identify_tool(orientations: ArrayLike, wrenches: ArrayLike, gravity: Optional[ArrayLike] = None) -> Dict[str, object]:
+    """Mass, centre of mass and sensor offsets from readings at rest: orientations (n, 4) xyzw of the
+    sensor in the base, wrenches (n, 6) untared in the sensor frame, gravity (default (0, 0, -9.81)).
+    Returns mass, com, force_bias, torque_bias, residual_force, residual_torque, condition."""
+
 class Model:
     """A kinematic chain from a URDF, base link to tip link."""
 

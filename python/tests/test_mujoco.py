@@ -75,3 +75,65 @@ def test_fig8_on_a_compliant_servo_holds_with_the_stabilizer_what_it_holds_witho
     assert not on["lost_after_touch"]
     if exact:
         assert abs(on["mean_settled"] - fig8_press_slide.FORCE) < 0.2
+
+
+def test_tool_identification_weighs_mujocos_tool():
+    """The wrist held still at nine orientations within 30 degrees of the
+    tool pointing down, MuJoCo's sensor read (a cycle's mean, plus 0.1 N
+    and 0.01 N m of noise): the fit finds MuJoCo's own tool (the bodies
+    below the sensor: their mass and centre of mass) within 2 % and 2 mm,
+    and the tool so compensated reads less than 0.5 N at an orientation
+    the fit never saw."""
+    import numpy as np
+
+    import fdcc
+    from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell, CellOptions
+
+    cell = Cell(UR10, UR10_TOOL_DOWN, fdcc.Params(), CellOptions(tool_mass=1.2))
+    m, d = cell.m, cell.d
+    rng = np.random.default_rng(11)
+
+    def hold(q):
+        # A 1 s ramp to q (a stiff servo given a step is far from at rest
+        # a second later), half a second still, then a cycle's mean.
+        start = d.ctrl.copy()
+        n = round(1.0 / m.opt.timestep)
+        for k in range(n):
+            d.ctrl[:] = start + (q - start) * (k + 1) / n
+            mujoco.mj_step(m, d)
+        for _ in range(round(0.5 / m.opt.timestep)):
+            mujoco.mj_step(m, d)
+        reading = np.zeros(6)
+        for _ in range(cell.substeps):
+            mujoco.mj_step(m, d)
+            reading += cell._sensor_sample()
+        wxyz = np.zeros(4)
+        mujoco.mju_mat2Quat(wxyz, d.site("ft").xmat)
+        return np.roll(wxyz, -1), reading / cell.substeps
+
+    angle = np.radians(30)
+    orientations, wrenches = [], []
+    for a in (-1, 0, 1):
+        for b in (-1, 0, 1):
+            q = np.array(UR10_TOOL_DOWN)
+            q[3] += a * angle
+            q[4] += b * angle
+            xyzw, w = hold(q)
+            orientations.append(xyzw)
+            wrenches.append(w + np.concatenate([rng.normal(0, 0.1, 3), rng.normal(0, 0.01, 3)]))
+    e = fdcc.identify_tool(np.array(orientations), np.array(wrenches), gravity=m.opt.gravity)
+    assert abs(e["mass"] - cell.tool_mass) < 0.02 * cell.tool_mass, (e, cell.tool_mass)
+    assert np.linalg.norm(e["com"] - cell.tool_com) < 2e-3, (e, cell.tool_com)
+    # Elsewhere: the weight the fit predicts is the reading, within 0.5 N.
+    q = np.array(UR10_TOOL_DOWN)
+    q[3] += 0.7
+    q[5] += 1.0
+    xyzw, w = hold(q)
+    x, y, z, s = xyzw
+    r = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * s), 2 * (x * z + y * s)],
+                  [2 * (x * y + z * s), 1 - 2 * (x * x + z * z), 2 * (y * z - x * s)],
+                  [2 * (x * z - y * s), 2 * (y * z + x * s), 1 - 2 * (x * x + y * y)]])
+    predicted = e["mass"] * (r.T @ m.opt.gravity) + e["force_bias"]
+    assert np.linalg.norm(w[:3] - predicted) < 0.5, (w, predicted)
+    print(f"MuJoCo's tool {cell.tool_mass:.4f} kg at {cell.tool_com}; identified {e['mass']:.4f} kg at "
+          f"{e['com']}, condition {e['condition']:.1f}")

@@ -23,6 +23,7 @@ mod model;
 mod param_table;
 mod sensor;
 mod status;
+mod tool;
 mod types;
 
 use std::ffi::c_char;
@@ -33,6 +34,7 @@ pub use model::*;
 pub use param_table::*;
 pub use sensor::*;
 pub use status::*;
+pub use tool::*;
 pub use types::*;
 
 /// Version of the binary interface; changes whenever a signature, struct
@@ -48,7 +50,10 @@ pub use types::*;
 /// `fdcc_params_set`/`get`, `fdcc_controller_set_param`/`get_param`,
 /// `fdcc_last_error_parameter`, `FDCC_ERR_UNKNOWN_PARAM`), the links of a
 /// configuration (`fdcc_model_from_urdf_with_links`,
-/// `fdcc_model_rigidly_attached`, `fdcc_last_error_link`).
+/// `fdcc_model_rigidly_attached`, `fdcc_last_error_link`), the adapter
+/// keys (`fdcc_adapter_key_*`, `fdcc_param_nearest`), the sensor's loss
+/// (`fdcc_controller_set_sensor_valid`, `fdcc_controller_holding`), tool
+/// identification (`fdcc_identify_tool`, `FDCC_ERR_POSES`).
 pub const FDCC_ABI_VERSION: u32 = 3;
 /// The fastest linear speed `fdcc_controller_set_target_twist` accepts
 /// (m/s); the engine's `fdcc::MAX_TARGET_SPEED` (a test checks it).

@@ -59,6 +59,10 @@ pub const FDCC_ERR_NO_COMMAND: fdcc_status = 16;
 /// A parameter path that is not in the parameter table (or, for
 /// `fdcc_params_set`/`get`, has no field in `fdcc_params`).
 pub const FDCC_ERR_UNKNOWN_PARAM: fdcc_status = 17;
+/// `fdcc_identify_tool`: too few orientations (3 at least), orientations
+/// too alike to tell the tool from the sensor's offsets, or a fit that
+/// cannot be true (a negative mass).
+pub const FDCC_ERR_POSES: fdcc_status = 18;
 
 // The codes are literals for cbindgen's header; each is the binding
 // contract's (`engine::binding::Status`), checked here at compile time.
@@ -82,6 +86,7 @@ const _: () = {
         (FDCC_ERR_MEASUREMENT, Status::Measurement),
         (FDCC_ERR_NO_COMMAND, Status::NoCommand),
         (FDCC_ERR_UNKNOWN_PARAM, Status::UnknownParam),
+        (FDCC_ERR_POSES, Status::Poses),
     ];
     assert!(
         codes.len() == Status::ALL.len(),

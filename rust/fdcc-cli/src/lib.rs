@@ -8,6 +8,7 @@ pub mod check;
 pub mod config;
 pub mod experiments;
 pub mod fzi;
+pub mod identify;
 pub mod migrate;
 pub mod params_doc;
 pub mod plot;

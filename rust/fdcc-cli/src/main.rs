@@ -9,7 +9,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use fdcc_cli::cell::CellOptions;
 use fdcc_cli::run::Experiment;
-use fdcc_cli::{check, config, migrate, params_doc, report, robots, run};
+use fdcc_cli::{check, config, identify, migrate, params_doc, report, robots, run};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -117,6 +117,21 @@ enum Command {
     Tune {
         #[command(flatten)]
         run: RunArgs,
+    },
+    /// Fit the tool's mass and centre of mass (and the sensor's offsets) to
+    /// readings at rest at several orientations and print the `tool:` YAML.
+    IdentifyTool {
+        /// A CSV of rows qx qy qz qw fx fy fz tx ty tz: the sensor frame's
+        /// orientation in the base and its untared reading (docs/tool-identification.md).
+        file: PathBuf,
+        /// Gravity in the base frame (m/s^2).
+        #[arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            default_value = "0,0,-9.81"
+        )]
+        gravity: Vec<f64>,
     },
     /// Print the parameter table (every parameter's YAML/ROS path, unit,
     /// default, range and meaning) as Markdown.
@@ -287,6 +302,10 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
             return Ok(true);
         }
         Some(Command::Tune { run }) => return tune(run),
+        Some(Command::IdentifyTool { file, gravity }) => {
+            identify_tool(file, gravity)?;
+            return Ok(true);
+        }
         Some(Command::Params { update_docs }) => {
             params_table(*update_docs)?;
             return Ok(true);
@@ -363,6 +382,24 @@ fn tune(args: &RunArgs) -> Result<bool, String> {
          (docs/tuning.md)."
     );
     Ok(true)
+}
+
+/// `fdcc identify-tool`: the fit, as YAML.
+#[allow(clippy::print_stdout)]
+fn identify_tool(file: &std::path::Path, gravity: &[f64]) -> Result<(), String> {
+    let [gx, gy, gz] = gravity else {
+        return Err(format!("--gravity takes 3 values, got {}", gravity.len()));
+    };
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
+    let (q, w) = identify::parse_samples(&text).map_err(|e| format!("{}: {e}", file.display()))?;
+    let e = fdcc::identify_tool(&q, &w, [*gx, *gy, *gz])
+        .map_err(|e| format!("{}: {e}", file.display()))?;
+    print!(
+        "{}",
+        identify::to_yaml(&e, q.len(), &file.display().to_string())
+    );
+    Ok(())
 }
 
 /// `fdcc params`: the parameter table, printed or written into docs/parameters.md.

@@ -58,6 +58,27 @@ pub(crate) fn read_fixed<const N: usize>(
     Ok(v)
 }
 
+/// A 2-D array-like of shape `(n, N)`: its rows.
+pub(crate) fn read_rows<const N: usize>(
+    what: &'static str,
+    obj: &Bound<'_, PyAny>,
+) -> PyResult<Vec<[f64; N]>> {
+    let array: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj.extract().map_err(|_| {
+        SizeError::new_err(format!("{what}: expected an (n, {N}) array of numbers"))
+    })?;
+    let shape = array.shape();
+    if array.ndim() != 2 || shape[1] != N {
+        return Err(SizeError::new_err(format!(
+            "{what}: expected an (n, {N}) array, got shape {shape:?}"
+        )));
+    }
+    let view = array.as_array();
+    Ok(view
+        .outer_iter()
+        .map(|row| std::array::from_fn(|i| row[i]))
+        .collect())
+}
+
 /// A new 1-D float64 array.
 pub(crate) fn out<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_slice(py, v)

@@ -51,6 +51,7 @@ statuses! {
     (MeasurementError, Measurement, "A joint state that cannot be true; the last command holds."),
     (NoCommandError, NoCommand, "There is no command yet: reset the controller first."),
     (UnknownParamError, UnknownParam, "A parameter path that is not in the parameter table."),
+    (PosesError, Poses, "Tool identification: too few or too alike orientations, or a negative mass."),
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -14,6 +14,7 @@ mod controller;
 mod errors;
 mod model;
 mod params;
+mod tool;
 
 /// The native module.
 #[pymodule]
@@ -23,6 +24,7 @@ fn _fdcc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<params::Params>()?;
     m.add_class::<controller::Controller>()?;
     m.add_class::<controller::State>()?;
+    m.add_function(wrap_pyfunction!(tool::identify_tool, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

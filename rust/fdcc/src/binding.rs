@@ -54,11 +54,13 @@ pub enum Status {
     NoCommand = 16,
     /// A parameter path that is not in the parameter table.
     UnknownParam = 17,
+    /// Tool identification: too few or too alike orientations.
+    Poses = 18,
 }
 
 impl Status {
     /// Every status, in the order of their codes.
-    pub const ALL: [Status; 18] = [
+    pub const ALL: [Status; 19] = [
         Status::Ok,
         Status::Null,
         Status::Size,
@@ -77,6 +79,7 @@ impl Status {
         Status::Measurement,
         Status::NoCommand,
         Status::UnknownParam,
+        Status::Poses,
     ];
 
     /// The code (`fdcc_status`).
@@ -94,6 +97,7 @@ impl Status {
             Error::Numerical(_) => Status::Numerical,
             Error::JointOutOfLimits(_) | Error::JointVelocity(_) => Status::Measurement,
             Error::UnknownParameter => Status::UnknownParam,
+            Error::Poses(_) => Status::Poses,
             Error::UnknownLink { .. } => Status::UnknownLink,
             Error::TipNotBelowBase { .. } | Error::LinkNotOnChain { .. } => Status::Chain,
             Error::UnsupportedJoint { .. } => Status::UnsupportedJoint,

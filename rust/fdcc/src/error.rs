@@ -123,6 +123,10 @@ pub enum Error {
     /// could not have produced.
     #[error("{0}")]
     JointVelocity(VelocityFault),
+    /// The orientations given to tool identification cannot identify the
+    /// tool: too few, too alike, or a fit that cannot be true.
+    #[error("tool identification: {0}")]
+    Poses(String),
 }
 
 /// What [`Error::JointOutOfLimits`] reports: no heap data, so raising it on

@@ -31,6 +31,8 @@
   <depend>trajectory_msgs</depend>
   <depend>visualization_msgs</depend>
 
+  <!-- launch/ur10_compliance.launch runs its spawner. -->
+  <exec_depend>controller_manager</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
 

@@ -1,6 +1,7 @@
 //! The engine's source stays easy to change (docs/architecture.md, "Layout
 //! of the engine"): no file over 600 lines, no function over 80, and no
-//! import circle between the crate's top-level modules.
+//! import circle between the crate's top-level modules. And it cannot
+//! lock or block: no lock, thread, sleep or I/O anywhere in it.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -140,6 +141,39 @@ fn no_function_is_over_80_lines() {
     assert!(
         long.is_empty(),
         "functions over {MAX_FUNCTION_LINES} lines: {long:#?}"
+    );
+}
+
+/// What would let a call lock or block: std's locks and threads, sleeping,
+/// I/O, printing. The engine needs none of them, so none may appear.
+const BLOCKING: [&str; 13] = [
+    "Mutex", "RwLock", "Condvar", "Barrier", "OnceLock", "LazyLock", "thread::", "sleep(",
+    "std::io", "std::fs", "std::net", "println!", "mpsc",
+];
+
+fn blocking_uses(text: &str) -> Vec<&'static str> {
+    BLOCKING
+        .iter()
+        .copied()
+        .filter(|w| text.contains(w))
+        .collect()
+}
+
+#[test]
+fn the_engine_has_no_lock_no_thread_no_sleep_and_no_io() {
+    let (_, files) = src();
+    let found: Vec<String> = files
+        .iter()
+        .filter_map(|f| {
+            let uses = blocking_uses(&fs::read_to_string(f).expect("the source tree"));
+            (!uses.is_empty()).then(|| format!("{}: {uses:?}", f.display()))
+        })
+        .collect();
+    assert!(found.is_empty(), "the engine may lock or block: {found:#?}");
+    // The check itself.
+    assert_eq!(
+        blocking_uses("let m = std::sync::Mutex::new(0); std::thread::sleep(d);"),
+        ["Mutex", "thread::", "sleep("]
     );
 }
 

@@ -149,10 +149,10 @@ impl Fdcc {
         };
         for a in rest {
             let a = a.trim_start_matches('[').trim_end_matches(']');
-            if let Some(flag) = a.strip_prefix("--").map(|f| f.split('=').next().unwrap()) {
-                if !known.contains(&format!("--{flag}")) {
-                    return Some(format!("`fdcc {sub}` has no flag `--{flag}`"));
-                }
+            if let Some(flag) = a.strip_prefix("--").map(|f| f.split('=').next().unwrap())
+                && !known.contains(&format!("--{flag}"))
+            {
+                return Some(format!("`fdcc {sub}` has no flag `--{flag}`"));
             }
         }
         None

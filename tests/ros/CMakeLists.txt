@@ -24,10 +24,13 @@ fdcc_ros_test_program(controller_host_test controller_host_test.cpp)
 add_dependencies(controller_host_test fdcc_controllers)
 fdcc_ros_test_program(nodelet_test nodelet_test.cpp)
 add_dependencies(nodelet_test fdcc_compliance_nodelet sim_robot)
+fdcc_ros_test_program(presets_test presets_test.cpp)
+add_dependencies(presets_test fdcc_controllers)
 
 set(FDCC_UR10_URDF ${PROJECT_SOURCE_DIR}/robots/ur10.urdf)
+set(FDCC_ROBOTS ${PROJECT_SOURCE_DIR}/robots)
 set(FDCC_ROS_TEST_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config)
-foreach(_t controllers nodelet)
+foreach(_t controllers nodelet presets)
   configure_file(${_t}.test.in ${_stage}/fdcc_ros_tests/${_t}.test @ONLY)
   # rostest starts its own roscore; ROS tools need Debian's Python.
   add_test(NAME ros_${_t}
@@ -54,11 +57,15 @@ set_tests_properties(ros_demo PROPERTIES RUN_SERIAL ON TIMEOUT 600)
 
 # The example launch files parse and name existing packages and files
 # (controller_manager itself is not on this platform: not started).
+set(_launch_check "true")
+foreach(_f ur10_compliance ur10_nodelet demo ur_e_series ur_cb3 kuka_rsi abb_egm template)
+  string(APPEND _launch_check " && roslaunch --nodes fdcc_controllers ${_f}.launch")
+endforeach()
 add_test(NAME ros_example_launch_files
   COMMAND ${CMAKE_COMMAND} -E env "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}"
     "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
-    sh -c "roslaunch --nodes fdcc_controllers ur10_compliance.launch && roslaunch --nodes fdcc_controllers ur10_nodelet.launch && roslaunch --nodes fdcc_controllers demo.launch")
-set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager.*target_handle")
+    sh -c "${_launch_check}")
+set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager.*target_handle.*egm/fdcc_spawner")
 
 # The README's catkin workspace instructions (catkin_make, then the nodelet
 # from the devel space in a real nodelet manager).

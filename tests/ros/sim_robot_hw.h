@@ -1,9 +1,9 @@
 // sim_robot_hw.h: a simulated position/velocity-controlled arm as a RobotHW,
 // what a ros_control hardware driver registers. Each joint follows its
 // position command with a first-order servo lag (time constant tau), or
-// integrates its velocity command. A force-torque sensor handle "wrench"
-// reads force and torque (in sensor_link unless told otherwise), as a
-// driver with a wrist sensor exposes it.
+// integrates its velocity command. A force-torque sensor handle ("wrench"
+// in sensor_link unless told otherwise) reads force and torque, as a driver
+// with a wrist sensor exposes it.
 #pragma once
 
 #include <hardware_interface/force_torque_sensor_interface.h>
@@ -19,7 +19,8 @@
 class SimRobotHW : public hardware_interface::RobotHW {
  public:
   SimRobotHW(const std::vector<std::string>& joints, const std::vector<double>& q0, double tau = 0.01,
-             const std::string& sensor_frame = "sensor_link", bool with_sensor = true)
+             const std::string& sensor_frame = "sensor_link", bool with_sensor = true,
+             const std::string& sensor_handle = "wrench")
       : q(q0), qd(q0.size(), 0.0), effort(q0.size(), 0.0), position_cmd(q0), velocity_cmd(q0.size(), 0.0), tau_(tau) {
     for (std::size_t i = 0; i < joints.size(); ++i) {
       hardware_interface::JointStateHandle state(joints[i], &q[i], &qd[i], &effort[i]);
@@ -32,7 +33,7 @@ class SimRobotHW : public hardware_interface::RobotHW {
     registerInterface(&velocity_interface_);
     if (!with_sensor) return;
     sensor_interface_.registerHandle(
-        hardware_interface::ForceTorqueSensorHandle("wrench", sensor_frame, force.data(), torque.data()));
+        hardware_interface::ForceTorqueSensorHandle(sensor_handle, sensor_frame, force.data(), torque.data()));
     registerInterface(&sensor_interface_);
   }
 

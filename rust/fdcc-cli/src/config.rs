@@ -204,14 +204,6 @@ pub fn parse_controller(yaml: &str, controller: Option<&str>) -> Result<(Params,
             ));
         }
     };
-    if let Some(kind) = node.get("type").and_then(Value::as_str)
-        && !kind.starts_with("fdcc_controllers/")
-    {
-        return Err(format!(
-            "`{}` is a {kind}, not an FDCC controller (an FZI one converts with `fdcc migrate-fzi`)",
-            controller.unwrap_or("the controller")
-        ));
-    }
     let mut p = Params::default();
     let mut links = Links::default();
     read(node, &mut p, &mut links)?;

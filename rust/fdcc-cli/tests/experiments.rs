@@ -327,13 +327,20 @@ fn each_subcommand_offers_only_its_options() {
         String::from_utf8_lossy(&out.stdout).into_owned()
     };
     let experiment = [
-        "--out", "--params", "--robot", "--rate", "--lag", "--delay", "--sensor",
+        "--out",
+        "--params",
+        "--controller",
+        "--robot",
+        "--rate",
+        "--lag",
+        "--delay",
+        "--sensor",
     ];
     for (command, has, lacks) in [
         (
             "steps",
             &experiment[..],
-            &["--controller", "--update-docs"][..],
+            &["--update-docs", "--gravity"][..],
         ),
         (
             "migrate-fzi",

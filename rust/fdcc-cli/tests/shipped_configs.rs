@@ -110,9 +110,6 @@ fn a_multi_controller_file_is_read_one_controller_at_a_time() {
         config::parse_controller(&text, Some("cartesian_motion_controller")).unwrap();
     assert_eq!((links.tip.as_deref(), links.sensor), (Some("tcp"), None));
     assert_eq!(motion.get("limits/linear_velocity").unwrap(), 0.1);
-    let other = "joint_state_controller: {type: joint_state_controller/JointStateController, publish_rate: 50}\n";
-    let e = config::parse_controller(other, Some("joint_state_controller")).unwrap_err();
-    assert!(e.contains("not an FDCC controller"), "{e}");
 }
 
 /// `fdcc tune --params FILE --controller NAME` on the shipped file.

@@ -18,7 +18,12 @@ python3 robots/generate_driver_urdfs.py
 """
 import math
 
-from generate_urdfs import joint, link, write
+from generate_urdfs import joint, link
+from generate_urdfs import write as write_urdf
+
+
+def write(path, name, header, body):
+    write_urdf(path, name, header, body, by="robots/generate_driver_urdfs.py")
 
 PI = math.pi
 

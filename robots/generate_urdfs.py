@@ -86,11 +86,11 @@ def tool_links(flange, sensor_offset, tcp_offset):
     )
 
 
-def write(path, name, header, body):
+def write(path, name, header, body, by="robots/generate_urdfs.py"):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:
         f.write('<?xml version="1.0"?>\n')
-        f.write("<!-- Written for fdcc by robots/generate_urdfs.py; do not edit by hand. -->\n")
+        f.write(f"<!-- Written for fdcc by {by}; do not edit by hand. -->\n")
         for line in header:
             f.write(f"<!-- {line} -->\n")
         f.write(f'<robot name="{name}">\n{body}</robot>\n')

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Written for fdcc by robots/generate_urdfs.py; do not edit by hand. -->
+<!-- Written for fdcc by robots/generate_driver_urdfs.py; do not edit by hand. -->
 <!-- ABB IRB 120-3/0.58 with abb_irb120_support's names and kinematics -->
 <!-- (abb_experimental, irb120_3_58_macro.xacro); kinematics only, no inertias. -->
 <robot name="abb_irb120_3_58">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Written for fdcc by robots/generate_urdfs.py; do not edit by hand. -->
+<!-- Written for fdcc by robots/generate_driver_urdfs.py; do not edit by hand. -->
 <!-- KUKA KR 6 R900 sixx with kuka_kr6_support's names and kinematics -->
 <!-- (kuka_experimental, kr6r900sixx_macro.xacro); kinematics only, no inertias. -->
 <robot name="kuka_kr6r900sixx">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Written for fdcc by robots/generate_urdfs.py; do not edit by hand. -->
+<!-- Written for fdcc by robots/generate_driver_urdfs.py; do not edit by hand. -->
 <!-- Universal Robots UR10 (CB3) with ur_description's names and default kinematics -->
 <!-- (ur_description noetic, config/ur10); kinematics only, no inertias. -->
 <robot name="ur10">

@@ -10,7 +10,7 @@ target_link_libraries(capi_contract_test PRIVATE fdcc::fdcc_static GTest::gtest_
 fdcc_sanitize(capi_contract_test)
 add_test(NAME capi_contract COMMAND capi_contract_test)
 
-# The no-jump rule over random C ABI call sequences (200,000 calls).
+# Tool identification against the closed form.
 add_executable(capi_tool_identification_test capi/tool_identification_test.cpp)
 set_target_properties(capi_tool_identification_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(capi_tool_identification_test PRIVATE -Wall -Wextra -Werror)
@@ -18,6 +18,7 @@ target_link_libraries(capi_tool_identification_test PRIVATE fdcc::fdcc_static GT
 fdcc_sanitize(capi_tool_identification_test)
 add_test(NAME capi_tool_identification COMMAND capi_tool_identification_test)
 
+# The no-jump rule over random C ABI call sequences (200,000 calls).
 add_executable(capi_no_jump_test capi/no_jump_test.cpp)
 set_target_properties(capi_no_jump_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(capi_no_jump_test PRIVATE -Wall -Wextra -Werror)

@@ -46,7 +46,9 @@ APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   python3-rospy python3-tf2-ros python3-visualization-msgs python3-geometry-msgs python3-std-srvs python3-pil
   python3-rostopic python3-rosservice
   # the rospy node of docs/python.md (tests/python/rospy_node.py)
-  python3-sensor-msgs)
+  python3-sensor-msgs
+  # a hung ROS test prints its stacks (HangWatch in tests/ros/ros_test_support.h)
+  gdb procps)
 CBINDGEN_VERSION=0.29
 
 missing=()

@@ -488,8 +488,8 @@ typedef struct {
    */
   double residual_torque;
   /**
-   * Of the orientations (1 is ideal; large = too alike; refused above
-   * 1000).
+   * Of the orientations (2 to 10 for tilts of tens of degrees; large =
+   * too alike; refused above 30).
    */
   double condition;
 } fdcc_tool_estimate;
@@ -1263,12 +1263,13 @@ const char *fdcc_last_error_link(void);
  * `gravity` (base frame, m/s^2). The model is the one the controller
  * compensates: reading = weight `m R^T g` and its moment about the
  * sensor's origin, plus offsets. `FDCC_ERR_POSES` for fewer than 3
- * orientations, orientations too alike (condition above 1000; turning
+ * orientations, orientations too alike (condition above 30; turning
  * the sensor about the vertical changes nothing it weighs) or a negative
  * mass (gravity's sign mistaken); `FDCC_ERR_NON_FINITE` for NaN, infinity
  * or a quaternion that is not a rotation; `FDCC_ERR_INVALID_PARAM` for a
- * zero gravity. With `n` 0 the arrays may be NULL. Allocates: not
- * real-time safe.
+ * zero gravity; `FDCC_ERR_NULL` for a NULL `gravity` or `estimate_out`
+ * (the two arrays may be NULL when `n` is 0). Allocates: not real-time
+ * safe.
  *
  * # Safety
  * `sensor_orientations` readable for `4 n` values, `wrenches` for `6 n`,

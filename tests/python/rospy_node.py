@@ -1,9 +1,11 @@
 """The rospy node of docs/python.md, run as written with Debian's rospy: a
 roscore of its own, the node, and this script as the arm (a topic-driven
 position-controlled UR10: joint_states at 125 Hz, stamped, each joint
-following the node's command with a 5 ms lag). Checks that a 20 mm target
-is reached within 0.5 mm and that a 10 N push on the sensor yields F/c along
-the push (within 0.5 mm), every command finite.
+following the node's command with a 5 ms lag; its sensor reading a 0.5 N
+offset from the start; a gripper publishing joint_states of its own).
+Checks that a 20 mm target is reached within 0.5 mm and that a 10 N push on
+the sensor yields F/c along the push (within 0.5 mm: the offset tared),
+every command finite.
 
 Usage: python rospy_node.py docs/python.md robots/ur10.urdf
 (an interpreter that has rospy and fdcc: a venv with system site packages)
@@ -84,9 +86,13 @@ try:
     targets = rospy.Publisher("target_frame", PoseStamped, queue_size=1, latch=True)
     sensor = rospy.Publisher("ft_sensor_wrench", WrenchStamped, queue_size=1)
 
+    push = {"z": 0.0}  # N along the sensor's z, as the sensor reads it
+
     def arm() -> None:
         period, tau = 1.0 / 125, 0.005
         msg = JointState(name=list(reversed(names)))  # the driver's own order
+        reading = WrenchStamped()
+        reading.header.frame_id = "sensor_link"
         while not rospy.is_shutdown():
             with lock:
                 if commanded["q"] is not None:
@@ -94,9 +100,24 @@ try:
                 msg.position = list(reversed(q.tolist()))
             msg.header.stamp = rospy.Time.now()
             joints.publish(msg)
+            # The sensor reads from the start, as a real one does: its
+            # offset (0.5 N here) is what the node tares away.
+            reading.header.stamp = msg.header.stamp
+            reading.wrench.force.z = 0.5 + push["z"]
+            sensor.publish(reading)
             time.sleep(period)
 
+    def gripper() -> None:
+        # A second publisher of joint_states with other joints: ignored.
+        msg = JointState(name=["gripper_finger_joint"], position=[0.01])
+        while not rospy.is_shutdown():
+            msg.header.stamp = rospy.Time.now()
+            gripper_joints.publish(msg)
+            time.sleep(0.01)
+
+    gripper_joints = rospy.Publisher("joint_states", JointState, queue_size=1)
     threading.Thread(target=arm, daemon=True).start()
+    threading.Thread(target=gripper, daemon=True).start()
 
     def tip():
         with lock:
@@ -130,13 +151,8 @@ try:
     axis = np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
     c = fdcc.Params()["stiffness/trans_z"]
     rest = tip()[0]
-    push = WrenchStamped()
-    push.header.frame_id = "sensor_link"
-    push.wrench.force.z = 10.0
-    for _ in range(400):
-        push.header.stamp = rospy.Time.now()
-        sensor.publish(push)
-        time.sleep(0.01)
+    push["z"] = 10.0
+    time.sleep(4.0)
     yielded = float(np.dot(tip()[0] - rest, axis))
     print(f"rospy node: a 10 N push yields {1e3 * yielded:.2f} mm (F/c = {1e3 * 10.0 / c:.2f} mm)")
     if abs(yielded - 10.0 / c) > 0.5e-3:
@@ -148,7 +164,13 @@ try:
 finally:
     if node is not None:
         node.send_signal(signal.SIGINT)  # rospy's own shutdown
-        node.wait(10)
+        try:
+            node.wait(10)
+        except subprocess.TimeoutExpired:
+            node.kill()
     master.terminate()
-    master.wait(10)
+    try:
+        master.wait(10)
+    except subprocess.TimeoutExpired:
+        master.kill()
 print("rospy node: passed")

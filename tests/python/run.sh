@@ -57,7 +57,7 @@ awk -F'|' '/ fdcc$/ {gsub(/ /, "", $2); print "python: import fdcc takes " $2 " 
 
 # Python 3.8 (ROS Noetic's, from pyenv): the same wheel (abi3 from 3.8)
 # and its tests but the MuJoCo experiments (MuJoCo 3.3 needs Python 3.9).
-PY38=$(ls -d "${PYENV_ROOT:-$HOME/.pyenv}"/versions/3.8.*/bin/python3.8 2>/dev/null | sort -V | tail -n 1)
+PY38=$(ls -d "${PYENV_ROOT:-$HOME/.pyenv}"/versions/3.8.*/bin/python3.8 2>/dev/null | sort -V | tail -n 1 || true)
 if [ ! -x "$PY38" ]; then
   echo "python: no Python 3.8 under pyenv (${PYENV_ROOT:-$HOME/.pyenv}/versions)" >&2
   exit 1

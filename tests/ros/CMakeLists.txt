@@ -61,11 +61,14 @@ set(_launch_check "true")
 foreach(_f ur10_compliance ur10_nodelet demo ur_e_series ur_cb3 kuka_rsi abb_egm template)
   string(APPEND _launch_check " && roslaunch --nodes fdcc_controllers ${_f}.launch")
 endforeach()
+# (A pass expression makes ctest ignore the exit status: the last word is
+# only printed when every file parsed.)
+string(APPEND _launch_check " && echo every-launch-file-parsed")
 add_test(NAME ros_example_launch_files
   COMMAND ${CMAKE_COMMAND} -E env "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}"
     "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
     sh -c "${_launch_check}")
-set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager.*target_handle.*egm/fdcc_spawner")
+set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION "fdcc_controller_spawner.*fdcc_manager.*target_handle.*egm/fdcc_spawner.*every-launch-file-parsed")
 
 # The README's catkin workspace instructions (catkin_make, then the nodelet
 # from the devel space in a real nodelet manager).

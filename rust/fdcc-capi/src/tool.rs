@@ -20,8 +20,8 @@ pub struct fdcc_tool_estimate {
     pub residual_force: f64,
     /// N m, RMS over the readings of the torque residual's norm.
     pub residual_torque: f64,
-    /// Of the orientations (1 is ideal; large = too alike; refused above
-    /// 1000).
+    /// Of the orientations (2 to 10 for tilts of tens of degrees; large =
+    /// too alike; refused above 30).
     pub condition: f64,
 }
 
@@ -32,12 +32,13 @@ pub struct fdcc_tool_estimate {
 /// `gravity` (base frame, m/s^2). The model is the one the controller
 /// compensates: reading = weight `m R^T g` and its moment about the
 /// sensor's origin, plus offsets. `FDCC_ERR_POSES` for fewer than 3
-/// orientations, orientations too alike (condition above 1000; turning
+/// orientations, orientations too alike (condition above 30; turning
 /// the sensor about the vertical changes nothing it weighs) or a negative
 /// mass (gravity's sign mistaken); `FDCC_ERR_NON_FINITE` for NaN, infinity
 /// or a quaternion that is not a rotation; `FDCC_ERR_INVALID_PARAM` for a
-/// zero gravity. With `n` 0 the arrays may be NULL. Allocates: not
-/// real-time safe.
+/// zero gravity; `FDCC_ERR_NULL` for a NULL `gravity` or `estimate_out`
+/// (the two arrays may be NULL when `n` is 0). Allocates: not real-time
+/// safe.
 ///
 /// # Safety
 /// `sensor_orientations` readable for `4 n` values, `wrenches` for `6 n`,

@@ -46,9 +46,11 @@ pub fn parse_samples(text: &str) -> Result<Samples, String> {
     Ok((orientations, wrenches))
 }
 
-/// The estimate as a controller's `tool:` YAML, with what else the fit
-/// found as comments.
-pub fn to_yaml(e: &ToolEstimate, samples: usize, source: &str) -> String {
+/// The estimate as a controller's `tool:` YAML with the `gravity:` it was
+/// fitted for (the two belong together), and what else the fit found as
+/// comments.
+pub fn to_yaml(e: &ToolEstimate, gravity: [f64; 3], samples: usize, source: &str) -> String {
+    let [gx, gy, gz] = gravity;
     let [x, y, z] = e.com;
     let [fx, fy, fz] = e.force_bias;
     let [tx, ty, tz] = e.torque_bias;
@@ -57,6 +59,7 @@ pub fn to_yaml(e: &ToolEstimate, samples: usize, source: &str) -> String {
          # fit residuals (RMS): {:.3} N, {:.4} N m\n\
          # the sensor's offsets (a tare at rest removes them): force [{fx:.3}, {fy:.3}, {fz:.3}] N, \
          torque [{tx:.4}, {ty:.4}, {tz:.4}] N m\n\
+         gravity: {{x: {gx}, y: {gy}, z: {gz}}}\n\
          tool: {{mass: {:.4}, com_x: {x:.4}, com_y: {y:.4}, com_z: {z:.4}}}\n",
         e.condition, e.residual_force, e.residual_torque, e.mass
     )

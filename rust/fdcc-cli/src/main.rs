@@ -397,7 +397,7 @@ fn identify_tool(file: &std::path::Path, gravity: &[f64]) -> Result<(), String> 
         .map_err(|e| format!("{}: {e}", file.display()))?;
     print!(
         "{}",
-        identify::to_yaml(&e, q.len(), &file.display().to_string())
+        identify::to_yaml(&e, [*gx, *gy, *gz], q.len(), &file.display().to_string())
     );
     Ok(())
 }

@@ -61,6 +61,11 @@ fn the_printed_tool_yaml_is_the_tool_and_loads_as_a_controllers() {
     assert!(yaml.contains("9 orientations"), "{yaml}");
     let (p, _) = config::parse(&yaml).unwrap_or_else(|e| panic!("{e}\n{yaml}"));
     assert!((p.tool_mass - mass).abs() < 1e-4, "{yaml}");
+    assert_eq!(
+        p.gravity,
+        [0.0, 0.0, -9.81],
+        "the gravity it was fitted for: {yaml}"
+    );
     for i in 0..3 {
         assert!((p.tool_com[i] - com[i]).abs() < 1e-4, "{yaml}");
     }

@@ -136,3 +136,33 @@ fn fdcc_tune_takes_one_controller_of_the_shipped_file() {
     assert!(!unnamed.status.success());
     assert!(String::from_utf8_lossy(&unnamed.stderr).contains("several controllers"));
 }
+
+/// The presets' URDFs are what robots/generate_driver_urdfs.py writes from
+/// the packages' numbers (run in a copy, compared byte for byte).
+#[test]
+fn the_driver_urdfs_are_what_their_generator_writes() {
+    let dir = std::env::temp_dir().join(format!("fdcc-urdfs-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("robots")).unwrap();
+    for f in ["generate_urdfs.py", "generate_driver_urdfs.py"] {
+        std::fs::copy(top().join("robots").join(f), dir.join("robots").join(f)).unwrap();
+    }
+    let out = std::process::Command::new("python3")
+        .arg("robots/generate_driver_urdfs.py")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for f in ["ur10e", "ur10_cb3", "kr6r900sixx", "irb120"] {
+        let name = format!("robots/{f}.urdf");
+        assert_eq!(
+            std::fs::read_to_string(dir.join(&name)).unwrap(),
+            std::fs::read_to_string(top().join(&name)).unwrap(),
+            "{name} differs from what the generator writes"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

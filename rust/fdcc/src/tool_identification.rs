@@ -23,10 +23,11 @@ use nalgebra::{DMatrix, DVector};
 use crate::error::{Error, Result};
 use crate::spatial::{Transform, Vec3};
 
-/// Orientations whose regressor is worse conditioned than this cannot
-/// separate the tool from the offsets (gravity directions nearly on one
-/// line or plane): refused as too alike.
-pub const MAX_CONDITION: f64 = 1e3;
+/// Orientations whose regressor is worse conditioned than this are
+/// refused as too alike: gravity directions only a few degrees apart
+/// (nine tilts of +-5 degrees come to about 28), where sensor noise would
+/// be read as mass and lever. Tilts of tens of degrees give 2 to 10.
+pub const MAX_CONDITION: f64 = 30.0;
 
 /// Below this mass (kg) the centre of mass is not defined by the readings
 /// (no weight to have a lever): it is reported as the sensor's origin.
@@ -49,8 +50,8 @@ pub struct ToolEstimate {
     /// RMS over the readings of the torque residual's norm (N m).
     pub residual_torque: f64,
     /// The worse of the two regressors' condition numbers (gravity scaled
-    /// to unit length): 1 is ideal; large means the orientations were too
-    /// alike.
+    /// to unit length): 2 to 10 for tilts of tens of degrees; large means
+    /// the orientations were too alike.
     pub condition: f64,
 }
 
@@ -79,7 +80,7 @@ pub fn identify_tool(
     let condition = cond_f.max(cond_t);
     if condition > MAX_CONDITION {
         return Err(Error::Poses(format!(
-            "the orientations are too alike (condition {condition:.3e}, at most {MAX_CONDITION:e}): \
+            "the orientations are too alike (condition {condition:.1}, at most {MAX_CONDITION}): \
              tilt the sensor further apart, by tens of degrees (turning it about the vertical \
              changes nothing it weighs)"
         )));

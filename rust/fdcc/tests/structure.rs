@@ -146,9 +146,24 @@ fn no_function_is_over_80_lines() {
 
 /// What would let a call lock or block: std's locks and threads, sleeping,
 /// I/O, printing. The engine needs none of them, so none may appear.
-const BLOCKING: [&str; 13] = [
-    "Mutex", "RwLock", "Condvar", "Barrier", "OnceLock", "LazyLock", "thread::", "sleep(",
-    "std::io", "std::fs", "std::net", "println!", "mpsc",
+const BLOCKING: [&str; 17] = [
+    "Mutex",
+    "RwLock",
+    "Condvar",
+    "Barrier",
+    "OnceLock",
+    "LazyLock",
+    "thread::",
+    "sleep(",
+    "std::io",
+    "std::fs",
+    "std::net",
+    "std::process",
+    "std::{",
+    "print!",
+    "println!",
+    "dbg!",
+    "mpsc",
 ];
 
 fn blocking_uses(text: &str) -> Vec<&'static str> {

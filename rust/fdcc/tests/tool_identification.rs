@@ -178,13 +178,10 @@ fn too_few_or_too_alike_orientations_are_refused_and_say_why() {
         e.contains("too alike") && e.contains("about the vertical"),
         "{e}"
     );
-    // A tenth of a degree apart: refused, not fitted to noise.
-    let e = poses_error(identify(
-        &tilts(0.1f64.to_radians()),
-        &mut none,
-        (0.1, 0.01),
-    ));
+    // A degree apart: refused, not fitted to noise; ten degrees: taken.
+    let e = poses_error(identify(&tilts(1f64.to_radians()), &mut none, (0.1, 0.01)));
     assert!(e.contains("too alike"), "{e}");
+    assert!(identify(&tilts(10f64.to_radians()), &mut none, (0.1, 0.01)).is_ok());
 }
 
 #[test]

@@ -791,7 +791,9 @@ TEST(Diagnostics, ALostSensorIsAnErrorUntilItIsBackAndATargetArrives) {
     std::lock_guard<std::mutex> lock(m);
     return level == want;
   };
-  cell.run(2.0, live);
+  // The rate is counted over whole seconds and published once a second:
+  // 3.5 s of running hold a whole second of updates and a publication after it.
+  cell.run(3.5, live);
   EXPECT_TRUE(wait_for([&] { return seen(diagnostic_msgs::DiagnosticStatus::OK); }, 2.0)) << message;
   {
     std::lock_guard<std::mutex> lock(m);

@@ -21,6 +21,18 @@ def root() -> Path:
     return ROOT
 
 
+def rotation(q):
+    """The rotation matrix of a unit quaternion [x, y, z, w]."""
+    import numpy as np
+
+    x, y, z, w = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
 def arm(name: str):
     """(urdf text, base, tip, sensor, q0) of a robot of the repository."""
     import math

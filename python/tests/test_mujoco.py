@@ -87,6 +87,7 @@ def test_tool_identification_weighs_mujocos_tool():
     import numpy as np
 
     import fdcc
+    from conftest import rotation
     from mujoco_cell import UR10, UR10_TOOL_DOWN, Cell, CellOptions
 
     cell = Cell(UR10, UR10_TOOL_DOWN, fdcc.Params(), CellOptions(tool_mass=1.2))
@@ -129,10 +130,7 @@ def test_tool_identification_weighs_mujocos_tool():
     q[3] += 0.7
     q[5] += 1.0
     xyzw, w = hold(q)
-    x, y, z, s = xyzw
-    r = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * s), 2 * (x * z + y * s)],
-                  [2 * (x * y + z * s), 1 - 2 * (x * x + z * z), 2 * (y * z - x * s)],
-                  [2 * (x * z - y * s), 2 * (y * z + x * s), 1 - 2 * (x * x + y * y)]])
+    r = rotation(xyzw)
     predicted = e["mass"] * (r.T @ m.opt.gravity) + e["force_bias"]
     assert np.linalg.norm(w[:3] - predicted) < 0.5, (w, predicted)
     print(f"MuJoCo's tool {cell.tool_mass:.4f} kg at {cell.tool_com}; identified {e['mass']:.4f} kg at "

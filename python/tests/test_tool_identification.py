@@ -10,19 +10,11 @@ import numpy as np
 import pytest
 
 import fdcc
+from conftest import rotation
 
 G = np.array([0.0, 0.0, -9.81])
 MASS, COM = 1.8, np.array([0.02, -0.01, 0.09])
 FORCE_BIAS, TORQUE_BIAS = np.array([2.0, -3.0, 5.0]), np.array([0.1, 0.2, -0.05])
-
-
-def rotation(q):
-    x, y, z, w = q
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
 
 
 def about(axis, angle):

@@ -174,6 +174,16 @@ fn controllers(root: &Value) -> Vec<(&str, &Value)> {
         .collect()
 }
 
+/// The names of a YAML text's controller namespaces (what
+/// [`parse_controller`] picks from); none for a file of top-level keys.
+pub fn controller_names(yaml: &str) -> Result<Vec<String>, String> {
+    let root: Value = serde_norway::from_str(yaml).map_err(|e| format!("not valid YAML: {e}"))?;
+    Ok(controllers(&root)
+        .iter()
+        .map(|(n, _)| (*n).to_owned())
+        .collect())
+}
+
 /// [`parse`] for one controller of the file: `controller` names its
 /// namespace. Without a name the file must hold its parameters at the top
 /// level or one controller namespace; with several the error lists them.

@@ -6,7 +6,6 @@
 #![allow(clippy::unwrap_used)]
 
 use fdcc_cli::config;
-use serde_norway::Value;
 
 /// The README's first-run caps: (path, the largest value a first run may
 /// have; 0 and inf, "no cap", are not allowed).
@@ -21,23 +20,10 @@ fn top() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// The controller namespaces of a file (mappings with `type`), by name;
-/// none for a nodelet's file (its private namespace).
-fn controller_names(text: &str) -> Vec<String> {
-    let root: Value = serde_norway::from_str(text).unwrap();
-    let Value::Mapping(m) = &root else {
-        panic!("a YAML mapping")
-    };
-    m.iter()
-        .filter(|(_, v)| v.get("type").is_some())
-        .map(|(k, _)| k.as_str().unwrap().to_owned())
-        .collect()
-}
-
 /// Each controller of a file read by name, as `fdcc tune --controller`
 /// and `Params.from_yaml(controller=)` read it, or the file itself.
 fn namespaces(text: &str) -> Vec<(String, (fdcc::Params, config::Links))> {
-    let names = controller_names(text);
+    let names = config::controller_names(text).unwrap();
     if names.is_empty() {
         return vec![("(top level)".to_owned(), config::parse(text).unwrap())];
     }

@@ -4,8 +4,10 @@ position-controlled UR10: joint_states at 125 Hz, stamped, each joint
 following the node's command with a 5 ms lag; its sensor reading a 0.5 N
 offset from the start; a gripper publishing joint_states of its own).
 Checks that a 20 mm target is reached within 0.5 mm and that a 10 N push on
-the sensor yields F/c along the push (within 0.5 mm: the offset tared),
-every command finite.
+the sensor yields F/c along the push (within 0.5 mm: the offset tared);
+then that the sensor falling silent during the push holds the tool where
+it is (within 0.5 mm, a 20 mm target sent meanwhile ignored) and that the
+sensor back and the target sent again reach it; every command finite.
 
 Usage: python rospy_node.py docs/python.md robots/ur10.urdf
 (an interpreter that has rospy and fdcc: a venv with system site packages)
@@ -86,7 +88,7 @@ try:
     targets = rospy.Publisher("target_frame", PoseStamped, queue_size=1, latch=True)
     sensor = rospy.Publisher("ft_sensor_wrench", WrenchStamped, queue_size=1)
 
-    push = {"z": 0.0}  # N along the sensor's z, as the sensor reads it
+    push = {"z": 0.0, "alive": True}  # N along the sensor's z, as the sensor reads it
 
     def arm() -> None:
         period, tau = 1.0 / 125, 0.005
@@ -104,7 +106,8 @@ try:
             # offset (0.5 N here) is what the node tares away.
             reading.header.stamp = msg.header.stamp
             reading.wrench.force.z = 0.5 + push["z"]
-            sensor.publish(reading)
+            if push["alive"]:  # a sensor whose cable or driver died says nothing
+                sensor.publish(reading)
             time.sleep(period)
 
     def gripper() -> None:
@@ -157,6 +160,30 @@ try:
     print(f"rospy node: a 10 N push yields {1e3 * yielded:.2f} mm (F/c = {1e3 * 10.0 / c:.2f} mm)")
     if abs(yielded - 10.0 / c) > 0.5e-3:
         fail("the push does not yield F/c")
+
+    # The sensor dies during the push: the node holds the tool where it is,
+    # and a target sent while it is lost does not move the arm.
+    pushed = tip()[0]
+    push["alive"] = False
+    time.sleep(1.0)
+    held = float(np.linalg.norm(tip()[0] - pushed))
+    goal.pose.position.x, goal.pose.position.y, goal.pose.position.z = pushed + np.array([0.0, 0.02, 0.0])
+    targets.publish(goal)
+    time.sleep(1.5)
+    drift = float(np.linalg.norm(tip()[0] - pushed))
+    print(f"rospy node: the sensor silenced mid-push: {1e3 * held:.3f} mm after 1 s, "
+          f"{1e3 * drift:.3f} mm after a target sent meanwhile")
+    if held > 0.5e-3 or drift > 0.5e-3:
+        fail("a lost sensor does not hold the tool")
+    # Back (the push gone meanwhile): the target sent again is reached.
+    push["z"], push["alive"] = 0.0, True
+    time.sleep(0.3)
+    goal.header.stamp = rospy.Time.now()
+    targets.publish(goal)
+    aim = pushed + np.array([0.0, 0.02, 0.0])
+    if not wait_for(lambda: np.linalg.norm(tip()[0] - aim) < 0.5e-3, 8):
+        fail(f"after the sensor came back the target is {1e3 * np.linalg.norm(tip()[0] - aim):.2f} mm off")
+    print("rospy node: the sensor back, the target sent again is reached")
     if commanded["bad"]:
         fail(f"{commanded['bad']} commands with a wrong size or a non-finite value")
     if node.poll() is not None:

@@ -26,6 +26,28 @@ fdcc_ros_test_program(nodelet_test nodelet_test.cpp)
 add_dependencies(nodelet_test fdcc_compliance_nodelet sim_robot)
 fdcc_ros_test_program(presets_test presets_test.cpp)
 add_dependencies(presets_test fdcc_controllers)
+if(FDCC_ROS_CONTROL_API)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/ros_control_api ros_control_api)
+  set(_manager controller_manager_stand_in)
+else()
+  find_package(controller_manager REQUIRED)
+  add_library(_fdcc_controller_manager INTERFACE)
+  target_include_directories(_fdcc_controller_manager INTERFACE ${controller_manager_INCLUDE_DIRS})
+  target_link_libraries(_fdcc_controller_manager INTERFACE ${controller_manager_LIBRARIES})
+  set(_manager _fdcc_controller_manager)
+endif()
+# The spawner tests' driver (a controller manager over the simulated arm),
+# its own joint controller (a plugin of this package), and the test.
+fdcc_ros_test_program(sim_driver sim_driver.cpp)
+target_link_libraries(sim_driver PRIVATE ${_manager})
+fdcc_ros_test_program(spawner_test spawner_test.cpp)
+target_link_libraries(spawner_test PRIVATE ${_manager})
+add_dependencies(spawner_test sim_driver fdcc_test_controllers fdcc_controllers)
+add_library(fdcc_test_controllers SHARED hold_position_controller.cpp)
+target_link_libraries(fdcc_test_controllers PRIVATE fdcc_ros_core)
+target_compile_options(fdcc_test_controllers PRIVATE -Wall -Wextra -Werror)
+set_target_properties(fdcc_test_controllers PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_stage}/fdcc_ros_tests/lib)
+configure_file(test_controller_plugins.xml ${_stage}/fdcc_ros_tests/test_controller_plugins.xml COPYONLY)
 
 set(FDCC_UR10_URDF ${PROJECT_SOURCE_DIR}/robots/ur10.urdf)
 set(FDCC_ROBOTS ${PROJECT_SOURCE_DIR}/robots)
@@ -41,6 +63,47 @@ foreach(_t controllers nodelet presets)
       sh ${CMAKE_CURRENT_SOURCE_DIR}/rostest.sh ${_stage}/fdcc_ros_tests/${_t}.test)
   set_tests_properties(ros_${_t} PROPERTIES RUN_SERIAL ON TIMEOUT 600)
 endforeach()
+
+# Each driver preset's launch file for real (spawner.test.in): preset, URDF,
+# the driver's namespace, its own joint controller (what docs/drivers.md's
+# switch stops), joints, start, rate, force-torque handle and frame.
+set(_ur_joints "[shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]")
+set(_ur_q0 "[0.0, -1.9, 1.9, -1.5708, -1.5708, 0.0]")
+set(_spawner_presets
+  "ur_e_series|ur10e.urdf|/|scaled_pos_joint_traj_controller|${_ur_joints}|${_ur_q0}|500|wrench|tool0_controller"
+  "ur_cb3|ur10_cb3.urdf|/|scaled_pos_joint_traj_controller|${_ur_joints}|${_ur_q0}|125||"
+  "kuka_rsi|kr6r900sixx.urdf|/|position_trajectory_controller|[joint_a1, joint_a2, joint_a3, joint_a4, joint_a5, joint_a6]|[0.0, -1.3, 1.6, 0.0, 1.0, 0.0]|250||"
+  "abb_egm|irb120.urdf|/egm||[joint_1, joint_2, joint_3, joint_4, joint_5, joint_6]|[0.0, 0.3, 0.2, 0.0, 0.9, 0.0]|250||"
+  "template|ur10.urdf|/|joint_trajectory_controller|${_ur_joints}|[0.3, -1.3, 1.7, -1.9, -1.57, 0.4]|125||")
+set(FDCC_DOCS ${PROJECT_SOURCE_DIR}/docs)
+set(_spawner_tests)
+foreach(_row ${_spawner_presets})
+  string(REPLACE "|" ";" _f "${_row}")
+  list(GET _f 0 PRESET)
+  list(GET _f 1 URDF)
+  list(GET _f 2 DRIVER_NS)
+  list(GET _f 3 DRIVER_CONTROLLER)
+  list(GET _f 4 JOINTS)
+  list(GET _f 5 Q0)
+  list(GET _f 6 RATE)
+  list(GET _f 7 SENSOR_HANDLE)
+  list(GET _f 8 SENSOR_FRAME)
+  set(DRIVER_CONTROLLER_PARAM "")
+  set(DRIVER_CONTROLLER_SPAWNER "")
+  if(DRIVER_CONTROLLER)
+    set(DRIVER_CONTROLLER_PARAM "<rosparam param=\"${DRIVER_CONTROLLER}\">{type: fdcc_ros_tests/HoldPositionController, joints: ${JOINTS}}</rosparam>")
+    set(DRIVER_CONTROLLER_SPAWNER "<node name=\"driver_spawner\" pkg=\"controller_manager\" type=\"spawner\" args=\"${DRIVER_CONTROLLER}\" output=\"screen\"/>")
+  endif()
+  configure_file(spawner.test.in ${_stage}/fdcc_ros_tests/spawner_${PRESET}.test @ONLY)
+  list(APPEND _spawner_tests ${_stage}/fdcc_ros_tests/spawner_${PRESET}.test)
+endforeach()
+add_test(NAME ros_spawner
+  COMMAND ${CMAKE_COMMAND} -E env
+    "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}" "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
+    "PYTHONPATH=${FDCC_ROS_TEST_PYTHONPATH}"
+    "ROSCONSOLE_FORMAT=[\${severity}] [\${node}]: \${message}"
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/rostest.sh ${_spawner_tests})
+set_tests_properties(ros_spawner PROPERTIES RUN_SERIAL ON TIMEOUT 600)
 
 # The RViz demo (launch/demo.launch) headless: Xvfb, RViz on Mesa's software
 # OpenGL, the test dragging the target and taking screenshots (PIL compares).

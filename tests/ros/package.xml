@@ -8,5 +8,9 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>fdcc_controllers</depend>
   <depend>controller_interface</depend>
+  <depend>controller_manager</depend>
   <test_depend>rostest</test_depend>
+  <export>
+    <controller_interface plugin="${prefix}/test_controller_plugins.xml"/>
+  </export>
 </package>

@@ -4,16 +4,15 @@
 // link and joint names) comes up on that driver's names: every FDCC
 // controller of the file initialises on a simulated RobotHW that offers
 // what the driver offers (its joint names, a position interface, its
-// force-torque handle and frame), and the compliance controller moves the
-// tool to a 20 mm target within the preset's first-run speed cap.
+// force-torque handle and frame), and each has a compliance controller.
+// That its launch file brings that controller up through a spawner and
+// moves the tool is spawner_test.cpp's (spawner.test.in).
 #include <controller_interface/controller_base.h>
 #include <gtest/gtest.h>
 #include <pluginlib/class_loader.hpp>
 
-#include <chrono>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "ros_test_support.h"
@@ -27,12 +26,11 @@ namespace {
 pluginlib::ClassLoader<ControllerBase>* g_loader = nullptr;
 
 /// What presets.test says of a preset (its namespace's `test/` keys): the
-/// arm's start posture, the sensor handle's frame, the rate.
+/// arm's start posture, the sensor handle and its frame.
 struct Preset {
   std::string ns;
   std::vector<double> q0;
   std::string handle, handle_frame;
-  double rate = 125.0;
 };
 
 std::vector<Preset> presets() {
@@ -45,7 +43,6 @@ std::vector<Preset> presets() {
     EXPECT_TRUE(ros::param::get(p.ns + "/test/q0", p.q0)) << n;
     ros::param::get(p.ns + "/test/handle", p.handle);
     ros::param::get(p.ns + "/test/handle_frame", p.handle_frame);
-    EXPECT_TRUE(ros::param::get(p.ns + "/test/rate", p.rate)) << n;
     out.push_back(p);
   }
   return out;
@@ -65,15 +62,9 @@ std::vector<std::pair<std::string, std::string>> controllers(const std::string& 
   return out;
 }
 
-double max_change(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
-
 }  // namespace
 
-TEST(Presets, EachComesUpOnItsDriversNamesAndReachesA20mmTarget) {
+TEST(Presets, EveryControllerOfEachComesUpOnItsDriversNames) {
   const std::vector<Preset> all = presets();
   ASSERT_GE(all.size(), 5u) << "UR e-series, UR CB3, KUKA RSI, ABB EGM, the template";
   for (const Preset& p : all) {
@@ -82,7 +73,7 @@ TEST(Presets, EachComesUpOnItsDriversNamesAndReachesA20mmTarget) {
     ASSERT_FALSE(found.empty()) << "no FDCC controller in " << p.ns;
     std::string urdf;
     ASSERT_TRUE(ros::param::get(p.ns + "/robot_description", urdf));
-    bool moved = false;
+    bool has_compliance = false;
     for (const auto& [name, type] : found) {
       SCOPED_TRACE(name);
       const std::string cns = p.ns + "/" + name;
@@ -100,40 +91,9 @@ TEST(Presets, EachComesUpOnItsDriversNamesAndReachesA20mmTarget) {
       ros::NodeHandle root, nh(cns);
       ControllerBase::ClaimedResources claims;
       ASSERT_TRUE(c->initRequest(&hw, root, nh, claims)) << "init failed: see the log above";
-      if (type != "fdcc_controllers/CartesianComplianceController") continue;
-      // A 20 mm target along the base's x from where the tool is.
-      ASSERT_TRUE(c->startRequest(ros::Time::now()));
-      const fdcc_pose start = model.forward_kinematics(hw.q);
-      fdcc_pose target = start;
-      target.position[0] += 0.02;
-      std::string topic = "target_frame";
-      ros::param::get(cns + "/target_frame_topic", topic);
-      ros::Publisher pub = nh.advertise<geometry_msgs::PoseStamped>(topic, 1, true);
-      pub.publish(pose_msg(target, base));
-      ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }, 5.0));
-      const double dt = 1.0 / p.rate;
-      double linear_cap = 0.0;
-      ASSERT_TRUE(ros::param::get(cns + "/limits/linear_velocity", linear_cap));
-      double fastest = 0.0;
-      std::vector<double> before = hw.q;
-      auto next = std::chrono::steady_clock::now();
-      for (int i = 0; i < static_cast<int>(4.0 / dt); ++i) {
-        const fdcc_pose was = model.forward_kinematics(hw.q);
-        c->updateRequest(ros::Time::now(), ros::Duration(dt));
-        hw.step(dt, false);
-        const fdcc_pose now = model.forward_kinematics(hw.q);
-        fastest = std::max(fastest, norm(sub(position(now), position(was))) / dt);
-        next += std::chrono::microseconds(static_cast<long>(dt * 1e6));
-        std::this_thread::sleep_until(next);
-      }
-      const double off = norm(sub(position(model.forward_kinematics(hw.q)), position(target)));
-      EXPECT_LT(off, 0.5e-3) << "the 20 mm target, " << off * 1e3 << " mm off";
-      EXPECT_LT(fastest, 1.05 * linear_cap) << "the first-run speed cap";
-      EXPECT_GT(max_change(before, hw.q), 1e-3) << "the arm moved";
-      c->stopRequest(ros::Time::now());
-      moved = true;
+      if (type == "fdcc_controllers/CartesianComplianceController") has_compliance = true;
     }
-    EXPECT_TRUE(moved) << "each preset has a compliance controller";
+    EXPECT_TRUE(has_compliance) << "each preset has a compliance controller";
   }
 }
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <thread>
@@ -87,6 +86,7 @@ void RealtimeCore::post_params(const fdcc_params& params, const ExtraParams& ext
 RealtimeCore::Tare RealtimeCore::tare(double timeout_s) {
   if (!running_.load()) return Tare::kNotRunning;
   if (sensor_.lost() || holding_.load()) return Tare::kLost;
+  if (muted_.load()) return Tare::kMuted;
   const std::uint32_t ticket = tare_requests_.fetch_add(1) + 1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (static_cast<std::int32_t>(tares_done_.load() - ticket) < 0) {
@@ -171,7 +171,8 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
                                  double* qd_cmd) noexcept {
   const auto began = std::chrono::steady_clock::now();
   sensor_.collect();
-  const fdcc_wrench measured = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
+  const fdcc_wrench raw = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
+  const fdcc_wrench measured = muted_.load(std::memory_order_relaxed) ? fdcc_wrench{} : raw;
   // A stale or frozen sensor is lost: the engine holds (and ignores the
   // reading) until it is back and a target arrives; told before this
   // cycle's targets, so that one arriving with the sensor back ends it.
@@ -210,7 +211,9 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
       // The reading just used is the new zero.
       if (ctrl_->tare() == FDCC_OK) tares_done_.store(requested, std::memory_order_release);
     }
-    state_out_.write(ctrl_->state());
+    const fdcc_state state = ctrl_->state();
+    state_out_.write(state);
+    readings_.add(raw, q_.data(), q_.size(), state.twist, state.pose, period_s);
     StabilizerSample stab{};
     if (fdcc_controller_stabilizer(ctrl_->get(), stab.scale.data(), &stab.index) == FDCC_OK) {
       stabilizer_out_.write(stab);

@@ -183,6 +183,10 @@ bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Tr
       res.success = false;
       res.message = "the sensor is lost (or the controller holds): its last reading is no zero";
       break;
+    case fdcc_bridge::RealtimeCore::Tare::kMuted:
+      res.success = false;
+      res.message = "tool identification is running: the engine is given no reading to take";
+      break;
     case fdcc_bridge::RealtimeCore::Tare::kDone:
       res.success = true;
       res.message = "sensor tared: the current reading is the new zero";

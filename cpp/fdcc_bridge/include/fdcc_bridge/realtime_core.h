@@ -18,6 +18,7 @@
 
 #include "fdcc_bridge/joint_order.h"
 #include "fdcc_bridge/mailbox.h"
+#include "fdcc_bridge/reading_average.h"
 #include "fdcc_bridge/sensor_input.h"
 
 namespace fdcc_bridge {
@@ -99,9 +100,19 @@ class RealtimeCore {
   /// Makes the reading of the next update the sensor's zero and waits (off
   /// the real-time thread) until an update has done so.
   /// kLost: the sensor is lost or the controller holds; a lost sensor's
-  /// last reading is no zero to keep.
-  enum class Tare { kDone, kNotRunning, kNoCycle, kLost };
+  /// last reading is no zero to keep. kMuted: the engine is given no
+  /// reading (mute_sensor), so there is none to take.
+  enum class Tare { kDone, kNotRunning, kNoCycle, kLost, kMuted };
   Tare tare(double timeout_s);
+
+  /// While muted the engine is given no sensor reading (a zero wrench)
+  /// though the sensor is still read, watched for loss and averaged by
+  /// readings(): tool identification turns the tool so. Any thread.
+  void mute_sensor(bool muted) noexcept { muted_.store(muted); }
+
+  /// The raw readings, measured joints and virtual speed of the accepted
+  /// updates over a window, for one non-real-time reader.
+  ReadingAverage& readings() noexcept { return readings_; }
 
   /// Restarts the engine at rest at q (driver order): holds still there,
   /// the target here, the targets posted before dropped. Real-time safe.
@@ -178,6 +189,8 @@ class RealtimeCore {
   std::atomic<std::uint32_t> tares_done_{0};
 
   Mailbox<fdcc_state> state_out_;
+  ReadingAverage readings_;
+  std::atomic<bool> muted_{false};
   Mailbox<StabilizerSample> stabilizer_out_;
   std::atomic<std::uint64_t> rejected_extras_{0};
   // The sensor's loss as last told to the engine, and whether it holds.

@@ -98,7 +98,8 @@ else()
   set(_bin_dir ${CMAKE_CURRENT_BINARY_DIR}/bin)
 endif()
 
-add_library(fdcc_ros_core STATIC src/config.cpp src/compliance_core.cpp src/compliance_io.cpp src/reconfigure_group.cpp)
+add_library(fdcc_ros_core STATIC src/config.cpp src/compliance_core.cpp src/compliance_io.cpp src/reconfigure_group.cpp
+  src/tool_service.cpp)
 set_target_properties(fdcc_ros_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fdcc_ros_core PUBLIC include ${FDCC_ROS_INCLUDE_DIRS})
 target_link_libraries(fdcc_ros_core PUBLIC fdcc_bridge fdcc::fdcc_static ${FDCC_ROS_LIBRARIES})

@@ -71,6 +71,22 @@ std::vector<LiveParams::Entry> LiveParams::bind_group(const std::string& group, 
   return entries;
 }
 
+bool LiveParams::set(const std::string& path, double value) {
+  for (Value& v : values_) {
+    if (v.path == path) {
+      v.value = value;
+      return true;
+    }
+  }
+  for (Extra& v : extras_) {
+    if (v.path == path) {
+      v.value = value;
+      return true;
+    }
+  }
+  return false;
+}
+
 bool LiveParams::apply(RealtimeCore& core, std::string& why) {
   fdcc_params next = live_;
   for (const Value& v : values_) {

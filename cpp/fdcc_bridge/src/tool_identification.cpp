@@ -193,6 +193,7 @@ ToolIdentificationOutcome identify_tool(RealtimeCore& core, const fdcc::Model& m
   }
   const fdcc_pose start = w.pose;
   core.post_target_pose(start);
+  core.post_target_wrench(fdcc_wrench{});  // nothing pushes the tool meanwhile
   const Quat home{start.orientation[0], start.orientation[1], start.orientation[2], start.orientation[3]};
   std::vector<fdcc::ToolSample> samples;
   Quat at = home;

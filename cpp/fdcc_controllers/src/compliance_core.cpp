@@ -44,7 +44,10 @@ bool urdf_has_link(const Config& c, const std::string& link) {
 constexpr double kNearLimit = 0.05;
 
 ComplianceCore::~ComplianceCore() {
-  // Stop every callback before the members they use go away.
+  // Stop every callback before the members they use go away (a running
+  // tool identification first: it ends at its next step).
+  cancel_identification_ = true;
+  tool_service_.reset();
   publish_timer_.stop();
   subscribers_.clear();
   sensor_sub_.shutdown();
@@ -194,6 +197,9 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
       sensor_sub_ = nh.subscribe("ft_sensor_wrench", 64, &ComplianceCore::on_sensor_wrench, this);
     }
     taring_ = nh.advertiseService("signal_taring", &ComplianceCore::on_taring, this);
+  }
+  if (mode == Mode::kCompliance) {
+    tool_service_ = std::make_unique<ToolService>(nh, [this](std::string& message) { return identify_tool(message); });
   }
   subscribers_.push_back(nh.subscribe("posture", 3, &ComplianceCore::on_posture, this));
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("current_pose", 3);

@@ -57,6 +57,7 @@ std::optional<Rigid> ComplianceCore::base_from(const std::string& frame, std::st
 }
 
 void ComplianceCore::on_target_frame(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  if (busy_identifying()) return;
   const auto& o = msg->pose.orientation;
   if (!finite_pose(msg->pose)) {
     ROS_WARN_THROTTLE(1.0, "%s: target_frame with NaN/Inf rejected; keeping the last target", ns_.c_str());
@@ -81,6 +82,7 @@ void ComplianceCore::on_target_frame(const geometry_msgs::PoseStamped::ConstPtr&
 }
 
 void ComplianceCore::on_target_wrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
+  if (busy_identifying()) return;
   if (!finite_wrench(msg->wrench)) {
     ROS_WARN_THROTTLE(1.0, "%s: target_wrench with NaN/Inf rejected; keeping the last target", ns_.c_str());
     return;
@@ -121,6 +123,7 @@ void ComplianceCore::on_sensor_wrench(const geometry_msgs::WrenchStamped::ConstP
 }
 
 void ComplianceCore::on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
+  if (busy_identifying()) return;
   const auto& l = msg->twist.linear;
   const auto& a = msg->twist.angular;
   const double twist[6] = {l.x, l.y, l.z, a.x, a.y, a.z};
@@ -192,6 +195,63 @@ bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Tr
       res.message = "sensor tared: the current reading is the new zero";
       break;
   }
+  return true;
+}
+
+bool ComplianceCore::busy_identifying() const {
+  if (!identifying_.load()) return false;
+  ROS_WARN_THROTTLE(1.0, "%s: identify_tool is running: targets are ignored until it is done", ns_.c_str());
+  return true;
+}
+
+bool ComplianceCore::identify_tool(std::string& message) {
+  bool idle = false;
+  if (!identifying_.compare_exchange_strong(idle, true)) {
+    message = "identify_tool is running already";
+    return false;
+  }
+  struct Done {
+    std::atomic<bool>& flag;
+    ~Done() { flag = false; }
+  } done{identifying_};
+  std::array<double, 3> gravity;
+  {
+    std::lock_guard<std::mutex> lock(live_mutex_);
+    const fdcc_params& p = live_.running();
+    std::copy(p.gravity, p.gravity + 3, gravity.begin());
+  }
+  const fdcc_bridge::ToolIdentificationSettings& s = config_.tool_identification;
+  ROS_INFO("%s: identify_tool: turning the tool through %zu orientations %.2f rad from here at %.2f rad/s", ns_.c_str(),
+           s.poses, s.angle, s.speed);
+  const fdcc_bridge::ToolIdentificationOutcome out =
+      fdcc_bridge::identify_tool(core_, *model_, config_.ft_sensor_ref_link, gravity, s, cancel_identification_);
+  if (!out.ok) {
+    message = "tool identification failed: " + out.why;
+    ROS_WARN("%s: %s", ns_.c_str(), message.c_str());
+    return false;
+  }
+  const fdcc_tool_estimate& e = out.estimate;
+  {
+    std::lock_guard<std::mutex> lock(live_mutex_);
+    const bool bound = live_.set("tool/mass", e.mass) && live_.set("tool/com_x", e.com[0]) &&
+                       live_.set("tool/com_y", e.com[1]) && live_.set("tool/com_z", e.com[2]);
+    std::string why;
+    if (!bound || !live_.apply(core_, why)) {
+      message = "the tool was measured but not applied (" + (bound ? why : "tool/* not live") + "):\n" +
+                fdcc_bridge::tool_yaml(e, out.samples);
+      return false;
+    }
+  }
+  for (auto& group : reconfigure_) group->publish_current();
+  // The update that takes the tool takes the tare with it: the zero is the
+  // compensated reading at the start.
+  if (core_.tare(1.0) != fdcc_bridge::RealtimeCore::Tare::kDone) {
+    message = "the tool was measured and applied but the sensor not tared (call signal_taring):\n" +
+              fdcc_bridge::tool_yaml(e, out.samples);
+    return false;
+  }
+  message = fdcc_bridge::tool_yaml(e, out.samples);
+  ROS_INFO("%s: identify_tool in %.1f s: %s", ns_.c_str(), out.seconds, message.c_str());
   return true;
 }
 

@@ -167,6 +167,13 @@ void read_adapter_keys(const ros::NodeHandle& nh, Config& c) {
     throw ConfigError("nullspace/posture", "must be a list of " + std::to_string(c.joints.size()) +
                                                " joint positions, in the order of 'joints'");
   }
+  if (c.mode == Mode::kCompliance) {
+    c.tool_identification.angle = keys.number("tool_identification/angle");
+    c.tool_identification.speed = keys.number("tool_identification/speed");
+    const double poses = keys.number("tool_identification/poses");
+    if (poses != std::round(poses)) throw ConfigError("tool_identification/poses", "must be a whole number");
+    c.tool_identification.poses = static_cast<std::size_t>(poses);
+  }
   read_tcp_offset(keys, c);
 }
 

@@ -50,6 +50,14 @@ class LiveParams {
   std::vector<Entry> bind_group(const std::string& group, const fdcc::Controller& ctrl,
                                 const std::set<std::string>& fixed = {});
 
+  /// Sets a bound row's value by its path (not applied until apply()):
+  /// false when no bound entry has that path. The caller serialises it as
+  /// apply(). Not real-time safe.
+  bool set(const std::string& path, double value);
+
+  /// The parameters last applied (or started from).
+  const fdcc_params& running() const noexcept { return live_; }
+
   /// How many rows bind_group() left out (beyond kMaxExtraParams).
   std::size_t skipped() const noexcept { return skipped_; }
 

@@ -40,9 +40,9 @@ struct ToolIdentificationOutcome {
 /// seconds) while `core`'s updates run elsewhere. `model` is the chain's,
 /// `sensor_link` the sensor's frame; `gravity` the base's (gravity/*).
 /// During the run the engine is given no sensor reading (the tool turns
-/// as a motion controller's would; the readings are what is measured) and
-/// other targets must not be posted; `cancel` set ends it early. The
-/// target afterwards is the start pose.
+/// as a motion controller's would; the readings are what is measured), the
+/// target wrench is zero and other targets must not be posted; `cancel` set
+/// ends it early. The target afterwards is the start pose.
 ToolIdentificationOutcome identify_tool(RealtimeCore& core, const fdcc::Model& model, const std::string& sensor_link,
                                         const std::array<double, 3>& gravity,
                                         const ToolIdentificationSettings& settings, const std::atomic<bool>& cancel);

@@ -36,6 +36,7 @@
 #include "fdcc_bridge/realtime_core.h"
 #include "fdcc_controllers/config.h"
 #include "fdcc_controllers/reconfigure_group.h"
+#include "fdcc_controllers/tool_service.h"
 
 namespace fdcc_controllers {
 
@@ -112,6 +113,12 @@ class ComplianceCore {
   void on_posture(const std_msgs::Float64MultiArray::ConstPtr& msg);
   void on_target_twist(const geometry_msgs::TwistStamped::ConstPtr& msg);
   bool on_taring(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  /// identify_tool: measures the tool (fdcc_bridge::identify_tool), applies
+  /// tool/* live, tares; the YAML or why not in message. On the
+  /// ToolService's thread.
+  bool identify_tool(std::string& message);
+  /// While identify_tool runs, a target from a topic is dropped (warned).
+  bool busy_identifying() const;
   void on_publish_timer(const ros::TimerEvent& event);
   void publish_stabilizer();
   /// A wrench of the state (at the compliance point, base axes) as a
@@ -150,6 +157,9 @@ class ComplianceCore {
   ros::ServiceServer taring_;
   ros::Publisher pose_pub_, twist_pub_, wrench_pub_, measured_pub_, stabilizer_pub_;
   ros::Timer publish_timer_;
+  std::atomic<bool> identifying_{false};
+  std::atomic<bool> cancel_identification_{false};
+  std::unique_ptr<ToolService> tool_service_;
 };
 
 }  // namespace fdcc_controllers

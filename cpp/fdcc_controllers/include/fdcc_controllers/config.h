@@ -7,6 +7,7 @@
 #include <ros/node_handle.h>
 
 #include "fdcc_bridge/adapter_keys.h"
+#include "fdcc_bridge/tool_identification.h"
 
 #include <stdexcept>
 #include <string>
@@ -68,6 +69,8 @@ struct Config {
   /// by path: set on the controller when it is made.
   std::vector<std::pair<std::string, double>> controller_params;
   std::vector<double> posture;      ///< nullspace/posture in the order of joints; empty: the posture at start
+  /// tool_identification/* (the compliance controller's identify_tool).
+  fdcc_bridge::ToolIdentificationSettings tool_identification;
   /// Every adapter key's value (the nodelet's own among them).
   fdcc_bridge::KeyValues keys;
   /// tcp_offset given: the tool point (end_effector_link then tcp_offset) is

@@ -39,10 +39,13 @@ class ReconfigureGroup {
   /// Serves the entries under nh's namespace. Not real-time safe.
   ReconfigureGroup(const ros::NodeHandle& nh, std::vector<Entry> entries, std::mutex& mutex, Apply apply);
 
+  /// Publishes the values as they are (after a change not made through
+  /// this server); takes the mutex.
+  void publish_current();
+
  private:
   bool on_set(dynamic_reconfigure::Reconfigure::Request& req, dynamic_reconfigure::Reconfigure::Response& res);
   dynamic_reconfigure::Config current() const;
-  void publish_current();
 
   ros::NodeHandle nh_;
   std::vector<Entry> entries_;

@@ -239,7 +239,7 @@ macro_rules! key {
     };
 }
 
-use scope::{ADAPTERS, CONTROLLER, MODES, NODELET, SENSING};
+use scope::{ADAPTERS, COMPLIANCE, CONTROLLER, MODES, NODELET, SENSING};
 
 static KEYS: &[AdapterKey] = &[
     key!(text "type", derived, CONTROLLER | MODES,
@@ -279,6 +279,15 @@ static KEYS: &[AdapterKey] = &[
     key!(number "tcp_offset/qy", "", 0.0, "The tool point in end_effector_link: orientation, a unit quaternion"),
     key!(number "tcp_offset/qz", "", 0.0, "The tool point in end_effector_link: orientation, a unit quaternion"),
     key!(number "tcp_offset/qw", "", 1.0, "The tool point in end_effector_link: orientation, a unit quaternion"),
+    key!(@make "tool_identification/angle", Number, "rad", 0.0, 1.2, true, KeyDefault::Number(0.5), None, [],
+         ADAPTERS | COMPLIANCE,
+         "identify_tool: how far each orientation is tilted from the start (about horizontal axes)"),
+    key!(@make "tool_identification/speed", Number, "rad/s", 0.0, 1.0, true, KeyDefault::Number(0.2), None, [],
+         ADAPTERS | COMPLIANCE,
+         "identify_tool: how fast the target orientation turns (the caps still hold)"),
+    key!(@make "tool_identification/poses", Number, "", 4.0, 24.0, false, KeyDefault::Number(7.0), None, [],
+         ADAPTERS | COMPLIANCE,
+         "identify_tool: orientations measured at rest, the start among them (a whole number)"),
     key!(flag "ignore_unknown_parameters", false, ADAPTERS | MODES,
          "An unknown key in the namespace is a warning, not an error (for a namespace shared with other tools)"),
     key!(choice "mode", ["compliance", "motion", "force"], NODELET | MODES,

@@ -2,7 +2,8 @@
 roscore of its own, the node, and this script as the arm (a topic-driven
 position-controlled UR10: joint_states at 125 Hz, stamped, each joint
 following the node's command with a 5 ms lag; its sensor reading a 0.5 N
-offset from the start; a gripper publishing joint_states of its own).
+offset, from 0.5 s after the joints; a gripper publishing joint_states of
+its own).
 Checks that a 20 mm target is reached within 0.5 mm and that a 10 N push on
 the sensor yields F/c along the push (within 0.5 mm: the offset tared);
 then that the sensor falling silent during the push holds the tool where
@@ -95,6 +96,9 @@ try:
         msg = JointState(name=list(reversed(names)))  # the driver's own order
         reading = WrenchStamped()
         reading.header.frame_id = "sensor_link"
+        # The sensor's driver comes up after the arm's: its first reading
+        # arrives 0.5 s into the node's cycles.
+        sensor_from = time.time() + 0.5
         while not rospy.is_shutdown():
             with lock:
                 if commanded["q"] is not None:
@@ -106,7 +110,7 @@ try:
             # offset (0.5 N here) is what the node tares away.
             reading.header.stamp = msg.header.stamp
             reading.wrench.force.z = 0.5 + push["z"]
-            if push["alive"]:  # a sensor whose cable or driver died says nothing
+            if push["alive"] and time.time() > sensor_from:  # a dead sensor says nothing
                 sensor.publish(reading)
             time.sleep(period)
 

@@ -92,7 +92,7 @@ section "CMake: C/C++ tests, examples, install, valgrind, ROS (rostest)"
 ROS_PYTHON=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3)
 cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DFDCC_VALGRIND=ON -DFDCC_BUILD_ROS=ON "${ROS_PYTHON[@]}" > /dev/null
 cmake --build build/ci
-# The ROS tests run one at a time (RUN_SERIAL); the rest two at a time.
+# Two at a time; the rostests one at a time among them (RESOURCE_LOCK).
 ctest --test-dir build/ci --output-on-failure -j2
 
 section "Python: the wheel, its tests (C ABI identity, MuJoCo), the README's example"

@@ -30,6 +30,12 @@ mkdir -p "$WORK" "$BUILD/measured"
 (cd python && PATH="$PWD/../$WORK/build-venv/bin:$PATH" ../"$WORK"/build-venv/bin/maturin build \
   --release --locked -q --zig --compatibility manylinux_2_17 -o ../"$WORK"/wheels)
 wheel=$(ls "$WORK"/wheels/fdcc-*.whl)
+# The README's set-up command (pip install ./python in a fresh venv) builds
+# the module from source again: a few minutes of cargo, run beside the
+# suites below and waited for before the README's example.
+"$PY" -m venv "$WORK/readme-venv"
+"$WORK/readme-venv/bin/pip" install -q --disable-pip-version-check ./python > "$WORK/readme-install.log" 2>&1 &
+readme_install=$!
 echo "python: built $(basename "$wheel") ($(du -k "$wheel" | cut -f1) KiB)"
 # The wheel links only what every manylinux2014 system has.
 "$WORK/build-venv/bin/auditwheel" show "$wheel" | tee "$WORK/auditwheel.txt"
@@ -76,8 +82,12 @@ PATH="/usr/bin:$PATH" ROS_HOME="$PWD/$WORK/ros_home" "$WORK/ros-venv/bin/python"
   docs/python.md robots/ur10.urdf
 
 # The README: one command installs it in a fresh venv; its example runs.
-"$PY" -m venv "$WORK/readme-venv"
-"$WORK/readme-venv/bin/pip" install -q --disable-pip-version-check ./python
+# (Started above, beside the suites: it builds the module from source.)
+if ! wait "$readme_install"; then
+  cat "$WORK/readme-install.log"
+  echo "python: the README's pip install ./python failed" >&2
+  exit 1
+fi
 "$WORK/readme-venv/bin/python" tests/python/readme_example.py README.md
 
 # The call cost, from Python and through the C ABI, one after the other.

@@ -63,8 +63,14 @@ foreach(_t controllers nodelet presets)
       "ROSCONSOLE_FORMAT=[\${severity}] [\${node}]: \${message}"
       "FDCC_MEASURED_DIR=${PROJECT_BINARY_DIR}/measured"
       sh ${CMAKE_CURRENT_SOURCE_DIR}/rostest.sh ${_stage}/fdcc_ros_tests/${_t}.test)
-  set_tests_properties(ros_${_t} PROPERTIES RUN_SERIAL ON TIMEOUT 600)
+  set_tests_properties(ros_${_t} PROPERTIES RESOURCE_LOCK rostest TIMEOUT 600)
 endforeach()
+# The rostests one at a time (RESOURCE_LOCK: rostest's master port), and
+# beside them the other tests, among them the two catkin builds (niced, so
+# that the rostests' real-time loops wake on time). The longest first
+# (COST), so that the builds run while ros_controllers' cells run in real
+# time instead of after them.
+set_tests_properties(ros_controllers PROPERTIES COST 1000)
 
 # Each driver preset's launch file for real (spawner.test.in): preset, URDF,
 # the driver's namespace, its own joint controller (what docs/drivers.md's
@@ -105,7 +111,7 @@ add_test(NAME ros_spawner
     "PYTHONPATH=${FDCC_ROS_TEST_PYTHONPATH}"
     "ROSCONSOLE_FORMAT=[\${severity}] [\${node}]: \${message}"
     sh ${CMAKE_CURRENT_SOURCE_DIR}/rostest.sh ${_spawner_tests})
-set_tests_properties(ros_spawner PROPERTIES RUN_SERIAL ON TIMEOUT 600)
+set_tests_properties(ros_spawner PROPERTIES RESOURCE_LOCK rostest TIMEOUT 600)
 
 # The RViz demo (launch/demo.launch) headless: Xvfb, RViz on Mesa's software
 # OpenGL, the test dragging the target and taking screenshots (PIL compares).
@@ -118,7 +124,7 @@ add_test(NAME ros_demo
     "PATH=/usr/bin:$ENV{PATH}" "ROS_PACKAGE_PATH=${_stage}" "ROS_HOME=${PROJECT_BINARY_DIR}/ros_home"
     "HOME=${PROJECT_BINARY_DIR}/ros_home" "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/ros_home"
     xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" rostest ${_stage}/fdcc_ros_tests/demo.test)
-set_tests_properties(ros_demo PROPERTIES RUN_SERIAL ON TIMEOUT 600)
+set_tests_properties(ros_demo PROPERTIES RESOURCE_LOCK rostest TIMEOUT 600)
 
 # The example launch files parse and name existing packages and files
 # (controller_manager itself is not on this platform: not started).
@@ -140,7 +146,7 @@ set_tests_properties(ros_example_launch_files PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME ros_catkin_workspace
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/catkin_workspace.sh ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR}/catkin_ws ${FDCC_CARGO_TARGET_DIR})
-set_tests_properties(ros_catkin_workspace PROPERTIES RUN_SERIAL ON TIMEOUT 900
+set_tests_properties(ros_catkin_workspace PROPERTIES COST 900 TIMEOUT 900
   PASS_REGULAR_EXPRESSION "catkin: catkin_make ok.*catkin: nodelet loaded from the devel space.*catkin: the demo")
 
 # A cell that only wants the nodelet: a workspace without ros_control builds
@@ -148,5 +154,5 @@ set_tests_properties(ros_catkin_workspace PROPERTIES RUN_SERIAL ON TIMEOUT 900
 add_test(NAME ros_catkin_without_ros_control
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/catkin_workspace.sh ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR}/catkin_ws_nodelet_only ${FDCC_CARGO_TARGET_DIR} --without-ros-control)
-set_tests_properties(ros_catkin_without_ros_control PROPERTIES RUN_SERIAL ON TIMEOUT 900
+set_tests_properties(ros_catkin_without_ros_control PROPERTIES COST 800 TIMEOUT 900
   PASS_REGULAR_EXPRESSION "catkin: catkin_make ok.*without ros_control the controllers are left out.*ur10_nodelet.launch commands sim_robot")

@@ -30,7 +30,8 @@ if ! $without_ros_control; then
 fi
 [ -z "$extra" ] || cp -r "$extra" "$ws/src/"
 cd "$ws"
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+# (niced: the rostests beside it run real-time loops)
+nice -n 10 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
   -DFDCC_CARGO_TARGET_DIR="$cargo_target" > catkin_make.log 2>&1 || { tail -40 catkin_make.log; exit 1; }
 echo "catkin: catkin_make ok"
 if $without_ros_control; then

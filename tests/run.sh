@@ -45,8 +45,10 @@ APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   libinteractive-markers-dev libvisualization-msgs-dev ros-robot-state-publisher rviz xvfb xauth libgl1-mesa-dri imagemagick
   python3-rospy python3-tf2-ros python3-visualization-msgs python3-geometry-msgs python3-std-srvs python3-pil
   python3-rostopic python3-rosservice
-  # the controller_manager stand-in's messages (tests/ros_control_api)
-  python3-gencpp python3-genpy
+  # the stand-ins' messages (tests/ros_control_api, tests/control_msgs_api):
+  # the generators and the definitions of the messages they use
+  python3-gencpp python3-genpy ros-std-msgs ros-geometry-msgs ros-trajectory-msgs ros-actionlib-msgs
+  python3-trajectory-msgs python3-actionlib-msgs
   # the rospy node of docs/python.md (tests/python/rospy_node.py)
   python3-sensor-msgs
   # a hung ROS test prints its stacks (HangWatch in tests/ros/ros_test_support.h)

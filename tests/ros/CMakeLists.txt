@@ -31,6 +31,12 @@ add_dependencies(presets_test fdcc_controllers)
 if(FDCC_ROS_CONTROL_API)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/ros_control_api ros_control_api)
   set(_manager controller_manager_stand_in)
+  # (Debian has no control_msgs either.)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/control_msgs_api control_msgs_api)
+  add_test(NAME ros_stand_in_md5sums
+    COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${FDCC_ROS_TEST_PYTHONPATH}:${FDCC_CONTROL_MSGS_PYTHONPATH}"
+      /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stand_in_md5sums.py)
+  add_custom_target(ros_stand_in_messages ALL DEPENDS controller_manager_msgs_generated control_msgs_generated)
 else()
   find_package(controller_manager REQUIRED)
   add_library(_fdcc_controller_manager INTERFACE)

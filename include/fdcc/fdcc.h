@@ -1200,6 +1200,19 @@ fdcc_status fdcc_controller_tare(fdcc_controller *ctrl);
 fdcc_status fdcc_controller_set_sensor_valid(fdcc_controller *ctrl, int32_t valid);
 
 /**
+ * `muted` 1: the sensor's wrench stops acting (stage 3 sees zero, as for
+ * a motion controller), though the readings given to
+ * `fdcc_controller_update` are still taken (a tare takes the real one);
+ * 0: it acts again. For an application that measures with the sensor while
+ * it moves the tool (tool identification). `FDCC_ERR_INVALID_PARAM` for
+ * another value. Real-time safe.
+ *
+ * # Safety
+ * `ctrl` live.
+ */
+fdcc_status fdcc_controller_set_sensor_muted(fdcc_controller *ctrl, int32_t muted);
+
+/**
  * Whether the controller holds because of a lost sensor (`*holding_out`
  * 1, else 0; see `fdcc_controller_set_sensor_valid`). Real-time safe.
  *

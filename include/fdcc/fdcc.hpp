@@ -407,6 +407,10 @@ class Controller {
     return fdcc_controller_resynced(ctrl_.get(), &r) == FDCC_OK && r != 0;
   }
 
+  /// Readings taken but not acting (fdcc_controller_set_sensor_muted).
+  fdcc_status set_sensor_muted(bool muted) noexcept {
+    return fdcc_controller_set_sensor_muted(ctrl_.get(), muted ? 1 : 0);
+  }
   /// The application's word on its sensor (fdcc_controller_set_sensor_valid):
   /// false starts the hold of a lost sensor. Real-time safe.
   fdcc_status set_sensor_valid(bool valid) noexcept {

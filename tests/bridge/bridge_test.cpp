@@ -13,6 +13,8 @@
 #include <fdcc_bridge/sensor_input.h>
 #include <gtest/gtest.h>
 
+#include "ur10.h"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -175,10 +177,7 @@ TEST(Mailbox, TheReaderSeesTheNewestValueOnceAndNeverATornOne) {
 class Core : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::ifstream f(FDCC_ROBOTS_DIR "/ur10.urdf");
-    std::stringstream urdf;
-    urdf << f.rdbuf();
-    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(urdf.str(), "base_link", "tcp"));
+    model_ = std::make_unique<fdcc::Model>(fdcc_bridge_test::ur10());
     ctrl_ = std::make_unique<fdcc::Controller>(*model_, "tcp", "sensor_link");
     chain_ = model_->joint_names();
     driver_names_.assign(chain_.rbegin(), chain_.rend());

@@ -75,6 +75,27 @@ TEST(JointTrajectory, PositionsOnlyBetweenTwoPointsOfACubicAreLinear) {
   EXPECT_NEAR(qd[0], q1, 1e-15);
 }
 
+TEST(JointTrajectory, AStartWithoutVelocitiesStartsAtRestIntoACubic) {
+  // The arm's state gives positions only; the goal's point a velocity: the
+  // cubic from rest, p(t) = 3 t^2 - 2 t^3 + v (t^3 - t^2) on [0, 1].
+  TrajectoryPoint start;
+  start.q = {0.0, 0.0};
+  TrajectoryPoint end;
+  end.time = 1.0;
+  end.q = {1.0, 1.0};
+  end.qd = {0.5, 0.0};
+  const JointTrajectory traj(start, {end});
+  for (double t = 0.0; t <= 1.0; t += 0.05) {
+    double q[2], qd[2];
+    traj.sample(t, q, qd, nullptr);
+    EXPECT_NEAR(q[0], 3 * t * t - 2 * t * t * t + 0.5 * (t * t * t - t * t), 1e-14) << t;
+    EXPECT_NEAR(qd[0], 6 * t - 6 * t * t + 0.5 * (3 * t * t - 2 * t), 1e-13) << t;
+  }
+  double q[2], qd[2];
+  traj.sample(std::numeric_limits<double>::quiet_NaN(), q, qd, nullptr);
+  EXPECT_EQ(q[0], 0.0) << "a NaN time is the start, never a NaN position";
+}
+
 TEST(JointTrajectory, BeforeTheStartIsTheStartAndAfterTheEndTheLastPointAtRest) {
   TrajectoryPoint start;
   start.q = {0.0, 1.0};

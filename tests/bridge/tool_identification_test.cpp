@@ -10,6 +10,8 @@
 #include <fdcc_bridge/tool_identification.h>
 #include <gtest/gtest.h>
 
+#include "ur10.h"
+
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -57,10 +59,7 @@ double angle_between(const double* a, const double* b) {
 class ToolIdentification : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::ifstream f(FDCC_ROBOTS_DIR "/ur10.urdf");
-    std::stringstream urdf;
-    urdf << f.rdbuf();
-    model_ = std::make_unique<fdcc::Model>(fdcc::Model::from_urdf(urdf.str(), "base_link", "tcp"));
+    model_ = std::make_unique<fdcc::Model>(fdcc_bridge_test::ur10());
     fdcc_params p = fdcc::default_params();
     p.max_cartesian_velocity[0] = 0.1;  // caps: m/s, rad/s
     p.max_cartesian_velocity[1] = 1.0;
@@ -70,17 +69,16 @@ class ToolIdentification : public ::testing::Test {
       p.stiffness[i] = 300.0;
       p.damping[i] = 60.0;
     }
-    ctrl_ = std::make_unique<fdcc::Controller>(*model_, "tcp", "sensor_link", p);
     q_ = {0.3, -1.3, 1.7, -1.9, -1.57, 0.4};
     start_ = model_->forward_kinematics(q_);
     // The box: 5 cm about the start on every axis.
-    ASSERT_EQ(ctrl_->set_param("workspace/enabled", 1.0), FDCC_OK);
-    const char* lo[3] = {"workspace/min_x", "workspace/min_y", "workspace/min_z"};
-    const char* hi[3] = {"workspace/max_x", "workspace/max_y", "workspace/max_z"};
+    p.workspace_enabled = 1;
     for (int i = 0; i < 3; ++i) {
-      ASSERT_EQ(ctrl_->set_param(lo[i], start_.position[i] - 0.05), FDCC_OK) << fdcc_last_error();
-      ASSERT_EQ(ctrl_->set_param(hi[i], start_.position[i] + 0.05), FDCC_OK) << fdcc_last_error();
+      p.workspace_min[i] = start_.position[i] - 0.05;
+      p.workspace_max[i] = start_.position[i] + 0.05;
     }
+    params_ = p;
+    ctrl_ = std::make_unique<fdcc::Controller>(*model_, "tcp", "sensor_link", p);
     core_.bind(ctrl_.get(), JointOrder(model_->joint_names(), model_->joint_names()), true);
     core_.sensor().configure(0.1, true);
     ASSERT_EQ(core_.start(q_.data()), FDCC_OK);
@@ -128,6 +126,7 @@ class ToolIdentification : public ::testing::Test {
 
   std::unique_ptr<fdcc::Model> model_;
   std::unique_ptr<fdcc::Controller> ctrl_;
+  fdcc_params params_{};
   RealtimeCore core_;
   std::vector<double> q_;
   fdcc_pose start_{};
@@ -139,6 +138,13 @@ class ToolIdentification : public ::testing::Test {
 };
 
 TEST_F(ToolIdentification, AKnownToolIsMeasuredWithinItsSpeedAndTheBoxAndThenCompensated) {
+  // A wrong tool configured and the sensor tared with it: while the wrist
+  // turns, its compensation would push the tool about unless the sensor is
+  // muted in the engine.
+  params_.tool_mass = 0.5;
+  params_.tool_com[2] = 0.02;
+  core_.post_params(params_, fdcc_bridge::ExtraParams{});
+  ASSERT_EQ(core_.tare(2.0), RealtimeCore::Tare::kDone);
   fdcc_bridge::ToolIdentificationSettings s;
   s.angle = 0.4;
   s.speed = 0.8;
@@ -156,6 +162,7 @@ TEST_F(ToolIdentification, AKnownToolIsMeasuredWithinItsSpeedAndTheBoxAndThenCom
     std::lock_guard<std::mutex> lock(mutex_);
     EXPECT_LT(fastest_turn_, 1.1 * s.speed) << "the sensor turns no faster than tool_identification/speed";
     EXPECT_LT(farthest_, 0.05 + 1e-4) << "the tool stays in the box";
+    EXPECT_LT(farthest_, 2e-3) << "the tool's point held (no push from the wrong tool or the tare)";
     std::printf("tool identification: %.2f kg (%.2f), com [%.4f %.4f %.4f] m, in %.1f s; turned at most %.3f rad/s "
                 "(%.2f), %.2f mm from the start\n",
                 out.estimate.mass, kMass, out.estimate.com[0], out.estimate.com[1], out.estimate.com[2], out.seconds,
@@ -170,10 +177,10 @@ TEST_F(ToolIdentification, AKnownToolIsMeasuredWithinItsSpeedAndTheBoxAndThenCom
   const fdcc_pose back = model_->forward_kinematics(q);
   EXPECT_LT(angle_between(back.orientation, start_.orientation), 1e-2) << "it returns to the start";
   // Applied and tared, a wrist turned 0.35 rad reads (compensated) less than 0.5 N.
-  ASSERT_EQ(ctrl_->set_param("tool/mass", out.estimate.mass), FDCC_OK);  // (between updates: a test's shortcut)
-  ASSERT_EQ(ctrl_->set_param("tool/com_x", out.estimate.com[0]), FDCC_OK);
-  ASSERT_EQ(ctrl_->set_param("tool/com_y", out.estimate.com[1]), FDCC_OK);
-  ASSERT_EQ(ctrl_->set_param("tool/com_z", out.estimate.com[2]), FDCC_OK);
+  // (Posted: the real-time thread takes them, and the tare, in its next update.)
+  params_.tool_mass = out.estimate.mass;
+  std::copy(out.estimate.com, out.estimate.com + 3, params_.tool_com);
+  core_.post_params(params_, fdcc_bridge::ExtraParams{});
   ASSERT_EQ(core_.tare(2.0), RealtimeCore::Tare::kDone);
   fdcc_pose turned = back;
   const double half = 0.35 / 2;

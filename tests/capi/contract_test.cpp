@@ -1161,6 +1161,32 @@ TEST(SensorLoss, APressWhoseSensorDiesHoldsWhereItIs) {
   fdcc_model_free(model);
 }
 
+// A muted sensor's readings do not act (fdcc_controller_set_sensor_muted):
+// a 30 N reading leaves the command where it is; unmuted it moves it.
+TEST(SensorMuted, AMutedReadingDoesNotActAndBadValuesAreRefused) {
+  fdcc_model* model = nullptr;
+  ASSERT_EQ(fdcc_model_from_urdf(ur10().c_str(), "base_link", "tcp", &model), FDCC_OK) << last_error();
+  fdcc_controller* ctrl = nullptr;
+  const fdcc_params p = fdcc_params_default();
+  ASSERT_EQ(fdcc_controller_new(model, "tcp", "sensor_link", &p, &ctrl), FDCC_OK) << last_error();
+  const double q[6] = {0.3, -1.3, 1.7, -1.9, -1.57, 0.4};
+  ASSERT_EQ(fdcc_controller_reset(ctrl, q, 6), FDCC_OK);
+  const fdcc_wrench push = {{0.0, 0.0, 30.0}, {0.0, 0.0, 0.0}};
+  double cmd[6];
+  ASSERT_EQ(fdcc_controller_set_sensor_muted(ctrl, 1), FDCC_OK);
+  for (int i = 0; i < 50; ++i) ASSERT_EQ(fdcc_controller_update(ctrl, q, 6, &push, 0.008, cmd, nullptr), FDCC_OK);
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(cmd[j], q[j], 1e-12) << "muted, joint " << j;
+  ASSERT_EQ(fdcc_controller_set_sensor_muted(ctrl, 0), FDCC_OK);
+  ASSERT_EQ(fdcc_controller_update(ctrl, q, 6, &push, 0.008, cmd, nullptr), FDCC_OK);
+  double moved = 0.0;
+  for (int j = 0; j < 6; ++j) moved += std::abs(cmd[j] - q[j]);
+  EXPECT_GT(moved, 1e-6) << "unmuted, the reading acts";
+  EXPECT_EQ(fdcc_controller_set_sensor_muted(ctrl, 2), FDCC_ERR_INVALID_PARAM);
+  EXPECT_EQ(fdcc_controller_set_sensor_muted(nullptr, 1), FDCC_ERR_NULL);
+  fdcc_controller_free(ctrl);
+  fdcc_model_free(model);
+}
+
 TEST(Stabilizer, ItsStateComesThroughTheCAbiAndItCalmsAStiffPress) {
   fdcc_model* model = nullptr;
   fdcc_controller* ctrl = nullptr;

@@ -34,8 +34,11 @@ wheel=$(ls "$WORK"/wheels/fdcc-*.whl)
 # the module from source again: a few minutes of cargo, run beside the
 # suites below and waited for before the README's example.
 "$PY" -m venv "$WORK/readme-venv"
-"$WORK/readme-venv/bin/pip" install -q --disable-pip-version-check ./python > "$WORK/readme-install.log" 2>&1 &
+# (niced: the rospy node below runs in real time.)
+nice -n 10 "$WORK/readme-venv/bin/pip" install -q --disable-pip-version-check ./python > "$WORK/readme-install.log" 2>&1 &
 readme_install=$!
+# A failure below ends the script: the build with it.
+trap 'kill "$readme_install" 2> /dev/null || true' EXIT
 echo "python: built $(basename "$wheel") ($(du -k "$wheel" | cut -f1) KiB)"
 # The wheel links only what every manylinux2014 system has.
 "$WORK/build-venv/bin/auditwheel" show "$wheel" | tee "$WORK/auditwheel.txt"

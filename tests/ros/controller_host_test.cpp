@@ -23,6 +23,7 @@
 #include <mutex>
 #include <pluginlib/class_loader.hpp>
 
+#include "controller_test_main.h"
 #include "ros_test_support.h"
 #include "sim_robot_hw.h"
 
@@ -69,7 +70,7 @@ namespace {
 constexpr double kDt = 1.0 / 125.0;
 const char* const kExampleNs = "/cartesian_compliance_controller";
 
-pluginlib::ClassLoader<ControllerBase>* g_loader = nullptr;
+ControllerLoader* g_loader = nullptr;
 LogCapture* g_log = nullptr;
 
 /// Copies the parameters of namespace from (all of them) to namespace to.
@@ -1526,23 +1527,17 @@ TEST(Faults, AJointOutOfItsLimitsAtStartWritesNoCommandUntilItIsSane) {
 }
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "controller_host_test");
   // A hang shows its stacks before rostest's time limit (400 s; the run
   // takes two to three minutes).
-  HangWatch watch(360.0, {});
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  LogCapture log;
-  g_log = &log;
-  int result = 1;
-  {
-    pluginlib::ClassLoader<ControllerBase> loader("controller_interface", "controller_interface::ControllerBase");
-    g_loader = &loader;
-    result = RUN_ALL_TESTS();
-    g_loader = nullptr;  // every instance is gone before the loader
-  }
-  spinner.stop();
-  g_log = nullptr;
-  return result;
+  std::unique_ptr<LogCapture> log;  // (made once ROS is up, as appenders are)
+  return run_controller_tests(
+      argc, argv, "controller_host_test", 360.0, g_loader,
+      [&] {
+        log = std::make_unique<LogCapture>();
+        g_log = log.get();
+      },
+      [&] {
+        g_log = nullptr;
+        log.reset();
+      });
 }

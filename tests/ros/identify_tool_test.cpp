@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "controller_test_main.h"
 #include "ros_test_support.h"
 #include "sim_robot_hw.h"
 
@@ -28,7 +29,7 @@ using controller_interface::ControllerBase;
 
 namespace {
 
-pluginlib::ClassLoader<ControllerBase>* g_loader = nullptr;
+ControllerLoader* g_loader = nullptr;
 const std::string kNs = "/identify_tool_cell/cartesian_compliance_controller";
 constexpr double kMass = 0.9;                // kg
 constexpr Vec3 kCom{-0.015, 0.01, 0.07};     // m, in sensor_link
@@ -166,19 +167,4 @@ TEST(IdentifyTool, TheServiceMeasuresAppliesAndTaresAKnownToolWithinItsSpeedAndT
   c->stopRequest(ros::Time::now());
 }
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "identify_tool_test");
-  HangWatch watch(200.0, {});
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  int result = 1;
-  {
-    pluginlib::ClassLoader<ControllerBase> loader("controller_interface", "controller_interface::ControllerBase");
-    g_loader = &loader;
-    result = RUN_ALL_TESTS();
-    g_loader = nullptr;
-  }
-  spinner.stop();
-  return result;
-}
+int main(int argc, char** argv) { return run_controller_tests(argc, argv, "identify_tool_test", 200.0, g_loader); }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "controller_test_main.h"
 #include "ros_test_support.h"
 #include "sim_robot_hw.h"
 
@@ -23,7 +24,7 @@ using controller_interface::ControllerBase;
 
 namespace {
 
-pluginlib::ClassLoader<ControllerBase>* g_loader = nullptr;
+ControllerLoader* g_loader = nullptr;
 
 /// What presets.test says of a preset (its namespace's `test/` keys): the
 /// arm's start posture, the sensor handle and its frame.
@@ -97,19 +98,4 @@ TEST(Presets, EveryControllerOfEachComesUpOnItsDriversNames) {
   }
 }
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "presets_test");
-  HangWatch watch(200.0, {});
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  int result = 1;
-  {
-    pluginlib::ClassLoader<ControllerBase> loader("controller_interface", "controller_interface::ControllerBase");
-    g_loader = &loader;
-    result = RUN_ALL_TESTS();
-    g_loader = nullptr;
-  }
-  spinner.stop();
-  return result;
-}
+int main(int argc, char** argv) { return run_controller_tests(argc, argv, "presets_test", 200.0, g_loader); }

@@ -75,13 +75,15 @@ JointTrajectory::JointTrajectory(const TrajectoryPoint& start, const std::vector
   for (std::size_t s = 0; s + 1 < points_.size(); ++s) {
     const TrajectoryPoint& a = points_[s];
     const TrajectoryPoint& b = points_[s + 1];
-    const bool has_vel = !a.qd.empty() && !b.qd.empty();
-    const bool has_acc = has_vel && !a.qdd.empty() && !b.qdd.empty();
+    // The segment's order is what its end point gives; what the point it
+    // starts from leaves out is zero (the arm's state at rest).
+    const bool has_vel = !b.qd.empty();
+    const bool has_acc = has_vel && !b.qdd.empty();
+    const auto at = [](const std::vector<double>& v, std::size_t j) { return v.empty() ? 0.0 : v[j]; };
     segments_.push_back({a.time, b.time, coefficients_.size()});
     for (std::size_t j = 0; j < dof_; ++j) {
-      const Coefficients c = segment(a.q[j], has_vel ? a.qd[j] : 0.0, has_acc ? a.qdd[j] : 0.0, b.q[j],
-                                     has_vel ? b.qd[j] : 0.0, has_acc ? b.qdd[j] : 0.0, b.time - a.time, has_vel,
-                                     has_acc);
+      const Coefficients c = segment(a.q[j], at(a.qd, j), at(a.qdd, j), b.q[j], at(b.qd, j), at(b.qdd, j),
+                                     b.time - a.time, has_vel, has_acc);
       coefficients_.insert(coefficients_.end(), c.begin(), c.end());
     }
   }
@@ -89,6 +91,7 @@ JointTrajectory::JointTrajectory(const TrajectoryPoint& start, const std::vector
 
 void JointTrajectory::sample(double t, double* q, double* qd, double* qdd) const noexcept {
   if (segments_.empty()) return;
+  if (!std::isfinite(t)) t = 0.0;  // (a caller's fault: the start, never NaN)
   // Before the start: the start; after the end: the last point, at rest.
   const bool after = t >= segments_.back().t1;
   t = std::max(t, 0.0);

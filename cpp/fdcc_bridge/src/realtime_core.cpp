@@ -86,7 +86,6 @@ void RealtimeCore::post_params(const fdcc_params& params, const ExtraParams& ext
 RealtimeCore::Tare RealtimeCore::tare(double timeout_s) {
   if (!running_.load()) return Tare::kNotRunning;
   if (sensor_.lost() || holding_.load()) return Tare::kLost;
-  if (muted_.load()) return Tare::kMuted;
   const std::uint32_t ticket = tare_requests_.fetch_add(1) + 1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (static_cast<std::int32_t>(tares_done_.load() - ticket) < 0) {
@@ -110,7 +109,10 @@ fdcc_status RealtimeCore::start(const double* q) noexcept {
   if (params_in_.read(p)) ctrl_->set_params(p);
   const fdcc_status status = ctrl_->reset(q_.data());
   running_.store(status == FDCC_OK);
-  if (status == FDCC_OK) has_command_ = true;
+  if (status == FDCC_OK) {
+    has_command_ = true;
+    starts_.fetch_add(1);
+  }
   note_measurement(status);
   return status;
 }
@@ -171,8 +173,9 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
                                  double* qd_cmd) noexcept {
   const auto began = std::chrono::steady_clock::now();
   sensor_.collect();
-  const fdcc_wrench raw = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
-  const fdcc_wrench measured = muted_.load(std::memory_order_relaxed) ? fdcc_wrench{} : raw;
+  const fdcc_wrench measured = use_sensor_ ? sensor_.reading(now_s) : fdcc_wrench{};
+  const bool muted = muted_.load(std::memory_order_relaxed);
+  if (muted != engine_muted_ && ctrl_->set_sensor_muted(muted) == FDCC_OK) engine_muted_ = muted;
   // A stale or frozen sensor is lost: the engine holds (and ignores the
   // reading) until it is back and a target arrives; told before this
   // cycle's targets, so that one arriving with the sensor back ends it.
@@ -213,7 +216,7 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
     }
     const fdcc_state state = ctrl_->state();
     state_out_.write(state);
-    readings_.add(raw, q_.data(), q_.size(), state.twist, state.pose, period_s);
+    readings_.add(measured, q_.data(), q_.size(), state.twist, state.pose, period_s);
     StabilizerSample stab{};
     if (fdcc_controller_stabilizer(ctrl_->get(), stab.scale.data(), &stab.index) == FDCC_OK) {
       stabilizer_out_.write(stab);

@@ -76,7 +76,7 @@ Vec3 unit(Vec3 v) {
 class Run {
  public:
   Run(RealtimeCore& core, const std::atomic<bool>& cancel, const ToolIdentificationSettings& s)
-      : core_(core), cancel_(cancel), s_(s) {}
+      : core_(core), cancel_(cancel), s_(s), starts_(core.starts()) {}
 
   /// A window of `seconds` of updates; false (and why) if none came.
   bool window(double seconds, ReadingAverage::Window& w) {
@@ -132,14 +132,17 @@ class Run {
  private:
   bool alive() {
     if (cancel_.load()) return fail("cancelled (the controller stopped)");
+    if (core_.starts() != starts_) return fail("cancelled (the controller was restarted)");
     const Health h = core_.health();
     if (h.sensor_lost || h.holding) return fail("the sensor was lost: the controller holds");
+    if (h.sensor_stale) return fail("the sensor gives no readings");
     return true;
   }
 
   RealtimeCore& core_;
   const std::atomic<bool>& cancel_;
   const ToolIdentificationSettings& s_;
+  std::uint64_t starts_;
   std::string why_;
 };
 
@@ -212,6 +215,9 @@ ToolIdentificationOutcome identify_tool(RealtimeCore& core, const fdcc::Model& m
     fdcc::ToolSample sample{};
     std::copy(sensor.orientation, sensor.orientation + 4, sample.orientation.begin());
     sample.wrench = w.wrench;
+    if (settings.invert_readings) {
+      for (double& v : sample.wrench) v = -v;
+    }
     samples.push_back(sample);
   }
   // Back to the start, whatever happened (unless the sensor or the

@@ -198,9 +198,6 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
     }
     taring_ = nh.advertiseService("signal_taring", &ComplianceCore::on_taring, this);
   }
-  if (mode == Mode::kCompliance) {
-    tool_service_ = std::make_unique<ToolService>(nh, [this](std::string& message) { return identify_tool(message); });
-  }
   subscribers_.push_back(nh.subscribe("posture", 3, &ComplianceCore::on_posture, this));
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("current_pose", 3);
   twist_pub_ = nh.advertise<geometry_msgs::TwistStamped>("current_twist", 3);
@@ -220,6 +217,10 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
     for (const auto& [key, value] : diagnosis_.values) status.add(key, value);
   });
   publish_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate), &ComplianceCore::on_publish_timer, this);
+  // Last: it uses the parameters bound above, from a thread of its own.
+  if (mode == Mode::kCompliance) {
+    tool_service_ = std::make_unique<ToolService>(nh, [this](std::string& message) { return identify_tool(message); });
+  }
 }
 
 void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {

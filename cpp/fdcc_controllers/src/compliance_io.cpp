@@ -186,10 +186,6 @@ bool ComplianceCore::on_taring(std_srvs::Trigger::Request& /*req*/, std_srvs::Tr
       res.success = false;
       res.message = "the sensor is lost (or the controller holds): its last reading is no zero";
       break;
-    case fdcc_bridge::RealtimeCore::Tare::kMuted:
-      res.success = false;
-      res.message = "tool identification is running: the engine is given no reading to take";
-      break;
     case fdcc_bridge::RealtimeCore::Tare::kDone:
       res.success = true;
       res.message = "sensor tared: the current reading is the new zero";
@@ -215,12 +211,13 @@ bool ComplianceCore::identify_tool(std::string& message) {
     ~Done() { flag = false; }
   } done{identifying_};
   std::array<double, 3> gravity;
+  fdcc_bridge::ToolIdentificationSettings s = config_.tool_identification;
   {
     std::lock_guard<std::mutex> lock(live_mutex_);
     const fdcc_params& p = live_.running();
     std::copy(p.gravity, p.gravity + 3, gravity.begin());
+    s.invert_readings = p.invert_sensor_wrench != 0;
   }
-  const fdcc_bridge::ToolIdentificationSettings& s = config_.tool_identification;
   ROS_INFO("%s: identify_tool: turning the tool through %zu orientations %.2f rad from here at %.2f rad/s", ns_.c_str(),
            s.poses, s.angle, s.speed);
   const fdcc_bridge::ToolIdentificationOutcome out =
@@ -233,10 +230,16 @@ bool ComplianceCore::identify_tool(std::string& message) {
   const fdcc_tool_estimate& e = out.estimate;
   {
     std::lock_guard<std::mutex> lock(live_mutex_);
-    const bool bound = live_.set("tool/mass", e.mass) && live_.set("tool/com_x", e.com[0]) &&
-                       live_.set("tool/com_y", e.com[1]) && live_.set("tool/com_z", e.com[2]);
+    // The values rqt_reconfigure edits too: back as they were if refused.
+    const fdcc_params was = live_.running();
+    const auto set_tool = [&](double mass, const double* com) {
+      return live_.set("tool/mass", mass) && live_.set("tool/com_x", com[0]) && live_.set("tool/com_y", com[1]) &&
+             live_.set("tool/com_z", com[2]);
+    };
+    const bool bound = set_tool(e.mass, e.com);
     std::string why;
     if (!bound || !live_.apply(core_, why)) {
+      set_tool(was.tool_mass, was.tool_com);
       message = "the tool was measured but not applied (" + (bound ? why : "tool/* not live") + "):\n" +
                 fdcc_bridge::tool_yaml(e, out.samples);
       return false;

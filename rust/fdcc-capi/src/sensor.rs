@@ -62,6 +62,41 @@ pub unsafe extern "C" fn fdcc_controller_set_sensor_valid(
     }
 }
 
+/// `muted` 1: the sensor's wrench stops acting (stage 3 sees zero, as for
+/// a motion controller), though the readings given to
+/// `fdcc_controller_update` are still taken (a tare takes the real one);
+/// 0: it acts again. For an application that measures with the sensor while
+/// it moves the tool (tool identification). `FDCC_ERR_INVALID_PARAM` for
+/// another value. Real-time safe.
+///
+/// # Safety
+/// `ctrl` live.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fdcc_controller_set_sensor_muted(
+    ctrl: *mut fdcc_controller,
+    muted: i32,
+) -> fdcc_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_controller(
+            ctrl,
+            "fdcc_controller_set_sensor_muted",
+            Call::Change,
+            |c| match muted {
+                0 | 1 => {
+                    c.inner.set_sensor_muted(muted == 1);
+                    FDCC_OK
+                }
+                _ => fail_engine(engine::Error::InvalidParameter {
+                    field: "muted",
+                    index: None,
+                    reason: "must be 0 or 1",
+                }),
+            },
+        )
+    }
+}
+
 /// Whether the controller holds because of a lost sensor (`*holding_out`
 /// 1, else 0; see `fdcc_controller_set_sensor_valid`). Real-time safe.
 ///

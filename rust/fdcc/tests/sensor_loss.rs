@@ -284,3 +284,64 @@ fn a_valid_sensor_changes_nothing() {
     };
     assert_eq!(run(true), run(false));
 }
+
+/// A muted sensor (`set_sensor_muted`) does not act, whatever its reading,
+/// its tare and the tool it compensates: the commands are those of a
+/// controller that reads nothing. Its readings are still taken: a tare
+/// while muted zeroes the real one, and unmuted it acts again.
+#[test]
+fn a_muted_sensor_reads_but_does_not_act() {
+    let p = Params {
+        tool_mass: 1.2,
+        tool_com: [0.0, 0.01, 0.05],
+        ..Params::default()
+    };
+    let mut muted = UR10.controller(&p);
+    let mut blind = UR10.controller(&Params::default());
+    let q = UR10.q0.to_vec();
+    let push = [4.0, -3.0, 20.0, 0.2, 0.1, -0.3];
+    muted.set_sensor_muted(true);
+    assert!(muted.sensor_muted());
+    muted.update(&q, &push, PERIOD).unwrap();
+    muted.tare(); // a bias, and a tool, that a zero reading would turn into a push
+    blind.update(&q, &[0.0; 6], PERIOD).unwrap();
+    let mut rule = NoJump::new(&muted);
+    for k in 0..200 {
+        let reading = if k % 2 == 0 { [0.0; 6] } else { push };
+        muted.update(&q, &reading, PERIOD).unwrap();
+        rule.check(&muted, &q, PERIOD).unwrap();
+        blind.update(&q, &[0.0; 6], PERIOD).unwrap();
+        for (a, b) in muted.q_command().iter().zip(blind.q_command()) {
+            assert!((a - b).abs() < 1e-12, "update {k}: {a} against {b}");
+        }
+    }
+    // A tare while muted takes the real reading: unmuted, the same reading
+    // is the zero, and another one acts.
+    muted.update(&q, &push, PERIOD).unwrap();
+    muted.tare();
+    muted.set_sensor_muted(false);
+    let before = muted.q_command().to_vec();
+    muted.update(&q, &push, PERIOD).unwrap();
+    let still: f64 = muted
+        .q_command()
+        .iter()
+        .zip(&before)
+        .map(|(a, b)| (a - b).abs())
+        .sum();
+    assert!(still < 1e-9, "the tared reading moved it by {still}");
+    for _ in 0..20 {
+        muted
+            .update(&q, &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0], PERIOD)
+            .unwrap();
+    }
+    let moved: f64 = muted
+        .q_command()
+        .iter()
+        .zip(&before)
+        .map(|(a, b)| (a - b).abs())
+        .sum();
+    assert!(
+        moved > 1e-4,
+        "unmuted, a reading that is not the zero acts ({moved})"
+    );
+}

@@ -107,8 +107,9 @@ bool ControllerManager::conflicts(const std::list<Loaded*>& start, const std::li
   for (const Loaded* l : after) {
     for (const auto& claim : l->info.claimed_resources) {
       for (const std::string& r : claim.resources) {
-        const std::string key = claim.hardware_interface + "/" + r;
-        auto [it, fresh] = owner.emplace(key, l->info.name);
+        // One owner per resource, whatever the interface (as RobotHW's
+        // default checkForConflict).
+        auto [it, fresh] = owner.emplace(r, l->info.name);
         if (!fresh) {
           ROS_ERROR("Resource conflict: '%s' and '%s' both claim '%s'", it->second.c_str(), l->info.name.c_str(),
                     r.c_str());
@@ -128,6 +129,7 @@ bool ControllerManager::switchController(const std::vector<std::string>& start_c
     ROS_ERROR("Controller Manager: strictness must be BEST_EFFORT (1) or STRICT (2), not %d", strictness);
     return false;
   }
+  std::lock_guard<std::mutex> one_at_a_time(switch_mutex_);  // a second caller waits its turn
   std::unique_lock<std::mutex> lock(mutex_);
   std::list<Loaded*> start, stop;
   for (const std::string& name : stop_controllers) {

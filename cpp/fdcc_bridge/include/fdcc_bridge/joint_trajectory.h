@@ -1,9 +1,9 @@
 // joint_trajectory.h: a joint trajectory as control_msgs/FollowJointTrajectory
 // hands it over, sampled in time (docs/architecture.md, "Trajectories"):
-// between two points the polynomial that matches what both give, as
+// between two points the polynomial of the order the later one gives, as
 // ros_controllers' joint_trajectory_controller does: positions only, a
 // straight line; with velocities, a cubic; with accelerations too, a
-// quintic. Built off the real-time thread; sampled on it without
+// quintic (what the earlier one leaves out is zero). Built off the real-time thread; sampled on it without
 // allocating.
 #pragma once
 

@@ -100,15 +100,19 @@ class RealtimeCore {
   /// Makes the reading of the next update the sensor's zero and waits (off
   /// the real-time thread) until an update has done so.
   /// kLost: the sensor is lost or the controller holds; a lost sensor's
-  /// last reading is no zero to keep. kMuted: the engine is given no
-  /// reading (mute_sensor), so there is none to take.
-  enum class Tare { kDone, kNotRunning, kNoCycle, kLost, kMuted };
+  /// last reading is no zero to keep.
+  enum class Tare { kDone, kNotRunning, kNoCycle, kLost };
   Tare tare(double timeout_s);
 
-  /// While muted the engine is given no sensor reading (a zero wrench)
-  /// though the sensor is still read, watched for loss and averaged by
-  /// readings(): tool identification turns the tool so. Any thread.
+  /// While muted the sensor's wrench does not act in the engine
+  /// (fdcc_controller_set_sensor_muted, told by the next update), though
+  /// it is still read, watched for loss, tared and averaged by readings():
+  /// tool identification turns the tool so. Any thread.
   void mute_sensor(bool muted) noexcept { muted_.store(muted); }
+
+  /// How many times start() was accepted: a caller that waits across
+  /// updates sees a restart.
+  std::uint64_t starts() const noexcept { return starts_.load(); }
 
   /// The raw readings, measured joints and virtual speed of the accepted
   /// updates over a window, for one non-real-time reader.
@@ -191,6 +195,8 @@ class RealtimeCore {
   Mailbox<fdcc_state> state_out_;
   ReadingAverage readings_;
   std::atomic<bool> muted_{false};
+  bool engine_muted_ = false;  // as last told to the engine
+  std::atomic<std::uint64_t> starts_{0};
   Mailbox<StabilizerSample> stabilizer_out_;
   std::atomic<std::uint64_t> rejected_extras_{0};
   // The sensor's loss as last told to the engine, and whether it holds.

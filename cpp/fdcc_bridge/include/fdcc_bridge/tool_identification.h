@@ -25,7 +25,11 @@ struct ToolIdentificationSettings {
   double speed = 0.2;        ///< rad/s, how fast the target turns
   std::size_t poses = 7;     ///< orientations measured, the start among them
   double window_s = 0.5;     ///< s of readings averaged at rest
-  double rest_timeout_s = 10.0;  ///< s to come to rest at a pose before giving up
+  /// s to come to rest at an orientation before giving up: the presets'
+  /// wrist with the first-run spring torque creeps for about 15 s.
+  double rest_timeout_s = 30.0;
+  /// The engine's invert_sensor_wrench: the readings' sign as it takes them.
+  bool invert_readings = false;
 };
 
 struct ToolIdentificationOutcome {
@@ -39,10 +43,11 @@ struct ToolIdentificationOutcome {
 /// Runs the whole sequence on the calling thread (it blocks: tens of
 /// seconds) while `core`'s updates run elsewhere. `model` is the chain's,
 /// `sensor_link` the sensor's frame; `gravity` the base's (gravity/*).
-/// During the run the engine is given no sensor reading (the tool turns
-/// as a motion controller's would; the readings are what is measured), the
-/// target wrench is zero and other targets must not be posted; `cancel` set
-/// ends it early. The target afterwards is the start pose.
+/// During the run the sensor is muted in the engine (the tool turns as a
+/// motion controller's would; the readings are what is measured), the
+/// target wrench is zero (and stays so) and other targets must not be
+/// posted; `cancel` set, a restart of the core, a sensor that gives no
+/// readings or is lost end it. The target afterwards is the start pose.
 ToolIdentificationOutcome identify_tool(RealtimeCore& core, const fdcc::Model& model, const std::string& sensor_link,
                                         const std::array<double, 3>& gravity,
                                         const ToolIdentificationSettings& settings, const std::atomic<bool>& cancel);

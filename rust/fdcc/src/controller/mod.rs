@@ -237,6 +237,9 @@ struct SensorInput {
     /// once, not twice.
     formed: Vec6,
     formed_valid: bool,
+    /// The application's word: the readings are taken but do not act
+    /// ([`Controller::set_sensor_muted`]).
+    muted: bool,
 }
 
 impl Controller {
@@ -295,6 +298,7 @@ impl Controller {
                 raw: Vec6::zeros(),
                 formed: Vec6::zeros(),
                 formed_valid: false,
+                muted: false,
                 bias: Vec6::zeros(),
             },
             pd: PdFilter::default(),

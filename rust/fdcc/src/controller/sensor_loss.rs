@@ -66,6 +66,22 @@ impl Controller {
     pub fn holding(&self) -> bool {
         self.loss.holding
     }
+
+    /// While `muted`, the sensor's wrench does not act: stage 3 (and the
+    /// stabilizer, which judges it) see zero, so the tool moves as a motion
+    /// controller's would, whatever the reading, the tare and `tool/*`.
+    /// The readings are still taken, so a tare takes the real one and the
+    /// sensor's loss holds as always. For an application that measures with
+    /// the sensor while it moves the tool (tool identification). Real-time
+    /// safe.
+    pub fn set_sensor_muted(&mut self, muted: bool) {
+        self.sensor.muted = muted;
+    }
+
+    /// Whether the sensor is muted ([`Controller::set_sensor_muted`]).
+    pub fn sensor_muted(&self) -> bool {
+        self.sensor.muted
+    }
 }
 
 /// The hold's state.

@@ -182,6 +182,9 @@ impl Controller {
     /// and tool weight, moved to the compliance point (compliance axes).
     #[inline]
     pub(super) fn sensor_in_compliance(&self) -> Vec6 {
+        if self.sensor.muted {
+            return Vec6::zeros();
+        }
         let p = &self.params;
         let rt = &self.ws.base_in_reference().rot;
         let sensor = self.vm.frame_in_compliance(&self.ws, self.sensor.frame);

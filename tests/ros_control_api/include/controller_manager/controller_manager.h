@@ -77,6 +77,7 @@ class ControllerManager {
   // manager double-buffers this list so that update() never waits; a test
   // stand-in may lock.)
   std::mutex mutex_;
+  std::mutex switch_mutex_;  // one switch at a time (services run on several threads)
   std::condition_variable switched_;
   std::list<Loaded> controllers_;
   std::list<Loaded*> start_, stop_;

@@ -56,6 +56,16 @@ double angle_between(const double* a, const double* b) {
   return 2.0 * std::acos(std::min(1.0, d));
 }
 
+/// tool_identification/* for a test.
+fdcc_bridge::ToolIdentificationSettings settings(double angle, double speed, std::size_t poses, double window_s) {
+  fdcc_bridge::ToolIdentificationSettings s;
+  s.angle = angle;
+  s.speed = speed;
+  s.poses = poses;
+  s.window_s = window_s;
+  return s;
+}
+
 class ToolIdentification : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -145,11 +155,7 @@ TEST_F(ToolIdentification, AKnownToolIsMeasuredWithinItsSpeedAndTheBoxAndThenCom
   params_.tool_com[2] = 0.02;
   core_.post_params(params_, fdcc_bridge::ExtraParams{});
   ASSERT_EQ(core_.tare(2.0), RealtimeCore::Tare::kDone);
-  fdcc_bridge::ToolIdentificationSettings s;
-  s.angle = 0.4;
-  s.speed = 0.8;
-  s.poses = 5;
-  s.window_s = 0.2;
+  const fdcc_bridge::ToolIdentificationSettings s = settings(0.4, 0.8, 5, 0.2);
   const std::atomic<bool> cancel{false};
   const fdcc_bridge::ToolIdentificationOutcome out =
       fdcc_bridge::identify_tool(core_, *model_, "sensor_link", kGravity, s, cancel);
@@ -199,11 +205,8 @@ TEST_F(ToolIdentification, AKnownToolIsMeasuredWithinItsSpeedAndTheBoxAndThenCom
 }
 
 TEST_F(ToolIdentification, OrientationsTooAlikeAreRefusedSayingSoAndTheToolComesBack) {
-  fdcc_bridge::ToolIdentificationSettings s;
-  s.angle = 0.003;  // a fifth of a degree: noise, not a tilt
-  s.speed = 0.4;
-  s.poses = 4;
-  s.window_s = 0.2;
+  // A fifth of a degree: noise, not a tilt.
+  const fdcc_bridge::ToolIdentificationSettings s = settings(0.003, 0.4, 4, 0.2);
   const std::atomic<bool> cancel{false};
   const fdcc_bridge::ToolIdentificationOutcome out =
       fdcc_bridge::identify_tool(core_, *model_, "sensor_link", kGravity, s, cancel);
@@ -213,10 +216,7 @@ TEST_F(ToolIdentification, OrientationsTooAlikeAreRefusedSayingSoAndTheToolComes
 }
 
 TEST_F(ToolIdentification, ALostSensorEndsItAndTheControllerHolds) {
-  fdcc_bridge::ToolIdentificationSettings s;
-  s.angle = 0.4;
-  s.speed = 0.4;
-  s.poses = 5;
+  const fdcc_bridge::ToolIdentificationSettings s = settings(0.4, 0.4, 5, 0.5);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the sensor has spoken
   stop_ = true;  // the arm (and its sensor) stop: the reading goes stale
   rt_.join();

@@ -128,12 +128,15 @@ class Run {
     return false;
   }
   const std::string& why() const { return why_; }
+  /// Whether the sensor ended it (lost, or never reading).
+  bool sensor_gone() const { return sensor_gone_; }
 
  private:
   bool alive() {
     if (cancel_.load()) return fail("cancelled (the controller stopped)");
     if (core_.starts() != starts_) return fail("cancelled (the controller was restarted)");
     const Health h = core_.health();
+    sensor_gone_ = h.sensor_lost || h.holding || h.sensor_stale;
     if (h.sensor_lost || h.holding) return fail("the sensor was lost: the controller holds");
     if (h.sensor_stale) return fail("the sensor gives no readings");
     return true;
@@ -144,6 +147,7 @@ class Run {
   const ToolIdentificationSettings& s_;
   std::uint64_t starts_;
   std::string why_;
+  bool sensor_gone_ = false;
 };
 
 /// The orientations to measure: the start, then tilted by `angle` about
@@ -222,7 +226,7 @@ ToolIdentificationOutcome identify_tool(RealtimeCore& core, const fdcc::Model& m
   }
   // Back to the start, whatever happened (unless the sensor or the
   // controller is gone: then the engine's hold is the place to be).
-  if (moved && run.why().find("sensor") == std::string::npos && !cancel.load()) {
+  if (moved && !run.sensor_gone() && !cancel.load()) {
     Run back(core, cancel, settings);
     if (back.turn(start, at, home)) back.rest(w, 0);
   }

@@ -2,7 +2,8 @@
 //! and the hold it starts, and what the contact stabilizer does.
 
 use crate::controller::{fdcc_controller, with_controller};
-use crate::status::{FDCC_OK, fail_engine, fdcc_status};
+use crate::status::{FDCC_OK, fdcc_status};
+use crate::types::flag;
 use crate::{non_null, output};
 use engine::binding::Call;
 
@@ -47,16 +48,12 @@ pub unsafe extern "C" fn fdcc_controller_set_sensor_valid(
             ctrl,
             "fdcc_controller_set_sensor_valid",
             Call::Change,
-            |c| match valid {
-                0 | 1 => {
-                    c.inner.set_sensor_valid(valid == 1);
+            |c| match flag("valid", valid) {
+                Ok(v) => {
+                    c.inner.set_sensor_valid(v);
                     FDCC_OK
                 }
-                _ => fail_engine(engine::Error::InvalidParameter {
-                    field: "valid",
-                    index: None,
-                    reason: "must be 0 or 1",
-                }),
+                Err(status) => status,
             },
         )
     }
@@ -82,16 +79,12 @@ pub unsafe extern "C" fn fdcc_controller_set_sensor_muted(
             ctrl,
             "fdcc_controller_set_sensor_muted",
             Call::Change,
-            |c| match muted {
-                0 | 1 => {
-                    c.inner.set_sensor_muted(muted == 1);
+            |c| match flag("muted", muted) {
+                Ok(v) => {
+                    c.inner.set_sensor_muted(v);
                     FDCC_OK
                 }
-                _ => fail_engine(engine::Error::InvalidParameter {
-                    field: "muted",
-                    index: None,
-                    reason: "must be 0 or 1",
-                }),
+                Err(status) => status,
             },
         )
     }

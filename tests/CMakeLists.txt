@@ -113,7 +113,7 @@ endif()
 # The framework-neutral core under the ROS adapters, without ROS
 # (cpp/fdcc_bridge; its sources compiled in, so the sanitizer build
 # instruments them too).
-add_executable(bridge_test bridge/bridge_test.cpp bridge/tool_identification_test.cpp bridge/joint_trajectory_test.cpp
+add_executable(bridge_test bridge/bridge_test.cpp bridge/tool_identification_test.cpp bridge/joint_trajectory_test.cpp bridge/trajectory_follower_test.cpp
   ${FDCC_BRIDGE_SOURCES})
 set_target_properties(bridge_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(bridge_test PRIVATE -Wall -Wextra -Werror)

@@ -18,6 +18,7 @@ void RealtimeCore::bind(fdcc::Controller* ctrl, JointOrder order, bool use_senso
   q_cmd_.assign(n, 0.0);
   qd_cmd_.assign(n, 0.0);
   fault_q_.assign(n, 0.0);
+  trajectory_.bind(n);
 }
 
 void RealtimeCore::watch_limits(const fdcc::Model& model, double margin) {
@@ -108,6 +109,7 @@ fdcc_status RealtimeCore::start(const double* q) noexcept {
   fdcc_params p;
   if (params_in_.read(p)) ctrl_->set_params(p);
   const fdcc_status status = ctrl_->reset(q_.data());
+  trajectory_.restart();
   running_.store(status == FDCC_OK);
   if (status == FDCC_OK) {
     has_command_ = true;
@@ -153,12 +155,15 @@ void RealtimeCore::take_inputs() noexcept {
     }
   }
   fdcc_pose pose;
-  if (target_pose_.read(pose)) ctrl_->set_target_pose(pose);
+  // A target from elsewhere takes over from a trajectory.
+  if (target_pose_.read(pose) && ctrl_->set_target_pose(pose) == FDCC_OK) trajectory_.interrupt();
   fdcc_wrench wrench;
   if (target_wrench_.read(wrench)) ctrl_->set_target_wrench(wrench);
   TwistRequest twist;
   // Each message restarts the engine's dead-man (twist_timeout).
-  if (twist_in_.read(twist)) ctrl_->set_target_twist(twist.twist, twist.in_compliance_frame != 0);
+  if (twist_in_.read(twist) && ctrl_->set_target_twist(twist.twist, twist.in_compliance_frame != 0) == FDCC_OK) {
+    trajectory_.interrupt();
+  }
   PostureRequest posture;
   if (posture_in_.read(posture)) {
     if (posture.n == 0) {
@@ -186,6 +191,7 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
   take_inputs();
   const std::uint32_t requested = tare_requests_.load(std::memory_order_acquire);
   order_.to_chain(q, q_.data());
+  trajectory_.before_update(*ctrl_, period_s, q_.data());
   const fdcc_status status = ctrl_->update(q_.data(), measured, period_s, q_cmd_.data(), qd_cmd_.data());
   note_measurement(status);
   holding_.store(ctrl_->holding(), std::memory_order_relaxed);
@@ -223,6 +229,7 @@ fdcc_status RealtimeCore::update(double now_s, const double* q, double period_s,
       stabilizer_scale_.store(*std::max_element(stab.scale.begin(), stab.scale.end()), std::memory_order_relaxed);
     }
   }
+  trajectory_.after_update(q_cmd_.data(), qd_cmd_.data());
   order_.to_driver(q_cmd_.data(), q_cmd);
   order_.to_driver(qd_cmd_.data(), qd_cmd);
   const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

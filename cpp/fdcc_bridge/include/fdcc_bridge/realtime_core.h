@@ -20,6 +20,7 @@
 #include "fdcc_bridge/mailbox.h"
 #include "fdcc_bridge/reading_average.h"
 #include "fdcc_bridge/sensor_input.h"
+#include "fdcc_bridge/trajectory_follower.h"
 
 namespace fdcc_bridge {
 
@@ -110,6 +111,10 @@ class RealtimeCore {
   /// tool identification turns the tool so. Any thread.
   void mute_sensor(bool muted) noexcept { muted_.store(muted); }
 
+  /// The joint trajectory the updates follow (a target pose or twist
+  /// posted, or a restart, stops it).
+  TrajectoryFollower& trajectory() noexcept { return trajectory_; }
+
   /// How many times start() was accepted: a caller that waits across
   /// updates sees a restart.
   std::uint64_t starts() const noexcept { return starts_.load(); }
@@ -192,6 +197,7 @@ class RealtimeCore {
   std::atomic<std::uint32_t> tare_requests_{0};
   std::atomic<std::uint32_t> tares_done_{0};
 
+  TrajectoryFollower trajectory_;
   Mailbox<fdcc_state> state_out_;
   ReadingAverage readings_;
   std::atomic<bool> muted_{false};

@@ -239,7 +239,7 @@ macro_rules! key {
     };
 }
 
-use scope::{ADAPTERS, COMPLIANCE, CONTROLLER, MODES, NODELET, SENSING};
+use scope::{ADAPTERS, COMPLIANCE, CONTROLLER, MODES, MOTION, NODELET, SENSING};
 
 static KEYS: &[AdapterKey] = &[
     key!(text "type", derived, CONTROLLER | MODES,
@@ -288,6 +288,12 @@ static KEYS: &[AdapterKey] = &[
     key!(@make "tool_identification/poses", Number, "", 4.0, 24.0, false, KeyDefault::Number(7.0), None, [],
          ADAPTERS | COMPLIANCE,
          "identify_tool: orientations measured at rest, the start among them (a whole number)"),
+    key!(@make "trajectory/hold_back_distance", Number, "m", 0.0, 1.0, false, KeyDefault::Number(0.05), None, [],
+         ADAPTERS | MOTION | COMPLIANCE,
+         "follow_joint_trajectory: the trajectory's time slows once the virtual tool is half this far from the trajectory's point and stops at this distance (0: it never waits)"),
+    key!(@make "trajectory/goal_time", Number, "s", 0.0, 600.0, false, KeyDefault::Number(1.0), None, [],
+         ADAPTERS | MOTION | COMPLIANCE,
+         "follow_joint_trajectory: how long after the trajectory's end the joints may take to come within the goal tolerance, where the goal gives no goal_time_tolerance"),
     key!(flag "ignore_unknown_parameters", false, ADAPTERS | MODES,
          "An unknown key in the namespace is a warning, not an error (for a namespace shared with other tools)"),
     key!(choice "mode", ["compliance", "motion", "force"], NODELET | MODES,

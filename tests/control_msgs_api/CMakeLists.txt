@@ -4,7 +4,7 @@
 # published definitions (tests/ros_messages.cmake), and staged as the
 # package control_msgs on the tests' ROS_PACKAGE_PATH. A Noetic machine has
 # the real package, which is then used instead.
-include(${PROJECT_SOURCE_DIR}/tests/ros_messages.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../ros_messages.cmake)
 find_package(actionlib_msgs REQUIRED)
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(_action ${CMAKE_CURRENT_SOURCE_DIR}/action/FollowJointTrajectory.action)
@@ -23,6 +23,8 @@ fdcc_ros_messages(PKG control_msgs OUT ${_gen} MSGS ${_msgs} DEPENDS ${_msgs}
   PATHS control_msgs:${_gen}/msg control_msgs:${CMAKE_CURRENT_SOURCE_DIR}/msg std_msgs:/usr/share/std_msgs/msg
         trajectory_msgs:/usr/share/trajectory_msgs/msg geometry_msgs:/usr/share/geometry_msgs/msg
         actionlib_msgs:/usr/share/actionlib_msgs/msg)
-set(FDCC_CONTROL_MSGS_INCLUDE ${_gen}/include PARENT_SCOPE)
-set(FDCC_CONTROL_MSGS_PYTHONPATH ${_gen}/python PARENT_SCOPE)
+# (Added by cpp/fdcc_controllers, which builds the action on it; the
+# tests read the Python path.)
+set(FDCC_CONTROL_MSGS_INCLUDE ${_gen}/include CACHE INTERNAL "")
+set(FDCC_CONTROL_MSGS_PYTHONPATH ${_gen}/python CACHE INTERNAL "")
 configure_file(control_msgs.package.xml ${FDCC_ROS_STAGE}/control_msgs/package.xml COPYONLY)

@@ -31,8 +31,8 @@ add_dependencies(presets_test fdcc_controllers)
 if(FDCC_ROS_CONTROL_API)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/ros_control_api ros_control_api)
   set(_manager controller_manager_stand_in)
-  # (Debian has no control_msgs either.)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/control_msgs_api control_msgs_api)
+  # (Debian has no control_msgs either: its stand-in is added by
+  # cpp/fdcc_controllers, which builds the action on it.)
   add_test(NAME ros_stand_in_md5sums
     COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${FDCC_ROS_TEST_PYTHONPATH}:${FDCC_CONTROL_MSGS_PYTHONPATH}"
       /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stand_in_md5sums.py)

@@ -162,7 +162,10 @@ void TrajectoryFollower::stop(Following why) noexcept {
 
 void TrajectoryFollower::interrupt() noexcept { stop(Following::kInterrupted); }
 
-void TrajectoryFollower::restart() noexcept { stop(Following::kRestarted); }
+void TrajectoryFollower::restart() noexcept {
+  stop(Following::kRestarted);
+  progress_.write(now_);  // no update may follow (a stopped controller)
+}
 
 void TrajectoryFollower::before_update(fdcc::Controller& ctrl, double period_s, const double* q_measured) noexcept {
   take_posted();

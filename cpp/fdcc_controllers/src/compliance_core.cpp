@@ -48,6 +48,9 @@ ComplianceCore::~ComplianceCore() {
   // tool identification first: it ends at its next step).
   cancel_identification_ = true;
   tool_service_.reset();
+#if FDCC_TRAJECTORY_ACTION
+  trajectory_.reset();
+#endif
   publish_timer_.stop();
   subscribers_.clear();
   sensor_sub_.shutdown();
@@ -217,10 +220,17 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
     for (const auto& [key, value] : diagnosis_.values) status.add(key, value);
   });
   publish_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate), &ComplianceCore::on_publish_timer, this);
-  // Last: it uses the parameters bound above, from a thread of its own.
+  // Last: they use what is bound above, from threads of their own.
   if (mode == Mode::kCompliance) {
     tool_service_ = std::make_unique<ToolService>(nh, [this](std::string& message) { return identify_tool(message); });
   }
+#if FDCC_TRAJECTORY_ACTION
+  if (mode != Mode::kForce) {
+    core_.trajectory().set_hold_back_distance(config_.trajectory_hold_back);
+    trajectory_ = std::make_unique<TrajectoryAction>(
+        nh, TrajectoryAction::Context{ns_, &core_, model_.get(), frames_, config_.joints, config_.trajectory_goal_time});
+  }
+#endif
 }
 
 void ComplianceCore::add_reconfigure(ros::NodeHandle& nh) {

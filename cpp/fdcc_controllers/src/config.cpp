@@ -174,6 +174,10 @@ void read_adapter_keys(const ros::NodeHandle& nh, Config& c) {
     if (poses != std::round(poses)) throw ConfigError("tool_identification/poses", "must be a whole number");
     c.tool_identification.poses = static_cast<std::size_t>(poses);
   }
+  if (c.mode != Mode::kForce) {
+    c.trajectory_hold_back = keys.number("trajectory/hold_back_distance");
+    c.trajectory_goal_time = keys.number("trajectory/goal_time");
+  }
   read_tcp_offset(keys, c);
 }
 

@@ -127,6 +127,13 @@ class RealtimeCore {
   /// the target here, the targets posted before dropped. Real-time safe.
   fdcc_status start(const double* q) noexcept;
 
+  /// The adapter stops calling update (its controller is stopped): not
+  /// running until the next start, the trajectory stopped. Real-time safe.
+  void stop() noexcept {
+    running_.store(false);
+    trajectory_.restart();
+  }
+
   /// One control cycle at now_s (s, the clock of the sensor's stamps):
   /// takes the posted inputs and the sensor's reading, runs the engine and
   /// writes the commands in driver order (q_cmd, qd_cmd may be null). On

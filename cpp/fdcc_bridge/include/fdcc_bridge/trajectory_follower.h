@@ -82,7 +82,7 @@ enum class Following : std::uint8_t {
   kCancelled,    // cancel(): the target holds the point it had reached
   kInterrupted,  // a target pose or twist from elsewhere took over
   kSensorLost,   // the engine holds for a lost sensor; the trajectory stopped
-  kRestarted,    // the controller was restarted
+  kRestarted,    // the controller was stopped or restarted
 };
 
 /// The follower's state after an update, for one non-real-time reader.
@@ -128,8 +128,8 @@ class TrajectoryFollower {
 
   /// A target pose or twist came from elsewhere: the trajectory stops.
   void interrupt() noexcept;
-  /// The controller restarted: the trajectory stops (a plan posted since
-  /// is followed).
+  /// The controller stopped or restarted: the trajectory stops (a plan
+  /// posted since is followed).
   void restart() noexcept;
   /// Before the engine's update: sets the target (and the posture) of the
   /// trajectory at its time, advanced by period_s at the held-back rate.

@@ -125,6 +125,7 @@ class CartesianController
 
   void stopping(const ros::Time& /*time*/) override {
     // Leave the robot still where it is.
+    core_.stop();
     read_positions();
     q_cmd_ = q_;
     write(/*still=*/true);

@@ -37,6 +37,9 @@
 #include "fdcc_controllers/config.h"
 #include "fdcc_controllers/reconfigure_group.h"
 #include "fdcc_controllers/tool_service.h"
+#if FDCC_TRAJECTORY_ACTION
+#include "fdcc_controllers/trajectory_action.h"
+#endif
 
 namespace fdcc_controllers {
 
@@ -86,6 +89,10 @@ class ComplianceCore {
   /// Real-time safe: no allocation, lock, blocking or logging.
   fdcc_status update(const ros::Time& now, const double* q, double period_s, double* q_cmd,
                      double* qd_cmd) noexcept;
+
+  /// The controller stops (no update until the next start): a running
+  /// trajectory's goal is aborted. Real-time safe.
+  void stop() noexcept { core_.stop(); }
 
   /// The last good command. Real-time safe.
   void hold(double* q_cmd, double* qd_cmd) noexcept;
@@ -160,6 +167,9 @@ class ComplianceCore {
   std::atomic<bool> identifying_{false};
   std::atomic<bool> cancel_identification_{false};
   std::unique_ptr<ToolService> tool_service_;
+#if FDCC_TRAJECTORY_ACTION
+  std::unique_ptr<TrajectoryAction> trajectory_;  // follow_joint_trajectory (motion and compliance)
+#endif
 };
 
 }  // namespace fdcc_controllers

@@ -71,6 +71,9 @@ struct Config {
   std::vector<double> posture;      ///< nullspace/posture in the order of joints; empty: the posture at start
   /// tool_identification/* (the compliance controller's identify_tool).
   fdcc_bridge::ToolIdentificationSettings tool_identification;
+  /// trajectory/* (follow_joint_trajectory: motion and compliance).
+  double trajectory_hold_back = 0.05;  ///< m: the trajectory's time stops this far from the tool (0: never)
+  double trajectory_goal_time = 1.0;   ///< s after the end for the goal tolerance, unless the goal says
   /// Every adapter key's value (the nodelet's own among them).
   fdcc_bridge::KeyValues keys;
   /// tcp_offset given: the tool point (end_effector_link then tcp_offset) is

@@ -117,7 +117,7 @@ add_executable(bridge_test bridge/bridge_test.cpp bridge/tool_identification_tes
   ${FDCC_BRIDGE_SOURCES})
 set_target_properties(bridge_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(bridge_test PRIVATE -Wall -Wextra -Werror)
-target_include_directories(bridge_test PRIVATE ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/include)
+target_include_directories(bridge_test PRIVATE ${PROJECT_SOURCE_DIR}/cpp/fdcc_bridge/include ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(bridge_test PRIVATE FDCC_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 target_link_libraries(bridge_test PRIVATE fdcc::fdcc_static GTest::gtest_main Threads::Threads)
 fdcc_sanitize(bridge_test)

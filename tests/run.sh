@@ -49,6 +49,9 @@ APT_PACKAGES=(cmake ninja-build g++ libgtest-dev valgrind pkg-config
   # the generators and the definitions of the messages they use
   python3-gencpp python3-genpy ros-std-msgs ros-geometry-msgs ros-trajectory-msgs ros-actionlib-msgs
   python3-trajectory-msgs python3-actionlib-msgs
+  # follow_joint_trajectory (actionlib's server in the controllers, its
+  # client in tests/ros/trajectory_action_test.cpp; control_msgs stands in)
+  libactionlib-dev libactionlib-msgs-dev
   # the rospy node of docs/python.md (tests/python/rospy_node.py)
   python3-sensor-msgs
   # a hung ROS test prints its stacks (HangWatch in tests/ros/ros_test_support.h)

@@ -30,40 +30,8 @@
 using namespace fdcc_test;
 using controller_interface::ControllerBase;
 
-// Allocation counting for the real-time test: every heap allocation of the
-// process (C++ new and Rust both end in malloc) goes through these, and
-// those made on a thread while t_counting is set are counted.
-namespace {
-thread_local bool t_counting = false;
-std::atomic<long> g_allocations{0};
-}  // namespace
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* __libc_memalign(size_t, size_t);
-void* malloc(size_t n) {
-  if (t_counting) ++g_allocations;
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t size) {
-  if (t_counting) ++g_allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, size_t n) {
-  if (t_counting) ++g_allocations;
-  return __libc_realloc(p, n);
-}
-int posix_memalign(void** out, size_t alignment, size_t n) {
-  if (t_counting) ++g_allocations;
-  *out = __libc_memalign(alignment, n);
-  return *out == nullptr ? 12 /* ENOMEM */ : 0;
-}
-void* aligned_alloc(size_t alignment, size_t n) {
-  if (t_counting) ++g_allocations;
-  return __libc_memalign(alignment, n);
-}
-}
+// Allocation counting for the real-time test (tests/support).
+#include "allocation_counter.h"
 
 namespace {
 

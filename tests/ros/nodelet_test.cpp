@@ -4,6 +4,10 @@
 // The test only talks ROS: it watches joint_states, commands and /rosout,
 // publishes targets and sensor data, and calls the simulation's services and
 // the manager's load service.
+#if FDCC_TRAJECTORY_ACTION
+#include <actionlib/client/simple_action_client.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
+#endif
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
@@ -133,6 +137,41 @@ TEST(Nodelet, IsCommandingTheRobot) {
   // the outage test below checks the message on resumption.)
   ASSERT_TRUE(wait_for([] { return g_obs->commands() > 10; }, 20.0)) << g_obs->logs();
 }
+
+#if FDCC_TRAJECTORY_ACTION
+// follow_joint_trajectory on the nodelet, as MoveIt's controller manager
+// sends a plan: positions, velocities and accelerations, the goal tolerance.
+TEST(Nodelet, FollowsAJointTrajectoryGoalToSucceeded) {
+  using Client = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
+  Client client("/fdcc/follow_joint_trajectory", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
+  const std::vector<double> q0 = g_obs->q();
+  ASSERT_EQ(q0.size(), ur10_joints().size());
+  control_msgs::FollowJointTrajectoryGoal goal;
+  goal.trajectory.joint_names = ur10_joints();
+  for (int k = 1; k <= 2; ++k) {
+    trajectory_msgs::JointTrajectoryPoint p;
+    p.positions = q0;
+    p.positions[0] += 0.03 * k;
+    p.velocities.assign(q0.size(), 0.0);
+    p.velocities[0] = k == 1 ? 0.03 / 1.5 : 0.0;
+    p.accelerations.assign(q0.size(), 0.0);
+    p.time_from_start = ros::Duration(1.5 * k);
+    goal.trajectory.points.push_back(p);
+  }
+  for (const std::string& j : ur10_joints()) {
+    control_msgs::JointTolerance t;
+    t.name = j;
+    t.position = 0.005;
+    goal.goal_tolerance.push_back(t);
+  }
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(15.0)));
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText();
+  const std::vector<double> q = g_obs->q();
+  for (std::size_t j = 0; j < q.size(); ++j) EXPECT_NEAR(q[j], goal.trajectory.points.back().positions[j], 0.005) << j;
+}
+#endif
 
 TEST(Nodelet, ReachesA50mmTargetWithoutOvershoot) {
   ros::NodeHandle nh;

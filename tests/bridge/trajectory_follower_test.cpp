@@ -16,6 +16,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <vector>
@@ -124,16 +125,23 @@ class Follower : public ::testing::Test {
       }
     }
     last_cmd_ = cmd;
+    EXPECT_TRUE(core_.trajectory().take_progress(last_)) << "each update hands its progress over";
+    if (record_) {
+      const fdcc_pose tool = model_->forward_kinematics(q_);
+      std::vector<double> q(6);
+      std::copy(last_.q_desired.begin(), last_.q_desired.begin() + 6, q.begin());
+      const fdcc_pose point = model_->forward_kinematics(q);
+      recorded_.push_back({now_, last_.time, last_.rate, last_.distance, tool.position[0], tool.position[1],
+                           tool.position[2], point.position[0], point.position[1], point.position[2],
+                           std::sqrt(push[0] * push[0] + push[1] * push[1] + push[2] * push[2])});
+    }
     const double alpha = 1.0 - std::exp(-kPeriod / kLag);
     for (int j = 0; j < 6; ++j) q_[j] += alpha * (cmd[j] - q_[j]);
     now_ += kPeriod;
   }
 
-  TrajectoryProgress progress() {
-    TrajectoryProgress p;
-    EXPECT_TRUE(core_.trajectory().take_progress(p));
-    return p;
-  }
+  /// The progress of the last cycle.
+  TrajectoryProgress progress() const { return last_; }
 
   /// The farthest the tool (the measured joints' forward kinematics) was
   /// from the path of `points` (sampled at 1 ms) over `cycles` cycles.
@@ -161,6 +169,9 @@ class Follower : public ::testing::Test {
   std::vector<double> q_, last_cmd_;
   double now_ = 0.0;
   double worst_step_ = 0.0;  // the largest command step over its velocity limit's
+  TrajectoryProgress last_;
+  bool record_ = false;  // each cycle into recorded_
+  std::vector<std::array<double, 11>> recorded_;
 };
 
 TEST_F(Follower, ThePlansPathIsTheForwardKinematicsOfItsJoints) {
@@ -200,6 +211,7 @@ TEST_F(Follower, TheToolFollowsThePathInFreeMotionAndEndsAtTheLastPoint) {
 }
 
 TEST_F(Follower, APushPausesTheTrajectorysTimeAndItGoesOnAfterTheRelease) {
+  record_ = true;
   const auto p = plan(three_points());
   const double duration = p->joints().duration();
   core_.trajectory().post(plan(three_points()));
@@ -227,6 +239,16 @@ TEST_F(Follower, APushPausesTheTrajectorysTimeAndItGoesOnAfterTheRelease) {
   EXPECT_LE(worst_step_, 1.0 + 1e-9) << "the command never jumps";
   std::printf("follower: pushed 20 N, the time moved %.4f s in 1 s, the tool %.1f mm behind\n", still.time - held.time,
               still.distance * 1e3);
+  // The figure of docs/ros.md ("Time that waits"): tests/bridge/plot_hold_back.py.
+  if (const char* csv = std::getenv("FDCC_HOLD_BACK_CSV")) {
+    std::FILE* f = std::fopen(csv, "w");
+    ASSERT_NE(f, nullptr) << csv;
+    std::fprintf(f, "clock,time,rate,distance,tool_x,tool_y,tool_z,point_x,point_y,point_z,push\n");
+    for (const auto& r : recorded_) {
+      for (std::size_t i = 0; i < r.size(); ++i) std::fprintf(f, i + 1 < r.size() ? "%.6g," : "%.6g\n", r[i]);
+    }
+    std::fclose(f);
+  }
 }
 
 TEST_F(Follower, ACancelStopsWhereTheTrajectoryWasAndTheToolComesToRest) {
@@ -293,6 +315,7 @@ TEST_F(Follower, ATargetPoseTakesOverAndALostSensorStopsIt) {
   for (int i = 0; i < 100; ++i) {  // the sensor falls silent: lost after its 0.1 s timeout
     std::vector<double> cmd(6);
     ASSERT_EQ(core_.update(now_, q_.data(), kPeriod, cmd.data(), nullptr), FDCC_OK);
+    core_.trajectory().take_progress(last_);
     now_ += kPeriod;
   }
   EXPECT_EQ(progress().state, Following::kSensorLost);
@@ -312,6 +335,7 @@ TEST_F(Follower, TheUpdateAllocatesNothingWhileATrajectoryRuns) {
     t_counting = false;
     allocations += g_allocations;
     ASSERT_EQ(status, FDCC_OK);
+    core_.trajectory().take_progress(last_);
     q_ = cmd;
     now_ += kPeriod;
   }

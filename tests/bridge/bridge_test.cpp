@@ -426,6 +426,23 @@ TEST_F(Core, TheDiagnosisIsAnErrorWhileHoldingAndOkOnceTheHoldIsOver) {
   EXPECT_EQ(diagnoser.diagnose(core_.health(), 5.0).level, Level::kOk);
 }
 
+TEST_F(Core, AnUpdateLongerThanItsPeriodIsAnOverrunAndAWarning) {
+  fdcc_bridge::Diagnoser diagnoser;
+  using Level = fdcc_bridge::Diagnosis::Level;
+  ASSERT_EQ(core_.start(q_), FDCC_OK);
+  double cmd[6];
+  ASSERT_TRUE(core_.sensor().push(force_x(1.0), 0.0));
+  for (int i = 1; i <= 5; ++i) ASSERT_EQ(core_.update(0.008 * i, q_, 0.008, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(core_.health().overruns, 0u) << "an update takes microseconds of its 8 ms";
+  EXPECT_EQ(diagnoser.diagnose(core_, 1.0).level, Level::kOk);
+  // A 10 ns period: no update is that fast (the engine accepts the period).
+  ASSERT_EQ(core_.update(0.04 + 1e-8, q_, 1e-8, cmd, nullptr), FDCC_OK);
+  EXPECT_EQ(core_.health().overruns, 1u);
+  const fdcc_bridge::Diagnosis d = diagnoser.diagnose(core_, 2.0);
+  EXPECT_EQ(d.level, Level::kWarn) << d.summary;
+  EXPECT_NE(d.summary.find("1 updates took longer than their period"), std::string::npos) << d.summary;
+}
+
 TEST_F(Core, AJointCommandedNearItsLimitIsAWarning) {
   fdcc_bridge::Diagnoser diagnoser;
   ASSERT_EQ(core_.start(q_), FDCC_OK);

@@ -8,6 +8,7 @@
 #include <fdcc_bridge/joint_order.h>
 #include <fdcc_bridge/realtime_core.h>
 #include <fdcc_bridge/trajectory_follower.h>
+#include <fdcc_bridge/trajectory_goal.h>
 #include <gtest/gtest.h>
 
 #include "ur10.h"
@@ -341,6 +342,66 @@ TEST_F(Follower, TheUpdateAllocatesNothingWhileATrajectoryRuns) {
   }
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(progress().state, Following::kEnded);
+}
+
+}  // namespace
+
+namespace {
+
+using fdcc_bridge::GoalOutcome;
+using fdcc_bridge::NamedTolerance;
+using fdcc_bridge::TrajectoryGoal;
+
+const std::vector<std::string> kChain{"a", "b", "c"};
+
+TrajectoryProgress at(Following state, double elapsed, std::vector<double> q_measured,
+                      std::vector<double> q_desired = {0, 0, 0}) {
+  TrajectoryProgress p;
+  p.id = 7;
+  p.state = state;
+  p.elapsed = elapsed;
+  p.n = 3;
+  std::copy(q_measured.begin(), q_measured.end(), p.q_measured.begin());
+  std::copy(q_desired.begin(), q_desired.end(), p.q_desired.begin());
+  return p;
+}
+
+TEST(Goal, ItsJointsMustBeTheChainsInAnyOrderAndItsTolerancesNameThem) {
+  EXPECT_NO_THROW(TrajectoryGoal({"c", "a", "b"}, kChain, {}, {}, 1.0));
+  EXPECT_THROW(TrajectoryGoal({"a", "b"}, kChain, {}, {}, 1.0), fdcc_bridge::JointOrderError);
+  EXPECT_THROW(TrajectoryGoal({"a", "b", "x"}, kChain, {}, {}, 1.0), fdcc_bridge::JointOrderError);
+  EXPECT_THROW(TrajectoryGoal(kChain, kChain, {{"x", 0.1, 0.0}}, {}, 1.0), fdcc_bridge::TrajectoryError);
+  EXPECT_THROW(TrajectoryGoal(kChain, kChain, {}, {{"a", NAN, 0.0}}, 1.0), fdcc_bridge::TrajectoryError);
+}
+
+TEST(Goal, PathAndGoalTolerancesAsControlMsgsDefinesThem) {
+  // A path tolerance on b only; a goal tolerance on a and c (c's 0: the
+  // default, unchecked), 0.5 s to come within it.
+  TrajectoryGoal goal(kChain, kChain, {{"b", 0.01, 0.0}}, {{"a", 0.02, 0.0}, {"c", 0.0, 0.0}}, 0.5);
+  goal.set_id(7);
+  goal.set_final({1.0, 2.0, 3.0});
+  EXPECT_EQ(goal.judge(at(Following::kRunning, 1.0, {0.5, 0.005, 9.0})).outcome, GoalOutcome::kRunning)
+      << "a and c have no path tolerance; b is within its";
+  const auto off = goal.judge(at(Following::kRunning, 1.1, {0.0, 0.02, 0.0}));
+  EXPECT_EQ(off.outcome, GoalOutcome::kPathToleranceViolated);
+  EXPECT_NE(off.text.find("'b'"), std::string::npos) << off.text;
+  TrajectoryProgress other = at(Following::kRunning, 1.1, {0.0, 0.02, 0.0});
+  other.id = 8;
+  EXPECT_EQ(goal.judge(other).outcome, GoalOutcome::kRunning) << "another plan's progress";
+  // At the end: a 0.03 off (beyond 0.02), for up to 0.5 s.
+  EXPECT_EQ(goal.judge(at(Following::kEnded, 4.0, {0.97, 2.0, 0.0})).outcome, GoalOutcome::kRunning);
+  EXPECT_EQ(goal.judge(at(Following::kEnded, 4.4, {0.97, 2.0, 0.0})).outcome, GoalOutcome::kRunning);
+  const auto late = goal.judge(at(Following::kEnded, 4.6, {0.97, 2.0, 0.0}));
+  EXPECT_EQ(late.outcome, GoalOutcome::kGoalToleranceViolated);
+  EXPECT_NE(late.text.find("'a'"), std::string::npos) << late.text;
+  TrajectoryGoal settles(kChain, kChain, {}, {{"a", 0.02, 0.0}}, 0.5);
+  settles.set_id(7);
+  settles.set_final({1.0, 2.0, 3.0});
+  EXPECT_EQ(settles.judge(at(Following::kEnded, 4.0, {0.97, 2.0, 0.0})).outcome, GoalOutcome::kRunning);
+  EXPECT_EQ(settles.judge(at(Following::kEnded, 4.3, {0.99, 2.0, 0.0})).outcome, GoalOutcome::kSucceeded);
+  EXPECT_EQ(settles.judge(at(Following::kInterrupted, 4.3, {0, 0, 0})).outcome, GoalOutcome::kAborted);
+  EXPECT_EQ(settles.judge(at(Following::kSensorLost, 4.3, {0, 0, 0})).outcome, GoalOutcome::kAborted);
+  EXPECT_EQ(settles.judge(at(Following::kCancelled, 4.3, {0, 0, 0})).outcome, GoalOutcome::kCancelled);
 }
 
 }  // namespace

@@ -8,8 +8,8 @@ namespace fdcc_bridge {
 
 TrajectoryGoal::TrajectoryGoal(const std::vector<std::string>& names, const std::vector<std::string>& chain,
                                const std::vector<NamedTolerance>& path, const std::vector<NamedTolerance>& goal,
-                               double goal_time_s, std::vector<double> q_final_chain)
-    : chain_(chain), order_(names, chain), goal_time_(goal_time_s), q_final_(std::move(q_final_chain)) {
+                               double goal_time_s)
+    : chain_(chain), order_(names, chain), goal_time_(goal_time_s), q_final_(chain.size(), 0.0) {
   path_ = tolerances(path);
   goal_ = tolerances(goal);
 }

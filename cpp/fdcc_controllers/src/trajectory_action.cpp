@@ -62,7 +62,7 @@ std::unique_ptr<fdcc_bridge::TrajectoryPlan> TrajectoryAction::plan(
   for (const auto& k : goal.goal_tolerance) at_goal.push_back({k.name, k.position, k.velocity});
   try {
     const double goal_time = goal.goal_time_tolerance.toSec() > 0.0 ? goal.goal_time_tolerance.toSec() : c_.goal_time;
-    judge.emplace(t.joint_names, chain_, path, at_goal, goal_time, std::vector<double>(n));
+    judge.emplace(t.joint_names, chain_, path, at_goal, goal_time);
   } catch (const fdcc_bridge::JointOrderError& e) {
     throw Refusal{Result::INVALID_JOINTS, std::string("the goal's joints: ") + e.what()};
   } catch (const fdcc_bridge::TrajectoryError& e) {
@@ -114,9 +114,7 @@ std::unique_ptr<fdcc_bridge::TrajectoryPlan> TrajectoryAction::plan(
   try {
     auto p = std::make_unique<fdcc_bridge::TrajectoryPlan>(fdcc_bridge::JointTrajectory(start, points), *c_.model,
                                                            c_.frames, start_time);
-    judge.emplace(t.joint_names, chain_, path, at_goal,
-                  goal.goal_time_tolerance.toSec() > 0.0 ? goal.goal_time_tolerance.toSec() : c_.goal_time,
-                  points.back().q);
+    judge->set_final(points.back().q);
     if (running) p->continue_from(last_.id, last_.time);
     return p;
   } catch (const fdcc_bridge::TrajectoryError& e) {

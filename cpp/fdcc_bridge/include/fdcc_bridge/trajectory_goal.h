@@ -44,11 +44,14 @@ class TrajectoryGoal {
   /// `names`: the goal's joints, which must be the chain's (`chain`) in
   /// any order (else JointOrderError: INVALID_JOINTS); the tolerances by
   /// joint name (a name not on the chain: TrajectoryError); `goal_time_s`:
-  /// how long after the end the goal tolerance may take; the last point's
-  /// positions in chain order. Not real-time safe.
+  /// how long after the end the goal tolerance may take. Not real-time
+  /// safe.
   TrajectoryGoal(const std::vector<std::string>& names, const std::vector<std::string>& chain,
-                 const std::vector<NamedTolerance>& path, const std::vector<NamedTolerance>& goal, double goal_time_s,
-                 std::vector<double> q_final_chain);
+                 const std::vector<NamedTolerance>& path, const std::vector<NamedTolerance>& goal, double goal_time_s);
+
+  /// The last point's positions, chain order: what the goal tolerance
+  /// measures against.
+  void set_final(std::vector<double> q_chain) { q_final_ = std::move(q_chain); }
 
   /// The follower's id of the plan that runs this goal.
   void set_id(std::uint64_t id) noexcept { id_ = id; }

@@ -121,6 +121,10 @@ def test_params_by_path_check_their_values():
     with pytest.raises(fdcc.UnknownParamError) as e:
         p["stiffness/trans_w"] = 1.0
     assert "stiffness/trans_w" in str(e.value) and e.value.status == 17
+    assert "did you mean `stiffness/trans_" in str(e.value), str(e.value)
+    with pytest.raises(fdcc.UnknownParamError) as e:
+        p["stifness/trans_x"]
+    assert "did you mean `stiffness/trans_x`" in str(e.value), str(e.value)
     with pytest.raises(fdcc.UnknownParamError):
         p["no/such"]
     assert "stiffness/trans_x" in p and "nope" not in p

@@ -147,8 +147,21 @@ TEST(JointTrajectory, ATrajectoryThatCannotBeFollowedIsRefusedSayingWhy) {
   later.time = 1.0;
   EXPECT_EQ(why({ok, later}), "point 2's time_from_start (1.000000 s) is not after the one before");
   p = ok;
+  p.time = -0.5;
+  EXPECT_EQ(why({p}), "point 1's time_from_start (-0.500000 s) is not after the one before");
+  // A planner's start state at time 0 (MoveIt's first point) is skipped:
+  // the trajectory starts from the arm's state.
+  p = ok;
   p.time = 0.0;
-  EXPECT_EQ(why({p}), "point 1's time_from_start (0.000000 s) is not after the one before");
+  p.q = {5.0, 5.0};
+  EXPECT_EQ(why({p}), "no point after the start state at time 0");
+  EXPECT_EQ(why({p, ok}), "accepted");
+  JointTrajectory from_start(start, {p, ok});
+  EXPECT_EQ(from_start.points().size(), 2u) << "the arm's state and the one point after";
+  double q[2];
+  from_start.sample(0.5, q, nullptr, nullptr);
+  EXPECT_NEAR(q[1], 0.1, 1e-12) << "halfway from the arm's state, not from the start state given";
+  EXPECT_EQ(why({p, later, ok}), "point 3's time_from_start (1.000000 s) is not after the one before");
 }
 
 }  // namespace

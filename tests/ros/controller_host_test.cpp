@@ -657,8 +657,8 @@ TEST(Contact, APressOnAStiffFloorSettlesWithTheStabilizerAndBouncesWithout) {
 enum class Death { kSilentTopic, kNanHandle, kFrozenHandle };
 
 /// The force controller presses 10 N on a floor of stiffness k, 3 mm
-/// ahead (reached in about 0.1 s); 2 s in, its sensor dies. Returns how
-/// much further (m) the tool went in the next 1.5 s (unheld it goes on at
+/// ahead (reached in about 0.1 s); 4 s in, its sensor dies. Returns how
+/// much further (m) the tool went in the next 3 s (unheld it goes on at
 /// about 30 mm/s), and the floor's force at the end.
 std::pair<double, double> press_and_lose(const std::string& ns, double k, Death death) {
   copy_params("/cartesian_force_controller", ns);
@@ -693,12 +693,12 @@ std::pair<double, double> press_and_lose(const std::string& ns, double k, Death 
   };
   cell.start();
   publish_when_connected(target, wrench_msg({0, 0, 10.0}, {0, 0, 0}, ""));
-  cell.run(2.0, read);
+  cell.run(4.0, read);
   EXPECT_NEAR(last.normal, 10.0, 1.0) << "pressing before the loss";
   const double at_loss = last.depth;
   alive = false;
   double deepest = at_loss;
-  cell.run(1.5, [&] {
+  cell.run(3.0, [&] {
     read();
     deepest = std::max(deepest, last.depth);
   });

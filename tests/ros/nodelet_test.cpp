@@ -4,6 +4,7 @@
 // The test only talks ROS: it watches joint_states, commands and /rosout,
 // publishes targets and sensor data, and calls the simulation's services and
 // the manager's load service.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #if FDCC_TRAJECTORY_ACTION
 #include <actionlib/client/simple_action_client.h>
 #include <control_msgs/FollowJointTrajectoryAction.h>
@@ -136,6 +137,34 @@ TEST(Nodelet, IsCommandingTheRobot) {
   // (Its start-up message may precede this test's /rosout subscription;
   // the outage test below checks the message on resumption.)
   ASSERT_TRUE(wait_for([] { return g_obs->commands() > 10; }, 20.0)) << g_obs->logs();
+}
+
+// The nodelet reports on /diagnostics as the controllers do: one status
+// named after its namespace, OK while it runs with nothing amiss.
+TEST(Nodelet, PublishesItsHealthOnDiagnostics) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::string summary;
+  int level = -1;
+  ros::Subscriber sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 20, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+        for (const auto& s : m->status) {
+          if (s.name.find("fdcc") == std::string::npos) continue;
+          std::lock_guard<std::mutex> lock(mutex);
+          summary = s.message;
+          level = s.level;
+        }
+      });
+  ASSERT_TRUE(wait_for(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return level >= 0;
+      },
+      10.0))
+      << "no status of /fdcc on /diagnostics";
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(level, diagnostic_msgs::DiagnosticStatus::OK) << summary;
+  EXPECT_EQ(summary.rfind("running", 0), 0u) << summary;
 }
 
 #if FDCC_TRAJECTORY_ACTION
@@ -471,6 +500,20 @@ TEST(Nodelet, BadParametersAreRejectedAtLoad) {
     const bool called = ros::service::call("/fdcc_manager/load_nodelet", load);
     EXPECT_FALSE(called && load.response.success) << "a bad configuration must not load";
     EXPECT_TRUE(wait_for([&] { return g_obs->said(name + ": parameter '" + c.parameter + "'"); }, 5.0))
+        << g_obs->logs();
+  }
+  // A misspelt key fails the load too, naming the nearest known one.
+  {
+    const std::string name = "/bad_fdcc_typo";
+    ros::param::set(name, good);
+    ros::param::set(name + "/publish_rat", 50.0);
+    nodelet::NodeletLoad load;
+    load.request.name = name;
+    load.request.type = "fdcc_controllers/ComplianceNodelet";
+    const bool called = ros::service::call("/fdcc_manager/load_nodelet", load);
+    EXPECT_FALSE(called && load.response.success) << "an unknown key must not load";
+    EXPECT_TRUE(wait_for([&] { return g_obs->said("unknown parameter 'publish_rat' (did you mean 'publish_rate'?)"); },
+                         5.0))
         << g_obs->logs();
   }
   // The running nodelet is unaffected.

@@ -144,22 +144,23 @@ class Cell {
 };
 
 /// A three-point trajectory as MoveIt's time parameterisation gives one
-/// (positions, velocities, accelerations), from q0 by `pan` of the first
-/// joint and `bend` of the third, over `seconds`.
+/// (positions, velocities, accelerations; the start state first, at time
+/// 0), from q0 by `pan` of the first joint and `bend` of the third, over
+/// `seconds`.
 Goal three_points(const Cell& cell, const std::vector<double>& q0, double pan, double bend, double seconds) {
   Goal goal;
   const std::size_t n = q0.size();
   goal.trajectory.joint_names = cell.joints();
   const double share[4] = {0.0, 0.3, 0.75, 1.0};  // of the way, at
   const double at[4] = {0.0, 0.35, 0.75, 1.0};    // these shares of the time
-  for (int k = 1; k <= 3; ++k) {
+  for (int k = 0; k <= 3; ++k) {  // (k = 0: the start state at time 0, as MoveIt's plans begin)
     trajectory_msgs::JointTrajectoryPoint p;
     p.positions = q0;
     p.positions[0] += pan * share[k];
     p.positions[2] += bend * share[k];
     p.velocities.assign(n, 0.0);
     p.accelerations.assign(n, 0.0);
-    if (k < 3) {  // the mean slope through the point; at rest at the end
+    if (k > 0 && k < 3) {  // the mean slope through the point; at rest at the start and the end
       const double slope = (share[k + 1] - share[k - 1]) / (seconds * (at[k + 1] - at[k - 1]));
       p.velocities[0] = pan * slope;
       p.velocities[2] = bend * slope;
@@ -349,7 +350,7 @@ TEST(Trajectory, EveryResultCodeOfAGoalThatCannotBeFollowed) {
   wrong_joint.trajectory.joint_names[3] = "wrist_one_joint";
   EXPECT_EQ(outcome(wrong_joint, 5.0), "REJECTED " + std::to_string(Result::INVALID_JOINTS));
   Goal backwards = three_points(cell, q0, 0.05, 0.0, 2.0);
-  backwards.trajectory.points[1].time_from_start = ros::Duration(0.1);
+  backwards.trajectory.points[2].time_from_start = ros::Duration(0.1);
   EXPECT_EQ(outcome(backwards, 5.0), "REJECTED " + std::to_string(Result::INVALID_GOAL));
   Goal old = three_points(cell, q0, 0.05, 0.0, 2.0);
   old.trajectory.header.stamp = ros::Time::now() - ros::Duration(100.0);

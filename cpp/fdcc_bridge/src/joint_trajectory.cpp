@@ -61,8 +61,16 @@ JointTrajectory::JointTrajectory(const TrajectoryPoint& start, const std::vector
   points_.push_back(start);
   points_.front().time = 0.0;
   check_point(points_.front(), 0, dof_);
+  // A first point at time 0 is a planner's start state (MoveIt's plans
+  // begin so): the trajectory starts from `start`, the arm's state, instead.
+  std::size_t first = 0;
+  if (points.front().time == 0.0) {
+    check_point(points.front(), 1, dof_);
+    first = 1;
+    if (points.size() == 1) throw TrajectoryError("no point after the start state at time 0");
+  }
   double last = 0.0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = first; i < points.size(); ++i) {
     check_point(points[i], i + 1, dof_);
     if (!(points[i].time > last)) {
       throw TrajectoryError("point " + std::to_string(i + 1) + "'s time_from_start (" +

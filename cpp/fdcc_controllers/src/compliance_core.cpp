@@ -228,7 +228,11 @@ void ComplianceCore::start_ros(ros::NodeHandle& nh) {
   if (mode != Mode::kForce) {
     core_.trajectory().set_hold_back_distance(config_.trajectory_hold_back);
     trajectory_ = std::make_unique<TrajectoryAction>(
-        nh, TrajectoryAction::Context{ns_, &core_, model_.get(), frames_, config_.joints, config_.trajectory_goal_time});
+        nh, TrajectoryAction::Context{ns_, &core_, model_.get(), frames_, config_.joints, config_.trajectory_goal_time,
+                                      [this] {
+                                        return busy_identifying() ? std::string("identify_tool is running")
+                                                                  : std::string();
+                                      }});
   }
 #endif
 }

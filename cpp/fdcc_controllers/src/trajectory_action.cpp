@@ -56,6 +56,10 @@ std::unique_ptr<fdcc_bridge::TrajectoryPlan> TrajectoryAction::plan(
   const trajectory_msgs::JointTrajectory& t = goal.trajectory;
   const std::size_t n = chain_.size();
   if (!c_.core->health().running) throw Refusal{Result::INVALID_GOAL, "the controller is not running"};
+  if (c_.busy) {
+    const std::string why = c_.busy();
+    if (!why.empty()) throw Refusal{Result::INVALID_GOAL, why};
+  }
   if (t.points.empty()) throw Refusal{Result::INVALID_GOAL, "no points"};
   std::vector<fdcc_bridge::NamedTolerance> path, at_goal;
   for (const auto& k : goal.path_tolerance) path.push_back({k.name, k.position, k.velocity});

@@ -42,9 +42,14 @@ impl Params {
     }
 }
 
+/// An unknown path, with the nearest known one as the YAML reader and the
+/// ROS adapters name it.
 fn unknown(path: &str) -> PyErr {
+    let hint = fdcc::params::nearest(path)
+        .map(|n| format!("did you mean `{n}`? "))
+        .unwrap_or_default();
     UnknownParamError::new_err(format!(
-        "unknown parameter path `{path}` (not in the parameter table; Params.paths() lists them)"
+        "unknown parameter path `{path}` ({hint}not in the parameter table; Params.paths() lists them)"
     ))
 }
 

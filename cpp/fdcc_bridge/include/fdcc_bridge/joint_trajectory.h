@@ -36,7 +36,8 @@ class JointTrajectory {
   /// accelerations as known, usually zero) through `points`, whose times
   /// must increase from above 0 and whose sizes must be the chain's
   /// (velocities and accelerations all or none per point); every value
-  /// finite. Throws TrajectoryError saying which point and what. Not
+  /// finite. A first point at time 0 is a planner's start state (MoveIt's
+  /// plans begin with one): it is checked and skipped. Throws TrajectoryError saying which point and what. Not
   /// real-time safe.
   JointTrajectory(const TrajectoryPoint& start, const std::vector<TrajectoryPoint>& points);
 

@@ -14,6 +14,7 @@
 #include <ros/spinner.h>
 #include <ros/timer.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +38,9 @@ class TrajectoryAction {
     fdcc_bridge::Frames frames;
     std::vector<std::string> joints;  // the driver's order (feedback)
     double goal_time = 1.0;           // trajectory/goal_time
+    /// Why a goal cannot run now ("" if it can): tool identification owns
+    /// the target meanwhile.
+    std::function<std::string()> busy;
   };
 
   /// Serves follow_joint_trajectory under nh's namespace. Not real-time safe.

@@ -140,7 +140,7 @@ TEST(Nodelet, IsCommandingTheRobot) {
 }
 
 // The nodelet reports on /diagnostics as the controllers do: one status
-// named after its namespace, OK while it runs with nothing amiss.
+// named after its namespace.
 TEST(Nodelet, PublishesItsHealthOnDiagnostics) {
   ros::NodeHandle nh;
   std::mutex mutex;
@@ -163,8 +163,10 @@ TEST(Nodelet, PublishesItsHealthOnDiagnostics) {
       10.0))
       << "no status of /fdcc on /diagnostics";
   std::lock_guard<std::mutex> lock(mutex);
-  EXPECT_EQ(level, diagnostic_msgs::DiagnosticStatus::OK) << summary;
-  EXPECT_EQ(summary.rfind("running", 0), 0u) << summary;
+  // No sensor has published yet (the sensor tests below do): a warning
+  // that says so, not an error (nothing to hold).
+  EXPECT_EQ(level, diagnostic_msgs::DiagnosticStatus::WARN) << summary;
+  EXPECT_EQ(summary, "no sensor reading yet: a zero wrench");
 }
 
 #if FDCC_TRAJECTORY_ACTION

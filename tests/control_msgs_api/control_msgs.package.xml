@@ -6,7 +6,10 @@
   <maintainer email="fdcc-maintainers@users.noreply.github.com">fdcc maintainers</maintainer>
   <license>Apache-2.0</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
   <depend>actionlib_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
   <depend>trajectory_msgs</depend>
   <depend>message_runtime</depend>
 </package>

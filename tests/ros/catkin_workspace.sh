@@ -27,6 +27,21 @@ if ! $without_ros_control; then
     printf 'cmake_minimum_required(VERSION 3.16)\nproject(%s)\nfind_package(catkin REQUIRED COMPONENTS roscpp)\ncatkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp)\n' "$p" > "$d/CMakeLists.txt"
   done
   cp -r "$repo/tests/ros_control_api/include/." "$ws/src/standin_controller_interface/include/"
+  # control_msgs too (Debian has none): its published definitions as a
+  # catkin message package, so that the package builds follow_joint_trajectory.
+  d="$ws/src/standin_control_msgs"
+  mkdir -p "$d"
+  cp "$repo/tests/control_msgs_api/control_msgs.package.xml" "$d/package.xml"
+  cp -r "$repo/tests/control_msgs_api/msg" "$repo/tests/control_msgs_api/action" "$d/"
+  cat > "$d/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.16)
+project(control_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation actionlib_msgs std_msgs geometry_msgs trajectory_msgs)
+add_message_files(DIRECTORY msg FILES JointTolerance.msg)
+add_action_files(DIRECTORY action FILES FollowJointTrajectory.action)
+generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs trajectory_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime actionlib_msgs std_msgs geometry_msgs trajectory_msgs)
+CMAKE
 fi
 [ -z "$extra" ] || cp -r "$extra" "$ws/src/"
 cd "$ws"
@@ -34,6 +49,14 @@ cd "$ws"
 nice -n 10 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
   -DFDCC_CARGO_TARGET_DIR="$cargo_target" > catkin_make.log 2>&1 || { tail -40 catkin_make.log; exit 1; }
 echo "catkin: catkin_make ok"
+if ! $without_ros_control; then
+  # With control_msgs in the workspace the action is built.
+  if grep -q "follow_joint_trajectory is left out" catkin_make.log ||
+     ! grep -q follow_joint_trajectory devel/lib/libfdcc_compliance_nodelet.so; then
+    tail -40 catkin_make.log; echo "catkin: follow_joint_trajectory not built"; exit 1
+  fi
+  echo "catkin: follow_joint_trajectory built against the workspace's control_msgs"
+fi
 if $without_ros_control; then
   grep -q "the ros_control controllers are left out" catkin_make.log || { tail -40 catkin_make.log; exit 1; }
   if find devel -name 'libfdcc_controllers.so*' | grep -q .; then echo "catkin: controllers built without ros_control"; exit 1; fi

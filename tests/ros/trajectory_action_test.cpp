@@ -225,6 +225,17 @@ void with_goal_tolerance(Goal& goal, double position) {
   }
 }
 
+/// Sends a goal and waits for its result; the farthest the tool was from
+/// its Cartesian path (from q0 at rest) meanwhile, in m.
+double follow(Cell& cell, Client& client, const Goal& goal, const std::vector<double>& q0) {
+  const fdcc_bridge::JointTrajectory path = as_joint_trajectory(goal, q0);
+  cell.take_history();
+  client.sendGoal(goal);
+  EXPECT_TRUE(client.waitForResult(ros::Duration(15.0)));
+  EXPECT_EQ(client.getState(), State::SUCCEEDED) << client.getState().getText();
+  return farthest_from_path(cell.model(), path, cell.take_history());
+}
+
 const std::string kCompliance = "/trajectory_cell/cartesian_compliance_controller";
 const std::string kMotion = "/trajectory_cell/cartesian_motion_controller";
 const std::string kArm7 = "/arm7_cell/cartesian_compliance_controller";  // robot_description in /arm7_cell
@@ -237,19 +248,14 @@ TEST(Trajectory, AThreePointTrajectorySucceedsOnThePathWithinTheGoalToleranceWit
   auto client = client_for(kCompliance);
   Goal goal = three_points(cell, q0, 0.1, -0.08, 4.0);
   with_goal_tolerance(goal, 0.005);
-  const fdcc_bridge::JointTrajectory path = as_joint_trajectory(goal, q0);
-  cell.take_history();
   cell.count_allocations(true);
-  client->sendGoal(goal);
-  ASSERT_TRUE(client->waitForResult(ros::Duration(15.0)));
+  const double farthest = follow(cell, *client, goal, q0);
   cell.count_allocations(false);
-  EXPECT_EQ(client->getState(), State::SUCCEEDED) << client->getState().getText();
   EXPECT_EQ(client->getResult()->error_code, Result::SUCCESSFUL);
   const std::vector<double> q = cell.q();
   for (std::size_t j = 0; j < q.size(); ++j) {
     EXPECT_NEAR(q[j], goal.trajectory.points.back().positions[j], 0.005) << cell.joints()[j];
   }
-  const double farthest = farthest_from_path(cell.model(), path, cell.take_history());
   EXPECT_LT(farthest, 0.002) << "m from the trajectory's Cartesian path";
   EXPECT_LE(cell.worst_step(), 1.0 + 1e-9) << "the command never jumps";
   if (FDCC_COUNTS_ALLOCATIONS) {
@@ -389,12 +395,7 @@ TEST(Trajectory, TheMotionControllerFollowsTheSameTrajectory) {
   auto client = client_for(kMotion);
   Goal goal = three_points(cell, q0, 0.1, -0.08, 4.0);
   with_goal_tolerance(goal, 0.005);
-  const fdcc_bridge::JointTrajectory path = as_joint_trajectory(goal, q0);
-  cell.take_history();
-  client->sendGoal(goal);
-  ASSERT_TRUE(client->waitForResult(ros::Duration(15.0)));
-  EXPECT_EQ(client->getState(), State::SUCCEEDED) << client->getState().getText();
-  const double farthest = farthest_from_path(cell.model(), path, cell.take_history());
+  const double farthest = follow(cell, *client, goal, q0);
   EXPECT_LT(farthest, 0.002) << "m from the trajectory's Cartesian path";
   EXPECT_LE(cell.worst_step(), 1.0 + 1e-9) << "the command never jumps";
   std::printf("trajectory: UR10 motion, the tool within %.3f mm of the path, SUCCEEDED\n", farthest * 1e3);
@@ -406,12 +407,7 @@ TEST(Trajectory, ASevenJointArmFollowsTheJointsNotOnlyTheTool) {
   auto client = client_for(kArm7);
   Goal goal = three_points(cell, q0, 0.1, 0.12, 4.0);  // the third joint: a self-motion share
   with_goal_tolerance(goal, 0.01);
-  const fdcc_bridge::JointTrajectory path = as_joint_trajectory(goal, q0);
-  cell.take_history();
-  client->sendGoal(goal);
-  ASSERT_TRUE(client->waitForResult(ros::Duration(15.0)));
-  EXPECT_EQ(client->getState(), State::SUCCEEDED) << client->getState().getText();
-  const double farthest = farthest_from_path(cell.model(), path, cell.take_history());
+  const double farthest = follow(cell, *client, goal, q0);
   EXPECT_LT(farthest, 0.002) << "m from the trajectory's Cartesian path";
   const std::vector<double> q = cell.q();
   for (std::size_t j = 0; j < q.size(); ++j) {

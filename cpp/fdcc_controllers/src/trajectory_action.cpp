@@ -35,14 +35,7 @@ TrajectoryAction::TrajectoryAction(const ros::NodeHandle& nh, Context context)
 TrajectoryAction::~TrajectoryAction() {
   spinner_->stop();
   timer_.stop();
-  if (active_) {
-    c_.core->trajectory().cancel(judge_->id());
-    Result result;
-    result.error_code = Result::SUCCESSFUL;
-    result.error_string = "the controller stopped";
-    active_->setCanceled(result, result.error_string);
-    active_.reset();
-  }
+  if (active_) cancel_active("the controller stopped", true);
   server_.reset();
 }
 
@@ -142,12 +135,8 @@ void TrajectoryAction::on_goal(GoalHandle handle) {
     return;
   }
   handle.setAccepted();
-  if (active_) {
-    Result result;
-    result.error_code = Result::SUCCESSFUL;
-    result.error_string = "replaced by a newer goal";
-    active_->setCanceled(result, result.error_string);
-  }
+  // (The new plan takes over from the running one where it is.)
+  if (active_) cancel_active("replaced by a newer goal", false);
   judge->set_id(c_.core->trajectory().post(std::move(p)));
   active_ = handle;
   judge_ = std::move(judge);
@@ -155,11 +144,15 @@ void TrajectoryAction::on_goal(GoalHandle handle) {
 
 void TrajectoryAction::on_cancel(GoalHandle handle) {
   if (!active_ || *active_ != handle) return;
-  c_.core->trajectory().cancel(judge_->id());
+  cancel_active("cancelled: the target holds where the trajectory had reached", true);
+}
+
+void TrajectoryAction::cancel_active(const std::string& why, bool stop) {
+  if (stop) c_.core->trajectory().cancel(judge_->id());
   Result result;
   result.error_code = Result::SUCCESSFUL;
-  result.error_string = "cancelled: the target holds where the trajectory had reached";
-  active_->setCanceled(result, result.error_string);
+  result.error_string = why;
+  active_->setCanceled(result, why);
   active_.reset();
 }
 

@@ -63,6 +63,10 @@ class TrajectoryAction {
   std::unique_ptr<fdcc_bridge::TrajectoryPlan> plan(const control_msgs::FollowJointTrajectoryGoal& goal,
                                                     std::optional<fdcc_bridge::TrajectoryGoal>& judge);
   void publish_feedback();
+  /// Ends the active goal as cancelled (PREEMPTED for its client), saying
+  /// why; `stop`: the trajectory holds where it is (else a new plan takes
+  /// over from it).
+  void cancel_active(const std::string& why, bool stop);
   void finish(const fdcc_bridge::GoalVerdict& verdict);
 
   Context c_;

@@ -126,7 +126,16 @@ class Follower : public ::testing::Test {
       }
     }
     last_cmd_ = cmd;
+    const TrajectoryProgress before = last_;
     EXPECT_TRUE(core_.trajectory().take_progress(last_)) << "each update hands its progress over";
+    // The trajectory's point moves on smoothly through every start, cancel,
+    // replacement and end (these trajectories move a joint by at most
+    // 0.05 rad/s: 1e-4 rad a cycle); a step back or ahead would be more.
+    if (before.id != 0 && last_.id != 0) {
+      for (int j = 0; j < 6; ++j) {
+        worst_desired_step_ = std::max(worst_desired_step_, std::abs(last_.q_desired[j] - before.q_desired[j]));
+      }
+    }
     if (record_) {
       const fdcc_pose tool = model_->forward_kinematics(q_);
       std::vector<double> q(6);
@@ -171,6 +180,7 @@ class Follower : public ::testing::Test {
   double now_ = 0.0;
   double worst_step_ = 0.0;  // the largest command step over its velocity limit's
   TrajectoryProgress last_;
+  double worst_desired_step_ = 0.0;  // the largest step of the trajectory's point in a cycle (rad)
   bool record_ = false;  // each cycle into recorded_
   std::vector<std::array<double, 11>> recorded_;
 };
@@ -208,6 +218,7 @@ TEST_F(Follower, TheToolFollowsThePathInFreeMotionAndEndsAtTheLastPoint) {
   EXPECT_DOUBLE_EQ(done.time, path.duration());
   for (int j = 0; j < 6; ++j) EXPECT_NEAR(q_[j], points.back().q[j], 1e-3) << "joint " << j;
   EXPECT_LE(worst_step_, 1.0 + 1e-9) << "the command never jumps";
+  EXPECT_LT(worst_desired_step_, 2e-4) << "rad: the trajectory's point never steps";
   std::printf("follower: the tool within %.3f mm of the path\n", farthest * 1e3);
 }
 
@@ -238,6 +249,7 @@ TEST_F(Follower, APushPausesTheTrajectorysTimeAndItGoesOnAfterTheRelease) {
   EXPECT_EQ(done.state, Following::kEnded);
   EXPECT_GT(done.elapsed, duration + 1.0) << "s: the clock ran on while the time waited";
   EXPECT_LE(worst_step_, 1.0 + 1e-9) << "the command never jumps";
+  EXPECT_LT(worst_desired_step_, 2e-4) << "rad: the trajectory's point never steps";
   std::printf("follower: pushed 20 N, the time moved %.4f s in 1 s, the tool %.1f mm behind\n", still.time - held.time,
               still.distance * 1e3);
   // The figure of docs/ros.md ("Time that waits"): tests/bridge/plot_hold_back.py.
@@ -270,6 +282,7 @@ TEST_F(Follower, ACancelStopsWhereTheTrajectoryWasAndTheToolComesToRest) {
   const double off = distance(position(model_->forward_kinematics(q_)), position(model_->forward_kinematics(q)));
   EXPECT_LT(off, 0.002) << "m: the tool stops at the point the trajectory had reached";
   EXPECT_LE(worst_step_, 1.0 + 1e-9) << "the command never jumps";
+  EXPECT_LT(worst_desired_step_, 2e-4) << "rad: the trajectory's point never steps";
 }
 
 TEST_F(Follower, ASecondPlanReplacesTheFirstFromItsPointWithoutAStep) {
@@ -277,30 +290,35 @@ TEST_F(Follower, ASecondPlanReplacesTheFirstFromItsPointWithoutAStep) {
   for (int i = 0; i < 800; ++i) cycle();
   const TrajectoryProgress at = progress();
   ASSERT_EQ(at.state, Following::kRunning);
-  // From the first plan's point and velocity, back towards the start.
+  // From the first plan's point and velocity, on past its end (a goal
+  // that extends it, made while it runs).
   TrajectoryPoint from{0.0, std::vector<double>(at.q_desired.begin(), at.q_desired.begin() + 6),
                        std::vector<double>(at.qd_desired.begin(), at.qd_desired.begin() + 6), {}};
-  TrajectoryPoint back{3.0, q_, std::vector<double>(6, 0.0), {}};
-  back.q = std::vector<double>(6);
-  ctrl_->command(back.q.data());
-  back.q[0] -= 0.02;
-  auto second = std::make_unique<TrajectoryPlan>(JointTrajectory(from, {back}), *model_, fdcc_bridge::Frames());
-  cycle();
-  cycle();  // the first plan ran on meanwhile
+  TrajectoryPoint further = three_points().back();
+  further.time = 6.0;
+  further.q[0] += 0.03;
+  auto second = std::make_unique<TrajectoryPlan>(JointTrajectory(from, {further}), *model_, fdcc_bridge::Frames());
+  for (int i = 0; i < 50; ++i) cycle();  // the first plan runs on while the second is made
   const TrajectoryProgress last_of_first = progress();
   second->continue_from(at.id, at.time);
   const std::uint64_t id = core_.trajectory().post(std::move(second));
   cycle();
   const TrajectoryProgress first_of_second = progress();
   EXPECT_EQ(first_of_second.id, id);
-  double step = 0.0;
+  double step = 0.0, along = 0.0;
   for (int j = 0; j < 6; ++j) {
-    step = std::max(step, std::abs(first_of_second.q_desired[j] - last_of_first.q_desired[j]));
+    const double d = first_of_second.q_desired[j] - last_of_first.q_desired[j];
+    step = std::max(step, std::abs(d));
+    along += d * last_of_first.qd_desired[j];
   }
-  EXPECT_LT(step, 2e-4) << "rad: the point moves on by about a period's worth, not back";
-  for (int i = 0; i < 2000; ++i) cycle();
+  // (Without the snapshot's time made up the point would step back by the
+  // 50 cycles' worth, about 2e-3 rad.)
+  EXPECT_LT(step, 2e-4) << "rad: the point moves on by about a period's worth";
+  EXPECT_GT(along, 0.0) << "on, not back to the snapshot's point 50 cycles before";
+  for (int i = 0; i < 3500; ++i) cycle();  // to its end, 6 s after the snapshot
   EXPECT_EQ(progress().state, Following::kEnded);
   EXPECT_LE(worst_step_, 1.0 + 1e-9) << "the command never jumps";
+  EXPECT_LT(worst_desired_step_, 2e-4) << "rad: the trajectory's point never steps";
 }
 
 TEST_F(Follower, ATargetPoseTakesOverAndALostSensorStopsIt) {
@@ -321,6 +339,23 @@ TEST_F(Follower, ATargetPoseTakesOverAndALostSensorStopsIt) {
   }
   EXPECT_EQ(progress().state, Following::kSensorLost);
   EXPECT_TRUE(ctrl_->holding());
+}
+
+TEST_F(Follower, APlanPostedBeforeAStopIsStoppedWithItAndAGoalWaitsForTheFirstUpdate) {
+  EXPECT_FALSE(progress().cycled) << "no update yet";
+  cycle();
+  EXPECT_TRUE(progress().cycled);
+  const std::uint64_t id = core_.trajectory().post(plan(three_points()));
+  core_.stop();  // before any update took the plan
+  TrajectoryProgress stopped;
+  ASSERT_TRUE(core_.trajectory().take_progress(stopped)) << "a stop hands its progress over at once";
+  EXPECT_EQ(stopped.id, id) << "the plan's goal hears of the stop";
+  EXPECT_EQ(stopped.state, Following::kRestarted);
+  EXPECT_FALSE(stopped.cycled);
+  ASSERT_EQ(core_.start(q_.data()), FDCC_OK);
+  for (int i = 0; i < 100; ++i) cycle();
+  EXPECT_EQ(progress().state, Following::kRestarted) << "not followed after the restart";
+  EXPECT_TRUE(progress().cycled);
 }
 
 TEST_F(Follower, TheUpdateAllocatesNothingWhileATrajectoryRuns) {

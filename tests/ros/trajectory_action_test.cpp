@@ -330,14 +330,36 @@ TEST(Trajectory, ACancelStopsTheArmAndASecondGoalPreemptsTheFirstWithoutAJump) {
   // goes on from where the first had reached.
   Client second(kCompliance + "/follow_joint_trajectory", true);
   ASSERT_TRUE(second.waitForServer(ros::Duration(5.0)));
-  client->sendGoal(three_points(cell, rest, 0.08, 0.05, 3.0));
+  // The desired joints of the first goal's last feedback and the second's
+  // first: the second goes on from where the first's point was.
+  std::mutex mutex;
+  std::vector<double> first_last, second_first;
+  client->sendGoal(three_points(cell, rest, 0.08, 0.05, 3.0), Client::SimpleDoneCallback(),
+                   Client::SimpleActiveCallback(), [&](const control_msgs::FollowJointTrajectoryFeedbackConstPtr& f) {
+                     std::lock_guard<std::mutex> lock(mutex);
+                     first_last = f->desired.positions;
+                   });
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));
   Goal back = three_points(cell, rest, 0.0, 0.0, 3.0);  // back to where it began
-  second.sendGoal(back);
+  second.sendGoal(back, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&](const control_msgs::FollowJointTrajectoryFeedbackConstPtr& f) {
+                    std::lock_guard<std::mutex> lock(mutex);
+                    if (second_first.empty()) second_first = f->desired.positions;
+                  });
   ASSERT_TRUE(client->waitForResult(ros::Duration(5.0)));
   EXPECT_EQ(client->getState(), State::PREEMPTED);
   ASSERT_TRUE(second.waitForResult(ros::Duration(15.0)));
   EXPECT_EQ(second.getState(), State::SUCCEEDED) << second.getState().getText();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_EQ(first_last.size(), rest.size());
+    ASSERT_EQ(second_first.size(), rest.size());
+    double step = 0.0;
+    for (std::size_t j = 0; j < rest.size(); ++j) step = std::max(step, std::abs(second_first[j] - first_last[j]));
+    // (25 Hz feedback of joints moving at most 0.04 rad/s: 2 mrad apart;
+    // the first goal had gone 0.04 rad from where the second ends.)
+    EXPECT_LT(step, 5e-3) << "rad: the second goal's point starts where the first's was";
+  }
   const std::vector<double> q = cell.q();
   for (std::size_t j = 0; j < q.size(); ++j) EXPECT_NEAR(q[j], rest[j], 0.01) << cell.joints()[j];
   EXPECT_LE(cell.worst_step(), 1.0 + 1e-9) << "the command never jumps at the cancel, the preemption, the end";

@@ -123,22 +123,23 @@ void TrajectoryFollower::bind(std::size_t n) noexcept { now_.n = std::min(n, kMa
 
 std::uint64_t TrajectoryFollower::post(std::unique_ptr<TrajectoryPlan> plan) {
   std::lock_guard<std::mutex> lock(post_mutex_);
-  // The real-time side may hold the slot it follows and the one posted
-  // last (taken or about to be): a third is free.
-  const int in_use = in_use_.load();
-  int free = 0;
-  while (free == in_use || free == last_posted_) ++free;
-  slots_[free] = std::move(plan);  // frees an older plan here, off the real-time thread
-  slot_ids_[free] = ++next_id_;
-  posted_.store(free, std::memory_order_release);
-  last_posted_ = free;
+  // A triple buffer of plans (as Mailbox): this side writes only its own
+  // slot, `back_`, whose plan the real-time side cannot hold (it holds
+  // `front_` only, and gave up any other in the exchange that made it
+  // ours); the old plan there is freed here, off the real-time thread.
+  slots_[back_].plan = std::move(plan);
+  slots_[back_].id = ++next_id_;
+  const std::uint8_t previous =
+      middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh), std::memory_order_acq_rel);
+  back_ = previous & kIndex;
   return next_id_;
 }
 
 void TrajectoryFollower::take_posted() noexcept {
-  const int slot = posted_.exchange(-1, std::memory_order_acq_rel);
-  if (slot < 0) return;
-  const TrajectoryPlan* plan = slots_[slot].get();
+  if ((middle_.load(std::memory_order_acquire) & kFresh) == 0) return;
+  const std::uint8_t previous = middle_.exchange(front_, std::memory_order_acq_rel);
+  front_ = previous & kIndex;
+  const TrajectoryPlan* plan = slots_[front_].plan.get();
   double time = plan->start_time();
   // Continuing a running plan: as much further as its time ran on since
   // the snapshot the new one starts from.
@@ -146,8 +147,7 @@ void TrajectoryFollower::take_posted() noexcept {
     time += std::max(0.0, now_.time - plan->replaced_time());
   }
   plan_ = plan;
-  in_use_.store(slot, std::memory_order_release);
-  now_.id = slot_ids_[slot];
+  now_.id = slots_[front_].id;
   now_.state = Following::kRunning;
   now_.time = time;
   now_.rate = 1.0;
@@ -163,7 +163,12 @@ void TrajectoryFollower::stop(Following why) noexcept {
 void TrajectoryFollower::interrupt() noexcept { stop(Following::kInterrupted); }
 
 void TrajectoryFollower::restart() noexcept {
+  // A plan posted before the stop is as stale as a target pose: taken and
+  // stopped at once, so that its goal hears of it.
+  take_posted();
   stop(Following::kRestarted);
+  // No command since (re)start: a goal must wait for the first update.
+  now_.cycled = false;
   progress_.write(now_);  // no update may follow (a stopped controller)
 }
 
@@ -245,6 +250,7 @@ void TrajectoryFollower::set_target(fdcc::Controller& ctrl, bool lead) noexcept 
 }
 
 void TrajectoryFollower::after_update(const double* q_command, const double* qd_command) noexcept {
+  now_.cycled = true;
   std::copy(q_command, q_command + now_.n, now_.q_command.begin());
   std::copy(qd_command, qd_command + now_.n, now_.qd_command.begin());
   progress_.write(now_);

@@ -74,9 +74,9 @@ std::unique_ptr<fdcc_bridge::TrajectoryPlan> TrajectoryAction::plan(
   start.q.assign(running ? last_.q_desired.begin() : last_.q_command.begin(),
                  (running ? last_.q_desired.begin() : last_.q_command.begin()) + n);
   if (running) start.qd.assign(last_.qd_desired.begin(), last_.qd_desired.begin() + n);
-  if (last_.n != n) {
-    // No update yet since the start: the measured joints are unknown.
-    throw Refusal{Result::INVALID_GOAL, "the controller has not run a cycle yet"};
+  if (!last_.cycled || last_.n != n) {
+    // No update yet since the (re)start: the command is not the arm's yet.
+    throw Refusal{Result::INVALID_GOAL, "the controller has not run a cycle since it started"};
   }
   std::vector<fdcc_bridge::TrajectoryPoint> points(t.points.size());
   for (std::size_t k = 0; k < t.points.size(); ++k) {
@@ -103,10 +103,19 @@ std::unique_ptr<fdcc_bridge::TrajectoryPlan> TrajectoryAction::plan(
   // joint_trajectory_controller takes it.
   const ros::Time now = ros::Time::now();
   const ros::Time begins = t.header.stamp.isZero() ? now : t.header.stamp;
-  const double start_time = (now - begins).toSec();
-  if (start_time > points.back().time) {
+  double start_time = (now - begins).toSec();
+  if (start_time >= points.back().time) {
     throw Refusal{Result::OLD_HEADER_TIMESTAMP,
                   "the trajectory ended " + std::to_string(start_time - points.back().time) + " s ago"};
+  }
+  if (start_time > 0.0) {
+    // Begun already: from where the arm is now to the points still ahead,
+    // on the trajectory's clock (what is past is skipped, not jumped to).
+    points.erase(std::remove_if(points.begin(), points.end(),
+                                [&](const fdcc_bridge::TrajectoryPoint& p) { return p.time <= start_time; }),
+                 points.end());
+    for (auto& p : points) p.time -= start_time;
+    start_time = 0.0;
   }
   try {
     auto p = std::make_unique<fdcc_bridge::TrajectoryPlan>(fdcc_bridge::JointTrajectory(start, points), *c_.model,

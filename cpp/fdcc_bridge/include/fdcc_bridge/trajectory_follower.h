@@ -93,6 +93,7 @@ struct TrajectoryProgress {
   double rate = 1.0;                   // its speed against the clock, [0, 1]
   double distance = 0.0;               // virtual tool to the trajectory's point (m)
   double elapsed = 0.0;                // clock time since the plan began (s)
+  bool cycled = false;                 // an update ran since the (re)start: the command is the arm's
   std::size_t n = 0;
   // Chain order: the trajectory's joints and velocities at its time (the
   // velocities at the held-back rate), the measured joints, the virtual
@@ -140,18 +141,25 @@ class TrajectoryFollower {
   void after_update(const double* q_command, const double* qd_command) noexcept;
 
  private:
-  static constexpr int kSlots = 3;
   void take_posted() noexcept;
   void stop(Following why) noexcept;
   void set_target(fdcc::Controller& ctrl, bool lead) noexcept;
 
-  std::mutex post_mutex_;                    // serialises post()
-  std::array<std::unique_ptr<TrajectoryPlan>, kSlots> slots_;
-  std::array<std::uint64_t, kSlots> slot_ids_{};
-  std::atomic<int> posted_{-1};              // a slot for the next update, -1: none
-  std::atomic<int> in_use_{-1};              // the slot the real-time side follows
-  int last_posted_ = -1;                     // under post_mutex_
-  std::uint64_t next_id_ = 0;
+  // The plans' hand-over: a triple buffer as Mailbox's (post() owns
+  // slots_[back_], the real-time side slots_[front_], neither the middle
+  // one), with the plans owned here so the real-time side frees nothing.
+  struct Slot {
+    std::unique_ptr<TrajectoryPlan> plan;
+    std::uint64_t id = 0;
+  };
+  static constexpr std::uint8_t kIndex = 0x3;
+  static constexpr std::uint8_t kFresh = 0x4;
+  std::mutex post_mutex_;  // serialises post()
+  std::array<Slot, 3> slots_;
+  std::uint8_t back_ = 0;                // post()'s, under post_mutex_
+  std::atomic<std::uint8_t> middle_{1};  // the handed-over slot and the fresh bit
+  std::uint8_t front_ = 2;               // the real-time side's
+  std::uint64_t next_id_ = 0;            // under post_mutex_
   std::atomic<std::uint64_t> cancel_{0};
   std::atomic<double> hold_back_{0.05};
 

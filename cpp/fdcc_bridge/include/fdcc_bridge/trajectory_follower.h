@@ -9,7 +9,7 @@
 // building up a spring force.
 //
 // The plan (joints and the Cartesian path on a fine grid) is built off the
-// real-time thread and handed over through slots the real-time side never
+// real-time thread and handed over through a triple buffer the real-time side never
 // allocates or frees.
 #pragma once
 

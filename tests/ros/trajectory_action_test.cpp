@@ -365,6 +365,45 @@ TEST(Trajectory, ACancelStopsTheArmAndASecondGoalPreemptsTheFirstWithoutAJump) {
   EXPECT_LE(cell.worst_step(), 1.0 + 1e-9) << "the command never jumps at the cancel, the preemption, the end";
 }
 
+TEST(Trajectory, AGoalStampedInThePastStartsFromTheArmAndOneInTheFutureWaits) {
+  const std::vector<double> q0 = ur10_start();
+  Cell cell(kCompliance, "fdcc_controllers/CartesianComplianceController", "/robot_description", q0);
+  auto client = client_for(kCompliance);
+  std::mutex mutex;
+  std::vector<std::pair<double, std::vector<double>>> desired;  // (the trajectory's time, joints)
+  const auto record = [&](const control_msgs::FollowJointTrajectoryFeedbackConstPtr& f) {
+    std::lock_guard<std::mutex> lock(mutex);
+    desired.emplace_back(f->desired.time_from_start.toSec(), f->desired.positions);
+  };
+  // Begun 1.5 s ago: from where the arm is to the points still ahead, no
+  // step towards where the trajectory would be by now.
+  Goal past = three_points(cell, q0, 0.06, 0.0, 3.0);
+  past.trajectory.header.stamp = ros::Time::now() - ros::Duration(1.5);
+  const auto began = std::chrono::steady_clock::now();
+  client->sendGoal(past, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(), record);
+  ASSERT_TRUE(client->waitForResult(ros::Duration(10.0)));
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  EXPECT_EQ(client->getState(), State::SUCCEEDED) << client->getState().getText();
+  EXPECT_LT(took, 2.5) << "s: what was left of it, 1.5 s, and the goal check";
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_FALSE(desired.empty());
+    EXPECT_LT(std::abs(desired.front().second[0] - q0[0]), 0.005) << "rad: its first point is the arm's";
+    desired.clear();
+  }
+  // Stamped 1 s ahead: the arm waits at the start, then goes.
+  const std::vector<double> q1 = cell.q();
+  Goal future = three_points(cell, q1, -0.06, 0.0, 2.0);
+  future.trajectory.header.stamp = ros::Time::now() + ros::Duration(1.0);
+  client->sendGoal(future, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(), record);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  for (std::size_t j = 0; j < q1.size(); ++j) EXPECT_NEAR(cell.q()[j], q1[j], 1e-3) << "still waiting: " << j;
+  ASSERT_TRUE(client->waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(client->getState(), State::SUCCEEDED) << client->getState().getText();
+  EXPECT_NEAR(cell.q()[0], q1[0] - 0.06, 0.005);
+  EXPECT_LE(cell.worst_step(), 1.0 + 1e-9) << "the command never jumps";
+}
+
 TEST(Trajectory, EveryResultCodeOfAGoalThatCannotBeFollowed) {
   const std::vector<double> q0 = ur10_start();
   Cell cell(kCompliance, "fdcc_controllers/CartesianComplianceController", "/robot_description", q0);

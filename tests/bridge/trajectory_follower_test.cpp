@@ -5,6 +5,7 @@
 // sampled densely (the tool within 2 mm of it), the command against the
 // no-jump rule at every start, replacement, cancel and end, and the update
 // against allocation while a trajectory runs.
+#include <fdcc_bridge/frames.h>
 #include <fdcc_bridge/joint_order.h>
 #include <fdcc_bridge/realtime_core.h>
 #include <fdcc_bridge/trajectory_follower.h>
@@ -41,16 +42,6 @@ constexpr double kLag = 0.005;     // s: the joint servos' time constant
 Vec3 position(const fdcc_pose& p) { return {p.position[0], p.position[1], p.position[2]}; }
 double distance(const Vec3& a, const Vec3& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-
-/// R v for the orientation q (x, y, z, w).
-Vec3 rotate(const double* q, const Vec3& v) {
-  const double x = q[0], y = q[1], z = q[2], w = q[3];
-  const double r[9] = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
-                       2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-                       2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
-  return {r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[3] * v[0] + r[4] * v[1] + r[5] * v[2],
-          r[6] * v[0] + r[7] * v[1] + r[8] * v[2]};
 }
 
 class Follower : public ::testing::Test {
@@ -112,10 +103,8 @@ class Follower : public ::testing::Test {
   /// One cycle: the sensor reads `push` (base axes, on the tool), the
   /// update runs, the servos follow for a period. Checks the no-jump rule.
   void cycle(const Vec3& push = {0, 0, 0}) {
-    const fdcc_pose sensor = model_->link_pose("sensor_link", q_);
-    const double back[4] = {-sensor.orientation[0], -sensor.orientation[1], -sensor.orientation[2],
-                            sensor.orientation[3]};
-    const Vec3 f = rotate(back, push);
+    // The push in the sensor's frame (the bridge's own frame math).
+    const Vec3 f = fdcc_bridge::Rigid::of(model_->link_pose("sensor_link", q_)).rotate_back(push);
     core_.sensor().push(fdcc_wrench{{f[0], f[1], f[2]}, {0, 0, 0}}, now_);
     std::vector<double> cmd(6), qd(6);
     ASSERT_EQ(core_.update(now_, q_.data(), kPeriod, cmd.data(), qd.data()), FDCC_OK);

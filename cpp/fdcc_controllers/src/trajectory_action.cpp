@@ -71,8 +71,8 @@ std::unique_ptr<fdcc_bridge::TrajectoryPlan> TrajectoryAction::plan(
   refresh();
   const bool running = active_ && last_.id == judge_->id() && last_.state == fdcc_bridge::Following::kRunning;
   fdcc_bridge::TrajectoryPoint start;
-  start.q.assign(running ? last_.q_desired.begin() : last_.q_command.begin(),
-                 (running ? last_.q_desired.begin() : last_.q_command.begin()) + n);
+  const auto& from = running ? last_.q_desired : last_.q_command;
+  start.q.assign(from.begin(), from.begin() + n);
   if (running) start.qd.assign(last_.qd_desired.begin(), last_.qd_desired.begin() + n);
   if (!last_.cycled || last_.n != n) {
     // No update yet since the (re)start: the command is not the arm's yet.

@@ -5,6 +5,8 @@
 //! no covariance with anything and drops out, where a plain
 //! `sum gap v / sum v^2` read it as motion still to come.
 
+use super::finite::within;
+
 /// The least variance of the joints' velocity ((rad/s)^2, summed over the
 /// joints) the lag is estimated from.
 const MIN_SPREAD: f64 = 1e-6;
@@ -64,7 +66,7 @@ impl LagEstimate {
         // The covariance and the variance: the sums less their means'.
         let spread = self.weight - square / count;
         if spread > MIN_SPREAD * count {
-            self.estimate = ((self.moment - cross / count) / spread).clamp(0.0, 1.0);
+            self.estimate = within((self.moment - cross / count) / spread, 0.0, 1.0);
         }
     }
 }

@@ -12,6 +12,7 @@
 mod cartesian_limits;
 mod constants;
 mod features;
+mod finite;
 mod joint_limits;
 mod lag;
 mod null_space;

@@ -14,13 +14,14 @@
 //! the servo's own dynamics, a first order of the command's measured lag
 //! (an impact's spike has not deflected the servo yet).
 
+use super::finite::{larger, smaller};
 use crate::spatial::Vec6;
 
 /// The estimate's state, per axis.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct ServoCompliance {
     /// The deflection at the last update out of contact.
-    start: Vec6,
+    start: [f64; 6],
     /// The force as the deflection answers it.
     seen: [f64; 6],
     /// `sum (g - g_0) f`, `sum f^2` and `sum (g - g_0)^2`, fading.
@@ -61,7 +62,7 @@ impl ServoCompliance {
 
     /// Before any contact: the deflection every press starts from.
     pub(crate) fn start_from(&mut self, deflection: &Vec6) {
-        self.start = *deflection;
+        self.start = (*deflection).into();
     }
 
     /// The compliance along axis `i`.
@@ -69,34 +70,50 @@ impl ServoCompliance {
         self.value[i]
     }
 
-    /// One update of axis `i`: its force (or torque), the noise it is in
-    /// contact above, and its deflection.
-    pub(crate) fn add(&mut self, i: usize, force: f64, noise: f64, deflection: f64, r: &Rates) {
-        self.moment[i] *= r.fade;
-        self.weight[i] *= r.fade;
-        self.spread[i] *= r.fade;
-        let seen = &mut self.seen[i];
-        if force.abs() > noise {
-            *seen += (force - *seen) * r.period / r.span;
-            let g = deflection - self.start[i];
-            self.moment[i] += g * *seen;
-            self.weight[i] += *seen * *seen;
-            self.spread[i] += g * g;
-        } else {
-            // Out of contact: the deflection the press starts from.
-            self.start[i] = deflection;
-            *seen = 0.0;
-        }
+    /// One update of every axis: its force (or torque), the noise it is in
+    /// contact above, and its deflection. (Every axis alike, without a
+    /// branch: the compiler makes it a few vector operations.)
+    pub(crate) fn add(&mut self, force: &Vec6, noise: &[f64; 6], deflection: &Vec6, r: &Rates) {
+        // Array by array, each element alike (the compiler makes each a few
+        // vector operations).
+        let each = |f: &dyn Fn(usize) -> f64| -> [f64; 6] {
+            // (A loop, not `array::from_fn`: that one is not unrolled here.)
+            let mut v = [0.0; 6];
+            for (i, x) in v.iter_mut().enumerate() {
+                *x = f(i);
+            }
+            v
+        };
+        let pressed = |i: usize| force[i].abs() > noise[i];
+        // Out of contact: the deflection the press starts from.
+        let seen = each(&|i| {
+            let towards = self.seen[i] + (force[i] - self.seen[i]) * r.period / r.span;
+            if pressed(i) { towards } else { 0.0 }
+        });
+        let g = each(&|i| deflection[i] - self.start[i]);
+        let start = each(&|i| {
+            if pressed(i) {
+                self.start[i]
+            } else {
+                deflection[i]
+            }
+        });
+        let pick = |i: usize, x: f64| if pressed(i) { x } else { 0.0 };
+        let moment = each(&|i| self.moment[i] * r.fade + pick(i, g[i] * seen[i]));
+        let weight = each(&|i| self.weight[i] * r.fade + pick(i, seen[i] * seen[i]));
+        let spread = each(&|i| self.spread[i] * r.fade + pick(i, g[i] * g[i]));
         // (0 / noise^2 without a press: no compliance.) Shrunk by the share
         // of the deflection's variance the force explains (r^2): a gap that
-        // moves with anything else (a lag follower's transients) is no
-        // servo spring.
-        // (At least the smallest positive: a noise of 0 is allowed.)
-        let w = (self.weight[i] + noise * noise).max(f64::MIN_POSITIVE);
-        let c = (-self.moment[i] / w).max(0.0);
-        let explained =
-            self.moment[i] * self.moment[i] / (w * self.spread[i]).max(f64::MIN_POSITIVE);
-        self.value[i] = c * explained.min(1.0);
+        // moves with anything else (a lag follower's transients) is no servo
+        // spring. (At least the smallest positive: a noise of 0 is allowed.)
+        let value = each(&|i| {
+            let w = larger(weight[i] + noise[i] * noise[i], f64::MIN_POSITIVE);
+            let c = larger(-moment[i] / w, 0.0);
+            let explained = moment[i] * moment[i] / larger(w * spread[i], f64::MIN_POSITIVE);
+            c * smaller(explained, 1.0)
+        });
+        (self.seen, self.start, self.value) = (seen, start, value);
+        (self.moment, self.weight, self.spread) = (moment, weight, spread);
     }
 }
 
@@ -104,23 +121,34 @@ impl ServoCompliance {
 mod tests {
     use super::*;
 
-    /// One update of axis `i` at 125 Hz without lag, noise 0.5 N.
-    fn add(s: &mut ServoCompliance, i: usize, force: f64, deflection: f64) {
+    /// One update at 125 Hz without lag, noise 0.5 N, of axes 0 and 2
+    /// (the others untouched, at rest).
+    fn add(s: &mut ServoCompliance, axes: [(f64, f64); 2]) {
         let rates = Rates::new(0.008, 0.0, (-0.008_f64 / 0.1).exp());
-        s.add(i, force, 0.5, deflection, &rates);
+        let mut force = Vec6::zeros();
+        let mut deflection = Vec6::zeros();
+        for (i, (f, g)) in [0, 2].into_iter().zip(axes) {
+            force[i] = f;
+            deflection[i] = g;
+        }
+        s.add(&force, &[0.5; 6], &deflection, &rates);
     }
 
     #[test]
     fn a_servo_that_yields_by_c_f_has_the_compliance_c() {
         let mut s = ServoCompliance::default();
         // Out of contact with a deflection of its own (gravity): the start.
-        add(&mut s, 2, 0.0, 0.003);
-        add(&mut s, 0, 0.0, 0.002);
+        add(&mut s, [(0.0, 0.002), (0.0, 0.003)]);
         for k in 0..200 {
             let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
-            add(&mut s, 2, f, 0.003 - 4e-5 * f);
-            // An axis that moves, out of contact: no press, no compliance.
-            add(&mut s, 0, 0.1, 0.002 + 1e-4 * (k as f64).sin());
+            // Axis 0 moves, out of contact: no press, no compliance.
+            add(
+                &mut s,
+                [
+                    (0.1, 0.002 + 1e-4 * (k as f64).sin()),
+                    (f, 0.003 - 4e-5 * f),
+                ],
+            );
         }
         let c = s.along(2);
         assert!((c - 4e-5).abs() < 0.01 * 4e-5, "{c}");
@@ -132,7 +160,7 @@ mod tests {
         let mut s = ServoCompliance::default();
         for k in 0..200 {
             let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
-            add(&mut s, 2, f, 0.0);
+            add(&mut s, [(0.0, 0.0), (f, 0.0)]);
         }
         assert_eq!(s.along(2), 0.0);
     }

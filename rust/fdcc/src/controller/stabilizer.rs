@@ -31,6 +31,7 @@
 //! Hz, are untouched. Once the force along an axis is gone its damping
 //! relaxes back with `relax_time`.
 
+use super::finite::{larger, smaller, within};
 use super::lag::LagEstimate;
 use super::servo_compliance::{Rates, ServoCompliance};
 use crate::params::Params;
@@ -38,7 +39,8 @@ use crate::spatial::{Vec6, ang, join, lin};
 
 /// The displacement (m, rad) below which a step's motion says nothing
 /// about the contact's stiffness: it regularises `df dx / (dx^2 + eps^2)`.
-const MOTION_FLOOR: [f64; 2] = [1e-6, 1e-5];
+/// Per axis, linear first.
+const MOTION_FLOOR: [f64; 6] = [1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5];
 
 /// The environment is active along an axis once it did the work of its
 /// noise over this travel (m or rad) on the tool.
@@ -187,7 +189,7 @@ impl Stabilizer {
         if p.stabilizer_loop_delay > 0.0 {
             return p.stabilizer_loop_delay;
         }
-        self.measured_lag(period).max(0.5 * period) + 2.0 * period
+        larger(self.measured_lag(period), 0.5 * period) + 2.0 * period
     }
 
     /// How far the force felt trails the motion commanded, for the force
@@ -197,7 +199,7 @@ impl Stabilizer {
     /// the rest of what [`Self::loop_delay`] adds to the lag.
     fn pending_lag(&self, p: &Params, period: f64) -> f64 {
         if p.stabilizer_loop_delay > 0.0 {
-            return (p.stabilizer_loop_delay - 1.5 * period).max(0.0);
+            return larger(p.stabilizer_loop_delay - 1.5 * period, 0.0);
         }
         self.lag.value().unwrap_or(0.0) + 0.5 * period
     }
@@ -311,10 +313,8 @@ impl Stabilizer {
         // Until an axis first touches, every sum, estimate and scale is
         // exactly where the loop below would leave it: free motion skips it
         // (and `quiet` skips the whole of it, with the motion kept).
-        let touching = (0..6).any(|i| {
-            let noise = axis_noise(p, i);
-            o.wrench[i].abs() > noise || last[i].abs() > noise
-        });
+        let noises = axis_noises(p);
+        let touching = (0..6).any(|i| o.wrench[i].abs() > noises[i] || last[i].abs() > noises[i]);
         // The gap less its lag share: the servo's deflection.
         let deflection = o.gap - o.twist * self.measured_lag(o.period);
         if !self.touched {
@@ -332,8 +332,9 @@ impl Stabilizer {
         self.index = 0.0;
         // The servo's compliance estimate's rates, the same for every axis.
         let rates = Rates::new(o.period, self.lag.value().unwrap_or(0.0), fades.window);
+        self.servo.add(&o.wrench, &noises, &deflection, &rates);
         for i in 0..6 {
-            let noise = axis_noise(p, i);
+            let noise = noises[i];
             let axis = Axis {
                 force: o.wrench[i],
                 was_in_contact: last[i].abs() > noise,
@@ -341,10 +342,9 @@ impl Stabilizer {
                 motion: dx[i],
                 previous_motion: self.last_motion[i],
                 noise,
-                floor: MOTION_FLOOR[usize::from(i >= 3)],
+                floor: MOTION_FLOOR[i],
             };
             let in_contact = self.estimate_stiffness(i, &axis, &fades);
-            self.servo.add(i, axis.force, noise, deflection[i], &rates);
             self.set_scale(p, i, in_contact, &axis, &fades, o);
         }
         self.last_motion = *dx;
@@ -408,7 +408,11 @@ impl Stabilizer {
                 (true, false) => a.force * dx,
                 (false, _) => 0.0,
             };
-            r.took = if in_contact { r.took.max(-r.work) } else { 0.0 };
+            r.took = if in_contact {
+                larger(r.took, -r.work)
+            } else {
+                0.0
+            };
             // What a sensor's noise and a tool's inertia (compensated from
             // an estimate) can make of it: a little, and a share of what the
             // contact took.
@@ -418,7 +422,7 @@ impl Stabilizer {
             // motion (a push at rest, a hand's tremor) is no stiffness.
             if r.fx < 0.0 {
                 let spread = r.xx + a.floor * a.floor;
-                estimate = estimate.max(-r.fx / spread - 2.0 * a.noise / spread.sqrt());
+                estimate = larger(estimate, -r.fx / spread - 2.0 * a.noise / spread.sqrt());
             }
         }
         if active {
@@ -433,13 +437,13 @@ impl Stabilizer {
             // is the least the surface can be; the steps after it tell the
             // rest. (A force that appears at rest, a sensor's spike or a
             // push, is no surface.)
-            let dx = a.motion.abs().max(a.floor);
-            estimate = estimate.max((a.change.abs() - 2.0 * a.noise) / dx);
+            let dx = larger(a.motion.abs(), a.floor);
+            estimate = larger(estimate, (a.change.abs() - 2.0 * a.noise) / dx);
         }
         let k = &mut self.stiffness[i];
         *k = if estimate >= *k || !in_contact {
             // Up at once; out of contact, kept for the next touch.
-            estimate.max(*k * fades.relax)
+            larger(estimate, *k * fades.relax)
         } else if a.motion.abs() > MOVING * a.floor {
             // Motion that says less (a push that began against the motion,
             // then moves the tool without changing): the window's estimate.
@@ -463,7 +467,7 @@ impl Stabilizer {
     ) {
         let (k, d, delay) = (self.stiffness[i], p.damping[i], self.delay);
         if in_contact {
-            self.side[i] = o.wrench[i].signum();
+            self.side[i] = 1.0_f64.copysign(o.wrench[i]);
         }
         // Back towards a surface just felt (against the force it pushed
         // with), the damping it needs holds: a tool that bounced off does
@@ -486,9 +490,10 @@ impl Stabilizer {
         // The command meets the surface through the servo, a spring in
         // series: the loop's stiffness is `k / (1 + k c)`.
         let k_loop = *held / (1.0 + *held * self.servo.along(i));
-        let gain = 2.0 * k_loop * delay / (std::f64::consts::PI * d.max(f64::MIN_POSITIVE));
+        let d_safe = larger(d, f64::MIN_POSITIVE);
+        let gain = 2.0 * k_loop * delay / (std::f64::consts::PI * d_safe);
         if in_contact {
-            self.index = self.index.max(gain);
+            self.index = larger(self.index, gain);
         }
         // A heavy virtual end effector (a tool's inertia on it) on the
         // contact is a mass on a spring: critically damped at `2 sqrt(k m)`.
@@ -497,11 +502,13 @@ impl Stabilizer {
         } else {
             p.end_effector_inertia[i - 3]
         };
-        let critical = 2.0 * (k_loop * mass).sqrt() / d.max(f64::MIN_POSITIVE);
+        let critical = 2.0 * (k_loop * mass).sqrt() / d_safe;
         let needed = if in_contact || towards {
-            (p.stabilizer_margin * gain)
-                .max(critical)
-                .clamp(1.0, p.stabilizer_max_scale)
+            within(
+                larger(p.stabilizer_margin * gain, critical),
+                1.0,
+                p.stabilizer_max_scale,
+            )
         } else {
             1.0
         };
@@ -519,7 +526,7 @@ impl Stabilizer {
         // through its impedance, has little force still to come, and
         // predicting more counts a force already felt: docs/contact.md.)
         let lag = self.pending_lag(p, o.period);
-        let anticipation = (k_loop * lag).min(0.5 * d * needed);
+        let anticipation = smaller(k_loop * lag, 0.5 * d * needed);
         self.anticipated[i] = if in_contact && needed > 1.0 {
             -anticipation * o.twist[i]
         } else {
@@ -574,18 +581,15 @@ impl Fades {
     }
 }
 
-/// The noise of axis `i` (compliance axes, linear first): a force's or a
+/// The noise of each axis (compliance axes, linear first): a force's or a
 /// torque's.
-fn axis_noise(p: &Params, i: usize) -> f64 {
-    if i >= 3 {
-        p.stabilizer_torque_noise
-    } else {
-        p.stabilizer_force_noise
-    }
+fn axis_noises(p: &Params) -> [f64; 6] {
+    let (f, t) = (p.stabilizer_force_noise, p.stabilizer_torque_noise);
+    [f, f, f, t, t, t]
 }
 
 /// `x` moved towards 0 by `by` (and 0 within it): a change within the
 /// noise is no change.
 fn shrink(x: f64, by: f64) -> f64 {
-    x.signum() * (x.abs() - by).max(0.0)
+    larger(x.abs() - by, 0.0).copysign(x)
 }

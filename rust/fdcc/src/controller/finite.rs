@@ -29,16 +29,32 @@ pub(crate) fn within(x: f64, lo: f64, hi: f64) -> f64 {
 mod tests {
     use super::*;
 
+    /// The same bits, or both zeros (of either sign).
+    fn same(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a == 0.0 && b == 0.0)
+    }
+
     #[test]
     fn they_agree_with_the_standard_library_on_numbers() {
-        let values = [-3.5, -1.0, -0.0, 0.0, 1e-300, 0.25, 2.0, 1e300];
+        let values = [
+            f64::NEG_INFINITY,
+            -3.5,
+            -1.0,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            0.25,
+            2.0,
+            1e300,
+            f64::INFINITY,
+        ];
         for &a in &values {
             for &b in &values {
-                assert_eq!(larger(a, b), a.max(b), "{a} {b}");
-                assert_eq!(smaller(a, b), a.min(b), "{a} {b}");
+                assert!(same(larger(a, b), a.max(b)), "larger({a}, {b})");
+                assert!(same(smaller(a, b), a.min(b)), "smaller({a}, {b})");
                 if a <= b {
                     for &x in &values {
-                        assert_eq!(within(x, a, b), x.clamp(a, b), "{x} in [{a}, {b}]");
+                        assert!(same(within(x, a, b), x.clamp(a, b)), "{x} in [{a}, {b}]");
                     }
                 }
             }

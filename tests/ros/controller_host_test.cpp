@@ -657,10 +657,11 @@ TEST(Contact, APressOnAStiffFloorSettlesWithTheStabilizerAndBouncesWithout) {
 enum class Death { kSilentTopic, kNanHandle, kFrozenHandle };
 
 /// The force controller presses 10 N on a floor of stiffness k, 3 mm
-/// ahead (reached in about 0.1 s); 4 s in, its sensor dies. Returns how
-/// much further (m) the tool went in the next 3 s (unheld it goes on at
-/// about 30 mm/s), and the floor's force at the end.
-std::pair<double, double> press_and_lose(const std::string& ns, double k, Death death) {
+/// ahead (reached in about 0.1 s); `pressing` s in, its sensor dies.
+/// Returns how much further (m) the tool went in the next `watched` s
+/// (unheld it goes on at about 30 mm/s), and the floor's force at the end.
+std::pair<double, double> press_and_lose(const std::string& ns, double k, Death death, double pressing,
+                                         double watched) {
   copy_params("/cartesian_force_controller", ns);
   const bool handle = death != Death::kSilentTopic;
   if (handle) ros::param::set(ns + "/ft_sensor_handle", "wrench");
@@ -693,12 +694,12 @@ std::pair<double, double> press_and_lose(const std::string& ns, double k, Death 
   };
   cell.start();
   publish_when_connected(target, wrench_msg({0, 0, 10.0}, {0, 0, 0}, ""));
-  cell.run(4.0, read);
+  cell.run(pressing, read);
   EXPECT_NEAR(last.normal, 10.0, 1.0) << "pressing before the loss";
   const double at_loss = last.depth;
   alive = false;
   double deepest = at_loss;
-  cell.run(3.0, [&] {
+  cell.run(watched, [&] {
     read();
     deepest = std::max(deepest, last.depth);
   });
@@ -708,13 +709,19 @@ std::pair<double, double> press_and_lose(const std::string& ns, double k, Death 
 /// A sensor that dies while pressing (issue "Fail safe"): through the topic
 /// and through the hardware handle, at 1e4 to 1e6 N/m, the tool goes at most
 /// 0.5 mm further, still pressing; the warning names how the sensor died.
+/// The first press is the issue's (4 s pressing, 3 s watched); the others
+/// are shorter (2.5 s and 1.5 s: the stiff floor's press is within 1 N of
+/// 10 N by 2.5 s, and an unheld tool would be 45 mm further), as each runs
+/// in real time.
 TEST(FailSafe, APressWhoseSensorDiesHoldsTheToolWhereItIs) {
   int i = 0;
   for (Death death : {Death::kSilentTopic, Death::kNanHandle, Death::kFrozenHandle}) {
     for (double k : {1e4, 1e5, 1e6}) {
       SCOPED_TRACE("death " + std::to_string(static_cast<int>(death)) + ", k " + std::to_string(k));
       g_log->clear();
-      const auto [further, force] = press_and_lose("/lose_" + std::to_string(i++), k, death);
+      const bool first = i == 0;
+      const auto [further, force] =
+          press_and_lose("/lose_" + std::to_string(i++), k, death, first ? 4.0 : 2.5, first ? 3.0 : 1.5);
       EXPECT_LT(further, 0.5e-3) << "m further into the part after the loss";
       EXPECT_GT(force, 5.0) << "still pressing as it was";
       const char* said = death == Death::kSilentTopic    ? "no ft_sensor_wrench for more than 0.1 s: sensor lost"

@@ -109,3 +109,34 @@ def test_the_grid_writes_its_table_and_figure(results):
     assert (report / "contact_grid.png").stat().st_size > 20_000
     rows = (report / "contact_grid.csv").read_text().splitlines()
     assert len(rows) == 1 + len(results)
+
+
+def test_the_contact_fit_recovers_a_stiffness_and_an_inertia_it_is_given():
+    # Closed form: a reading made of k x and m times the acceleration
+    # centred a cycle back, on a motion rich enough to tell them apart.
+    import contact_fit
+
+    period, k, m = 0.008, 3.0e4, 2.5
+    t = np.arange(60) * period
+    z = 1e-3 * (np.sin(9.0 * t) + 0.3 * np.sin(40.0 * t) + 0.1 * np.sin(150.0 * t))
+    accel = np.full_like(z, np.nan)
+    accel[2:] = (z[2:] - 2.0 * z[1:-1] + z[:-2]) / period**2
+    f = 5.0 + k * z + m * accel
+    fitted_k, fitted_m, plain = contact_fit.fit(z, f, 4, 60, period)
+    assert abs(fitted_k - k) < 1e-6 * k, fitted_k
+    assert abs(fitted_m - m) < 1e-6 * m, fitted_m
+    assert abs(plain - k) > 0.05 * k, "the plain fit takes the inertia for stiffness"
+
+
+def test_the_contact_fit_finds_mujocos_instant_share_and_no_inertia_in_the_penalty_surface():
+    # docs/contact.md ("The instant share is an inertia in the reading"):
+    # the stiff servo at 125 Hz on 1e4 N/m, the first 0.1 s after the touch.
+    import contact_fit
+
+    fitted = {}
+    for contact in ("penalty", "mujoco"):
+        z, f, touch = contact_fit.press(grid.Case(1e6, 1e4, 1, 125.0, contact, False))
+        fitted[contact] = contact_fit.fit(z, f, touch + 1, touch + 13, 1.0 / 125.0)
+    k, m, _ = fitted["penalty"]
+    assert abs(k - 1e4) < 0.05 * 1e4 and abs(m) < 0.5, fitted["penalty"]
+    assert fitted["mujoco"][1] > 2.0, fitted["mujoco"]

@@ -304,10 +304,11 @@ def word(v: Verdict) -> str:
     return "rings" if math.isinf(v.settle) else "settled"
 
 
-def reconcile(results, stability_csv: Path) -> str:
-    """The stiff servo's cells (1e6 N m/rad) against the same cells of
-    ``fdcc stability``'s servo arm (its CSV): one class per model, and how
-    many cells the plant and each MuJoCo contact model agree on."""
+def reconcile(results, stability_csv: Path, servo: float = 1e6) -> str:
+    """The cells of the ``servo`` row (N m/rad) against the same cells of
+    ``fdcc stability``'s servo arm (its CSV, made with ``--servo`` of the
+    same gain): one class per model, and how many cells the plant and each
+    MuJoCo contact model agree on."""
     plant = {}
     with open(stability_csv) as f:
         for row in csv.DictReader(f):
@@ -324,7 +325,7 @@ def reconcile(results, stability_csv: Path) -> str:
     lines = ["| rate [Hz] | dead time | surface [N/m] | stabilizer | our plant | MuJoCo penalty | MuJoCo contact |",
              "|---|---|---|---|---|---|---|"]
     agree = {"penalty": [0, 0], "mujoco": [0, 0]}
-    by = {(c.rate, c.delay, c.surface, c.stabilizer, c.contact): v for c, v in results.items() if c.servo == 1e6}
+    by = {(c.rate, c.delay, c.surface, c.stabilizer, c.contact): v for c, v in results.items() if c.servo == servo}
     for (rate, delay, surface, on, contact), v in sorted(by.items()):
         if contact != "penalty":
             continue
@@ -360,15 +361,18 @@ def main(argv=None) -> int:
     a.add_argument("--impedance", type=float, default=IMPEDANCE)
     a.add_argument("--processes", type=int, default=2)
     a.add_argument("--reconcile", type=Path, default=None,
-                   help="stability_map.csv of `fdcc stability`: the stiff servo's cells side by side")
+                   help="stability_map.csv of `fdcc stability --servo` with the one --servo of this run: "
+                        "its servo row's cells side by side")
     args = a.parse_args(argv)
+    if args.reconcile is not None and len(parse(args.servo)) != 1:
+        a.error("--reconcile compares one servo row: give one --servo (the --servo of fdcc stability)")
     cases = grid(parse(args.servo), parse(args.surface), parse(args.delay, int), parse(args.rate),
                  tuple(args.contact.split(",")), tool_mass=args.tool_mass, impedance=args.impedance)
     results = run_all(cases, args.processes)
     write(results, Path(args.out))
     print(summary(results))
     if args.reconcile is not None:
-        text = reconcile({c: v for c, v, _ in results}, args.reconcile)
+        text = reconcile({c: v for c, v, _ in results}, args.reconcile, parse(args.servo)[0])
         (Path(args.out) / "reconcile.md").write_text(text)
         print(text)
     return 0

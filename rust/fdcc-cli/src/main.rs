@@ -98,6 +98,10 @@ enum Command {
         /// A few cells only (seconds instead of a minute).
         #[arg(long)]
         quick: bool,
+        /// The joint loops' gain of the servo rows (N m/rad): stiff
+        /// industrial servos by default, 2e4 for a compliant one.
+        #[arg(long, default_value_t = fdcc_cli::stability::STIFF_SERVO)]
+        servo: f64,
     },
     /// Print the chain, joints, limits and frames the engine reads from a URDF.
     CheckUrdf {
@@ -294,7 +298,7 @@ fn main_inner(cli: &Cli) -> Result<bool, String> {
         Some(Command::Shaking(a)) => (vec![Experiment::Shaking], a),
         Some(Command::Singularity(a)) => (vec![Experiment::Singularity], a),
         Some(Command::Redundancy(a)) => (vec![Experiment::Redundancy], a),
-        Some(Command::Stability { run, quick }) => return stability(run, *quick),
+        Some(Command::Stability { run, quick, servo }) => return stability(run, *quick, *servo),
         Some(Command::CheckUrdf { file, base, tip }) => {
             let xml = std::fs::read_to_string(file)
                 .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
@@ -339,15 +343,25 @@ fn read_params(args: &RunArgs) -> Result<(fdcc::Params, config::Links, Option<St
 
 /// `fdcc stability`: the maps, their CSV files and figures, the counts.
 #[allow(clippy::print_stdout)]
-fn stability(args: &RunArgs, quick: bool) -> Result<bool, String> {
+fn stability(args: &RunArgs, quick: bool, servo: f64) -> Result<bool, String> {
+    if !(servo.is_finite() && servo > 0.0) {
+        return Err(format!(
+            "--servo must be a finite gain > 0 (N m/rad), got {servo}"
+        ));
+    }
     let (params, links, yaml) = read_params(args)?;
     let robot = custom_robot(&args.robot, args.sensor.as_deref(), args.rate, &links)?
         .unwrap_or_else(robots::ur10_tool_down);
     let started = std::time::Instant::now();
-    let rep =
-        fdcc_cli::stability::report(&robot, &params, yaml.as_deref(), quick, &args.out, &|m| {
-            println!("{m}")
-        })?;
+    let rep = fdcc_cli::stability::report(
+        &robot,
+        &params,
+        yaml.as_deref(),
+        quick,
+        servo,
+        &args.out,
+        &|m| println!("{m}"),
+    )?;
     println!("\n{}", report::terminal(&rep.metrics));
     println!(
         "wrote {} files to {} in {:.1} s",

@@ -73,6 +73,7 @@ fn the_stabilizer_settles_every_quick_cell_and_without_it_some_bounce() {
         &fdcc::Params::default(),
         None,
         true,
+        stability::STIFF_SERVO,
         &dir,
         &|_| {},
     )
@@ -124,4 +125,54 @@ fn the_stabilizer_settles_every_quick_cell_and_without_it_some_bounce() {
         "without the stabilizer the stiff cells bounce"
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A compliant joint servo (2e4 N m/rad) in the plant, default
+/// parameters: with the stabilizer each press settles no later than
+/// without it (a cycle and 50 ms of slack, docs/contact.md's rule). These
+/// cells never settled with it before the servo's deflection was taken
+/// from the arm at rest: the approach's lag share, left in the deflection
+/// the press was measured from, hid the servo's compliance, and the
+/// stabilizer damped the soft loop as if the surface were all there was
+/// (a scale of 138 on 1e6 N/m).
+#[test]
+fn a_compliant_servo_is_not_damped_as_if_it_were_stiff() {
+    use fdcc_cli::stability::{GAP, Law, Press, RobotModel, SURFACE_DAMPING, TARGET, run};
+    for (rate, delay, stiffness) in [(125.0, 0, 1e6), (125.0, 0, 1e7), (500.0, 2, 1e7)] {
+        let press = Press {
+            force: TARGET,
+            gap: GAP,
+            duration: 1.5,
+            stiffness,
+            damping: SURFACE_DAMPING * stiffness,
+            rate,
+            delay,
+            model: RobotModel::Servo(2e4),
+            tool_mass: 0.0,
+            tool_com: 0.0,
+            step: 0.0,
+        };
+        let settled = |on: bool| {
+            // As the map presses: exact force control.
+            let p = fdcc::Params {
+                stabilizer_enabled: on,
+                exact_force_control: true,
+                ..fdcc::Params::default()
+            };
+            let tr = run(&robots::ur10_tool_down(), &Law::Fdcc(Box::new(p)), &press).unwrap();
+            let v = judge(&tr.t, &tr.force, TARGET);
+            assert!(
+                !v.lost,
+                "{rate} Hz, {delay} cycles, {stiffness:e} N/m, on {on}: {v:?}"
+            );
+            v.settled.unwrap_or_else(|| {
+                panic!("{rate} Hz, {delay} cycles, {stiffness:e} N/m, on {on}: {v:?}")
+            })
+        };
+        let (off, on) = (settled(false), settled(true));
+        assert!(
+            on <= off + 1.0 / rate + 0.05,
+            "{rate} Hz, {delay} cycles, {stiffness:e} N/m: settled in {on} s, off {off} s"
+        );
+    }
 }

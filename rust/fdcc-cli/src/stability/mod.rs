@@ -21,6 +21,10 @@ pub const TARGET: f64 = 20.0;
 pub const GAP: f64 = 0.005;
 /// The surface's damping per stiffness (s): a little.
 pub const SURFACE_DAMPING: f64 = 2e-4;
+/// The joint loops of the servo rows (N m/rad): an industrial arm's stiff
+/// position servo. `fdcc stability --servo` takes others (a compliant 2e4
+/// for the compliant row of docs/contact.md's MuJoCo grid).
+pub const STIFF_SERVO: f64 = 1e6;
 
 /// How one press went.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -107,15 +111,16 @@ pub struct Grid {
 }
 
 impl Grid {
-    /// The full map of `fdcc stability`.
-    pub fn full() -> Self {
+    /// The full map of `fdcc stability`, its servo rows with joint loops
+    /// of `servo` N m/rad ([`STIFF_SERVO`] unless asked otherwise).
+    pub fn full(servo: f64) -> Self {
         Self {
             stiffness: vec![1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6, 3e6, 1e7],
             models: vec![
                 RobotModel::Lag(0.002),
                 RobotModel::Lag(0.005),
                 RobotModel::Lag(0.010),
-                RobotModel::Servo(1e6),
+                RobotModel::Servo(servo),
             ],
             delays: vec![0, 1, 2, 3],
             rates: vec![125.0, 500.0],
@@ -124,10 +129,10 @@ impl Grid {
     }
 
     /// A few cells of it, for a test.
-    pub fn quick() -> Self {
+    pub fn quick(servo: f64) -> Self {
         Self {
             stiffness: vec![1e4, 1e5, 1e6],
-            models: vec![RobotModel::Lag(0.005), RobotModel::Servo(1e6)],
+            models: vec![RobotModel::Lag(0.005), RobotModel::Servo(servo)],
             delays: vec![0, 2],
             rates: vec![125.0, 500.0],
             duration: 1.2,
@@ -468,7 +473,7 @@ pub fn tool_map(
             damping: SURFACE_DAMPING * stiffness,
             rate: robot.rate,
             delay: 1,
-            model: RobotModel::Servo(1e6),
+            model: RobotModel::Servo(STIFF_SERVO),
             tool_mass: mass,
             tool_com: com,
             step: if contact { 0.0 } else { 0.02 },
@@ -620,18 +625,25 @@ fn fzi_gains(yaml: Option<&str>) -> FziGains {
         .map_or_else(FziGains::example, |c| c.gains)
 }
 
-/// Both maps for `robot` with `params` (and `yaml`'s FZI gains), written
-/// into `out` as CSV, PNG, SVG and `stability.md`.
+/// Both maps for `robot` with `params` (and `yaml`'s FZI gains), the
+/// surface map's servo rows with joint loops of `servo` N m/rad (the
+/// heavy-tool map's are [`STIFF_SERVO`] always), written into `out` as
+/// CSV, PNG, SVG and `stability.md`.
 pub fn report(
     robot: &Robot,
     params: &Params,
     yaml: Option<&str>,
     quick: bool,
+    servo: f64,
     out: &std::path::Path,
     progress: &dyn Fn(&str),
 ) -> Result<StabilityReport, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let grid = if quick { Grid::quick() } else { Grid::full() };
+    let grid = if quick {
+        Grid::quick(servo)
+    } else {
+        Grid::full(servo)
+    };
     let fzi = fzi_gains(yaml);
     let contenders = Contenders {
         params: *params,

@@ -4,12 +4,26 @@
 //! constant gap (a servo's static deflection under gravity or a press) has
 //! no covariance with anything and drops out, where a plain
 //! `sum gap v / sum v^2` read it as motion still to come.
+//!
+//! And the servo's deflection without a load, per joint, for the
+//! compliance estimate (`servo_compliance.rs`): the gap at rest, or while
+//! moving the gap less its lag share, followed slowly (with the lag's
+//! memory), never under a load. At rest the lag share is nothing whatever
+//! the lag estimate says; a short approach from rest (a press's 0.1 s)
+//! leaves the deflection of the rest before it, where the gap less a lag
+//! estimated from that approach alone kept most of the lag (a compliant
+//! servo's 15 ms read as 3 to 7 ms).
 
 use super::finite::within;
 
 /// The least variance of the joints' velocity ((rad/s)^2, summed over the
 /// joints) the lag is estimated from.
 const MIN_SPREAD: f64 = 1e-6;
+
+/// A joint whose command moves slower than this (rad/s, m/s) is at rest:
+/// its lag share (at most this times the lag) is no deflection to speak
+/// of.
+const REST_SPEED: f64 = 1e-4;
 
 /// The fading sums of the lag's estimate.
 #[derive(Clone, Debug)]
@@ -23,6 +37,8 @@ pub(crate) struct LagEstimate {
     velocity: Vec<f64>,
     /// The lag (s) when the command last varied enough, NaN before.
     estimate: f64,
+    /// Per joint, the servo's deflection without a load.
+    unloaded: Vec<f64>,
 }
 
 impl LagEstimate {
@@ -34,7 +50,14 @@ impl LagEstimate {
             gap: vec![0.0; dof],
             velocity: vec![0.0; dof],
             estimate: f64::NAN,
+            unloaded: vec![0.0; dof],
         }
+    }
+
+    /// Per joint, the servo's deflection without a load (see the module's
+    /// comment): 0 until the first update.
+    pub(crate) fn unloaded(&self) -> &[f64] {
+        &self.unloaded
     }
 
     /// The lag (s, within [0, 1]), once the velocity has varied by more
@@ -45,13 +68,25 @@ impl LagEstimate {
     }
 
     /// One update: the sums faded by `fade`, then the command `q_cmd`, the
-    /// measured joints and the command's velocity added.
-    pub(crate) fn add(&mut self, fade: f64, q_cmd: &[f64], q_measured: &[f64], qd_cmd: &[f64]) {
+    /// measured joints and the command's velocity added; the deflection
+    /// without a load followed unless `loaded` (a contact pushes).
+    pub(crate) fn add(
+        &mut self,
+        fade: f64,
+        q_cmd: &[f64],
+        q_measured: &[f64],
+        qd_cmd: &[f64],
+        loaded: bool,
+    ) {
         let (mut moment, mut weight) = (0.0, 0.0);
         let (mut cross, mut square) = (0.0, 0.0);
         let count = fade * self.count + 1.0;
+        // The deflection without a load follows with the last update's lag
+        // (one update older than this one's: the same within its memory).
+        let lag = self.value().unwrap_or(0.0);
         let sums = self.gap.iter_mut().zip(self.velocity.iter_mut());
-        for (((c, m), v), (sg, sv)) in q_cmd.iter().zip(q_measured).zip(qd_cmd).zip(sums) {
+        let joints = q_cmd.iter().zip(q_measured).zip(qd_cmd);
+        for ((((c, m), v), (sg, sv)), u) in joints.zip(sums).zip(self.unloaded.iter_mut()) {
             let gap = c - m;
             moment += gap * v;
             weight += v * v;
@@ -59,6 +94,15 @@ impl LagEstimate {
             *sv = fade * *sv + v;
             cross += *sg * *sv;
             square += *sv * *sv;
+            // At rest the gap; moving, the gap less its lag share, followed
+            // with the lag's memory; under a load as it was.
+            let target = gap - lag * v;
+            let followed = if v.abs() <= REST_SPEED {
+                target
+            } else {
+                target + fade * (*u - target)
+            };
+            *u = if loaded { *u } else { followed };
         }
         self.moment = fade * self.moment + moment;
         self.weight = fade * self.weight + weight;
@@ -86,7 +130,7 @@ mod tests {
             let v = [0.3 * (2.0 * t).sin(), 0.1 + 0.2 * (3.0 * t).cos()];
             let q_cmd = [0.0, 0.0];
             let q_m = [-lag * v[0] + offset, -lag * v[1] - offset];
-            e.add(fade, &q_cmd, &q_m, &v);
+            e.add(fade, &q_cmd, &q_m, &v, false);
         }
         e.value().expect("the velocity varies")
     }
@@ -105,23 +149,85 @@ mod tests {
         let fade = (-0.008 / 2.0_f64).exp();
         for k in 0..300 {
             let v = 0.2 * (k as f64 * 0.05).sin();
-            e.add(fade, &[0.0], &[-0.01 * v], &[v]);
+            e.add(fade, &[0.0], &[-0.01 * v], &[v], false);
         }
         let moving = e.value().expect("the velocity varied");
         // A minute at rest: the sums fade far below the spread it needs.
         for _ in 0..7500 {
-            e.add(fade, &[0.0], &[0.0], &[0.0]);
+            e.add(fade, &[0.0], &[0.0], &[0.0], false);
         }
         let rested = e.value().expect("kept at rest");
         assert!((rested - moving).abs() < 1e-12, "{rested} against {moving}");
         assert!((moving - 0.01).abs() < 1e-9, "{moving}");
     }
 
+    /// Two joints whose servos trail their commands as critically damped
+    /// second orders of 30 and 5 ms (a heavy shoulder, a light wrist) and
+    /// sag by 2 and 1 mrad at rest: the deflection without a load is the
+    /// sag, from the rest before a 0.1 s approach. The gap less the one lag
+    /// estimated for both joints is off by most of a joint's lag share;
+    /// under a load nothing follows.
+    #[test]
+    fn the_deflection_without_a_load_is_the_one_at_rest() {
+        let dt = 0.008;
+        let fade = (-dt / 2.0_f64).exp();
+        let (sag, lag, speed) = ([2e-3, 1e-3], [0.030, 0.005], [0.05, 0.08]);
+        let mut e = LagEstimate::new(2);
+        let (mut q_cmd, mut q_m, mut v_m) = ([0.0; 2], [-2e-3, -1e-3], [0.0; 2]);
+        let mut gap = [0.0; 2];
+        let mut step = |e: &mut LagEstimate, moving: bool, loaded: bool| {
+            let v = if moving { speed } else { [0.0; 2] };
+            for i in 0..2 {
+                q_cmd[i] += v[i] * dt;
+                // q_m'' = w^2 (q_cmd - sag - q_m) - 2 w q_m', w = 2 / lag,
+                // in small steps.
+                let w = 2.0 / lag[i];
+                for _ in 0..80 {
+                    let a = w * w * (q_cmd[i] - sag[i] - q_m[i]) - 2.0 * w * v_m[i];
+                    v_m[i] += a * dt / 80.0;
+                    q_m[i] += v_m[i] * dt / 80.0;
+                }
+                gap[i] = q_cmd[i] - q_m[i];
+            }
+            e.add(fade, &q_cmd, &q_m, &v, loaded);
+            (gap, v)
+        };
+        for _ in 0..62 {
+            step(&mut e, false, false);
+        }
+        for (u, s) in e.unloaded().iter().zip(sag) {
+            assert!((u - s).abs() < 1e-9, "{u} against the sag {s}");
+        }
+        let mut last = ([0.0; 2], [0.0; 2]);
+        for _ in 0..12 {
+            last = step(&mut e, true, false);
+        }
+        let (gap, v) = last;
+        let estimate = e.value().expect("the commands moved");
+        for i in 0..2 {
+            let from_the_approach = gap[i] - estimate * v[i] - sag[i];
+            let kept = e.unloaded()[i] - sag[i];
+            assert!(
+                from_the_approach.abs() > 0.3 * lag[i].max(0.01) * v[i],
+                "joint {i}: the one lag's share is off: {from_the_approach}"
+            );
+            assert!(
+                kept.abs() < 0.1 * from_the_approach.abs(),
+                "joint {i}: {kept} against {from_the_approach}"
+            );
+        }
+        // Under a load nothing follows, at rest or moving.
+        let held = e.unloaded().to_vec();
+        step(&mut e, false, true);
+        step(&mut e, true, true);
+        assert_eq!(e.unloaded(), held.as_slice());
+    }
+
     #[test]
     fn no_estimate_until_the_velocity_varies() {
         let mut e = LagEstimate::new(1);
         for _ in 0..100 {
-            e.add(0.99, &[0.01], &[0.0], &[0.2]);
+            e.add(0.99, &[0.01], &[0.0], &[0.2], false);
         }
         assert_eq!(
             e.value(),

@@ -4,10 +4,14 @@
 //! loop the stabilizer damps has the stiffness `k / (1 + k c)`, not the
 //! surface's `k`. A compliant servo on a stiff surface is a soft loop.
 //!
-//! `c` is the least squares of the servo's deflection `g` (the gap between
-//! the command and the measured pose, less its lag share) since the last
-//! update out of contact, on the force, over the updates in contact: a
-//! servo yields by `g - g_0 = -c f`. Levels, not changes: the compliance is
+//! `c` is the least squares of the servo's deflection `g` under the load
+//! (the gap between the command and the measured pose beyond the
+//! deflection without a load, `lag.rs`, less its lag share) on the force,
+//! over the updates in contact: a servo yields by `g = -c f`. (From the
+//! deflection at the last update out of contact instead, the lag share a
+//! short approach leaves in it counted as no deflection: a compliant servo
+//! that approached as fast as it deflects under the press read as stiff,
+//! and was damped up to 140 times: docs/contact.md.) Levels, not changes: the compliance is
 //! what it is under a steady press, and a contact's ringing changes the
 //! force quicker than the deflection can follow (the arm's inertia is
 //! between them). The force is taken as the deflection answers it: through
@@ -20,11 +24,9 @@ use crate::spatial::Vec6;
 /// The estimate's state, per axis.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct ServoCompliance {
-    /// The deflection at the last update out of contact.
-    start: [f64; 6],
     /// The force as the deflection answers it.
     seen: [f64; 6],
-    /// `sum (g - g_0) f`, `sum f^2` and `sum (g - g_0)^2`, fading.
+    /// `sum g f`, `sum f^2` and `sum g^2`, fading.
     moment: [f64; 6],
     weight: [f64; 6],
     spread: [f64; 6],
@@ -60,11 +62,6 @@ impl ServoCompliance {
         *self = Self::default();
     }
 
-    /// Before any contact: the deflection every press starts from.
-    pub(crate) fn start_from(&mut self, deflection: &Vec6) {
-        self.start = (*deflection).into();
-    }
-
     /// The compliance along axis `i`.
     pub(crate) fn along(&self, i: usize) -> f64 {
         self.value[i]
@@ -85,19 +82,11 @@ impl ServoCompliance {
             v
         };
         let pressed = |i: usize| force[i].abs() > noise[i];
-        // Out of contact: the deflection the press starts from.
         let seen = each(&|i| {
             let towards = self.seen[i] + (force[i] - self.seen[i]) * r.period / r.span;
             if pressed(i) { towards } else { 0.0 }
         });
-        let g = each(&|i| deflection[i] - self.start[i]);
-        let start = each(&|i| {
-            if pressed(i) {
-                self.start[i]
-            } else {
-                deflection[i]
-            }
-        });
+        let g = deflection;
         let pick = |i: usize, x: f64| if pressed(i) { x } else { 0.0 };
         let moment = each(&|i| self.moment[i] * r.fade + pick(i, g[i] * seen[i]));
         let weight = each(&|i| self.weight[i] * r.fade + pick(i, seen[i] * seen[i]));
@@ -112,7 +101,7 @@ impl ServoCompliance {
             let explained = moment[i] * moment[i] / larger(w * spread[i], f64::MIN_POSITIVE);
             c * smaller(explained, 1.0)
         });
-        (self.seen, self.start, self.value) = (seen, start, value);
+        (self.seen, self.value) = (seen, value);
         (self.moment, self.weight, self.spread) = (moment, weight, spread);
     }
 }
@@ -122,7 +111,9 @@ mod tests {
     use super::*;
 
     /// One update at 125 Hz without lag, noise 0.5 N, of axes 0 and 2
-    /// (the others at zero force and deflection).
+    /// (the others at zero force and deflection); the deflections are
+    /// beyond the one without a load, as `Stabilizer::joint_gap` makes
+    /// them.
     fn add(s: &mut ServoCompliance, axes: [(f64, f64); 2]) {
         let rates = Rates::new(0.008, 0.0, (-0.008_f64 / 0.1).exp());
         let mut force = Vec6::zeros();
@@ -137,18 +128,12 @@ mod tests {
     #[test]
     fn a_servo_that_yields_by_c_f_has_the_compliance_c() {
         let mut s = ServoCompliance::default();
-        // Out of contact with a deflection of its own (gravity): the start.
-        add(&mut s, [(0.0, 0.002), (0.0, 0.003)]);
+        // Out of contact: nothing to estimate from.
+        add(&mut s, [(0.0, 0.0), (0.0, 0.0)]);
         for k in 0..200 {
             let f = -20.0 - 5.0 * (k as f64 * 0.3).sin();
             // Axis 0 moves, out of contact: no press, no compliance.
-            add(
-                &mut s,
-                [
-                    (0.1, 0.002 + 1e-4 * (k as f64).sin()),
-                    (f, 0.003 - 4e-5 * f),
-                ],
-            );
+            add(&mut s, [(0.1, 1e-4 * (k as f64).sin()), (f, -4e-5 * f)]);
         }
         let c = s.along(2);
         assert!((c - 4e-5).abs() < 0.01 * 4e-5, "{c}");

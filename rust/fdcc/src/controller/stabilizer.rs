@@ -119,6 +119,9 @@ pub(crate) struct Stabilizer {
     quiet_motion: Vec<f64>,
     /// The servo's compliance along each axis.
     servo: ServoCompliance,
+    /// Whether the last update's wrench was above the noise on an axis
+    /// (or the one before it): the servo deflects under a load then.
+    loaded: bool,
 }
 
 /// One update's view of the arm for the stabilizer.
@@ -157,6 +160,7 @@ impl Stabilizer {
             after_quiet: false,
             quiet_motion: vec![0.0; dof],
             servo: ServoCompliance::default(),
+            loaded: false,
         }
     }
 
@@ -175,6 +179,7 @@ impl Stabilizer {
         self.last_quiet = true;
         self.after_quiet = false;
         self.servo.clear();
+        self.loaded = false;
     }
 
     /// How far the measured joints trail the command (s): the loop's delay
@@ -227,11 +232,13 @@ impl Stabilizer {
         &self.motion
     }
 
-    /// The gap between the last command and the measured joints (in the
-    /// buffer [`Self::joint_motion`] uses: one at a time).
+    /// The gap between the last command and the measured joints beyond the
+    /// servo's deflection without a load (in the buffer
+    /// [`Self::joint_motion`] uses: one at a time).
     pub(crate) fn joint_gap(&mut self, q_cmd: &[f64], q_measured: &[f64]) -> &[f64] {
-        for ((s, m), c) in self.motion.iter_mut().zip(q_measured).zip(q_cmd) {
-            *s = c - m;
+        let joints = q_measured.iter().zip(q_cmd).zip(self.lag.unloaded());
+        for (s, ((m, c), u)) in self.motion.iter_mut().zip(joints) {
+            *s = c - m - u;
         }
         &self.motion
     }
@@ -254,6 +261,7 @@ impl Stabilizer {
             && ang(wrench).amax() <= p.stabilizer_torque_noise;
         let quiet = within && self.last_quiet;
         self.last_quiet = within;
+        self.loaded = !within;
         if !quiet {
             return false;
         }
@@ -315,15 +323,10 @@ impl Stabilizer {
         // (and `quiet` skips the whole of it, with the motion kept).
         let noises = axis_noises(p);
         let touching = (0..6).any(|i| o.wrench[i].abs() > noises[i] || last[i].abs() > noises[i]);
-        // The gap less its lag share: the servo's deflection.
+        // The gap less its lag share: the servo's deflection under the
+        // load (the gap is beyond the deflection without one).
         let deflection = o.gap - o.twist * self.measured_lag(o.period);
-        if !self.touched {
-            // The deflection the first press starts from, for
-            // `ServoCompliance` (the quiet updates before did not form
-            // it; this one's is the nearest, and if anything smaller than
-            // the press makes it: the compliance comes out no larger).
-            self.servo.start_from(&deflection);
-        }
+        self.loaded = touching;
         self.touched |= touching;
         if !self.touched {
             self.last_motion = *dx;
@@ -372,7 +375,7 @@ impl Stabilizer {
         period: f64,
     ) {
         let fade = self.fades(p, period).lag;
-        self.lag.add(fade, q_cmd, q_measured, qd_cmd);
+        self.lag.add(fade, q_cmd, q_measured, qd_cmd, self.loaded);
     }
 
     /// The contact stiffness along axis `i`; whether the axis is in contact.

@@ -7,6 +7,7 @@ whole grid (288 presses, 500 Hz and 1e7 N/m too) is
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 
@@ -140,3 +141,24 @@ def test_the_contact_fit_finds_mujocos_instant_share_and_no_inertia_in_the_penal
     k, m, _ = fitted["penalty"]
     assert abs(k - 1e4) < 0.05 * 1e4 and abs(m) < 0.5, fitted["penalty"]
     assert fitted["mujoco"][1] > 2.0, fitted["mujoco"]
+
+
+def test_reconcile_compares_the_servo_row_it_is_given(tmp_path):
+    # One cell of `fdcc stability`'s CSV (its servo row: lag 0) against the
+    # grid's cells of the servo asked for, not of another.
+    csv_path = tmp_path / "stability_map.csv"
+    csv_path.write_text(
+        "controller,servo lag [ms] (0: stiff servo),rate [Hz],dead time [cycles],surface stiffness [N/m],"
+        "touch [s],contact lost,settled after [s] (-1: never),peak [N],ripple [N]\n"
+        "1,0,125,0,100000,0.1,0,0.2,30,0.01\n"
+        "1,5,125,0,100000,0.1,1,-1,30,0.01\n")
+    settled = grid.Verdict(True, True, False, 30.0, 0.2, 20.0, 0.01, "")
+    bounces = grid.Verdict(True, False, True, 30.0, math.inf, 20.0, 5.0, "contact lost")
+    results = {}
+    for servo, verdict in ((2e4, settled), (1e6, bounces)):
+        for contact in ("penalty", "mujoco"):
+            results[grid.Case(servo, 1e5, 0, 125.0, contact, True)] = verdict
+    text = grid.reconcile(results, csv_path, 2e4)
+    assert "penalty contact agree on 1 of 1 cells" in text and "mujoco contact agree on 1 of 1 cells" in text, text
+    text = grid.reconcile(results, csv_path, 1e6)
+    assert "penalty contact agree on 0 of 1 cells" in text, text

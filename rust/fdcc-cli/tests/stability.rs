@@ -176,3 +176,33 @@ fn a_compliant_servo_is_not_damped_as_if_it_were_stiff() {
         );
     }
 }
+
+/// `fdcc stability --servo` sets the servo rows' joint loops (the map
+/// names them) and rejects a gain that is no gain.
+#[test]
+fn the_servo_rows_take_the_gain_asked_for() {
+    let exe = env!("CARGO_BIN_EXE_fdcc");
+    let dir = std::env::temp_dir().join(format!("fdcc-stability-servo-{}", std::process::id()));
+    let status = std::process::Command::new(exe)
+        .args(["stability", "--quick", "--servo", "2e4", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(status.status.success(), "{status:?}");
+    let svg = std::fs::read_to_string(dir.join("stability_map.svg")).unwrap();
+    assert!(svg.contains("servo 2e4 N m/rad"), "the rows name the gain");
+    assert!(!svg.contains("servo 1e6 N m/rad"), "and no other");
+    std::fs::remove_dir_all(&dir).ok();
+    for bad in ["0", "nan", "inf"] {
+        let out = std::process::Command::new(exe)
+            .args(["stability", "--quick", "--servo", bad])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "--servo {bad} accepted");
+        assert!(
+            err.contains("--servo must be a finite gain > 0"),
+            "--servo {bad}: {err}"
+        );
+    }
+}

@@ -315,6 +315,9 @@ def reconcile(results, stability_csv: Path, servo: float = 1e6) -> str:
             law = int(float(row["controller"]))
             if law > 1 or float(row["servo lag [ms] (0: stiff servo)"]) != 0.0:
                 continue
+            gain = float(row.get("servo gain [N m/rad] (0: a lag)", 1e6))
+            if gain != servo:
+                raise ValueError(f"{stability_csv} was made with --servo {gain:g}, not {servo:g}")
             lost = float(row["contact lost"]) != 0.0
             touched = float(row["touch [s]"]) >= 0.0
             settled = float(row["settled after [s] (-1: never)"]) >= 0.0

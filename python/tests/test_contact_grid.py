@@ -144,21 +144,29 @@ def test_the_contact_fit_finds_mujocos_instant_share_and_no_inertia_in_the_penal
 
 
 def test_reconcile_compares_the_servo_row_it_is_given(tmp_path):
-    # One cell of `fdcc stability`'s CSV (its servo row: lag 0) against the
-    # grid's cells of the servo asked for, not of another.
-    csv_path = tmp_path / "stability_map.csv"
-    csv_path.write_text(
-        "controller,servo lag [ms] (0: stiff servo),rate [Hz],dead time [cycles],surface stiffness [N/m],"
-        "touch [s],contact lost,settled after [s] (-1: never),peak [N],ripple [N]\n"
-        "1,0,125,0,100000,0.1,0,0.2,30,0.01\n"
-        "1,5,125,0,100000,0.1,1,-1,30,0.01\n")
+    # `fdcc stability`'s CSV: a servo row's cell (lag 0) and a lag robot's,
+    # its servo rows' gain in the last column (a CSV without it, from
+    # before `--servo`, is the stiff servo's). Against the grid's cells of
+    # the servo asked for, not of another.
+    header = ("controller,servo lag [ms] (0: stiff servo),rate [Hz],dead time [cycles],surface stiffness [N/m],"
+              "touch [s],contact lost,settled after [s] (-1: never),peak [N],ripple [N]")
+    cells = ["1,0,125,0,100000,0.1,0,0.2,30,0.01", "1,5,125,0,100000,0.1,1,-1,30,0.01"]
+    named = tmp_path / "named.csv"
+    named.write_text("\n".join([header + ",servo gain [N m/rad] (0: a lag)", cells[0] + ",20000",
+                                 cells[1] + ",0"]) + "\n")
+    older = tmp_path / "older.csv"
+    older.write_text("\n".join([header] + cells) + "\n")
     settled = grid.Verdict(True, True, False, 30.0, 0.2, 20.0, 0.01, "")
     bounces = grid.Verdict(True, False, True, 30.0, math.inf, 20.0, 5.0, "contact lost")
     results = {}
     for servo, verdict in ((2e4, settled), (1e6, bounces)):
         for contact in ("penalty", "mujoco"):
             results[grid.Case(servo, 1e5, 0, 125.0, contact, True)] = verdict
-    text = grid.reconcile(results, csv_path, 2e4)
+    text = grid.reconcile(results, named, 2e4)
     assert "penalty contact agree on 1 of 1 cells" in text and "mujoco contact agree on 1 of 1 cells" in text, text
-    text = grid.reconcile(results, csv_path, 1e6)
+    with pytest.raises(ValueError, match="--servo 20000, not 1e"):
+        grid.reconcile(results, named, 1e6)
+    text = grid.reconcile(results, older, 1e6)
     assert "penalty contact agree on 0 of 1 cells" in text, text
+    with pytest.raises(ValueError, match="--servo 1e.06, not 20000"):
+        grid.reconcile(results, older, 2e4)

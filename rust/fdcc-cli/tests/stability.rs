@@ -192,12 +192,26 @@ fn the_servo_rows_take_the_gain_asked_for() {
     let svg = std::fs::read_to_string(dir.join("stability_map.svg")).unwrap();
     assert!(svg.contains("servo 2e4 N m/rad"), "the rows name the gain");
     assert!(!svg.contains("servo 1e6 N m/rad"), "and no other");
+    let csv = std::fs::read_to_string(dir.join("stability_map.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.ends_with(",servo gain [N m/rad] (0: a lag)"),
+        "{header}"
+    );
+    assert!(
+        csv.lines()
+            .skip(1)
+            .all(|l| l.ends_with(",0.000000000") || l.ends_with(",20000.000000000")),
+        "each row names its gain, a lag's 0"
+    );
     std::fs::remove_dir_all(&dir).ok();
     for bad in ["0", "nan", "inf"] {
         let out = std::process::Command::new(exe)
-            .args(["stability", "--quick", "--servo", bad])
+            .args(["stability", "--quick", "--servo", bad, "--out"])
+            .arg(&dir)
             .output()
             .unwrap();
+        assert!(!dir.exists(), "--servo {bad}: a map was written");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!out.status.success(), "--servo {bad} accepted");
         assert!(

@@ -277,7 +277,7 @@ pub fn surface_map(
 pub fn model_name(m: &RobotModel) -> String {
     match m {
         RobotModel::Lag(lag) => format!("lag {:.0} ms", lag * 1e3),
-        RobotModel::Servo(k) => format!("servo {k:.0e} N m/rad"),
+        RobotModel::Servo(k) => format!("servo {k:e} N m/rad"),
     }
 }
 
@@ -295,6 +295,9 @@ pub fn table(cells: &[Cell]) -> Table {
         "settled after [s] (-1: never)",
         "peak [N]",
         "ripple [N]",
+        // (Last, so that the columns before keep their places: the lag
+        // column's 0 is any servo row, whatever its gain.)
+        "servo gain [N m/rad] (0: a lag)",
     ];
     let names = [
         "FDCC, stabilizer off",
@@ -321,6 +324,10 @@ pub fn table(cells: &[Cell]) -> Table {
                     v.settled.unwrap_or(-1.0),
                     v.peak,
                     v.ripple,
+                    match c.model {
+                        RobotModel::Lag(_) => 0.0,
+                        RobotModel::Servo(k) => k,
+                    },
                 ]
             })
             .collect(),

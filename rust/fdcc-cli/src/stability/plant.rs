@@ -15,8 +15,8 @@ use crate::sim::{Kinematics, Plane, PositionRobot, to_sensor_frame};
 pub enum RobotModel {
     /// Each joint a first-order lag of this time constant (s): a soft servo.
     Lag(f64),
-    /// Stiff joint position loops of this gain (N m/rad) on the URDF's
-    /// rigid-body dynamics, commands held per cycle.
+    /// Joint position loops of this gain (N m/rad) on the URDF's rigid-body
+    /// dynamics, commands held per cycle: stiff at 1e6, compliant at 2e4.
     Servo(f64),
 }
 

@@ -11,6 +11,7 @@
 
 mod cartesian_limits;
 mod constants;
+mod fades;
 mod features;
 mod finite;
 mod joint_limits;

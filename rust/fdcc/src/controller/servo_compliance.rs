@@ -11,12 +11,12 @@
 //! deflection at the last update out of contact instead, the lag share a
 //! short approach leaves in it counted as no deflection: a compliant servo
 //! that approached as fast as it deflects under the press read as stiff,
-//! and was damped up to 140 times: docs/contact.md.) Levels, not changes: the compliance is
-//! what it is under a steady press, and a contact's ringing changes the
-//! force quicker than the deflection can follow (the arm's inertia is
-//! between them). The force is taken as the deflection answers it: through
-//! the servo's own dynamics, a first order of the command's measured lag
-//! (an impact's spike has not deflected the servo yet).
+//! and was damped 138 times: docs/contact.md.) Levels, not changes: the
+//! compliance is what it is under a steady press, and a contact's ringing
+//! changes the force quicker than the deflection can follow (the arm's
+//! inertia is between them). The force is taken as the deflection answers
+//! it: through the servo's own dynamics, a first order of the command's
+//! measured lag (an impact's spike has not deflected the servo yet).
 
 use super::finite::{larger, smaller};
 use crate::spatial::Vec6;

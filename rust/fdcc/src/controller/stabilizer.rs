@@ -20,8 +20,9 @@
 //!   of the measured joints under gravity or a press) is a constant gap and
 //!   drops out, where a plain `sum gap v / sum v^2` read it as motion still
 //!   to come.
-//! - the servo's own compliance, from how the gap (less its lag share)
-//!   grows with the force in contact: the command meets the surface through
+//! - the servo's own compliance, from how the gap (beyond the servo's
+//!   deflection at rest without a load, less its lag share) grows with the
+//!   force in contact: the command meets the surface through
 //!   the servo, a spring in series, so the loop's stiffness is
 //!   `k / (1 + k c)`. A compliant servo on a stiff surface is a soft loop
 //!   that needs nothing; judged on the surface alone it was over-damped.
@@ -31,6 +32,7 @@
 //! Hz, are untouched. Once the force along an axis is gone its damping
 //! relaxes back with `relax_time`.
 
+use super::fades::Fades;
 use super::finite::{larger, smaller, within};
 use super::lag::LagEstimate;
 use super::servo_compliance::{Rates, ServoCompliance};
@@ -49,14 +51,6 @@ const ACTIVE_TRAVEL: f64 = 1e-4;
 /// Motion beyond this many motion floors in an update is new information
 /// on the contact's stiffness.
 const MOVING: f64 = 10.0;
-
-/// The time constant of the lag estimate (s): a few seconds of motion.
-const LAG_MEMORY: f64 = 2.0;
-
-/// The time constant of the stiffness estimate's sums (s): longer than a
-/// hand's tremor (about 10 Hz), whose force leads its motion by a quarter
-/// period and so averages out.
-const STIFFNESS_WINDOW: f64 = 0.1;
 
 /// What the stabilizer is doing, for [`crate::Controller::stabilizer`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -108,7 +102,7 @@ pub(crate) struct Stabilizer {
     last_q: Vec<f64>,
     motion: Vec<f64>,
     /// How far the measured joints trail the command, fading with
-    /// [`LAG_MEMORY`].
+    /// [`super::fades::LAG_MEMORY`].
     lag: LagEstimate,
     /// Whether the last wrench was within the noise on every axis, and
     /// whether the last update was quiet (see [`Self::quiet`]): the
@@ -133,7 +127,8 @@ pub(crate) struct Observation<'a> {
     pub(crate) period: f64,
     /// The compliance frame's virtual twist, compliance axes.
     pub(crate) twist: Vec6,
-    /// The gap between the last command and the measured joints, as a
+    /// The gap between the last command and the measured joints beyond the
+    /// servo's deflection without a load ([`Stabilizer::joint_gap`]), as a
     /// displacement of the compliance frame (compliance axes).
     pub(crate) gap: Vec6,
 }
@@ -246,19 +241,19 @@ impl Stabilizer {
     /// Before any contact, an update whose wrench and the last one are
     /// within the noise on every axis: nothing to observe, only the wrench
     /// and the joints to remember (free motion pays for no Jacobian
-    /// product). Whether it was such an update.
+    /// product). Whether it was such an update; `within` is
+    /// [`Self::within_noise`] of `wrench`.
     pub(crate) fn quiet(
         &mut self,
         p: &Params,
         wrench: &Vec6,
+        within: bool,
         q_measured: &[f64],
         period: f64,
     ) -> bool {
         if self.touched {
             return false;
         }
-        let within = lin(wrench).amax() <= p.stabilizer_force_noise
-            && ang(wrench).amax() <= p.stabilizer_torque_noise;
         let quiet = within && self.last_quiet;
         self.last_quiet = within;
         self.loaded = !within;
@@ -363,9 +358,17 @@ impl Stabilizer {
         self.cached
     }
 
+    /// Whether a wrench is within the noise on every axis (no load).
+    pub(crate) fn within_noise(p: &Params, wrench: &Vec6) -> bool {
+        lin(wrench).amax() <= p.stabilizer_force_noise
+            && ang(wrench).amax() <= p.stabilizer_torque_noise
+    }
+
     /// The lag estimate's update for the last command `q_cmd` and its
     /// velocity `qd_cmd` (before [`Self::observe`], and for the tool's
-    /// inertia without it).
+    /// inertia without it); `felt`: this update's reading is a load (the
+    /// servo's deflection without one holds while this one's or the last
+    /// one's is).
     pub(crate) fn measure_lag(
         &mut self,
         p: &Params,
@@ -373,9 +376,12 @@ impl Stabilizer {
         q_measured: &[f64],
         qd_cmd: &[f64],
         period: f64,
+        felt: bool,
     ) {
         let fade = self.fades(p, period).lag;
-        self.lag.add(fade, q_cmd, q_measured, qd_cmd, self.loaded);
+        let loaded = self.loaded || felt;
+        self.lag
+            .add(fade, period, q_cmd, q_measured, qd_cmd, loaded);
     }
 
     /// The contact stiffness along axis `i`; whether the axis is in contact.
@@ -559,29 +565,6 @@ struct Regression {
     xx: f64,
     work: f64,
     took: f64,
-}
-
-/// The per-update fading factors, and the period and relax time they are
-/// for (three exponentials an update otherwise).
-#[derive(Clone, Copy, Debug)]
-struct Fades {
-    relax: f64,
-    window: f64,
-    lag: f64,
-    period: f64,
-    relax_time: f64,
-}
-
-impl Fades {
-    fn new(period: f64, relax_time: f64) -> Self {
-        Self {
-            relax: (-period / relax_time).exp(),
-            window: (-period / STIFFNESS_WINDOW).exp(),
-            lag: (-period / LAG_MEMORY).exp(),
-            period,
-            relax_time,
-        }
-    }
 }
 
 /// The noise of each axis (compliance axes, linear first): a force's or a

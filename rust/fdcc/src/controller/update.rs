@@ -3,7 +3,7 @@
 //! fail.
 
 use super::Controller;
-use super::stabilizer::Observation;
+use super::stabilizer::{Observation, Stabilizer};
 use super::tool_inertia::point_acceleration;
 use crate::error::{Error, Result, all_finite, check_finite, check_input};
 use crate::spatial::{Transform, Vec3, Vec6};
@@ -162,15 +162,16 @@ impl Controller {
         if !self.kinematics.fresh {
             self.refresh_kinematics();
         }
-        let j = &self.joints;
-        self.stabilizer
-            .measure_lag(&self.params, &j.q, q_measured, &j.qd, period);
         // The reading the stabilizer judges is the one with the last
         // update's share of the tool's inertia.
         let wrench = self
             .params
             .stabilizer_enabled
             .then(|| self.sensor_in_compliance());
+        let within = wrench.is_none_or(|w| Stabilizer::within_noise(&self.params, &w));
+        let j = &self.joints;
+        self.stabilizer
+            .measure_lag(&self.params, &j.q, q_measured, &j.qd, period, !within);
         if self.features.tool_inertia {
             self.prepare_tool_inertia(period);
         }
@@ -185,7 +186,7 @@ impl Controller {
         }
         if self
             .stabilizer
-            .quiet(&self.params, &wrench, q_measured, period)
+            .quiet(&self.params, &wrench, within, q_measured, period)
         {
             return;
         }

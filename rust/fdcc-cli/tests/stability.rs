@@ -177,6 +177,51 @@ fn a_compliant_servo_is_not_damped_as_if_it_were_stiff() {
     }
 }
 
+/// A robot that trails its command through a first-order lag hits a stiff
+/// surface with the motion commanded but not yet made: with the
+/// stabilizer that first peak is no more than a tenth higher than without
+/// it (docs/contact.md, "The first impact"), and the press still settles
+/// (without it the tool bounces off). Cells where the raised damping alone
+/// hit 15 to 42 % harder than the user's damping, which retreats at once.
+#[test]
+fn a_lag_robots_first_impact_is_no_harder_with_the_stabilizer() {
+    use fdcc_cli::stability::{GAP, Law, Press, RobotModel, SURFACE_DAMPING, TARGET, run};
+    for (lag, stiffness) in [(0.005, 3e6), (0.005, 1e7), (0.01, 3e6), (0.01, 1e7)] {
+        let press = Press {
+            force: TARGET,
+            gap: GAP,
+            duration: 1.5,
+            stiffness,
+            damping: SURFACE_DAMPING * stiffness,
+            rate: 500.0,
+            delay: 0,
+            model: RobotModel::Lag(lag),
+            tool_mass: 0.0,
+            tool_com: 0.0,
+            step: 0.0,
+        };
+        let verdict = |on: bool| {
+            // As the map presses: exact force control.
+            let p = fdcc::Params {
+                stabilizer_enabled: on,
+                exact_force_control: true,
+                ..fdcc::Params::default()
+            };
+            let tr = run(&robots::ur10_tool_down(), &Law::Fdcc(Box::new(p)), &press).unwrap();
+            judge(&tr.t, &tr.force, TARGET)
+        };
+        let (off, on) = (verdict(false), verdict(true));
+        let cell = format!("{lag} s lag, {stiffness:e} N/m");
+        assert!(
+            on.peak <= 1.1 * off.peak,
+            "{cell}: peak {} N, off {} N",
+            on.peak,
+            off.peak
+        );
+        assert!(!on.lost && on.settled.is_some(), "{cell}: {on:?}");
+    }
+}
+
 /// `fdcc stability --servo` sets the servo rows' joint loops (the map
 /// names them) and rejects a gain that is no gain.
 #[test]

@@ -20,6 +20,7 @@ mod null_space;
 mod pd;
 mod posture;
 mod regression;
+mod retraction;
 mod sensor_loss;
 mod servo_compliance;
 mod stabilizer;

@@ -10,6 +10,10 @@ use super::finite::larger;
 /// noise over this travel (m or rad) on the tool.
 const ACTIVE_TRAVEL: f64 = 1e-4;
 
+/// Motion beyond this many motion floors in an update is new information
+/// on the contact's stiffness.
+const MOVING: f64 = 10.0;
+
 /// One axis of one update.
 pub(crate) struct Axis {
     /// The force (or torque) now, whether it and the last update's are
@@ -33,6 +37,23 @@ pub(crate) struct Regression {
     xx: f64,
     work: f64,
     took: f64,
+}
+
+impl Axis {
+    /// Whether the measured motion along the axis says something new.
+    #[inline(always)]
+    pub(crate) fn moving(&self) -> bool {
+        self.motion.abs() > MOVING * self.floor
+    }
+
+    /// Whether the axis steps into contact in this update, moving into it
+    /// (a force that appears at rest, a sensor's spike or a push, is no
+    /// surface).
+    #[inline(always)]
+    pub(crate) fn steps_in(&self) -> bool {
+        let entering = self.force * self.motion < 0.0 && self.moving();
+        self.in_contact && !self.was_in_contact && entering
+    }
 }
 
 impl Regression {

@@ -36,6 +36,7 @@ use super::fades::Fades;
 use super::finite::{larger, smaller, within};
 use super::lag::LagEstimate;
 use super::regression::{Axis, Regression};
+use super::retraction::{RETRACT_SHARE, retraction};
 use super::servo_compliance::{Rates, ServoCompliance};
 use crate::params::Params;
 use crate::spatial::{Vec6, ang, join, lin};
@@ -45,10 +46,6 @@ use crate::virtual_dynamics::jacobian_times;
 /// about the contact's stiffness: it regularises `df dx / (dx^2 + eps^2)`.
 /// Per axis, linear first.
 const MOTION_FLOOR: [f64; 6] = [1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5];
-
-/// Motion beyond this many motion floors in an update is new information
-/// on the contact's stiffness.
-const MOVING: f64 = 10.0;
 
 /// What the stabilizer is doing, for [`crate::Controller::stabilizer`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,7 +89,9 @@ pub(crate) struct Stabilizer {
     /// none yet).
     side: [f64; 6],
     /// The force the contact will add for the motion already commanded
-    /// but not yet made, compliance axes (see `observe`).
+    /// but not yet made, compliance axes (see `set_scale`), or at the step
+    /// into a stiff contact the force that takes a share of that motion
+    /// back ([`retraction`]).
     pub(crate) anticipated: Vec6,
     /// The sensor wrench and the measured joints at the last update.
     last_wrench: Option<Vec6>,
@@ -397,13 +396,11 @@ impl Stabilizer {
         for r in &self.regressions {
             estimate = r[i].bound(a, estimate);
         }
-        let entering = a.force * a.motion < 0.0 && a.motion.abs() > MOVING * a.floor;
-        if in_contact && !a.was_in_contact && entering {
+        if a.steps_in() {
             // The step into contact, moving into it: its force came from
             // only part of its motion (the rest was free), so `|df| / |dx|`
             // is the least the surface can be; the steps after it tell the
-            // rest. (A force that appears at rest, a sensor's spike or a
-            // push, is no surface.)
+            // rest.
             let dx = larger(a.motion.abs(), a.floor);
             estimate = larger(estimate, (a.change.abs() - 2.0 * a.noise) / dx);
         }
@@ -411,7 +408,7 @@ impl Stabilizer {
         *k = if estimate >= *k || !in_contact {
             // Up at once; out of contact, kept for the next touch.
             larger(estimate, *k * fades.relax)
-        } else if a.motion.abs() > MOVING * a.floor {
+        } else if a.moving() {
             // Motion that says less (a push that began against the motion,
             // then moves the tool without changing): the window's estimate.
             estimate
@@ -441,7 +438,7 @@ impl Stabilizer {
         // not come back at full speed. Any other motion out of contact is
         // free motion, never slowed.
         let towards = self.side[i] * o.twist[i] < 0.0;
-        let moving = a.motion.abs() > MOVING * a.floor;
+        let moving = a.moving();
         let held = held_stiffness(
             self.stiffness[i],
             self.surface_stiffness[i],
@@ -483,6 +480,20 @@ impl Stabilizer {
             1.0
         };
         self.scale[i] = needed;
+        self.anticipated[i] = self.anticipate(p, i, a, o, (k_loop, needed, in_contact));
+    }
+
+    /// The anticipated force of axis `i` (see `anticipated`), for the
+    /// loop's stiffness, the damping scale and whether the axis is in a
+    /// contact the stabilizer damps.
+    fn anticipate(
+        &self,
+        p: &Params,
+        i: usize,
+        a: &Axis,
+        o: &Observation<'_>,
+        (k_loop, needed, in_contact): (f64, f64, bool),
+    ) -> f64 {
         // The motion already commanded but not yet made, `v L` for the lag
         // `L` the measured joints trail the command by, will press `k v L`
         // more into the contact: it is taken as if felt now (a predictor of
@@ -495,13 +506,24 @@ impl Stabilizer {
         // contact whose force arrives with the push, as MuJoCo's does
         // through its impedance, has little force still to come, and
         // predicting more counts a force already felt: docs/contact.md.)
-        let lag = self.pending_lag(p, o.period);
+        let (d, lag) = (p.damping[i], self.pending_lag(p, o.period));
         let anticipation = smaller(k_loop * lag, 0.5 * d * needed);
-        self.anticipated[i] = if in_contact && needed > 1.0 {
+        let predicted = if in_contact && needed > 1.0 {
             -anticipation * o.twist[i]
         } else {
             0.0
         };
+        if !a.steps_in() {
+            return predicted;
+        }
+        // At the step into contact, more: a share of that motion taken back.
+        let rate = RETRACT_SHARE * (needed - 1.0) * d / o.period;
+        let back = retraction(a, o.gap[i], lag * o.twist[i], k_loop, rate);
+        if back.abs() > predicted.abs() {
+            back
+        } else {
+            predicted
+        }
     }
 }
 

@@ -33,15 +33,34 @@ impl Press {
         k: f64,
         updates: usize,
     ) -> (Vec<Vec<f64>>, Vec<Vec<f64>>, Vec<f64>) {
+        self.run_lagging(c, k, updates, 0.0)
+    }
+
+    /// The same, each joint following its command through a first-order
+    /// lag of `lag` (s) within a cycle (0: at the command).
+    fn run_lagging(
+        &mut self,
+        c: &mut Controller,
+        k: f64,
+        updates: usize,
+        lag: f64,
+    ) -> (Vec<Vec<f64>>, Vec<Vec<f64>>, Vec<f64>) {
         c.set_target_wrench(&[0.0, 0.0, 20.0, 0.0, 0.0, 0.0])
             .unwrap();
+        let follow = 1.0 - (-PERIOD / lag).exp();
         let mut q = UR10.q0.to_vec();
         let (mut commands, mut velocities, mut forces) = (Vec::new(), Vec::new(), Vec::new());
         for _ in 0..updates {
             let (reading, normal) = self.reading(&q, k, 0.002);
             c.update(&q, &reading, PERIOD).unwrap();
-            q.copy_from_slice(c.q_command());
-            commands.push(q.clone());
+            if lag > 0.0 {
+                for (m, cmd) in q.iter_mut().zip(c.q_command()) {
+                    *m += follow * (cmd - *m);
+                }
+            } else {
+                q.copy_from_slice(c.q_command());
+            }
+            commands.push(c.q_command().to_vec());
             velocities.push(c.qd_command().to_vec());
             forces.push(normal);
         }
@@ -118,6 +137,35 @@ fn while_it_works_no_command_jumps() {
         }
         prev_q.clone_from(qk);
         prev_qd.clone_from(qdk);
+    }
+}
+
+/// A robot that lags its command into 1e6 and 1e7 N/m floors, where the
+/// stabilizer takes back part of the motion committed before the touch
+/// (`controller/retraction.rs`): with tight joint limits no command moves
+/// further than they allow in a period.
+#[test]
+fn taking_back_the_committed_motion_makes_no_command_jump() {
+    let (v, a) = (0.4, 4.0);
+    for k in [1e6, 1e7] {
+        let mut press = Press::new();
+        let p = Params {
+            max_joint_velocity: v,
+            max_joint_acceleration: a,
+            ..params()
+        };
+        let mut c = UR10.controller(&p);
+        let (q, qd, forces) = press.run_lagging(&mut c, k, 300, 0.02);
+        assert!(forces.iter().any(|f| *f > 1.0), "it touches {k:e} N/m");
+        assert!(c.stabilizer().damping_scale[2] > 2.0);
+        let mut prev = (UR10.q0.to_vec(), vec![0.0; 6]);
+        for (qk, qdk) in q.iter().zip(&qd) {
+            for j in 0..6 {
+                assert!((qk[j] - prev.0[j]).abs() <= v * PERIOD * (1.0 + 1e-9) + 1e-12);
+                assert!((qdk[j] - prev.1[j]).abs() <= a * PERIOD * (1.0 + 1e-9) + 1e-12);
+            }
+            prev = (qk.clone(), qdk.clone());
+        }
     }
 }
 

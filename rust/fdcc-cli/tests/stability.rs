@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)]
 
 use fdcc_cli::robots;
-use fdcc_cli::stability::{self, Verdict, judge};
+use fdcc_cli::stability::{self, Law, Press, RobotModel, TARGET, Verdict, judge, run};
 
 fn trace(f: impl Fn(f64) -> f64) -> (Vec<f64>, Vec<f64>) {
     let t: Vec<f64> = (1..=1000).map(|k| k as f64 * 0.002).collect();
@@ -127,6 +127,21 @@ fn the_stabilizer_settles_every_quick_cell_and_without_it_some_bounce() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// One press of the map's (a 20 N press from the map's gap, 1.5 s) on a
+/// surface of `stiffness` by `model` at `rate` behind `delay` cycles,
+/// judged, the stabilizer `on` or off; default parameters with exact force
+/// control, as the map presses.
+fn press_verdict(model: RobotModel, rate: f64, delay: usize, stiffness: f64, on: bool) -> Verdict {
+    let press = Press::on_surface(model, rate, delay, stiffness, 1.5);
+    let p = fdcc::Params {
+        stabilizer_enabled: on,
+        exact_force_control: true,
+        ..fdcc::Params::default()
+    };
+    let tr = run(&robots::ur10_tool_down(), &Law::Fdcc(Box::new(p)), &press).unwrap();
+    judge(&tr.t, &tr.force, TARGET)
+}
+
 /// A compliant joint servo (2e4 N m/rad) in the plant, default
 /// parameters: with the stabilizer each press settles no later than
 /// without it (a cycle and 50 ms of slack, docs/contact.md's rule). These
@@ -137,42 +152,18 @@ fn the_stabilizer_settles_every_quick_cell_and_without_it_some_bounce() {
 /// (a scale of 138 on 1e6 N/m).
 #[test]
 fn a_compliant_servo_is_not_damped_as_if_it_were_stiff() {
-    use fdcc_cli::stability::{GAP, Law, Press, RobotModel, SURFACE_DAMPING, TARGET, run};
     for (rate, delay, stiffness) in [(125.0, 0, 1e6), (125.0, 0, 1e7), (500.0, 2, 1e7)] {
-        let press = Press {
-            force: TARGET,
-            gap: GAP,
-            duration: 1.5,
-            stiffness,
-            damping: SURFACE_DAMPING * stiffness,
-            rate,
-            delay,
-            model: RobotModel::Servo(2e4),
-            tool_mass: 0.0,
-            tool_com: 0.0,
-            step: 0.0,
-        };
+        let cell = format!("{rate} Hz, {delay} cycles, {stiffness:e} N/m");
         let settled = |on: bool| {
-            // As the map presses: exact force control.
-            let p = fdcc::Params {
-                stabilizer_enabled: on,
-                exact_force_control: true,
-                ..fdcc::Params::default()
-            };
-            let tr = run(&robots::ur10_tool_down(), &Law::Fdcc(Box::new(p)), &press).unwrap();
-            let v = judge(&tr.t, &tr.force, TARGET);
-            assert!(
-                !v.lost,
-                "{rate} Hz, {delay} cycles, {stiffness:e} N/m, on {on}: {v:?}"
-            );
-            v.settled.unwrap_or_else(|| {
-                panic!("{rate} Hz, {delay} cycles, {stiffness:e} N/m, on {on}: {v:?}")
-            })
+            let v = press_verdict(RobotModel::Servo(2e4), rate, delay, stiffness, on);
+            assert!(!v.lost, "{cell}, on {on}: {v:?}");
+            v.settled
+                .unwrap_or_else(|| panic!("{cell}, on {on}: {v:?}"))
         };
         let (off, on) = (settled(false), settled(true));
         assert!(
             on <= off + 1.0 / rate + 0.05,
-            "{rate} Hz, {delay} cycles, {stiffness:e} N/m: settled in {on} s, off {off} s"
+            "{cell}: settled in {on} s, off {off} s"
         );
     }
 }
@@ -185,31 +176,8 @@ fn a_compliant_servo_is_not_damped_as_if_it_were_stiff() {
 /// hit 15 to 42 % harder than the user's damping, which retreats at once.
 #[test]
 fn a_lag_robots_first_impact_is_no_harder_with_the_stabilizer() {
-    use fdcc_cli::stability::{GAP, Law, Press, RobotModel, SURFACE_DAMPING, TARGET, run};
     for (lag, stiffness) in [(0.005, 3e6), (0.005, 1e7), (0.01, 3e6), (0.01, 1e7)] {
-        let press = Press {
-            force: TARGET,
-            gap: GAP,
-            duration: 1.5,
-            stiffness,
-            damping: SURFACE_DAMPING * stiffness,
-            rate: 500.0,
-            delay: 0,
-            model: RobotModel::Lag(lag),
-            tool_mass: 0.0,
-            tool_com: 0.0,
-            step: 0.0,
-        };
-        let verdict = |on: bool| {
-            // As the map presses: exact force control.
-            let p = fdcc::Params {
-                stabilizer_enabled: on,
-                exact_force_control: true,
-                ..fdcc::Params::default()
-            };
-            let tr = run(&robots::ur10_tool_down(), &Law::Fdcc(Box::new(p)), &press).unwrap();
-            judge(&tr.t, &tr.force, TARGET)
-        };
+        let verdict = |on: bool| press_verdict(RobotModel::Lag(lag), 500.0, 0, stiffness, on);
         let (off, on) = (verdict(false), verdict(true));
         let cell = format!("{lag} s lag, {stiffness:e} N/m");
         assert!(

@@ -110,6 +110,33 @@ pub struct Grid {
     pub duration: f64,
 }
 
+impl Press {
+    /// The surface map's press: `TARGET` from `GAP` above a surface of
+    /// `stiffness` (damped by `SURFACE_DAMPING`), by `model` at `rate`
+    /// behind `delay` cycles, for `duration` (s); no tool, no step.
+    pub fn on_surface(
+        model: RobotModel,
+        rate: f64,
+        delay: usize,
+        stiffness: f64,
+        duration: f64,
+    ) -> Self {
+        Self {
+            force: TARGET,
+            gap: GAP,
+            duration,
+            stiffness,
+            damping: SURFACE_DAMPING * stiffness,
+            rate,
+            delay,
+            model,
+            tool_mass: 0.0,
+            tool_com: 0.0,
+            step: 0.0,
+        }
+    }
+}
+
 impl Grid {
     /// The full map of `fdcc stability`, its servo rows with joint loops
     /// of `servo` N m/rad ([`STIFF_SERVO`] unless asked otherwise).
@@ -248,19 +275,7 @@ pub fn surface_map(
         }
     }
     let results = parallel(&jobs, |&(name, law, model, rate, delay, stiffness)| {
-        let press = Press {
-            force: TARGET,
-            gap: GAP,
-            duration: grid.duration,
-            stiffness,
-            damping: SURFACE_DAMPING * stiffness,
-            rate,
-            delay,
-            model,
-            tool_mass: 0.0,
-            tool_com: 0.0,
-            step: 0.0,
-        };
+        let press = Press::on_surface(model, rate, delay, stiffness, grid.duration);
         run(robot, law, &press).map(|tr| Cell {
             law: name,
             model,

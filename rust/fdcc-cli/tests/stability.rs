@@ -173,7 +173,7 @@ fn a_compliant_servo_is_not_damped_as_if_it_were_stiff() {
 /// stabilizer that first peak is no more than a tenth higher than without
 /// it (docs/contact.md, "The first impact"), and the press still settles
 /// (without it the tool bounces off). Cells where the raised damping alone
-/// hit 15 to 42 % harder than the user's damping, which retreats at once.
+/// hit 10 to 42 % harder than the user's damping, which retreats at once.
 #[test]
 fn a_lag_robots_first_impact_is_no_harder_with_the_stabilizer() {
     for (lag, stiffness) in [(0.005, 3e6), (0.005, 1e7), (0.01, 3e6), (0.01, 1e7)] {

@@ -7,10 +7,11 @@ use super::regression::Axis;
 
 /// The share of the motion committed before a touch that the step into a
 /// stiff contact takes back (at a damping scale far above 1; see
-/// [`retraction`]). Measured on `fdcc stability`'s maps (docs/contact.md,
-/// "The first impact"): below about 0.6 the lag robots' first peak on
-/// 3e6 N/m is more than a tenth higher than without the stabilizer, above
-/// about 0.7 presses behind 2 and 3 cycles of dead time lose the contact.
+/// [`retraction`]). Swept on `fdcc stability`'s maps (docs/contact.md,
+/// "The first impact"): at 0.5 the 5 ms lag robot's first peaks on 3e6
+/// and 1e7 N/m are 20 % higher than without the stabilizer; at 0.8 presses
+/// behind 2 and 3 cycles of dead time lose the contact (262 of 288 settle,
+/// 272 at 0.65).
 pub(crate) const RETRACT_SHARE: f64 = 0.65;
 
 /// At the step into a contact, the force that takes back a share of the
@@ -19,7 +20,7 @@ pub(crate) const RETRACT_SHARE: f64 = 0.65;
 ///
 /// The committed motion is the gap between the command and the measured
 /// pose (beyond the servo's deflection at rest), into the surface; no more
-/// than the predictor's `L v` (`predicted`), since a compliant servo's
+/// than the predictor's `L v` (`lag_motion`), since a compliant servo's
 /// deflection under the impact's force is in the gap too. The predictor
 /// alone, taken as a force through the raised damping, turns the command
 /// back only slowly: behind a lag the arm then goes on into a stiff
@@ -39,8 +40,8 @@ pub(crate) const RETRACT_SHARE: f64 = 0.65;
 /// force passes through the sensor wrench into the step, so step 8's
 /// limits hold the command to the no-jump rule.
 #[inline]
-pub(crate) fn retraction(a: &Axis, gap: f64, predicted: f64, k_loop: f64, rate: f64) -> f64 {
-    let committed = smaller(gap.abs(), predicted.abs());
+pub(crate) fn retraction(a: &Axis, gap: f64, lag_motion: f64, k_loop: f64, rate: f64) -> f64 {
+    let committed = smaller(gap.abs(), lag_motion.abs());
     if gap * a.force < 0.0 && k_loop * committed > a.force.abs() {
         -rate * committed.copysign(gap)
     } else {

@@ -89,7 +89,7 @@ pub(crate) struct Stabilizer {
     /// none yet).
     side: [f64; 6],
     /// The force the contact will add for the motion already commanded
-    /// but not yet made, compliance axes (see `set_scale`), or at the step
+    /// but not yet made, compliance axes (see `anticipate`), or at the step
     /// into a stiff contact the force that takes a share of that motion
     /// back ([`retraction`]).
     pub(crate) anticipated: Vec6,
@@ -516,7 +516,8 @@ impl Stabilizer {
         if !a.steps_in() {
             return predicted;
         }
-        // At the step into contact, more: a share of that motion taken back.
+        // At the step into contact, instead where it is larger: a share of
+        // that motion taken back.
         let rate = RETRACT_SHARE * (needed - 1.0) * d / o.period;
         let back = retraction(a, o.gap[i], lag * o.twist[i], k_loop, rate);
         if back.abs() > predicted.abs() {

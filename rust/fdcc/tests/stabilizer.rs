@@ -128,15 +128,28 @@ fn while_it_works_no_command_jumps() {
     let (q, qd, forces) = press.run(&mut c, 1e6, 300);
     assert!(forces.iter().any(|f| *f > 1.0), "it touches");
     assert!(c.stabilizer().damping_scale[2] > 2.0);
-    let mut prev_q = UR10.q0.to_vec();
-    let mut prev_qd = vec![0.0; 6];
-    for (qk, qdk) in q.iter().zip(&qd) {
+    assert_within_limits(&q, &qd, v, a);
+}
+
+/// Between consecutive commands `q` (from the start posture at rest) and
+/// their velocities `qd`, no joint moves further than the velocity limit
+/// `v` or changes its velocity by more than the acceleration limit `a`
+/// allows in a period.
+fn assert_within_limits(q: &[Vec<f64>], qd: &[Vec<f64>], v: f64, a: f64) {
+    let mut prev = (UR10.q0.to_vec(), vec![0.0; 6]);
+    for (k, (qk, qdk)) in q.iter().zip(qd).enumerate() {
         for j in 0..6 {
-            assert!((qk[j] - prev_q[j]).abs() <= v * PERIOD * (1.0 + 1e-9) + 1e-12);
-            assert!((qdk[j] - prev_qd[j]).abs() <= a * PERIOD * (1.0 + 1e-9) + 1e-12);
+            let (dq, dqd) = ((qk[j] - prev.0[j]).abs(), (qdk[j] - prev.1[j]).abs());
+            assert!(
+                dq <= v * PERIOD * (1.0 + 1e-9) + 1e-12,
+                "update {k}, joint {j}: {dq}"
+            );
+            assert!(
+                dqd <= a * PERIOD * (1.0 + 1e-9) + 1e-12,
+                "update {k}, joint {j}: {dqd}"
+            );
         }
-        prev_q.clone_from(qk);
-        prev_qd.clone_from(qdk);
+        prev = (qk.clone(), qdk.clone());
     }
 }
 
@@ -158,14 +171,7 @@ fn taking_back_the_committed_motion_makes_no_command_jump() {
         let (q, qd, forces) = press.run_lagging(&mut c, k, 300, 0.02);
         assert!(forces.iter().any(|f| *f > 1.0), "it touches {k:e} N/m");
         assert!(c.stabilizer().damping_scale[2] > 2.0);
-        let mut prev = (UR10.q0.to_vec(), vec![0.0; 6]);
-        for (qk, qdk) in q.iter().zip(&qd) {
-            for j in 0..6 {
-                assert!((qk[j] - prev.0[j]).abs() <= v * PERIOD * (1.0 + 1e-9) + 1e-12);
-                assert!((qdk[j] - prev.1[j]).abs() <= a * PERIOD * (1.0 + 1e-9) + 1e-12);
-            }
-            prev = (qk.clone(), qdk.clone());
-        }
+        assert_within_limits(&q, &qd, v, a);
     }
 }
 
